@@ -1,0 +1,28 @@
+# engine: scene, animation, skinning and Vulkan rendering. Depends on vs11 only
+# among our libraries. Includes are spelled from the repository root
+# ("engine/gpu/context.hpp") so that they never collide with system headers.
+add_library(engine STATIC
+  image/png_io.cpp
+  image/image_compare.cpp
+  image/golden.cpp
+  gpu/loader.cpp
+  gpu/check.cpp
+  gpu/instance.cpp
+  gpu/device_select.cpp
+  gpu/device.cpp
+  gpu/memory.cpp
+  gpu/offscreen_target.cpp
+  gpu/pipeline.cpp
+  scene/procedural_mesh.cpp
+  render/camera.cpp
+  render/mesh_renderer.cpp
+  render/offscreen_render.cpp
+)
+target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(engine PUBLIC
+  VK_NO_PROTOTYPES                 # every entry point comes from gpu/loader.hpp
+  GLM_FORCE_DEPTH_ZERO_TO_ONE      # Vulkan and D3D clip space: z in [0, w]
+  GLM_FORCE_RADIANS)
+target_link_libraries(engine
+  PUBLIC vs11 Vulkan::Headers glm::glm skinview_shaders
+  PRIVATE skinview_warnings PNG::PNG fmt::fmt ${CMAKE_DL_LIBS} Threads::Threads)

@@ -1,0 +1,36 @@
+# GLSL shaders of our own, compiled to SPIR-V at build time with glslangValidator
+# and embedded as uint32_t arrays in generated headers ("shaders/mesh.vert.spv.h").
+# glslangValidator writes a depfile, so editing an #included header recompiles.
+set(SKINVIEW_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(MAKE_DIRECTORY ${SKINVIEW_SHADER_OUT}/shaders)
+
+set(glsl_sources
+  mesh.vert
+  mesh.frag
+)
+
+set(generated_headers)
+foreach(src IN LISTS glsl_sources)
+  string(MAKE_C_IDENTIFIER "${src}_spv" array_name)
+  set(out ${SKINVIEW_SHADER_OUT}/shaders/${src}.spv.h)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.1
+            -I${CMAKE_CURRENT_SOURCE_DIR}
+            --vn ${array_name}
+            --depfile ${out}.d
+            -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
+    MAIN_DEPENDENCY ${CMAKE_CURRENT_SOURCE_DIR}/${src}
+    DEPFILE ${out}.d
+    COMMENT "glslang: ${src}"
+    VERBATIM)
+  list(APPEND generated_headers ${out})
+endforeach()
+
+add_custom_target(skinview_shaders_spirv DEPENDS ${generated_headers})
+
+# Consumers include "shaders/<name>.spv.h" and the shared C++/GLSL structs
+# ("shaders/shared/*.h").
+add_library(skinview_shaders INTERFACE)
+target_include_directories(skinview_shaders INTERFACE ${SKINVIEW_SHADER_OUT} ${PROJECT_SOURCE_DIR})
+add_dependencies(skinview_shaders skinview_shaders_spirv)
