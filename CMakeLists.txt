@@ -16,11 +16,13 @@ option(SKINVIEW_BUILD_TESTS "Build the GoogleTest executables" ON)
 option(SKINVIEW_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 
 # Warning flags for our own code only: link this INTERFACE target privately.
+# (-Wnull-dereference is left out: GCC 12 reports false positives from inlined
+# standard-library and CLI11 code at -O2.)
 add_library(skinview_warnings INTERFACE)
 target_compile_options(skinview_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
-  -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+  -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
 if(SKINVIEW_WERROR)
   target_compile_options(skinview_warnings INTERFACE -Werror)
 endif()

@@ -1,2 +1,10 @@
-add_executable(skinview main.cpp)
+# skinview: the executable (CLI, and later the window).
+add_executable(skinview
+  main.cpp
+  gpu_session.cpp
+  devices_command.cpp
+  render_command.cpp
+  option_parsing.cpp
+)
 target_link_libraries(skinview PRIVATE engine CLI11::CLI11 fmt::fmt skinview_warnings)
+target_compile_definitions(skinview PRIVATE SKINVIEW_VERSION="${PROJECT_VERSION}")

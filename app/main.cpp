@@ -1,1 +1,83 @@
-int main() { return 0; }
+// skinview: the command-line entry point. Commands live in *_command.cpp.
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <map>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include "app/commands.hpp"
+#include "app/exit_codes.hpp"
+
+namespace {
+
+bool environmentFlag(const char* name) {
+  const char* value = std::getenv(name);
+  return value != nullptr && (std::strcmp(value, "1") == 0 || std::strcmp(value, "true") == 0 ||
+                              std::strcmp(value, "yes") == 0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace skinview::app;
+  CLI::App app{"skinview: skinned mesh animation on Vulkan (lavapipe), with DirectX vs_1_1 shaders", "skinview"};
+  app.set_version_flag("--version", "skinview " SKINVIEW_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough();
+  app.footer(
+      "Exit status: 0 success; 1 the work failed (a file, the Vulkan device, a render); 2 bad command line;\n"
+      "3 the work finished but the Vulkan validation layer reported messages.\n"
+      "Environment: SKINVIEW_VALIDATION=1 is --validation; VK_ICD_FILENAMES and VK_LAYER_PATH are the loader's.");
+
+  GlobalOptions global;
+  std::string device;
+  app.add_option("--device", device, "Vulkan device by index or name substring (default: lavapipe)");
+  app.add_flag("--validation", global.validation,
+               "Enable the Khronos validation layer; messages make the exit status 3");
+
+  std::map<std::string, CommandRunner> runners;
+  runners["devices"] = addDevicesCommand(app, global);
+  runners["render"] = addRenderCommand(app, global);
+
+  // CLI11 reports an unknown command word only as "a subcommand is required";
+  // name it instead.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--device") {
+      ++i;
+      continue;
+    }
+    if (word.empty() || word[0] == '-') continue;
+    if (!runners.count(word)) {
+      fmt::print(stderr, "skinview: unknown command '{}' (commands: devices, render; see skinview --help)\n", word);
+      return kExitUsage;
+    }
+    break;
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitUsage;
+  }
+  if (!device.empty()) global.device = device;
+  if (environmentFlag("SKINVIEW_VALIDATION")) global.validation = true;
+
+  try {
+    for (CLI::App* sub : app.get_subcommands()) return runners.at(sub->get_name())();
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "skinview: {}\n", e.what());
+    return kExitFailure;
+  }
+  return kExitUsage;
+}

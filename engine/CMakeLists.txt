@@ -13,6 +13,8 @@ add_library(engine STATIC
   gpu/memory.cpp
   gpu/offscreen_target.cpp
   gpu/pipeline.cpp
+  gpu/render_pass.cpp
+  scene/mesh.cpp
   scene/procedural_mesh.cpp
   render/camera.cpp
   render/mesh_renderer.cpp
@@ -22,7 +24,8 @@ target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(engine PUBLIC
   VK_NO_PROTOTYPES                 # every entry point comes from gpu/loader.hpp
   GLM_FORCE_DEPTH_ZERO_TO_ONE      # Vulkan and D3D clip space: z in [0, w]
-  GLM_FORCE_RADIANS)
+  GLM_FORCE_RADIANS
+  SKINVIEW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(engine
   PUBLIC vs11 Vulkan::Headers glm::glm skinview_shaders
   PRIVATE skinview_warnings PNG::PNG fmt::fmt ${CMAKE_DL_LIBS} Threads::Threads)

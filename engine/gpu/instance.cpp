@@ -1,1 +1,144 @@
-// placeholder
+#include "engine/gpu/instance.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include "engine/gpu/check.hpp"
+#include "engine/gpu/loader.hpp"
+
+namespace skinview::gpu {
+namespace {
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                              VkDebugUtilsMessageTypeFlagsEXT /*types*/,
+                                              const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  auto* state = static_cast<Instance::MessengerState*>(user);
+  ValidationMessage message{severity, data->pMessageIdName ? data->pMessageIdName : "",
+                            data->pMessage ? data->pMessage : ""};
+  state->count.fetch_add(1);
+  if (state->sink) {
+    state->sink(message);
+  } else {
+    printValidationMessage(message);
+  }
+  return VK_FALSE;  // the spec requires applications to return VK_FALSE
+}
+
+VkDebugUtilsMessengerCreateInfoEXT messengerCreateInfo(Instance::MessengerState* state) {
+  VkDebugUtilsMessengerCreateInfoEXT info{};
+  info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
+  // Warnings and errors only: info and verbose messages are chatter, not faults.
+  info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  info.pfnUserCallback = onDebugMessage;
+  info.pUserData = state;
+  return info;
+}
+
+template <typename Props, typename Fn>
+std::vector<Props> enumerate(Fn&& fn) {
+  uint32_t count = 0;
+  VK_CHECK(fn(&count, nullptr), VK_INCOMPLETE);
+  std::vector<Props> items(count);
+  VK_CHECK(fn(&count, items.data()), VK_INCOMPLETE);
+  items.resize(count);
+  return items;
+}
+
+std::string versionString(uint32_t v) {
+  return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
+         std::to_string(VK_API_VERSION_PATCH(v));
+}
+
+}  // namespace
+
+void printValidationMessage(const ValidationMessage& message) {
+  const char* level = (message.severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
+  std::fprintf(stderr, "vulkan validation %s: %s\n", level, message.text.c_str());
+}
+
+Result<Instance> createInstance(const InstanceOptions& options) {
+  if (auto loaded = loadVulkanLoader(); !loaded) return makeError(loaded.error());
+
+  uint32_t loaderVersion = VK_API_VERSION_1_0;
+  if (vkEnumerateInstanceVersion != nullptr) VK_CHECK(vkEnumerateInstanceVersion(&loaderVersion));
+  if (loaderVersion < kRequiredApiVersion) {
+    return makeError("the Vulkan loader offers version " + versionString(loaderVersion) +
+                     "; skinview needs 1.2 or later (install a current libvulkan1)");
+  }
+
+  std::vector<const char*> layers;
+  std::vector<const char*> extensions;
+  for (const std::string& e : options.extensions) extensions.push_back(e.c_str());
+
+  if (options.validation) {
+    auto available = enumerate<VkLayerProperties>(
+        [](uint32_t* n, VkLayerProperties* p) { return vkEnumerateInstanceLayerProperties(n, p); });
+    bool found = std::any_of(available.begin(), available.end(),
+                             [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayerName) == 0; });
+    if (!found) {
+      return makeError(std::string("validation was requested but the layer ") + kValidationLayerName +
+                       " is not installed: install the Debian package vulkan-validationlayers");
+    }
+    layers.push_back(kValidationLayerName);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+
+  auto availableExtensions = enumerate<VkExtensionProperties>([](uint32_t* n, VkExtensionProperties* p) {
+    return vkEnumerateInstanceExtensionProperties(nullptr, n, p);
+  });
+  for (const char* wanted : extensions) {
+    bool found = std::any_of(availableExtensions.begin(), availableExtensions.end(),
+                             [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, wanted) == 0; });
+    // Layer-provided extensions (debug utils) are listed by the loader too.
+    if (!found) return makeError(std::string("the Vulkan instance extension ") + wanted + " is not available");
+  }
+
+  Instance result;
+  result.state_ = std::make_unique<Instance::MessengerState>();
+  result.state_->sink = options.onValidationMessage;
+  result.apiVersion_ = std::min(loaderVersion, VK_API_VERSION_1_3);
+
+  VkApplicationInfo app{};
+  app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
+  app.pApplicationName = "skinview";
+  app.applicationVersion = VK_MAKE_API_VERSION(0, 0, 1, 0);
+  app.pEngineName = "skinview";
+  app.engineVersion = VK_MAKE_API_VERSION(0, 0, 1, 0);
+  app.apiVersion = result.apiVersion_;
+
+  // Chained so that vkCreateInstance and vkDestroyInstance are checked too.
+  VkDebugUtilsMessengerCreateInfoEXT messengerInfo = messengerCreateInfo(result.state_.get());
+
+  VkInstanceCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
+  info.pNext = options.validation ? &messengerInfo : nullptr;
+  info.pApplicationInfo = &app;
+  info.enabledLayerCount = static_cast<uint32_t>(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+
+  VkInstance instance = VK_NULL_HANDLE;
+  VkResult created = vkCreateInstance(&info, nullptr, &instance);
+  if (created == VK_ERROR_INCOMPATIBLE_DRIVER) {
+    return makeError("no Vulkan device: the loader found no driver (install mesa-vulkan-drivers for lavapipe)");
+  }
+  if (created != VK_SUCCESS) {
+    return makeError(std::string("vkCreateInstance failed: ") + vkResultName(created));
+  }
+  result.instance_ = InstanceHandle(instance);
+  loadInstanceFunctions(instance);
+
+  if (options.validation) {
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDebugUtilsMessengerEXT(instance, &messengerInfo, nullptr, &messenger));
+    result.messenger_ = DebugMessenger(instance, messenger);
+  }
+  return result;
+}
+
+}  // namespace skinview::gpu

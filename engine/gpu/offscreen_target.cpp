@@ -1,1 +1,86 @@
-// placeholder
+#include "engine/gpu/offscreen_target.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "engine/gpu/check.hpp"
+#include "engine/gpu/loader.hpp"
+#include "engine/gpu/render_pass.hpp"
+
+namespace skinview::gpu {
+
+Result<void> validateOffscreenExtent(VkExtent2D extent, const VkPhysicalDeviceLimits& limits) {
+  const uint32_t maxWidth =
+      std::min({kMaxOffscreenDimension, limits.maxFramebufferWidth, limits.maxImageDimension2D});
+  const uint32_t maxHeight =
+      std::min({kMaxOffscreenDimension, limits.maxFramebufferHeight, limits.maxImageDimension2D});
+  if (extent.width < 1 || extent.height < 1 || extent.width > maxWidth || extent.height > maxHeight) {
+    return makeError("image size " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                     " is outside 1x1.." + std::to_string(maxWidth) + "x" + std::to_string(maxHeight));
+  }
+  return {};
+}
+
+Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent) {
+  if (auto valid = validateOffscreenExtent(extent, device.limits()); !valid) return makeError(valid.error());
+
+  OffscreenTarget target;
+  target.extent_ = extent;
+  const VkFormat depthFormat = chooseDepthFormat(device);
+  target.color_ = createImage(device, {extent, kOffscreenColorFormat,
+                                       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                       VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT});
+  target.depth_ = createImage(device, {extent, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                       VK_IMAGE_ASPECT_DEPTH_BIT, VK_SAMPLE_COUNT_1_BIT});
+  target.renderPass_ = createColorDepthRenderPass(
+      device, {kOffscreenColorFormat, depthFormat, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
+
+  VkImageView views[] = {target.color_.view, target.depth_.view};
+  VkFramebufferCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+  info.renderPass = target.renderPass_;
+  info.attachmentCount = 2;
+  info.pAttachments = views;
+  info.width = extent.width;
+  info.height = extent.height;
+  info.layers = 1;
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &framebuffer));
+  target.framebuffer_ = Framebuffer(device, framebuffer);
+
+  target.readback_ = createBuffer(device, VkDeviceSize{extent.width} * extent.height * 4,
+                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostVisible);
+  return target;
+}
+
+void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
+  VkBufferImageCopy region{};
+  region.bufferOffset = 0;
+  region.bufferRowLength = 0;  // tightly packed rows
+  region.bufferImageHeight = 0;
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {extent_.width, extent_.height, 1};
+  vkCmdCopyImageToBuffer(cmd, color_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer, 1, &region);
+
+  VkBufferMemoryBarrier toHost{};
+  toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+  toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  toHost.buffer = readback_.buffer;
+  toHost.offset = 0;
+  toHost.size = VK_WHOLE_SIZE;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &toHost, 0,
+                       nullptr);
+}
+
+image::Rgba8Image OffscreenTarget::readPixels() const {
+  image::Rgba8Image image(extent_.width, extent_.height);
+  // Host-coherent memory: no invalidate needed after the fence.
+  std::memcpy(image.pixels.data(), readback_.mapped, image.pixels.size());
+  return image;
+}
+
+}  // namespace skinview::gpu

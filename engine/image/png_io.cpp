@@ -1,1 +1,361 @@
-// placeholder
+#include "engine/image/png_io.hpp"
+
+#include <png.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <memory>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace skinview::image {
+namespace {
+
+// libpng reports errors by calling onPngError, which longjmps back to the
+// setjmp of the calling helper below. Rules that keep this well-defined:
+//  - every function that calls setjmp (encodePng, decodeHeader, decodeRows)
+//    has only trivially destructible locals and takes its state by pointer,
+//    so a longjmp never skips a destructor or reads a clobbered local;
+//  - the jump only crosses libpng's C frames and onPngError;
+//  - C++ objects (vectors, strings, the FILE guard) live in the callers, which
+//    never call setjmp, and own the cleanup.
+
+constexpr int kSignatureBytes = 8;
+// zlib level 6 is zlib's default; spelled out so that a libpng build with a
+// different default cannot change the bytes of committed golden images.
+constexpr int kCompressionLevel = 6;
+// Refuses absurd headers (corrupt or hostile files) before allocating: 1 GiB
+// of RGBA is 16k x 16k, far beyond anything Skinview renders.
+constexpr uint64_t kMaxDecodedBytes = uint64_t{1} << 30;
+constexpr size_t kMaxKeyLength = 79;  // PNG specification, section 11.3.4
+
+// Filled by the libpng callbacks. Trivially destructible: it lives in frames
+// that longjmp crosses.
+struct PngErrorSink {
+  char message[256];
+  int savedErrno;  // errno when the error was raised, for I/O failures
+};
+
+[[noreturn]] void onPngError(png_structp png, png_const_charp message) {
+  auto* sink = static_cast<PngErrorSink*>(png_get_error_ptr(png));
+  sink->savedErrno = errno;
+  std::snprintf(sink->message, sizeof sink->message, "%s",
+                message != nullptr ? message : "unknown libpng error");
+  png_longjmp(png, 1);
+}
+
+// Warnings (bad ancillary CRCs, odd sRGB profiles) do not stop decoding and
+// must not clutter test output, so they are dropped.
+void onPngWarning(png_structp /*png*/, png_const_charp /*message*/) {}
+
+void setMessage(PngErrorSink* sink, const char* message) {
+  std::snprintf(sink->message, sizeof sink->message, "%s", message);
+}
+
+std::string errnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
+
+struct FileCloser {
+  void operator()(std::FILE* file) const { std::fclose(file); }
+};
+using FileHandle = std::unique_ptr<std::FILE, FileCloser>;
+
+// ---- writing ---------------------------------------------------------------
+
+struct EncodeJob {
+  std::FILE* file;
+  const uint8_t* pixels;  // width * height * 4 bytes, borrowed
+  uint32_t width;
+  uint32_t height;
+  png_text* text;  // borrowed; libpng copies it in png_set_text
+  int textCount;
+};
+
+void writeRows(png_structp png, const EncodeJob* job) {
+  const size_t stride = size_t{job->width} * 4;
+  for (uint32_t y = 0; y < job->height; ++y) png_write_row(png, job->pixels + size_t{y} * stride);
+}
+
+// Returns false with sink->message set; always releases the libpng structs.
+bool encodePng(const EncodeJob* job, PngErrorSink* sink) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, onPngError, onPngWarning);
+  if (png == nullptr) {
+    setMessage(sink, "libpng could not allocate its write state");
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    setMessage(sink, "libpng could not allocate its info state");
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, job->file);
+  png_set_compression_level(png, kCompressionLevel);
+  png_set_IHDR(png, info, job->width, job->height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (job->textCount > 0) png_set_text(png, info, job->text, job->textCount);
+  png_write_info(png, info);
+  writeRows(png, job);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+// Why a key is not a valid PNG keyword, or nothing when it is. Stricter than
+// the specification (ASCII only) so that libpng never rewrites a key behind
+// our back, which would break a read-back by key.
+std::optional<std::string> keyProblem(const std::string& key) {
+  if (key.empty()) return "is empty";
+  if (key.size() > kMaxKeyLength) return fmt::format("is longer than {} characters", kMaxKeyLength);
+  for (const char c : key) {
+    if (c < 0x20 || c > 0x7e) return std::string("contains a character that is not printable ASCII");
+  }
+  if (key.front() == ' ' || key.back() == ' ') return std::string("starts or ends with a space");
+  if (key.find("  ") != std::string::npos) return std::string("contains two spaces in a row");
+  return std::nullopt;
+}
+
+bool isAscii(const std::string& s) {
+  for (const char c : s) {
+    if (static_cast<unsigned char>(c) >= 0x80) return false;
+  }
+  return true;
+}
+
+// ---- reading ---------------------------------------------------------------
+
+// Everything the decode helpers touch. Trivially destructible; the libpng
+// structs are released by ReadStructs in readPng.
+struct DecodeState {
+  std::FILE* file;
+  png_structp png;
+  png_infop info;
+  uint32_t width;
+  uint32_t height;
+  PngErrorSink sink;
+};
+
+// Reads the header and sets up the conversion of every PNG flavour to RGBA8.
+bool decodeHeader(DecodeState* s) {
+  if (setjmp(png_jmpbuf(s->png))) return false;
+  png_structp png = s->png;
+  png_infop info = s->info;
+  png_init_io(png, s->file);
+  png_set_sig_bytes(png, kSignatureBytes);
+  png_read_info(png, info);
+
+  const int colorType = png_get_color_type(png, info);
+  const int bitDepth = png_get_bit_depth(png, info);
+  if (colorType == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (colorType == PNG_COLOR_TYPE_GRAY && bitDepth < 8) png_set_expand_gray_1_2_4_to_8(png);
+  // tRNS becomes a real alpha channel; the filler below then finds RGBA rows
+  // and leaves them alone.
+  if (png_get_valid(png, info, PNG_INFO_tRNS) != 0) png_set_tRNS_to_alpha(png);
+  // Scaling rounds (v * 255 / 65535); stripping would truncate.
+  if (bitDepth == 16) png_set_scale_16(png);
+  if ((colorType & PNG_COLOR_MASK_COLOR) == 0) png_set_gray_to_rgb(png);
+  if ((colorType & PNG_COLOR_MASK_ALPHA) == 0) png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+
+  s->width = png_get_image_width(png, info);
+  s->height = png_get_image_height(png, info);
+  if (png_get_rowbytes(png, info) != size_t{s->width} * 4) {
+    png_error(png, "unexpected row layout after conversion to RGBA8");
+  }
+  return true;
+}
+
+// Decodes the pixels into `rows` (one pointer per row, width * 4 bytes each)
+// and reads the chunks after the image data, which may hold more text.
+bool decodeRows(DecodeState* s, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(s->png))) return false;
+  png_read_image(s->png, rows);
+  png_read_end(s->png, s->info);
+  return true;
+}
+
+// Owns the libpng read structs of a DecodeState.
+class ReadStructs {
+ public:
+  explicit ReadStructs(DecodeState* state) : state_(state) {}
+  ReadStructs(const ReadStructs&) = delete;
+  ReadStructs& operator=(const ReadStructs&) = delete;
+  ~ReadStructs() {
+    png_infop* info = state_->info != nullptr ? &state_->info : nullptr;
+    if (state_->png != nullptr) png_destroy_read_struct(&state_->png, info, nullptr);
+  }
+
+ private:
+  DecodeState* state_;
+};
+
+std::string latin1ToUtf8(const char* text) {
+  std::string out;
+  for (const char c : std::string_view(text)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x80) {
+      out.push_back(c);
+    } else {
+      out.push_back(static_cast<char>(0xc0 | (byte >> 6)));
+      out.push_back(static_cast<char>(0x80 | (byte & 0x3f)));
+    }
+  }
+  return out;
+}
+
+TextChunks collectText(png_structp png, png_infop info) {
+  png_textp chunks = nullptr;
+  int count = 0;
+  png_get_text(png, info, &chunks, &count);
+  TextChunks text;
+  text.reserve(static_cast<size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    const png_text& chunk = chunks[i];
+    const bool utf8 = chunk.compression == PNG_ITXT_COMPRESSION_NONE ||
+                      chunk.compression == PNG_ITXT_COMPRESSION_zTXt;
+    const char* value = chunk.text != nullptr ? chunk.text : "";
+    text.emplace_back(latin1ToUtf8(chunk.key), utf8 ? std::string(value) : latin1ToUtf8(value));
+  }
+  return text;
+}
+
+}  // namespace
+
+Result<void> writePng(const std::filesystem::path& path, const Rgba8Image& image, const TextChunks& text) {
+  const std::string shown = path.string();
+  if (image.width == 0 || image.height == 0) {
+    return makeError(fmt::format("cannot write '{}': the image is empty ({}x{})", shown, image.width, image.height));
+  }
+  if (image.pixels.size() != image.pixelCount() * 4) {
+    return makeError(fmt::format("cannot write '{}': a {}x{} image needs {} bytes of pixels, it holds {}", shown,
+                                 image.width, image.height, image.pixelCount() * 4, image.pixels.size()));
+  }
+
+  // png_text wants mutable char pointers, hence the copies. Filled completely
+  // before pointers into them are taken.
+  std::vector<std::string> keys;
+  std::vector<std::string> values;
+  keys.reserve(text.size());
+  values.reserve(text.size());
+  for (const auto& [key, value] : text) {
+    if (auto problem = keyProblem(key)) {
+      return makeError(fmt::format("cannot write '{}': text key '{}' {}", shown, key, *problem));
+    }
+    if (value.find('\0') != std::string::npos) {
+      return makeError(fmt::format("cannot write '{}': the value of text key '{}' contains a NUL byte", shown, key));
+    }
+    keys.push_back(key);
+    values.push_back(value);
+  }
+  std::vector<png_text> chunks(text.size());
+  for (size_t i = 0; i < chunks.size(); ++i) {
+    png_text& chunk = chunks[i];
+    chunk = png_text{};
+    chunk.key = keys[i].data();
+    chunk.text = values[i].data();
+    if (isAscii(values[i])) {
+      chunk.compression = PNG_TEXT_COMPRESSION_NONE;
+      chunk.text_length = values[i].size();
+    } else {
+      chunk.compression = PNG_ITXT_COMPRESSION_NONE;
+      chunk.itxt_length = values[i].size();
+    }
+  }
+
+  const std::filesystem::path parent = path.parent_path();
+  if (!parent.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);
+    if (ec) {
+      return makeError(fmt::format("cannot create folder '{}' for '{}': {}", parent.string(), shown, ec.message()));
+    }
+  }
+
+  std::filesystem::path temporary = path;
+  temporary += ".tmp";
+  FileHandle file(std::fopen(temporary.c_str(), "wb"));
+  if (!file) return makeError(fmt::format("cannot write '{}': {}", shown, errnoText(errno)));
+
+  PngErrorSink sink{};
+  const EncodeJob job{file.get(), image.pixels.data(), image.width, image.height, chunks.data(),
+                      static_cast<int>(chunks.size())};
+  std::string failure;
+  if (!encodePng(&job, &sink)) {
+    // A short fwrite surfaces as libpng's "Write Error"; errno says why.
+    failure = std::ferror(file.get()) != 0 && sink.savedErrno != 0 ? errnoText(sink.savedErrno) : sink.message;
+  }
+  const int closed = std::fclose(file.release());
+  if (failure.empty() && closed != 0) failure = errnoText(errno);
+
+  std::error_code ec;
+  if (failure.empty()) {
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) failure = ec.message();
+  }
+  if (!failure.empty()) {
+    std::filesystem::remove(temporary, ec);
+    return makeError(fmt::format("cannot write '{}': {}", shown, failure));
+  }
+  return {};
+}
+
+Result<PngFile> readPng(const std::filesystem::path& path) {
+  const std::string shown = path.string();
+  FileHandle file(std::fopen(path.c_str(), "rb"));
+  if (!file) return makeError(fmt::format("cannot read '{}': {}", shown, errnoText(errno)));
+
+  png_byte signature[kSignatureBytes] = {};
+  const size_t got = std::fread(signature, 1, sizeof signature, file.get());
+  if (got < sizeof signature && std::ferror(file.get()) != 0) {
+    return makeError(fmt::format("cannot read '{}': {}", shown, errnoText(errno)));
+  }
+  if (got < sizeof signature || png_sig_cmp(signature, 0, sizeof signature) != 0) {
+    return makeError(fmt::format("cannot read '{}': not a PNG file", shown));
+  }
+
+  DecodeState state{};
+  state.file = file.get();
+  state.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state.sink, onPngError, onPngWarning);
+  if (state.png == nullptr) return makeError(fmt::format("cannot read '{}': libpng could not allocate", shown));
+  const ReadStructs owner(&state);
+  state.info = png_create_info_struct(state.png);
+  if (state.info == nullptr) return makeError(fmt::format("cannot read '{}': libpng could not allocate", shown));
+
+  const auto corrupt = [&] {
+    if (std::ferror(state.file) != 0 && state.sink.savedErrno != 0) {
+      return makeError(fmt::format("cannot read '{}': {}", shown, errnoText(state.sink.savedErrno)));
+    }
+    return makeError(fmt::format("cannot read '{}': corrupt or truncated PNG data ({})", shown, state.sink.message));
+  };
+
+  if (!decodeHeader(&state)) return corrupt();
+  const uint64_t bytes = uint64_t{state.width} * state.height * 4;
+  if (bytes > kMaxDecodedBytes) {
+    return makeError(fmt::format("cannot read '{}': {}x{} is too large (limit {} MiB of RGBA)", shown, state.width,
+                                 state.height, kMaxDecodedBytes >> 20));
+  }
+
+  PngFile out;
+  out.image = Rgba8Image(state.width, state.height);
+  std::vector<png_bytep> rows(state.height);
+  for (uint32_t y = 0; y < state.height; ++y) rows[y] = out.image.at(0, y);
+  if (!decodeRows(&state, rows.data())) return corrupt();
+  out.text = collectText(state.png, state.info);
+  return out;
+}
+
+std::optional<std::string> findText(const TextChunks& text, std::string_view key) {
+  for (const auto& [k, v] : text) {
+    if (k == key) return v;
+  }
+  return std::nullopt;
+}
+
+}  // namespace skinview::image

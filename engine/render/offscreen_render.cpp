@@ -1,1 +1,100 @@
-// placeholder
+#include "engine/render/offscreen_render.hpp"
+
+#include "engine/gpu/check.hpp"
+#include "engine/gpu/loader.hpp"
+
+namespace skinview::render {
+namespace {
+// A frame that has not finished after this long is reported, never waited on forever.
+constexpr uint64_t kFrameTimeoutNs = 120ull * 1000 * 1000 * 1000;
+}  // namespace
+
+Result<OffscreenRenderer> OffscreenRenderer::create(const gpu::Device& device, VkExtent2D size) {
+  Result<gpu::OffscreenTarget> target = gpu::createOffscreenTarget(device, size);
+  if (!target) return makeError(target.error());
+
+  OffscreenRenderer r;
+  r.device_ = &device;
+  r.target_ = std::move(target).value();
+
+  VkCommandPoolCreateInfo poolInfo{};
+  poolInfo.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
+  poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  poolInfo.queueFamilyIndex = device.graphicsQueueFamily();
+  VkCommandPool pool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
+  r.pool_ = gpu::CommandPool(device, pool);
+
+  VkCommandBufferAllocateInfo allocInfo{};
+  allocInfo.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+  allocInfo.commandPool = pool;
+  allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  allocInfo.commandBufferCount = 1;
+  VK_CHECK(vkAllocateCommandBuffers(device, &allocInfo, &r.cmd_));
+
+  VkFenceCreateInfo fenceInfo{};
+  fenceInfo.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+  VkFence fence = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
+  r.fence_ = gpu::Fence(device, fence);
+  return r;
+}
+
+image::Rgba8Image OffscreenRenderer::render(const MeshRenderer& mesh, const glm::vec4& clearColor) {
+  const gpu::Device& device = *device_;
+  // vkBeginCommandBuffer resets the buffer (the pool allows it); the previous
+  // frame's fence wait guarantees it is no longer executing.
+  VkCommandBufferBeginInfo begin{};
+  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+
+  VkClearValue clears[2]{};
+  clears[0].color = {{clearColor.r, clearColor.g, clearColor.b, clearColor.a}};
+  clears[1].depthStencil = {1.0f, 0};
+  VkRenderPassBeginInfo pass{};
+  pass.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+  pass.renderPass = target_.renderPass();
+  pass.framebuffer = target_.framebuffer();
+  pass.renderArea = {{0, 0}, target_.extent()};
+  pass.clearValueCount = 2;
+  pass.pClearValues = clears;
+  vkCmdBeginRenderPass(cmd_, &pass, VK_SUBPASS_CONTENTS_INLINE);
+  mesh.record(cmd_, target_.extent());
+  vkCmdEndRenderPass(cmd_);
+  target_.recordReadback(cmd_);
+  VK_CHECK(vkEndCommandBuffer(cmd_));
+
+  VkSubmitInfo submit{};
+  submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cmd_;
+  VkFence fence = fence_;
+  VK_CHECK(vkResetFences(device, 1, &fence));
+  VK_CHECK(vkQueueSubmit(device.graphicsQueue(), 1, &submit, fence));
+  VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, kFrameTimeoutNs));
+  return target_.readPixels();
+}
+
+Result<image::Rgba8Image> renderStill(const gpu::Device& device, const scene::Mesh& mesh, const StillOptions& options) {
+  Result<OffscreenRenderer> renderer = OffscreenRenderer::create(device, options.size);
+  if (!renderer) return makeError(renderer.error());
+  const float aspect = static_cast<float>(options.size.width) / static_cast<float>(options.size.height);
+  OrbitCamera camera =
+      frameBounds(mesh.bounds(), aspect, options.azimuthDegrees, options.elevationDegrees, options.fovYDegrees);
+  MeshRenderer meshRenderer = MeshRenderer::create(device, renderer->target().renderPass(), mesh);
+  meshRenderer.setUniforms(litFrameUniforms(camera, aspect));
+  return renderer->render(meshRenderer, options.background);
+}
+
+image::TextChunks rendererMetadata(const gpu::Device& device) {
+  const gpu::PhysicalDeviceInfo& info = device.info();
+  return {
+      {"Software", "skinview " SKINVIEW_VERSION},
+      {"Renderer", info.name},
+      {"Driver", info.driverName + " " + gpu::driverDescription(info)},
+      {"Vulkan", gpu::apiVersionString(info.apiVersion)},
+  };
+}
+
+}  // namespace skinview::render

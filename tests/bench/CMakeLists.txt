@@ -1,1 +1,11 @@
-# placeholder
+# Benchmarks (Google Benchmark): figures printed by scripts/bench, never timed
+# assertions in tests.
+add_custom_target(benchmarks)
+function(skinview_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE engine benchmark::benchmark benchmark::benchmark_main skinview_warnings)
+  add_dependencies(benchmarks ${name})
+endfunction()
+
+skinview_add_benchmark(bench_render render_bench.cpp)
+skinview_add_benchmark(bench_image image_compare_bench.cpp)

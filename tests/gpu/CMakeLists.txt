@@ -1,1 +1,3 @@
-# placeholder
+skinview_add_test(gpu_tests
+  SOURCES check_test.cpp device_select_test.cpp memory_test.cpp offscreen_target_test.cpp
+  LIBS engine skinview_test_support)

@@ -1,1 +1,3 @@
-# placeholder
+skinview_add_test(render_tests
+  SOURCES camera_test.cpp procedural_mesh_test.cpp first_renderer_golden_test.cpp
+  LIBS engine skinview_test_support)

@@ -1,0 +1,31 @@
+#pragma once
+// The skinview subcommands. Each registers its options on a CLI11 app and
+// runs after parsing, returning an ExitCode.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "engine/gpu/device.hpp"
+
+namespace skinview::app {
+
+// Options every command that touches Vulkan shares.
+struct GlobalOptions {
+  std::optional<std::string> device;  // --device NAME|INDEX
+  bool validation = false;            // --validation, or SKINVIEW_VALIDATION=1
+};
+
+// Creates the instance and device for a command; prints the reason on failure.
+std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global);
+
+// Exit code after the work: kExitValidation when validation reported messages.
+int finish(const gpu::Instance& instance, int code);
+
+using CommandRunner = std::function<int()>;
+
+CommandRunner addDevicesCommand(CLI::App& app, const GlobalOptions& global);
+CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global);
+
+}  // namespace skinview::app

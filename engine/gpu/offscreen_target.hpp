@@ -1,0 +1,56 @@
+#pragma once
+// OffscreenTarget: a colour + depth framebuffer in device memory and a host
+// buffer to read the colour back into. Headless rendering on lavapipe works
+// this way because lavapipe has no VK_EXT_headless_surface.
+//
+// Colour is VK_FORMAT_R8G8B8A8_UNORM, not SRGB: shader outputs are written as
+// they are, in display space, as on D3D9-era hardware (no sRGB write by
+// default). The translated vs_1_1 shaders compute colours meant to be shown
+// unchanged, and a readback of a UNORM image is exactly the PNG's bytes.
+#include <vulkan/vulkan.h>
+
+#include "engine/gpu/device.hpp"
+#include "engine/gpu/handles.hpp"
+#include "engine/gpu/memory.hpp"
+#include "engine/image/image.hpp"
+#include "engine/util/result.hpp"
+
+namespace skinview::gpu {
+
+inline constexpr VkFormat kOffscreenColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+// The documented largest target side, in pixels (also capped by the device's
+// maxFramebufferWidth/Height and maxImageDimension2D).
+inline constexpr uint32_t kMaxOffscreenDimension = 8192;
+
+// Checks 1 <= width, height <= the documented and device maxima; the error
+// names the size and the limit.
+Result<void> validateOffscreenExtent(VkExtent2D extent, const VkPhysicalDeviceLimits& limits);
+
+class OffscreenTarget {
+ public:
+  VkExtent2D extent() const { return extent_; }
+  VkRenderPass renderPass() const { return renderPass_; }
+  VkFramebuffer framebuffer() const { return framebuffer_; }
+
+  // Records, after the render pass has ended (colour in TRANSFER_SRC_OPTIMAL),
+  // the copy of the colour image into the readback buffer and the barrier that
+  // makes it visible to the host.
+  void recordReadback(VkCommandBuffer cmd) const;
+
+  // The pixels of the last completed readback. Call after the submission that
+  // recorded recordReadback has finished (its fence has signalled).
+  image::Rgba8Image readPixels() const;
+
+ private:
+  friend Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent);
+  VkExtent2D extent_{};
+  ImageResource color_;
+  ImageResource depth_;
+  RenderPass renderPass_;
+  Framebuffer framebuffer_;
+  BufferResource readback_;
+};
+
+Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent);
+
+}  // namespace skinview::gpu

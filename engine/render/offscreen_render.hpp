@@ -1,0 +1,53 @@
+#pragma once
+// Headless frames: render into an OffscreenTarget, wait, read the pixels back.
+#include <vulkan/vulkan.h>
+
+#include <glm/glm.hpp>
+
+#include "engine/gpu/device.hpp"
+#include "engine/gpu/handles.hpp"
+#include "engine/gpu/offscreen_target.hpp"
+#include "engine/image/image.hpp"
+#include "engine/render/mesh_renderer.hpp"
+#include "engine/util/result.hpp"
+
+namespace skinview::render {
+
+// Owns a target, a command buffer and a fence; renders one frame at a time.
+class OffscreenRenderer {
+ public:
+  // Fails with a readable reason when `size` is outside the documented or
+  // device limits (see gpu::validateOffscreenExtent).
+  static Result<OffscreenRenderer> create(const gpu::Device& device, VkExtent2D size);
+
+  const gpu::OffscreenTarget& target() const { return target_; }
+
+  // Records and submits one frame drawn by `mesh`, waits for it, returns its
+  // pixels. `clearColor` is RGBA in [0, 1], written as is (UNORM target).
+  image::Rgba8Image render(const MeshRenderer& mesh, const glm::vec4& clearColor);
+
+ private:
+  OffscreenRenderer() = default;
+  const gpu::Device* device_ = nullptr;  // not owned; outlives the renderer
+  gpu::OffscreenTarget target_;
+  gpu::CommandPool pool_;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with pool_
+  gpu::Fence fence_;
+};
+
+struct StillOptions {
+  VkExtent2D size{640, 480};
+  glm::vec4 background{0.11f, 0.12f, 0.14f, 1.0f};
+  float azimuthDegrees = 35.0f;
+  float elevationDegrees = 20.0f;
+  float fovYDegrees = 40.0f;
+};
+
+// One still of `mesh`, framed automatically on its bounds.
+Result<image::Rgba8Image> renderStill(const gpu::Device& device, const scene::Mesh& mesh, const StillOptions& options);
+
+// PNG text chunks that say what made an image: Software, Renderer (device
+// name), Driver (driver name and info), Vulkan (device API version).
+image::TextChunks rendererMetadata(const gpu::Device& device);
+
+}  // namespace skinview::render

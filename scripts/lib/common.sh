@@ -1,0 +1,52 @@
+# Shared by the scripts/ commands: package installation and the build.
+# Sourced, not run. Everything here is idempotent and quick when nothing changed.
+
+SKINVIEW_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+
+# The Debian 12 packages skinview builds, runs and tests with.
+SKINVIEW_PACKAGES=(
+  cmake ninja-build g++ pkg-config
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
+  glslang-dev glslang-tools spirv-tools
+  libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libpng-dev libcli11-dev libfmt-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth
+)
+
+log() { printf '[skinview] %s\n' "$*" >&2; }
+die() { printf '[skinview] error: %s\n' "$*" >&2; exit 1; }
+
+# Installs the packages of SKINVIEW_PACKAGES that are missing (apt-get, as
+# root or through sudo). Does nothing, and needs no network, when all are there.
+ensure_packages() {
+  local missing=() p
+  for p in "${SKINVIEW_PACKAGES[@]}" "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  log "installing Debian packages: ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null 2>&1 || die "missing packages (${missing[*]}) and no sudo: install them as root"
+    sudo=(sudo)
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -q || die "apt-get update failed"
+  "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" || die "apt-get install failed"
+}
+
+# configure_build DIR [cmake options...]: configures DIR once (again only when
+# the options change), then builds it. Extra targets: SKINVIEW_TARGETS.
+configure_build() {
+  local dir="$1"; shift
+  local stamp="$dir/.skinview-options" options="$*"
+  if [ ! -f "$dir/build.ninja" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$options" ]; then
+    log "configuring $dir"
+    cmake -S "$SKINVIEW_ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null \
+      || die "cmake configure failed (run: cmake -S $SKINVIEW_ROOT -B $dir -G Ninja)"
+    printf '%s' "$options" > "$stamp"
+  fi
+  log "building $dir"
+  cmake --build "$dir" --parallel "$(nproc)" ${SKINVIEW_TARGETS:+--target $SKINVIEW_TARGETS} || die "build failed"
+}
