@@ -30,6 +30,7 @@ endif()
 if(SKINVIEW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(SKINVIEW_SANITIZE_BUILD)
 endif()
 
 # Every dependency is a Debian 12 package (see scripts/lib/packages.sh).
@@ -41,6 +42,7 @@ find_package(TinyGLTF CONFIG REQUIRED)
 find_package(PNG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 

@@ -1,6 +1,21 @@
 # vs11: the vs_1_1 assembly front end, transpiler and CPU interpreter.
-# Knows nothing of Vulkan or the engine.
+# Knows nothing of Vulkan or the engine; plain C++20 standard library.
 add_library(vs11 STATIC
+  assemble.cpp
+  diagnostics.cpp
+  disassembler.cpp
+  glsl_emitter.cpp
+  include_resolver.cpp
+  input_mapping.cpp
+  interpreter.cpp
+  lexer.cpp
+  opcodes.cpp
+  parser.cpp
+  pp_expression.cpp
+  preprocessor.cpp
+  program.cpp
+  source.cpp
+  validator.cpp
   version.cpp
 )
 target_include_directories(vs11 PUBLIC ${PROJECT_SOURCE_DIR})

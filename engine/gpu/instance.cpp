@@ -1,5 +1,7 @@
 #include "engine/gpu/instance.hpp"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -132,6 +134,14 @@ Result<Instance> createInstance(const InstanceOptions& options) {
   }
   result.instance_ = InstanceHandle(instance);
   loadInstanceFunctions(instance);
+#ifdef SKINVIEW_SANITIZE_BUILD
+  // The loader unloads the driver and layer libraries with the instance, after
+  // which LeakSanitizer cannot name them and their process-lifetime
+  // allocations cannot be suppressed (tests/sanitizers/lsan.supp). Pin them.
+  for (const char* library : {"libVkLayer_khronos_validation.so", "libvulkan_lvp.so"}) {
+    dlopen(library, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+  }
+#endif
 
   if (options.validation) {
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;

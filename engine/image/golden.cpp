@@ -103,7 +103,9 @@ std::string deviceNote(const Device& baseline, const Device& actual) {
                         quotedOrUnknown(actual.driver));
   }
   if (!note.empty()) {
-    note += "  note: the baseline was recorded on another device or driver; differences may come from it\n";
+    note +=
+        "  note: the baseline was recorded on another device or driver; differences may come from that, "
+        "not from Skinview\n";
   }
   return note;
 }

@@ -1,0 +1,44 @@
+#pragma once
+// GLSL 450 (Vulkan) text back end. Interface of the emitted vertex shader:
+//   inputs   layout(location = L) in vec4 vN, L from the input table (input_mapping.hpp);
+//            missing attribute components are (0, 0, 0, 1) by Vulkan's rules, as in D3D.
+//   consts   layout(std140, set, binding) uniform Vs11Constants { vec4 c[constantCount]; }
+//   outputs  location base+0 oD0, +1 oD1, +2..+9 oT0..oT7 (vec4), +10 oFog (float);
+//            all are always written (unwritten ones get the defaults of interpreter.hpp).
+//   position gl_Position = oPos, D3D clip space (y up, z in [0, w]) unchanged by default:
+//            the engine's negative-height viewport (engine/gpu/pipeline.hpp) is the
+//            project's single y flip. flipY negates y here instead, for a renderer with a
+//            positive viewport; never both. z is not remapped.
+//            gl_PointSize = oPts when the program writes it.
+// Semantics match the interpreter (floor for a0, rcp/rsq/log special cases, lit, expp, ...).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "vs11/input_mapping.hpp"
+#include "vs11/program.hpp"
+
+namespace vs11 {
+
+struct GlslOptions {
+  // Input bindings; nullopt: resolveInputBindings(program) without overrides.
+  std::optional<std::array<InputBinding, kInputRegisters>> inputs;
+  uint32_t constantSet = 0;
+  uint32_t constantBinding = 0;
+  uint32_t firstOutputLocation = 0;
+  bool flipY = false;  // see the header comment: the engine flips in the viewport
+};
+
+struct GlslResult {
+  std::string source;  // empty on error
+  std::string error;   // empty on success
+};
+
+// `program` must have passed validation.
+GlslResult emitGlsl(const Program& program, const GlslOptions& options = {});
+
+// Shortest GLSL float literal that reads back as exactly `v` ("1.0", "-0.5", "1e-07").
+std::string glslFloat(float v);
+
+}  // namespace vs11

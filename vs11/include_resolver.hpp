@@ -1,0 +1,40 @@
+#pragma once
+// File access for #include. The preprocessor composes candidate paths (directory of the
+// including file, then each -I path) and asks the resolver for their contents, so tests can
+// serve in-memory files and the tool can read the disk.
+#include <map>
+#include <optional>
+#include <string>
+
+namespace vs11 {
+
+class IncludeResolver {
+ public:
+  virtual ~IncludeResolver() = default;
+  // Contents of the file at `path` (already joined and lexically normalised, '/' separators),
+  // or nullopt when it does not exist or cannot be read.
+  virtual std::optional<std::string> read(const std::string& path) = 0;
+};
+
+// Reads from the file system.
+class FileSystemIncludeResolver final : public IncludeResolver {
+ public:
+  std::optional<std::string> read(const std::string& path) override;
+};
+
+// Serves files registered with add(); names are normalised the same way as lookups.
+class MemoryIncludeResolver final : public IncludeResolver {
+ public:
+  void add(const std::string& path, std::string text);
+  std::optional<std::string> read(const std::string& path) override;
+
+ private:
+  std::map<std::string, std::string> files_;
+};
+
+// Lexically normalised generic form of a path ("a/./b/../c" -> "a/c").
+std::string normalizePath(const std::string& path);
+// Joins `name` to the directory part of `file` ("dir/x.vsh" + "y.h" -> "dir/y.h").
+std::string siblingPath(const std::string& file, const std::string& name);
+
+}  // namespace vs11
