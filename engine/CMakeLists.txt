@@ -14,7 +14,16 @@ add_library(engine STATIC
   gpu/offscreen_target.cpp
   gpu/pipeline.cpp
   gpu/render_pass.cpp
+  anim/transform.cpp
+  anim/skeleton.cpp
+  anim/pose.cpp
+  anim/animation.cpp
+  skin/skinning.cpp
   scene/mesh.cpp
+  scene/skinned_runtime.cpp
+  scene/arm.cpp
+  model/native_format.cpp
+  model/obj_writer.cpp
   scene/procedural_mesh.cpp
   render/camera.cpp
   render/mesh_renderer.cpp
@@ -28,4 +37,4 @@ target_compile_definitions(engine PUBLIC
   SKINVIEW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(engine
   PUBLIC vs11 Vulkan::Headers glm::glm skinview_shaders
-  PRIVATE skinview_warnings PNG::PNG fmt::fmt ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE skinview_warnings PNG::PNG fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)

@@ -81,7 +81,7 @@ Result<image::Rgba8Image> renderStill(const gpu::Device& device, const scene::Me
   if (!renderer) return makeError(renderer.error());
   const float aspect = static_cast<float>(options.size.width) / static_cast<float>(options.size.height);
   OrbitCamera camera =
-      frameBounds(mesh.bounds(), aspect, options.azimuthDegrees, options.elevationDegrees, options.fovYDegrees);
+      frameBounds(options.framing.value_or(mesh.bounds()), aspect, options.azimuthDegrees, options.elevationDegrees, options.fovYDegrees);
   MeshRenderer meshRenderer = MeshRenderer::create(device, renderer->target().renderPass(), mesh);
   meshRenderer.setUniforms(litFrameUniforms(camera, aspect));
   return renderer->render(meshRenderer, options.background);

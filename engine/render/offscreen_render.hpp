@@ -2,6 +2,8 @@
 // Headless frames: render into an OffscreenTarget, wait, read the pixels back.
 #include <vulkan/vulkan.h>
 
+#include <optional>
+
 #include <glm/glm.hpp>
 
 #include "engine/gpu/device.hpp"
@@ -41,6 +43,9 @@ struct StillOptions {
   float azimuthDegrees = 35.0f;
   float elevationDegrees = 20.0f;
   float fovYDegrees = 40.0f;
+  // What the camera frames; empty: the mesh's own bounds. Pass the bounds over
+  // a whole animation so that a sequence keeps one framing.
+  std::optional<scene::Bounds> framing;
 };
 
 // One still of `mesh`, framed automatically on its bounds.

@@ -9,3 +9,4 @@ endfunction()
 
 skinview_add_benchmark(bench_render render_bench.cpp)
 skinview_add_benchmark(bench_image image_compare_bench.cpp)
+skinview_add_benchmark(bench_skinning skinning_bench.cpp)

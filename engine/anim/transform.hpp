@@ -1,0 +1,33 @@
+#pragma once
+// Local bone transforms and the quaternion operations the animation runtime
+// relies on, each with an explicit contract (GLM's own slerp and mix differ in
+// details such as the shortest-arc rule between versions).
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace skinview::anim {
+
+// Translation * rotation * scale, applied to a point in that order from the
+// right (scale first). Rotation is a unit quaternion.
+struct Transform {
+  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  // w, x, y, z
+  glm::vec3 translation{0.0f};
+  glm::vec3 scale{1.0f};
+
+  glm::mat4 matrix() const;
+  bool hasScale() const;  // any scale component differs from 1 by more than 1e-6
+};
+
+// Spherical linear interpolation along the shortest arc: q and -q are the same
+// rotation, so b is negated when dot(a, b) < 0. Returns a unit quaternion;
+// t = 0 gives a (up to sign), t = 1 gives b (up to sign), with constant
+// angular speed in between. Near-parallel inputs fall back to normalised lerp.
+glm::quat slerpShortest(const glm::quat& a, const glm::quat& b, float t);
+
+// Normalised linear interpolation along the shortest arc (for pose blending).
+glm::quat nlerpShortest(const glm::quat& a, const glm::quat& b, float t);
+
+// The rotation angle between two rotations, in radians, in [0, pi].
+float angleBetween(const glm::quat& a, const glm::quat& b);
+
+}  // namespace skinview::anim

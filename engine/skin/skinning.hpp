@@ -1,0 +1,56 @@
+#pragma once
+// CPU skinning: v = sum_i w[i] * S[b[i]] * p, for positions and normals.
+//
+// Two implementations of one contract:
+// - skinReference: double precision, any influence count, written like the
+//   equation; the yardstick for everything else, the GPU included.
+// - skinFast: single precision, blends the matrices per vertex and transforms
+//   once; a specialised loop for 4 influences.
+// Weights are used as given (normalising them is a loader policy).
+//
+// Normals: transformed by the blended matrix's upper 3x3 and renormalised when
+// the palette has no scale (`paletteHasScale` false: rotation only), and by the
+// inverse transpose of the blended 3x3 when it has. Both renormalise.
+#include <cstdint>
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "engine/util/result.hpp"
+
+namespace skinview::skin {
+
+// The vertex data of a skinning job. Joint indices and weights are
+// `influences` per vertex, vertex after vertex.
+struct SkinningInput {
+  uint32_t influences = 4;
+  std::span<const uint16_t> joints;
+  std::span<const float> weights;
+  std::span<const glm::vec3> positions;
+  std::span<const glm::vec3> normals;  // empty: no normals
+};
+
+struct SkinningOutput {
+  std::span<glm::vec3> positions;
+  std::span<glm::vec3> normals;  // must be sized like the input normals
+};
+
+// Checks the data once (at load): every joint < boneCount; every weight finite
+// and >= 0; sizes consistent. The message names the vertex and the slot.
+Result<void> validateInfluences(const SkinningInput& input, uint32_t boneCount);
+
+// Checks that the spans fit together (cheap; every run checks it).
+Result<void> validateSizes(const SkinningInput& input, size_t paletteSize, const SkinningOutput& output);
+
+// True when any matrix's upper 3x3 is not a rotation (a column length differs
+// from 1 by more than 1e-4, or two columns are not orthogonal within 1e-4):
+// then normals need the inverse transpose.
+bool paletteHasScale(std::span<const glm::mat4> palette);
+
+Result<void> skinReference(const SkinningInput& input, std::span<const glm::mat4> palette, bool paletteHasScale,
+                           const SkinningOutput& output);
+
+Result<void> skinFast(const SkinningInput& input, std::span<const glm::mat4> palette, bool paletteHasScale,
+                      const SkinningOutput& output);
+
+}  // namespace skinview::skin

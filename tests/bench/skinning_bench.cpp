@@ -1,0 +1,126 @@
+// CPU skinning throughput (vertices per second, one core, 4 influences, 1 M
+// vertices, 100 bones) and animation sampling cost per bone per frame.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/anim/animation.hpp"
+#include "engine/anim/pose.hpp"
+#include "engine/scene/arm.hpp"
+#include "engine/scene/skinned_runtime.hpp"
+#include "engine/skin/skinning.hpp"
+
+using namespace skinview;
+
+namespace {
+
+constexpr size_t kVertices = 1'000'000;
+constexpr uint16_t kBones = 100;
+
+struct Workload {
+  std::vector<glm::vec3> positions, normals, outPositions, outNormals;
+  std::vector<uint16_t> joints;
+  std::vector<float> weights;
+  std::vector<glm::mat4> palette;
+  Workload() {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (size_t v = 0; v < kVertices; ++v) {
+      positions.push_back({u(rng), u(rng), u(rng)});
+      normals.push_back(glm::normalize(glm::vec3(u(rng), u(rng), 1.5f)));
+      for (int i = 0; i < 4; ++i) {
+        joints.push_back(static_cast<uint16_t>(std::uniform_int_distribution<int>(0, kBones - 1)(rng)));
+        weights.push_back(0.25f);
+      }
+    }
+    for (uint16_t b = 0; b < kBones; ++b) {
+      palette.push_back(glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(u(rng), u(rng), u(rng))), u(rng),
+                                    glm::vec3(0, 1, 0)));
+    }
+    outPositions.resize(kVertices);
+    outNormals.resize(kVertices);
+  }
+};
+
+Workload& workload() {
+  static Workload w;
+  return w;
+}
+
+template <auto Skin>
+void skinBench(benchmark::State& state, bool withNormals) {
+  Workload& w = workload();
+  skin::SkinningInput in{4, w.joints, w.weights, w.positions, withNormals ? std::span<const glm::vec3>(w.normals) : std::span<const glm::vec3>()};
+  skin::SkinningOutput out{w.outPositions, withNormals ? std::span<glm::vec3>(w.outNormals) : std::span<glm::vec3>()};
+  for (auto _ : state) {
+    if (!Skin(in, w.palette, false, out)) state.SkipWithError("skinning failed");
+    benchmark::DoNotOptimize(w.outPositions.data());
+  }
+  state.counters["vertices/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(kVertices), benchmark::Counter::kIsRate);
+}
+
+void BM_SkinFast_Positions(benchmark::State& s) { skinBench<skin::skinFast>(s, false); }
+void BM_SkinFast_PositionsNormals(benchmark::State& s) { skinBench<skin::skinFast>(s, true); }
+void BM_SkinReference_Positions(benchmark::State& s) { skinBench<skin::skinReference>(s, false); }
+BENCHMARK(BM_SkinFast_Positions)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinFast_PositionsNormals)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinReference_Positions)->Unit(benchmark::kMillisecond);
+
+// Sampling a 100-bone animation with 3 channels of 200 linear keys per bone,
+// playing forward at 60 frames per second (the cursor's case).
+void BM_SampleAnimation_PerBone(benchmark::State& state) {
+  anim::RawSkeleton raw;
+  for (int i = 0; i < kBones; ++i) raw.bones.push_back({"b" + std::to_string(i), i - 1, {}, 1.0f});
+  anim::Skeleton skeleton = std::move(anim::buildSkeleton(raw)).value();
+  anim::RawAnimation clip{"clip", 0.0f, {}};
+  for (int i = 0; i < kBones; ++i) {
+    anim::RawTrack t;
+    t.bone = raw.bones[static_cast<size_t>(i)].name;
+    for (int k = 0; k < 200; ++k) {
+      const float time = static_cast<float>(k) * 0.05f;
+      t.rotation.times.push_back(time);
+      t.rotation.values.push_back(glm::angleAxis(time, glm::vec3(0, 0, 1)));
+      t.translation.times.push_back(time);
+      t.translation.values.push_back({0.0f, 1.0f + 0.01f * time, 0.0f});
+      t.scale.times.push_back(time);
+      t.scale.values.push_back(glm::vec3(1.0f));
+    }
+    clip.tracks.push_back(std::move(t));
+  }
+  anim::Animation animation = std::move(anim::buildAnimation(clip, skeleton)).value();
+  std::vector<anim::Transform> local(kBones);
+  anim::SamplingCache cache;
+  float time = 0.0f;
+  for (auto _ : state) {
+    time = time + 1.0f / 60.0f;
+    if (time > animation.duration) time = 0.0f;
+    if (!anim::sampleAnimation(animation, skeleton, time, cache, local)) state.SkipWithError("sampling failed");
+    benchmark::DoNotOptimize(local.data());
+  }
+  // Shown as "N s": N is nanoseconds per bone (seconds per 1e9 bones).
+  state.counters["ns/bone"] = benchmark::Counter(static_cast<double>(state.iterations()) * kBones * 1e-9,
+                                                 benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SampleAnimation_PerBone);
+
+// The whole CPU frame of the built-in arm: sample, compose, palette, skin.
+void BM_ArmFrame(benchmark::State& state) {
+  scene::SkinnedRuntime arm = std::move(scene::buildSkinnedRuntime(scene::makeArmModel())).value();
+  std::vector<glm::vec3> p(arm.vertexCount()), n(arm.vertexCount());
+  float time = 0.0f;
+  for (auto _ : state) {
+    time = time + 1.0f / 60.0f;
+    if (time > 4.0f) time = 0.0f;
+    auto palette = scene::samplePalette(arm, size_t{0}, time);
+    if (!palette || !skin::skinFast(arm.skinningInput(), *palette, false, {p, n})) state.SkipWithError("frame failed");
+    benchmark::DoNotOptimize(p.data());
+  }
+  state.counters["vertices"] = static_cast<double>(arm.vertexCount());
+}
+BENCHMARK(BM_ArmFrame)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
