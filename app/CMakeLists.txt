@@ -4,6 +4,11 @@ add_executable(skinview
   gpu_session.cpp
   devices_command.cpp
   render_command.cpp
+  info_command.cpp
+  pose_command.cpp
+  export_command.cpp
+  model_source.cpp
+  output_path.cpp
   option_parsing.cpp
 )
 target_link_libraries(skinview PRIVATE engine CLI11::CLI11 fmt::fmt skinview_warnings)

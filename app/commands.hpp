@@ -28,4 +28,9 @@ using CommandRunner = std::function<int()>;
 CommandRunner addDevicesCommand(CLI::App& app, const GlobalOptions& global);
 CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global);
 
+// Model commands: CPU only, no Vulkan (the global options do not apply).
+CommandRunner addInfoCommand(CLI::App& app);
+CommandRunner addPoseCommand(CLI::App& app);
+CommandRunner addExportNativeCommand(CLI::App& app);
+
 }  // namespace skinview::app

@@ -41,6 +41,11 @@ int main(int argc, char** argv) {
   std::map<std::string, CommandRunner> runners;
   runners["devices"] = addDevicesCommand(app, global);
   runners["render"] = addRenderCommand(app, global);
+  runners["info"] = addInfoCommand(app);
+  runners["pose"] = addPoseCommand(app);
+  runners["export-native"] = addExportNativeCommand(app);
+  std::string commandList;  // for the message below, from the registrations
+  for (const auto& [name, runner] : runners) commandList += (commandList.empty() ? "" : ", ") + name;
 
   // CLI11 reports an unknown command word only as "a subcommand is required";
   // name it instead.
@@ -52,7 +57,7 @@ int main(int argc, char** argv) {
     }
     if (word.empty() || word[0] == '-') continue;
     if (!runners.count(word)) {
-      fmt::print(stderr, "skinview: unknown command '{}' (commands: devices, render; see skinview --help)\n", word);
+      fmt::print(stderr, "skinview: unknown command '{}' (commands: {}; see skinview --help)\n", word, commandList);
       return kExitUsage;
     }
     break;

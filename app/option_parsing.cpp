@@ -1,6 +1,7 @@
 #include "app/option_parsing.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 
@@ -58,6 +59,18 @@ Result<glm::vec4> parseColor(const std::string& text) {
   }
   if (parts.size() != 3 && parts.size() != 4) return makeError("--background '" + text + "': " + form);
   return glm::vec4(parts[0], parts[1], parts[2], parts.size() == 4 ? parts[3] : 1.0f);
+}
+
+Result<float> parseSeconds(const std::string& option, const std::string& text) {
+  float value = 0.0f;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec == std::errc::result_out_of_range) return makeError(option + " " + text + " is out of range");
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) {
+    return makeError(option + " '" + text + "' is not a number of seconds");
+  }
+  if (!std::isfinite(value)) return makeError(option + " " + text + " is not finite");
+  if (value < 0.0f) return makeError(option + " " + text + " is negative (times start at 0 s)");
+  return value;
 }
 
 }  // namespace skinview::app

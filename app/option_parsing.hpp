@@ -20,4 +20,7 @@ Result<ImageSize> parseImageSize(const std::string& text, uint32_t maxSide);
 // "R,G,B" or "R,G,B,A" with components in [0, 1], or "#RRGGBB".
 Result<glm::vec4> parseColor(const std::string& text);
 
+// A time in seconds for option `option` (e.g. "--time"): a finite number >= 0.
+Result<float> parseSeconds(const std::string& option, const std::string& text);
+
 }  // namespace skinview::app

@@ -1,52 +1,44 @@
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <memory>
-#include <system_error>
 
 #include <fmt/core.h>
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "app/option_parsing.hpp"
+#include "app/output_path.hpp"
 #include "engine/gpu/offscreen_target.hpp"
 #include "engine/image/png_io.hpp"
 #include "engine/render/offscreen_render.hpp"
-#include "engine/scene/procedural_mesh.hpp"
+#include "app/model_source.hpp"
+#include "engine/scene/skinned_runtime.hpp"
 
 namespace skinview::app {
 namespace {
 
 struct RenderArgs {
+  std::string model;  // empty: the built-in arm
+  std::string anim;   // empty: the first animation
+  std::string time = "1.2";
+  bool bindPose = false;
   std::string size = "640x480";
   std::string out = "render.png";
   std::string background = "0.11,0.12,0.14";
-  float azimuth = 35.0f;
-  float elevation = 20.0f;
+  float azimuth = 20.0f;
+  float elevation = 15.0f;
 };
-
-// Creates the output's folder and checks that it can be written, so that a
-// bad --out fails before any rendering.
-Result<void> prepareOutput(const std::filesystem::path& out) {
-  if (out.empty() || out.filename().empty()) return makeError("--out '" + out.string() + "' names no file");
-  std::filesystem::path folder = out.parent_path();
-  if (folder.empty()) folder = ".";
-  std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec) return makeError("--out " + out.string() + ": cannot create folder " + folder.string() + ": " + ec.message());
-  if (std::filesystem::is_directory(out, ec)) return makeError("--out " + out.string() + " is a folder");
-  if (::access(folder.c_str(), W_OK) != 0) {
-    return makeError("--out " + out.string() + ": folder " + folder.string() + " is not writable");
-  }
-  return {};
-}
 
 }  // namespace
 
 CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand("render", "Render the built-in scene headlessly to a PNG file");
+  CLI::App* cmd = app.add_subcommand("render", "Render a model (default: the built-in arm) headlessly to a PNG file");
+  cmd->add_option("model", args->model, "Model file (.skv.json); default: the built-in arm");
+  CLI::Option* anim = cmd->add_option("--anim", args->anim, "Animation by name or index (default: the first)");
+  cmd->add_option("--time", args->time, "Seconds into the animation (past the end: the last pose)")
+      ->capture_default_str();
+  cmd->add_flag("--bind-pose", args->bindPose, "Render the bind pose instead of an animation")->excludes(anim);
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT, 1 to 8192 each")->capture_default_str();
   cmd->add_option("--out", args->out, "Output PNG path (missing folders are created)")->capture_default_str();
   cmd->add_option("--background", args->background, "Clear colour R,G,B[,A] in [0,1] or #RRGGBB")
@@ -73,6 +65,46 @@ CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global) {
       return kExitFailure;
     }
 
+    Result<float> seconds = parseSeconds("--time", args->time);
+    if (!seconds) {
+      fmt::print(stderr, "skinview render: {}\n", seconds.error());
+      return kExitUsage;
+    }
+    Result<ModelSource> source = loadModelArgument(args->model);
+    if (!source) {
+      fmt::print(stderr, "skinview render: {}\n", source.error());
+      return kExitFailure;
+    }
+    Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
+    if (!runtime) {
+      fmt::print(stderr, "skinview render: {}: {}\n", source->label, runtime.error());
+      return kExitFailure;
+    }
+    std::optional<size_t> animation;
+    if (!args->bindPose && !runtime->animations.empty()) {
+      Result<size_t> found = args->anim.empty() ? Result<size_t>(size_t{0}) : findAnimation(*runtime, args->anim);
+      if (!found) {
+        fmt::print(stderr, "skinview render: {}\n", found.error());
+        return kExitUsage;
+      }
+      animation = *found;
+      const float duration = runtime->animations[*found].duration;
+      if (*seconds > duration) {
+        fmt::print(stderr, "skinview render: warning: --time {:g} is past the end of '{}' ({:g} s); the last pose is shown\n",
+                   static_cast<double>(*seconds), runtime->animations[*found].name, static_cast<double>(duration));
+      }
+    } else if (!args->anim.empty()) {
+      fmt::print(stderr, "skinview render: {} has no animations\n", source->label);
+      return kExitUsage;
+    }
+    // CPU reference skinning until the GPU path lands; framed on the whole animation.
+    Result<scene::PosedMesh> posed = scene::poseReference(*runtime, animation, *seconds);
+    Result<scene::Bounds> framing = scene::animationBounds(*runtime, animation);
+    if (!posed || !framing) {
+      fmt::print(stderr, "skinview render: {}\n", !posed ? posed.error() : framing.error());
+      return kExitFailure;
+    }
+
     const auto start = std::chrono::steady_clock::now();
     std::optional<gpu::GpuContext> gpuContext = openGpu(global);
     if (!gpuContext) return kExitFailure;
@@ -83,8 +115,9 @@ CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global) {
     options.background = *background;
     options.azimuthDegrees = args->azimuth;
     options.elevationDegrees = args->elevation;
+    options.framing = *framing;
     const auto renderStart = std::chrono::steady_clock::now();
-    Result<image::Rgba8Image> picture = render::renderStill(device, scene::makeStaticArmMesh(), options);
+    Result<image::Rgba8Image> picture = render::renderStill(device, scene::toStaticMesh(*runtime, *posed), options);
     if (!picture) {
       fmt::print(stderr, "skinview render: {}\n", picture.error());
       return finish(gpuContext->instance, kExitFailure);
@@ -96,8 +129,11 @@ CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global) {
     }
     const auto end = std::chrono::steady_clock::now();
     auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-    fmt::print("wrote {} ({}x{}) on {}: set-up {:.0f} ms, render {:.0f} ms, total {:.0f} ms\n", out.string(),
-               size->width, size->height, device.info().name, ms(start, renderStart), ms(renderStart, renderEnd),
+    fmt::print("wrote {} ({}x{}, {}, {}) on {}: set-up {:.0f} ms, render {:.0f} ms, total {:.0f} ms\n", out.string(),
+               size->width, size->height, source->label,
+               animation ? fmt::format("'{}' at {:g} s", runtime->animations[*animation].name, static_cast<double>(*seconds))
+                         : std::string("bind pose"),
+               device.info().name, ms(start, renderStart), ms(renderStart, renderEnd),
                ms(start, end));
     return finish(gpuContext->instance, kExitOk);
   };

@@ -28,6 +28,7 @@ add_library(engine STATIC
   render/camera.cpp
   render/mesh_renderer.cpp
   render/offscreen_render.cpp
+  render/vertex_capture.cpp
 )
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(engine PUBLIC

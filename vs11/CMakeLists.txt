@@ -1,5 +1,6 @@
 # vs11: the vs_1_1 assembly front end, transpiler and CPU interpreter.
-# Knows nothing of Vulkan or the engine; plain C++20 standard library.
+# Knows nothing of Vulkan or the engine; C++20 standard library, plus glslang (PRIVATE,
+# spirv_backend.cpp only) for the in-process GLSL -> SPIR-V back end.
 add_library(vs11 STATIC
   assemble.cpp
   diagnostics.cpp
@@ -15,8 +16,10 @@ add_library(vs11 STATIC
   preprocessor.cpp
   program.cpp
   source.cpp
+  spirv_backend.cpp
   validator.cpp
   version.cpp
 )
 target_include_directories(vs11 PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vs11 PRIVATE skinview_warnings)
+target_link_libraries(vs11 PRIVATE skinview_warnings
+  glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)

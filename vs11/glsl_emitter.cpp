@@ -74,6 +74,15 @@ class Emitter {
     s += "layout(std140, set = " + std::to_string(o_.constantSet) + ", binding = " + std::to_string(o_.constantBinding) +
          ") uniform Vs11Constants { vec4 c[" + std::to_string(p_.constantCount) + "]; } vs11_cb;\n";
     uint32_t base = o_.firstOutputLocation;
+    if (o_.captureBinding) {
+      if (o_.captureSet == o_.constantSet && *o_.captureBinding == o_.constantBinding) {
+        r.error = "capture buffer (set " + std::to_string(o_.captureSet) + ", binding " +
+                  std::to_string(*o_.captureBinding) + ") is the constant buffer's binding";
+        return r;
+      }
+      s += "layout(std430, set = " + std::to_string(o_.captureSet) + ", binding = " + std::to_string(*o_.captureBinding) +
+           ") writeonly buffer Vs11Capture { vec4 vs11_capture[]; };\n";
+    }
     s += "layout(location = " + std::to_string(base) + ") out vec4 out_oD0;\n";
     s += "layout(location = " + std::to_string(base + 1) + ") out vec4 out_oD1;\n";
     for (uint32_t t = 0; t < kTexcoordOutputs; ++t)
@@ -101,7 +110,18 @@ class Emitter {
     if (writesPts) s += "  gl_PointSize = oPts;\n";
     s += "  out_oD0 = oD0;\n  out_oD1 = oD1;\n";
     for (uint32_t t = 0; t < kTexcoordOutputs; ++t) s += "  out_oT" + std::to_string(t) + " = oT" + std::to_string(t) + ";\n";
-    s += "  out_oFog = oFog;\n}\n";
+    s += "  out_oFog = oFog;\n";
+    if (o_.captureBinding) {
+      // Raw outputs for comparison with the interpreter: oPos before any flipY.
+      s += "  int vs11_base = gl_VertexIndex * " + std::to_string(kCaptureVec4sPerVertex) + ";\n";
+      s += "  vs11_capture[vs11_base + 0] = oPos;\n";
+      s += "  vs11_capture[vs11_base + 1] = oD0;\n";
+      s += "  vs11_capture[vs11_base + 2] = oD1;\n";
+      for (uint32_t t = 0; t < kTexcoordOutputs; ++t)
+        s += "  vs11_capture[vs11_base + " + std::to_string(3 + t) + "] = oT" + std::to_string(t) + ";\n";
+      s += "  vs11_capture[vs11_base + 11] = vec4(oFog, oPts, 0.0, 0.0);\n";
+    }
+    s += "}\n";
     r.source = std::move(s);
     return r;
   }
@@ -218,5 +238,16 @@ class Emitter {
 }  // namespace
 
 GlslResult emitGlsl(const Program& program, const GlslOptions& options) { return Emitter(program, options).run(); }
+
+std::array<Vec4, kCaptureVec4sPerVertex> captureLayout(const VertexOutputs& outputs) {
+  static_assert(kCaptureVec4sPerVertex == 3 + kTexcoordOutputs + 1, "capture layout: pos, d0, d1, t0..t7, fog/pts");
+  std::array<Vec4, kCaptureVec4sPerVertex> c{};
+  c[0] = outputs.pos;
+  c[1] = outputs.d0;
+  c[2] = outputs.d1;
+  for (uint32_t t = 0; t < kTexcoordOutputs; ++t) c[3 + t] = outputs.t[t];
+  c[11] = Vec4{outputs.fog, outputs.pts, 0.0f, 0.0f};
+  return c;
+}
 
 }  // namespace vs11

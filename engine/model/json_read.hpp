@@ -24,6 +24,9 @@ namespace skinview::model::json_read {
 
 using Json = nlohmann::json;
 
+// One step of a JSON path. It points at its parent, so a parent must outlive
+// its children; paths live on the stack of the reading functions (or as
+// temporaries within one expression), which guarantees that.
 struct Path {
   const Path* parent = nullptr;
   std::string_view key;  // a member name; empty for an array element (or the root)

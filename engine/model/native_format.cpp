@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <optional>
+#include <span>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -225,13 +226,16 @@ scene::SkinnedModel readModel(const Json& root, const NativeLimits& limits) {
 // vertex, triangle and key list keeps files readable and diffable, and floats
 // are printed with the shortest text that reads back to the same float.
 
+// Errors name the field ("position is not finite"); each element's loop adds
+// the element ("vertex 12: ") by catching and rethrowing, so that the
+// no-error path builds no message strings.
 struct Writer {
   std::string out;
 
   [[noreturn]] static void error(const std::string& what) { throw FieldError{what}; }
 
-  void number(float v, const std::string& what) {
-    if (!std::isfinite(v)) error(what + " is not finite (JSON has no NaN or infinity)");
+  void number(float v, std::string_view field) {
+    if (!std::isfinite(v)) error(std::string(field) + " is not finite (JSON has no NaN or infinity)");
     if (v == 0.0f && std::signbit(v)) {
       out += "-0.0";  // "-0" would read back as the integer 0
     } else {
@@ -239,23 +243,40 @@ struct Writer {
     }
   }
   template <int N>
-  void vec(const glm::vec<N, float>& v, const std::string& what) {
+  void vec(const glm::vec<N, float>& v, std::string_view field) {
     out += '[';
     for (int i = 0; i < N; ++i) {
       if (i) out += ", ";
-      number(v[i], what);
+      number(v[i], field);
     }
     out += ']';
   }
-  void quat(const glm::quat& q, const std::string& what) { vec<4>(glm::vec4(q.x, q.y, q.z, q.w), what); }
-  void string(const std::string& s, const std::string& what) {
+  void quat(const glm::quat& q, std::string_view field) { vec<4>(glm::vec4(q.x, q.y, q.z, q.w), field); }
+  void string(const std::string& s, std::string_view field) {
     try {
       out += Json(s).dump(-1, ' ', false, Json::error_handler_t::strict);
     } catch (const Json::exception&) {
-      error(what + " is not valid UTF-8");
+      error(std::string(field) + " is not valid UTF-8");
+    }
+  }
+  template <typename List, typename Item>
+  void list(const List& items, Item item) {
+    for (size_t k = 0; k < items.size(); ++k) {
+      if (k) out += ", ";
+      item(items[k]);
     }
   }
 };
+
+// Runs `body`, prefixing an error it throws with `prefix()` (called only then).
+template <typename Body, typename Prefix>
+void within(Prefix prefix, Body body) {
+  try {
+    body();
+  } catch (const FieldError& e) {
+    throw FieldError{prefix() + " " + e.message};
+  }
+}
 
 bool sameBits(const glm::vec3& a, const glm::vec3& b) {
   return std::bit_cast<uint32_t>(a.x) == std::bit_cast<uint32_t>(b.x) &&
@@ -270,23 +291,25 @@ void writeBones(Writer& w, const anim::RawSkeleton& skeleton) {
   w.out += "  \"bones\": [";
   for (size_t i = 0; i < skeleton.bones.size(); ++i) {
     const anim::RawBone& bone = skeleton.bones[i];
-    const std::string what = fmt::format("bone {} ('{}')", i, bone.name);
-    if (bone.bind.scale != glm::vec3(1.0f)) Writer::error(what + " has a bind scale; the native format has none");
-    if (!(bone.length >= 0.0f)) Writer::error(what + " has a negative length");
-    w.out += i ? ",\n    {\"name\": " : "\n    {\"name\": ";
-    w.string(bone.name, what + " name");
-    fmt::format_to(std::back_inserter(w.out), ", \"parent\": {}, \"length\": ", bone.parent);
-    w.number(bone.length, what + " length");
-    // offset when it gives back exactly this translation, else the translation.
-    const bool parentInRange = bone.parent >= 0 && static_cast<size_t>(bone.parent) < skeleton.bones.size();
-    const float parentLength = parentInRange ? skeleton.bones[static_cast<size_t>(bone.parent)].length : 0.0f;
-    const glm::vec3 offset = bone.bind.translation - glm::vec3(0.0f, parentLength, 0.0f);
-    const bool exact = sameBits(anim::nativeChildTranslation(parentLength, offset), bone.bind.translation);
-    w.out += exact ? ", \"offset\": " : ", \"translation\": ";
-    w.vec<3>(exact ? offset : bone.bind.translation, what + " translation");
-    w.out += ", \"rotation\": ";
-    w.quat(bone.bind.rotation, what + " rotation");
-    w.out += '}';
+    within([&] { return fmt::format("bone {} ('{}')", i, bone.name); },
+           [&] {
+             if (bone.bind.scale != glm::vec3(1.0f)) Writer::error("has a bind scale; the native format has none");
+             if (!(bone.length >= 0.0f)) Writer::error("has a negative length");
+             w.out += i ? ",\n    {\"name\": " : "\n    {\"name\": ";
+             w.string(bone.name, "name");
+             fmt::format_to(std::back_inserter(w.out), ", \"parent\": {}, \"length\": ", bone.parent);
+             w.number(bone.length, "length");
+             // offset when it gives back exactly this translation, else the translation.
+             const bool parentInRange = bone.parent >= 0 && static_cast<size_t>(bone.parent) < skeleton.bones.size();
+             const float parentLength = parentInRange ? skeleton.bones[static_cast<size_t>(bone.parent)].length : 0.0f;
+             const glm::vec3 offset = bone.bind.translation - glm::vec3(0.0f, parentLength, 0.0f);
+             const bool exact = sameBits(anim::nativeChildTranslation(parentLength, offset), bone.bind.translation);
+             w.out += exact ? ", \"offset\": " : ", \"translation\": ";
+             w.vec<3>(exact ? offset : bone.bind.translation, "translation");
+             w.out += ", \"rotation\": ";
+             w.quat(bone.bind.rotation, "rotation");
+             w.out += '}';
+           });
   }
   w.out += skeleton.bones.empty() ? "],\n" : "\n  ],\n";
 }
@@ -295,29 +318,30 @@ void writeMesh(Writer& w, const scene::SkinnedMesh& mesh) {
   w.out += "  \"vertices\": [";
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     const scene::SkinnedVertex& v = mesh.vertices[i];
-    const std::string what = fmt::format("vertex {}", i);
-    w.out += i ? ",\n    {\"position\": " : "\n    {\"position\": ";
-    w.vec<3>(v.position, what + " position");
-    w.out += ", \"normal\": ";
-    w.vec<3>(v.normal, what + " normal");
-    w.out += ", \"texcoord\": ";
-    w.vec<2>(v.texcoord, what + " texcoord");
-    // Slots up to the last one holding anything, so that the file keeps the
-    // data exactly (a zero-weight slot with a joint included).
-    size_t used = scene::kMaxInfluences;
-    while (used > 0 && v.joints[used - 1] == 0 && std::bit_cast<uint32_t>(v.weights[used - 1]) == 0) --used;
-    w.out += ", \"joints\": [";
-    for (size_t k = 0; k < used; ++k) fmt::format_to(std::back_inserter(w.out), "{}{}", k ? ", " : "", v.joints[k]);
-    w.out += "], \"weights\": [";
-    for (size_t k = 0; k < used; ++k) {
-      if (k) w.out += ", ";
-      w.number(v.weights[k], what + " weight");
-    }
-    w.out += "]}";
+    within([&] { return fmt::format("vertex {}", i); },
+           [&] {
+             w.out += i ? ",\n    {\"position\": " : "\n    {\"position\": ";
+             w.vec<3>(v.position, "position");
+             w.out += ", \"normal\": ";
+             w.vec<3>(v.normal, "normal");
+             w.out += ", \"texcoord\": ";
+             w.vec<2>(v.texcoord, "texcoord");
+             // Slots up to the last one holding anything, so that the file keeps the
+             // data exactly (a zero-weight slot with a joint included).
+             size_t used = scene::kMaxInfluences;
+             while (used > 0 && v.joints[used - 1] == 0 && std::bit_cast<uint32_t>(v.weights[used - 1]) == 0) --used;
+             w.out += ", \"joints\": [";
+             w.list(std::span(v.joints).first(used),
+                    [&](uint16_t j) { fmt::format_to(std::back_inserter(w.out), "{}", j); });
+             w.out += "], \"weights\": [";
+             w.list(std::span(v.weights).first(used), [&](float x) { w.number(x, "weight"); });
+             w.out += "]}";
+           });
   }
   w.out += mesh.vertices.empty() ? "],\n" : "\n  ],\n";
-  if (mesh.indices.size() % 3 != 0)
+  if (mesh.indices.size() % 3 != 0) {
     Writer::error(fmt::format("{} indices is not a whole number of triangles", mesh.indices.size()));
+  }
   w.out += "  \"triangles\": [";
   for (size_t t = 0; t < mesh.indices.size(); t += 3) {
     fmt::format_to(std::back_inserter(w.out), "{}[{}, {}, {}]", t ? ",\n    " : "\n    ", mesh.indices[t],
@@ -326,53 +350,44 @@ void writeMesh(Writer& w, const scene::SkinnedMesh& mesh) {
   w.out += mesh.indices.empty() ? "],\n" : "\n  ],\n";
 }
 
-void writeTrack(Writer& w, const anim::RawTrack& track, const std::string& what) {
+// Checks that the track fits the format (one time list and interpolation for
+// both channels, no scale, no cubic spline), then writes it.
+void writeTrack(Writer& w, const anim::RawTrack& track) {
   const auto& r = track.rotation;
   const auto& t = track.translation;
-  if (!track.scale.empty()) Writer::error(what + " has scale keys; the native format has none");
-  for (const anim::Interpolation i : {r.interpolation, t.interpolation}) {
-    if (i == anim::Interpolation::CubicSpline && !(r.empty() && t.empty())) {
-      Writer::error(what + " has cubic-spline keys; the native format keeps to linear and step");
-    }
+  if (!track.scale.empty()) Writer::error("has scale keys; the native format has none");
+  if ((!r.empty() && r.interpolation == anim::Interpolation::CubicSpline) ||
+      (!t.empty() && t.interpolation == anim::Interpolation::CubicSpline)) {
+    Writer::error("has cubic-spline keys; the native format keeps to linear and step");
   }
   if (!r.empty() && !t.empty()) {
-    if (r.interpolation != t.interpolation) Writer::error(what + ": rotation and translation interpolate differently");
+    if (r.interpolation != t.interpolation) Writer::error("interpolates rotation and translation differently");
     bool same = r.times.size() == t.times.size();
     for (size_t k = 0; same && k < r.times.size(); ++k) {
       same = std::bit_cast<uint32_t>(r.times[k]) == std::bit_cast<uint32_t>(t.times[k]);
     }
-    if (!same)
-      Writer::error(what + ": rotation and translation keys at different times (the native format shares one)");
+    if (!same) Writer::error("has rotation and translation keys at different times (the native format shares one)");
   }
   if (r.values.size() != r.times.size() || t.values.size() != t.times.size()) {
-    Writer::error(what + ": key values and times differ in count");
+    Writer::error("has key values and times differing in count");
   }
   const auto& times = r.empty() ? t.times : r.times;
   const anim::Interpolation interpolation = r.empty() ? t.interpolation : r.interpolation;
   w.out += "        {\"bone\": ";
-  w.string(track.bone, what + " bone name");
+  w.string(track.bone, "bone name");
   w.out +=
       interpolation == anim::Interpolation::Step ? ", \"interpolation\": \"step\"" : ", \"interpolation\": \"linear\"";
   w.out += ",\n         \"times\": [";
-  for (size_t k = 0; k < times.size(); ++k) {
-    if (k) w.out += ", ";
-    w.number(times[k], what + " time");
-  }
+  w.list(times, [&](float time) { w.number(time, "time"); });
   w.out += ']';
   if (!r.empty()) {
     w.out += ",\n         \"rotations\": [";
-    for (size_t k = 0; k < r.values.size(); ++k) {
-      if (k) w.out += ", ";
-      w.quat(r.values[k], what + " rotation");
-    }
+    w.list(r.values, [&](const glm::quat& q) { w.quat(q, "rotation"); });
     w.out += ']';
   }
   if (!t.empty()) {
     w.out += ",\n         \"translations\": [";
-    for (size_t k = 0; k < t.values.size(); ++k) {
-      if (k) w.out += ", ";
-      w.vec<3>(t.values[k], what + " translation");
-    }
+    w.list(t.values, [&](const glm::vec3& v) { w.vec<3>(v, "translation"); });
     w.out += ']';
   }
   w.out += '}';
@@ -382,17 +397,20 @@ void writeAnimations(Writer& w, const std::vector<anim::RawAnimation>& animation
   w.out += "  \"animations\": [";
   for (size_t a = 0; a < animations.size(); ++a) {
     const anim::RawAnimation& animation = animations[a];
-    const std::string what = fmt::format("animation {} ('{}')", a, animation.name);
-    w.out += a ? ",\n    {\"name\": " : "\n    {\"name\": ";
-    w.string(animation.name, what + " name");
-    w.out += ", \"duration\": ";
-    w.number(animation.duration, what + " duration");
-    w.out += ", \"tracks\": [";
-    for (size_t t = 0; t < animation.tracks.size(); ++t) {
-      w.out += t ? ",\n" : "\n";
-      writeTrack(w, animation.tracks[t], fmt::format("{} track {} ('{}')", what, t, animation.tracks[t].bone));
-    }
-    w.out += animation.tracks.empty() ? "]}" : "\n      ]}";
+    within([&] { return fmt::format("animation {} ('{}')", a, animation.name); },
+           [&] {
+             w.out += a ? ",\n    {\"name\": " : "\n    {\"name\": ";
+             w.string(animation.name, "name");
+             w.out += ", \"duration\": ";
+             w.number(animation.duration, "duration");
+             w.out += ", \"tracks\": [";
+             for (size_t t = 0; t < animation.tracks.size(); ++t) {
+               w.out += t ? ",\n" : "\n";
+               within([&] { return fmt::format("track {} ('{}')", t, animation.tracks[t].bone); },
+                      [&] { writeTrack(w, animation.tracks[t]); });
+             }
+             w.out += animation.tracks.empty() ? "]}" : "\n      ]}";
+           });
   }
   w.out += animations.empty() ? "]\n" : "\n  ]\n";
 }

@@ -23,9 +23,9 @@ struct OrbitCamera {
   glm::mat4 projection(float aspect) const;
 };
 
-// A camera at the given angles whose view contains the bounding sphere of
-// `bounds` in both the horizontal and the vertical field of view, with
-// `margin` (>= 1) times the sphere's radius, and near/far planes around it.
+// A camera at the given angles, as close as it can be while all eight corners
+// of `bounds` stay inside both the horizontal and the vertical field of view
+// (with `margin` >= 1 of room), and near/far planes just around the box.
 OrbitCamera frameBounds(const scene::Bounds& bounds, float aspect, float azimuthDegrees = 35.0f,
                         float elevationDegrees = 20.0f, float fovYDegrees = 40.0f, float margin = 1.05f);
 

@@ -1,5 +1,7 @@
 # Runs the skinview executable as a user would: commands, output files, bad input.
+# info_pose_cli_test compares the model commands' output with the engine's own
+# results (the OBJ reader and test models come from tests/model).
 skinview_add_test(app_tests
-  SOURCES cli_test.cpp
-  LIBS engine skinview_test_support)
+  SOURCES cli_test.cpp info_pose_cli_test.cpp
+  LIBS engine skinview_test_support fmt::fmt)
 add_dependencies(app_tests skinview)

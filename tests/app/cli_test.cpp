@@ -88,6 +88,9 @@ struct BadInvocation {
   std::string message;
 };
 
+// Test output names the case, not the bytes of the struct.
+void PrintTo(const BadInvocation& c, std::ostream* os) { *os << c.name; }
+
 class CliBadInput : public ::testing::TestWithParam<BadInvocation> {};
 
 TEST_P(CliBadInput, ClearMessageAndNonZeroExit) {

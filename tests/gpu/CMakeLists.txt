@@ -1,3 +1,3 @@
 skinview_add_test(gpu_tests
-  SOURCES check_test.cpp device_select_test.cpp memory_test.cpp offscreen_target_test.cpp
+  SOURCES check_test.cpp device_select_test.cpp memory_test.cpp offscreen_target_test.cpp translation_test.cpp
   LIBS engine skinview_test_support)

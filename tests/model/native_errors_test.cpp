@@ -218,3 +218,35 @@ TEST(NativeLoadErrorFile, DeeplyNestedOrHostileInputDoesNotCrash) {
 
 }  // namespace
 }  // namespace skinview::model
+
+namespace skinview::model {
+namespace {
+
+// Every truncation and a spread of single-byte changes of a valid file load or
+// fail with a message naming the source; none throws or crashes (run under
+// the sanitizer build too).
+TEST(NativeLoadErrorFile, TruncationsAndByteChangesNeverCrash) {
+  Result<std::string> text = formatNativeModel(skinview::testing::makeSmallModel());
+  ASSERT_TRUE(text) << text.error();
+  size_t failures = 0;
+  auto check = [&](const std::string& mutated) {
+    Result<scene::SkinnedModel> r = parseNativeModel(mutated, "mutant.skv.json");
+    if (!r) {
+      ++failures;
+      EXPECT_EQ(r.error().rfind("mutant.skv.json: ", 0), 0u) << r.error();
+    }
+  };
+  for (size_t n = 0; n < text->size(); ++n) check(text->substr(0, n));
+  const char replacements[] = {'\0', '"', '[', '}', '-', '9', 'e', ',', '\xff'};
+  uint32_t state = 12345;  // a fixed LCG: the same cases every run
+  for (int i = 0; i < 3000; ++i) {
+    state = state * 1664525u + 1013904223u;
+    std::string mutated = *text;
+    mutated[(state >> 8) % mutated.size()] = replacements[(state >> 24) % sizeof(replacements)];
+    check(mutated);
+  }
+  EXPECT_GT(failures, text->size());  // the truncations at least
+}
+
+}  // namespace
+}  // namespace skinview::model

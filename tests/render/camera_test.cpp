@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/render/camera.hpp"
@@ -12,10 +13,9 @@ void expectInsideFrustum(const scene::Bounds& b, float aspect, float azimuth, fl
   render::OrbitCamera cam = render::frameBounds(b, aspect, azimuth, elevation);
   glm::mat4 vp = cam.projection(aspect) * cam.view();
   const glm::vec3 c = b.center();
-  const float r = b.radius();
   for (int i = 0; i < 8; ++i) {
     glm::vec3 corner{(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z};
-    for (glm::vec3 p : {corner, c + glm::vec3(r, 0, 0), c - glm::vec3(0, r, 0), c + glm::vec3(0, 0, r)}) {
+    for (glm::vec3 p : {corner, c}) {
       glm::vec4 clip = vp * glm::vec4(p, 1.0f);
       ASSERT_GT(clip.w, 0.0f);
       glm::vec3 ndc = glm::vec3(clip) / clip.w;
@@ -36,13 +36,20 @@ TEST(FrameBounds, KeepsTheBoundsInsideTheViewForWideAndTallImages) {
   expectInsideFrustum(b, 1.5f, 0.0f, 89.5f);  // straight down
 }
 
-TEST(FrameBounds, FillsTheNarrowerFieldOfView) {
-  scene::Bounds b{{-1.0f, -1.0f, -1.0f}, {1.0f, 1.0f, 1.0f}};
-  render::OrbitCamera wide = render::frameBounds(b, 2.0f, 0, 0, 40.0f, 1.0f);
-  render::OrbitCamera tall = render::frameBounds(b, 0.5f, 0, 0, 40.0f, 1.0f);
-  // Wide image: the vertical FOV limits; the sphere touches the top edge.
-  EXPECT_NEAR(wide.distance, b.radius() / std::sin(glm::radians(20.0f)), 1e-4f);
-  EXPECT_GT(tall.distance, wide.distance);
+TEST(FrameBounds, FillsTheViewTightly) {
+  scene::Bounds b{{-1.0f, -0.5f, -0.2f}, {1.0f, 0.5f, 0.2f}};
+  for (float aspect : {0.5f, 1.0f, 2.5f}) {
+    render::OrbitCamera cam = render::frameBounds(b, aspect, 20.0f, 15.0f, 40.0f, 1.0f);
+    const glm::mat4 vp = cam.projection(aspect) * cam.view();
+    float extent = 0.0f;
+    for (int i = 0; i < 8; ++i) {
+      glm::vec3 corner{(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z};
+      glm::vec4 clip = vp * glm::vec4(corner, 1.0f);
+      extent = std::max({extent, std::abs(clip.x / clip.w), std::abs(clip.y / clip.w)});
+    }
+    // Some corner touches the edge of the picture: no wasted border.
+    EXPECT_NEAR(extent, 1.0f, 1e-3f) << "aspect " << aspect;
+  }
 }
 
 TEST(OrbitCamera, EyeFollowsAzimuthAndElevation) {

@@ -22,6 +22,7 @@ SharedContext& shared() {
     auto* s = new SharedContext;
     gpu::GpuContextOptions options;
     options.instance.validation = true;
+    options.device.features.vertexPipelineStoresAndAtomics = true;  // VertexCapture
     options.instance.onValidationMessage = [](const gpu::ValidationMessage& m) {
       ADD_FAILURE() << "Vulkan validation message " << m.idName << ": " << m.text;
     };

@@ -11,6 +11,7 @@ skinview_add_test(vs11_tests
     preprocessor_test.cpp
     robustness_test.cpp
     skinning_test.cpp
+    spirv_backend_test.cpp
     validator_test.cpp
     version_test.cpp
   LIBS vs11)

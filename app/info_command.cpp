@@ -1,0 +1,116 @@
+// skinview info [MODEL]: what a model holds (bones, mesh, influences,
+// animations), without touching Vulkan.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "app/commands.hpp"
+#include "app/exit_codes.hpp"
+#include "app/model_source.hpp"
+#include "engine/model/model_loader.hpp"
+#include "engine/scene/skinned_runtime.hpp"
+
+namespace skinview::app {
+namespace {
+
+struct InfoArgs {
+  std::string model;  // empty: the built-in arm
+};
+
+// The bone tree, depth first from each root, children in index order,
+// indented two spaces per level.
+void printBones(const anim::RawSkeleton& skeleton) {
+  const size_t count = skeleton.bones.size();
+  std::vector<std::vector<size_t>> children(count);
+  std::vector<size_t> roots;
+  for (size_t i = 0; i < count; ++i) {
+    const int32_t parent = skeleton.bones[i].parent;
+    if (parent < 0) {
+      roots.push_back(i);
+    } else {
+      children[static_cast<size_t>(parent)].push_back(i);
+    }
+  }
+  fmt::print("bones: {}\n", count);
+  // An explicit stack: a validated skeleton has no cycles, and depth is
+  // bounded by the bone count, but recursion depth should not depend on input.
+  std::vector<std::pair<size_t, size_t>> stack;  // bone, depth
+  for (auto r = roots.rbegin(); r != roots.rend(); ++r) stack.emplace_back(*r, 1);
+  while (!stack.empty()) {
+    const auto [bone, depth] = stack.back();
+    stack.pop_back();
+    const anim::RawBone& b = skeleton.bones[bone];
+    fmt::print("{:{}}{} (bone {}, length {:g})\n", "", depth * 2, b.name, bone, static_cast<double>(b.length));
+    for (auto c = children[bone].rbegin(); c != children[bone].rend(); ++c) stack.emplace_back(*c, depth + 1);
+  }
+}
+
+void printMesh(const scene::SkinnedMesh& mesh) {
+  fmt::print("vertices: {}\n", mesh.vertices.size());
+  fmt::print("triangles: {}\n", mesh.indices.size() / 3);
+  // Influences = slots with a non-zero weight; 0 is listed only when present.
+  std::array<size_t, scene::kMaxInfluences + 1> histogram{};
+  for (const scene::SkinnedVertex& v : mesh.vertices) {
+    size_t used = 0;
+    for (float w : v.weights) used += w != 0.0f ? 1u : 0u;
+    ++histogram[used];
+  }
+  std::string line;
+  for (size_t n = histogram[0] ? 0 : 1; n < histogram.size(); ++n) {
+    line += fmt::format("{}{}: {}", line.empty() ? "" : ", ", n, histogram[n]);
+  }
+  fmt::print("influences per vertex: {}\n", line);
+}
+
+void printAnimations(const scene::SkinnedRuntime& runtime) {
+  fmt::print("animations: {}\n", runtime.animations.size());
+  for (size_t a = 0; a < runtime.animations.size(); ++a) {
+    const anim::Animation& animation = runtime.animations[a];
+    size_t rotationKeys = 0, translationKeys = 0, scaleKeys = 0;
+    for (const anim::Track& t : animation.tracks) {
+      rotationKeys += t.rotation.keyCount();
+      translationKeys += t.translation.keyCount();
+      scaleKeys += t.scale.keyCount();
+    }
+    fmt::print("  {} {}: duration {:g} s, {} tracks, {} keys (rotation {}, translation {}{})\n", a, animation.name,
+               static_cast<double>(animation.duration), animation.tracks.size(),
+               rotationKeys + translationKeys + scaleKeys, rotationKeys, translationKeys,
+               scaleKeys ? fmt::format(", scale {}", scaleKeys) : std::string());
+  }
+}
+
+}  // namespace
+
+CommandRunner addInfoCommand(CLI::App& app) {
+  auto args = std::make_shared<InfoArgs>();
+  CLI::App* cmd = app.add_subcommand("info", "Describe a model: bone tree, mesh counts, influences, animations");
+  cmd->add_option("model", args->model,
+                  "Model file (" + model::supportedModelExtensions() + "); default: the built-in arm");
+
+  return [args]() -> int {
+    Result<ModelSource> source = loadModelArgument(args->model);
+    if (!source) {
+      fmt::print(stderr, "skinview info: {}\n", source.error());
+      return kExitFailure;
+    }
+    // Loaders validate already; the built-in arm is validated here too, and
+    // the runtime gives the effective durations.
+    Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
+    if (!runtime) {
+      fmt::print(stderr, "skinview info: {}: {}\n", source->label, runtime.error());
+      return kExitFailure;
+    }
+    const scene::SkinnedModel& model = source->model;
+    fmt::print("model: {}{}\n", model.name.empty() ? "(unnamed)" : model.name,
+               source->path.empty() ? " (built in)" : " (" + source->path + ")");
+    printBones(model.skeleton);
+    printMesh(model.mesh);
+    printAnimations(*runtime);
+    return kExitOk;
+  };
+}
+
+}  // namespace skinview::app

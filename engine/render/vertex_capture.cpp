@@ -1,0 +1,238 @@
+#include "engine/render/vertex_capture.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "engine/gpu/check.hpp"
+#include "engine/gpu/handles.hpp"
+#include "engine/gpu/loader.hpp"
+#include "engine/gpu/memory.hpp"
+#include "engine/gpu/pipeline.hpp"
+
+namespace skinview::render {
+namespace {
+
+constexpr uint64_t kTimeoutNs = 120ull * 1000 * 1000 * 1000;
+
+Result<void> validateJob(const gpu::Device& device, const VertexCaptureJob& job) {
+  if (job.vertexSpirv.empty()) return makeError("vertex capture: no vertex shader");
+  if (job.vertexCount == 0) return makeError("vertex capture: no vertices");
+  if (job.vec4sPerVertex == 0) return makeError("vertex capture: the capture record is empty");
+  for (size_t i = 0; i < job.attributes.size(); ++i) {
+    const CaptureAttribute& a = job.attributes[i];
+    if (a.data.size() < size_t{a.stride} * job.vertexCount) {
+      return makeError("vertex capture: attribute " + std::to_string(i) + " (location " + std::to_string(a.location) +
+                       ") holds " + std::to_string(a.data.size()) + " bytes; " + std::to_string(job.vertexCount) +
+                       " vertices of stride " + std::to_string(a.stride) + " need more");
+    }
+  }
+  VkPhysicalDeviceFeatures features{};
+  vkGetPhysicalDeviceFeatures(device.physical(), &features);
+  if (!features.vertexPipelineStoresAndAtomics) {
+    return makeError("vertex capture: the device lacks vertexPipelineStoresAndAtomics");
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const VertexCaptureJob& job) {
+  if (auto ok = validateJob(device, job); !ok) return makeError(ok.error());
+
+  // Triangle-list draws process whole triangles only: the draw is padded to a
+  // multiple of 3 with zeroed vertices whose records are dropped.
+  const uint32_t drawCount = (job.vertexCount + 2) / 3 * 3;
+
+  // Inputs, constants and the capture buffer, all host-visible.
+  std::vector<gpu::BufferResource> streams;
+  for (const CaptureAttribute& a : job.attributes) {
+    const VkDeviceSize bytes = VkDeviceSize{a.stride} * drawCount;
+    streams.push_back(gpu::createBuffer(device, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible));
+    std::memset(streams.back().mapped, 0, bytes);
+    std::memcpy(streams.back().mapped, a.data.data(), size_t{a.stride} * job.vertexCount);
+  }
+  const VkDeviceSize constantBytes = std::max<VkDeviceSize>(16, job.constants.size_bytes());
+  gpu::BufferResource constants =
+      gpu::createBuffer(device, constantBytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryUse::HostVisible);
+  std::memset(constants.mapped, 0, constantBytes);
+  if (!job.constants.empty()) std::memcpy(constants.mapped, job.constants.data(), job.constants.size_bytes());
+  const VkDeviceSize captureBytes = VkDeviceSize{drawCount} * job.vec4sPerVertex * sizeof(glm::vec4);
+  gpu::BufferResource capture =
+      gpu::createBuffer(device, captureBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::HostVisible);
+  std::memset(capture.mapped, 0, captureBytes);
+
+  VkDescriptorSetLayoutBinding bindings[2]{};
+  bindings[0] = {job.constantBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr};
+  bindings[1] = {job.captureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo setInfo{};
+  setInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+  setInfo.bindingCount = 2;
+  setInfo.pBindings = bindings;
+  VkDescriptorSetLayout rawSetLayout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &rawSetLayout));
+  gpu::DescriptorSetLayout setLayout(device, rawSetLayout);
+
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
+  VkDescriptorPoolCreateInfo poolInfo{};
+  poolInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+  poolInfo.maxSets = 1;
+  poolInfo.poolSizeCount = 2;
+  poolInfo.pPoolSizes = sizes;
+  VkDescriptorPool rawPool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &rawPool));
+  gpu::DescriptorPool pool(device, rawPool);
+
+  VkDescriptorSetAllocateInfo allocInfo{};
+  allocInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+  allocInfo.descriptorPool = pool;
+  allocInfo.descriptorSetCount = 1;
+  allocInfo.pSetLayouts = &rawSetLayout;
+  VkDescriptorSet set = VK_NULL_HANDLE;  // freed with the pool
+  VK_CHECK(vkAllocateDescriptorSets(device, &allocInfo, &set));
+  VkDescriptorBufferInfo constantInfo{constants.buffer, 0, constantBytes};
+  VkDescriptorBufferInfo captureInfo{capture.buffer, 0, captureBytes};
+  VkWriteDescriptorSet writes[2]{};
+  writes[0].sType = writes[1].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+  writes[0].dstSet = writes[1].dstSet = set;
+  writes[0].dstBinding = job.constantBinding;
+  writes[0].descriptorCount = 1;
+  writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  writes[0].pBufferInfo = &constantInfo;
+  writes[1].dstBinding = job.captureBinding;
+  writes[1].descriptorCount = 1;
+  writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  writes[1].pBufferInfo = &captureInfo;
+  vkUpdateDescriptorSets(device, 2, writes, 0, nullptr);
+
+  VkPipelineLayoutCreateInfo layoutInfo{};
+  layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
+  layoutInfo.setLayoutCount = 1;
+  layoutInfo.pSetLayouts = &rawSetLayout;
+  VkPipelineLayout rawLayout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &rawLayout));
+  gpu::PipelineLayout layout(device, rawLayout);
+
+  // A render pass without attachments: the vertex stage is all that runs.
+  VkSubpassDescription subpass{};
+  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  VkSubpassDependency toHost{};
+  toHost.srcSubpass = 0;
+  toHost.dstSubpass = VK_SUBPASS_EXTERNAL;
+  toHost.srcStageMask = VK_PIPELINE_STAGE_VERTEX_SHADER_BIT;
+  toHost.dstStageMask = VK_PIPELINE_STAGE_HOST_BIT;
+  toHost.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+  toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  VkRenderPassCreateInfo passInfo{};
+  passInfo.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
+  passInfo.subpassCount = 1;
+  passInfo.pSubpasses = &subpass;
+  passInfo.dependencyCount = 1;
+  passInfo.pDependencies = &toHost;
+  VkRenderPass rawPass = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateRenderPass(device, &passInfo, nullptr, &rawPass));
+  gpu::RenderPass renderPass(device, rawPass);
+  VkFramebufferCreateInfo fbInfo{};
+  fbInfo.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+  fbInfo.renderPass = rawPass;
+  fbInfo.width = 1;
+  fbInfo.height = 1;
+  fbInfo.layers = 1;
+  VkFramebuffer rawFramebuffer = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFramebuffer(device, &fbInfo, nullptr, &rawFramebuffer));
+  gpu::Framebuffer framebuffer(device, rawFramebuffer);
+
+  gpu::ShaderModule vertex = gpu::createShaderModule(device, job.vertexSpirv);
+  VkPipelineShaderStageCreateInfo stage{};
+  stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  stage.stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stage.module = vertex;
+  stage.pName = "main";
+  std::vector<VkVertexInputBindingDescription> bindingDescs;
+  std::vector<VkVertexInputAttributeDescription> attributeDescs;
+  for (uint32_t i = 0; i < job.attributes.size(); ++i) {
+    bindingDescs.push_back({i, job.attributes[i].stride, VK_VERTEX_INPUT_RATE_VERTEX});
+    attributeDescs.push_back({job.attributes[i].location, i, job.attributes[i].format, 0});
+  }
+  VkPipelineVertexInputStateCreateInfo vertexInput{};
+  vertexInput.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
+  vertexInput.vertexBindingDescriptionCount = static_cast<uint32_t>(bindingDescs.size());
+  vertexInput.pVertexBindingDescriptions = bindingDescs.data();
+  vertexInput.vertexAttributeDescriptionCount = static_cast<uint32_t>(attributeDescs.size());
+  vertexInput.pVertexAttributeDescriptions = attributeDescs.data();
+  VkPipelineInputAssemblyStateCreateInfo assembly{};
+  assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineRasterizationStateCreateInfo raster{};
+  raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
+  raster.rasterizerDiscardEnable = VK_TRUE;
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = VK_CULL_MODE_NONE;
+  raster.lineWidth = 1.0f;
+  VkGraphicsPipelineCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
+  info.stageCount = 1;
+  info.pStages = &stage;
+  info.pVertexInputState = &vertexInput;
+  info.pInputAssemblyState = &assembly;
+  info.pRasterizationState = &raster;
+  info.layout = layout;
+  info.renderPass = rawPass;
+  VkPipeline rawPipeline = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &rawPipeline));
+  gpu::Pipeline pipeline(device, rawPipeline);
+
+  VkCommandPoolCreateInfo cmdPoolInfo{};
+  cmdPoolInfo.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
+  cmdPoolInfo.queueFamilyIndex = device.graphicsQueueFamily();
+  VkCommandPool rawCmdPool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateCommandPool(device, &cmdPoolInfo, nullptr, &rawCmdPool));
+  gpu::CommandPool cmdPool(device, rawCmdPool);
+  VkCommandBufferAllocateInfo cmdInfo{};
+  cmdInfo.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+  cmdInfo.commandPool = rawCmdPool;
+  cmdInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  cmdInfo.commandBufferCount = 1;
+  VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the pool
+  VK_CHECK(vkAllocateCommandBuffers(device, &cmdInfo, &cmd));
+
+  VkCommandBufferBeginInfo begin{};
+  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+  VkRenderPassBeginInfo passBegin{};
+  passBegin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+  passBegin.renderPass = rawPass;
+  passBegin.framebuffer = framebuffer;
+  passBegin.renderArea = {{0, 0}, {1, 1}};
+  vkCmdBeginRenderPass(cmd, &passBegin, VK_SUBPASS_CONTENTS_INLINE);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+  std::vector<VkBuffer> vertexBuffers;
+  std::vector<VkDeviceSize> offsets(streams.size(), 0);
+  for (const auto& s : streams) vertexBuffers.push_back(s.buffer);
+  if (!vertexBuffers.empty()) {
+    vkCmdBindVertexBuffers(cmd, 0, static_cast<uint32_t>(vertexBuffers.size()), vertexBuffers.data(), offsets.data());
+  }
+  vkCmdDraw(cmd, drawCount, 1, 0, 0);
+  vkCmdEndRenderPass(cmd);
+  VK_CHECK(vkEndCommandBuffer(cmd));
+
+  VkFenceCreateInfo fenceInfo{};
+  fenceInfo.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+  VkFence rawFence = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &rawFence));
+  gpu::Fence fence(device, rawFence);
+  VkSubmitInfo submit{};
+  submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cmd;
+  VK_CHECK(vkQueueSubmit(device.graphicsQueue(), 1, &submit, rawFence));
+  VK_CHECK(vkWaitForFences(device, 1, &rawFence, VK_TRUE, kTimeoutNs));
+
+  std::vector<glm::vec4> result(size_t{job.vertexCount} * job.vec4sPerVertex);
+  std::memcpy(result.data(), capture.mapped, result.size() * sizeof(glm::vec4));
+  return result;
+}
+
+}  // namespace skinview::render
