@@ -10,6 +10,8 @@ add_executable(skinview
   model_source.cpp
   output_path.cpp
   option_parsing.cpp
+  shader_command.cpp
+  shader_run.cpp
 )
-target_link_libraries(skinview PRIVATE engine CLI11::CLI11 fmt::fmt skinview_warnings)
+target_link_libraries(skinview PRIVATE engine CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json skinview_warnings)
 target_compile_definitions(skinview PRIVATE SKINVIEW_VERSION="${PROJECT_VERSION}")

@@ -27,6 +27,8 @@ using CommandRunner = std::function<int()>;
 
 CommandRunner addDevicesCommand(CLI::App& app, const GlobalOptions& global);
 CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global);
+// shader check|glsl|spirv|run: the vs11 translator; only `run --backend gpu` touches Vulkan.
+CommandRunner addShaderCommand(CLI::App& app, const GlobalOptions& global);
 
 // Model commands: CPU only, no Vulkan (the global options do not apply).
 CommandRunner addInfoCommand(CLI::App& app);

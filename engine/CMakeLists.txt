@@ -24,6 +24,7 @@ add_library(engine STATIC
   scene/arm.cpp
   model/native_format.cpp
   model/obj_writer.cpp
+  util/text_file.cpp
   scene/procedural_mesh.cpp
   render/camera.cpp
   render/mesh_renderer.cpp

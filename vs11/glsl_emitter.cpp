@@ -108,7 +108,8 @@ class Emitter {
     s += "  gl_Position = ";
     s += o_.flipY ? "vec4(oPos.x, -oPos.y, oPos.z, oPos.w);\n" : "oPos;\n";
     if (writesPts) s += "  gl_PointSize = oPts;\n";
-    s += "  out_oD0 = oD0;\n  out_oD1 = oD1;\n";
+    // The D3D rasterizer saw the colours clamped to [0, 1]; the capture keeps them raw.
+    s += "  out_oD0 = clamp(oD0, 0.0, 1.0);\n  out_oD1 = clamp(oD1, 0.0, 1.0);\n";
     for (uint32_t t = 0; t < kTexcoordOutputs; ++t) s += "  out_oT" + std::to_string(t) + " = oT" + std::to_string(t) + ";\n";
     s += "  out_oFog = oFog;\n";
     if (o_.captureBinding) {

@@ -4,7 +4,8 @@
 //            missing attribute components are (0, 0, 0, 1) by Vulkan's rules, as in D3D.
 //   consts   layout(std140, set, binding) uniform Vs11Constants { vec4 c[constantCount]; }
 //   outputs  location base+0 oD0, +1 oD1, +2..+9 oT0..oT7 (vec4), +10 oFog (float);
-//            all are always written (unwritten ones get the defaults of interpreter.hpp).
+//            all are always written (unwritten ones get the defaults of interpreter.hpp);
+//            oD0 and oD1 saturated to [0, 1], as the D3D rasterizer saw them.
 //   position gl_Position = oPos, D3D clip space (y up, z in [0, w]) unchanged by default:
 //            the engine's negative-height viewport (engine/gpu/pipeline.hpp) is the
 //            project's single y flip. flipY negates y here instead, for a renderer with a

@@ -14,6 +14,7 @@
 
 #include "engine/model/json_read.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "engine/util/text_file.hpp"
 
 namespace skinview::model {
 namespace {
@@ -494,12 +495,7 @@ Result<std::string> formatNativeModel(const scene::SkinnedModel& model) {
 Result<void> saveNativeModel(const scene::SkinnedModel& model, const std::filesystem::path& path) {
   Result<std::string> text = formatNativeModel(model);
   if (!text) return makeError(path.string() + ": " + text.error());
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) return makeError(path.string() + ": cannot open for writing");
-  file.write(text->data(), static_cast<std::streamsize>(text->size()));
-  file.close();
-  if (!file) return makeError(path.string() + ": write failed (disk full?)");
-  return {};
+  return writeTextFile(path, *text);
 }
 
 }  // namespace skinview::model

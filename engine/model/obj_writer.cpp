@@ -1,9 +1,10 @@
 #include "engine/model/obj_writer.hpp"
 
-#include <fstream>
+
 #include <iterator>
 
 #include <fmt/format.h>
+#include "engine/util/text_file.hpp"
 
 namespace skinview::model {
 
@@ -67,12 +68,7 @@ Result<std::string> formatObj(const ObjMeshView& mesh, std::string_view comment)
 Result<void> writeObj(const std::filesystem::path& path, const ObjMeshView& mesh, std::string_view comment) {
   Result<std::string> text = formatObj(mesh, comment);
   if (!text) return makeError(path.string() + ": " + text.error());
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) return makeError(path.string() + ": cannot open for writing");
-  file.write(text->data(), static_cast<std::streamsize>(text->size()));
-  file.close();
-  if (!file) return makeError(path.string() + ": write failed (disk full?)");
-  return {};
+  return writeTextFile(path, *text);
 }
 
 }  // namespace skinview::model

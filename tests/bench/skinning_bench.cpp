@@ -74,7 +74,11 @@ BENCHMARK(BM_SkinReference_Positions)->Unit(benchmark::kMillisecond);
 // playing forward at 60 frames per second (the cursor's case).
 void BM_SampleAnimation_PerBone(benchmark::State& state) {
   anim::RawSkeleton raw;
-  for (int i = 0; i < kBones; ++i) raw.bones.push_back({"b" + std::to_string(i), i - 1, {}, 1.0f});
+  for (int i = 0; i < kBones; ++i) {
+    std::string name = "b";  // (not "b" + to_string: GCC 12 -O3 reports a false -Wrestrict)
+    name += std::to_string(i);
+    raw.bones.push_back({name, i - 1, {}, 1.0f});
+  }
   anim::Skeleton skeleton = std::move(anim::buildSkeleton(raw)).value();
   anim::RawAnimation clip{"clip", 0.0f, {}};
   for (int i = 0; i < kBones; ++i) {

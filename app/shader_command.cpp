@@ -1,0 +1,193 @@
+// skinview shader: the vs11 translator on the command line. check (diagnostics),
+// glsl and spirv (the translation), run (one vertex on the CPU interpreter or the GPU).
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "app/commands.hpp"
+#include "app/exit_codes.hpp"
+#include "app/shader_common.hpp"
+#include "vs11/assemble.hpp"
+#include "vs11/glsl_emitter.hpp"
+#include "vs11/spirv_backend.hpp"
+
+namespace skinview::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+Result<std::string> readText(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Error{fmt::format("{}: no such file", path)};
+  if (fs::is_directory(path, ec)) return Error{fmt::format("{}: is a folder, not a file", path)};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{fmt::format("{}: cannot open: {}", path, std::strerror(errno))};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return Error{fmt::format("{}: cannot read", path)};
+  return ss.str();
+}
+
+// Writes `size` bytes to `out` (missing folders are created); the message names "-o PATH".
+Result<void> writeBytes(const std::string& out, const char* data, size_t size) {
+  std::error_code ec;
+  const fs::path path = out;
+  if (fs::is_directory(path, ec)) return Error{fmt::format("-o {}: is a folder", out)};
+  if (path.has_parent_path() && !fs::exists(path.parent_path(), ec)) {
+    fs::create_directories(path.parent_path(), ec);
+    if (ec) return Error{fmt::format("-o {}: cannot create the folder: {}", out, ec.message())};
+  }
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  if (!file) return Error{fmt::format("-o {}: cannot write: {}", out, std::strerror(errno))};
+  file.write(data, static_cast<std::streamsize>(size));
+  file.close();
+  if (!file) return Error{fmt::format("-o {}: write failed", out)};
+  return Result<void>{};
+}
+
+void addCommonOptions(CLI::App* cmd, ShaderArgs& a) {
+  cmd->add_option("file", a.file, "vs_1_1 (DX9) or vs.1.1 (DX8) shader source")->required();
+  cmd->add_option("-D", a.defines, "Preprocessor define NAME or NAME=VALUE (repeatable)")->allow_extra_args(false);
+  cmd->add_option("-I", a.includes, "Folder searched by #include (repeatable)")->allow_extra_args(false);
+  cmd->add_option("--decl", a.decl, "Input overrides, e.g. v2=blendindices,v3=normal,v7=texcoord0");
+  cmd->add_option("--constants", a.constantCount, "Size of the constant file, 1..256")
+      ->check(CLI::Range(1u, vs11::kMaxConstants))
+      ->capture_default_str();
+}
+
+int runCheck(const ShaderArgs& a) {
+  std::vector<vs11::InputOverride> overrides;
+  if (int code = parseDecl(a, "check", overrides); code != kExitOk) return code;
+  Result<std::string> source = readText(a.file);
+  if (!source) {
+    fmt::print(stderr, "skinview shader check: {}\n", source.error());
+    return kExitFailure;
+  }
+  vs11::CompileResult compiled = vs11::compile(*source, compileOptions(a));
+  fmt::print("{}", compiled.formatted());
+  return compiled.ok() ? kExitOk : kExitFailure;
+}
+
+int runGlsl(const ShaderArgs& a) {
+  std::vector<vs11::InputOverride> overrides;
+  if (int code = parseDecl(a, "glsl", overrides); code != kExitOk) return code;
+  std::optional<CompiledShader> shader = compileShader(a, "glsl", overrides);
+  if (!shader) return kExitFailure;
+  vs11::GlslOptions options;
+  options.inputs = shader->bindings;
+  vs11::GlslResult glsl = vs11::emitGlsl(shader->result.program, options);
+  if (!glsl.error.empty()) {
+    fmt::print(stderr, "skinview shader glsl: {}: {}\n", a.file, glsl.error);
+    return kExitFailure;
+  }
+  if (a.out.empty()) {
+    fmt::print("{}", glsl.source);
+    return kExitOk;
+  }
+  if (auto written = writeBytes(a.out, glsl.source.data(), glsl.source.size()); !written) {
+    fmt::print(stderr, "skinview shader glsl: {}\n", written.error());
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+int runSpirv(const ShaderArgs& a) {
+  std::vector<vs11::InputOverride> overrides;
+  if (int code = parseDecl(a, "spirv", overrides); code != kExitOk) return code;
+  std::optional<CompiledShader> shader = compileShader(a, "spirv", overrides);
+  if (!shader) return kExitFailure;
+  vs11::GlslOptions options;
+  options.inputs = shader->bindings;
+  vs11::SpirvResult spirv = vs11::emitSpirv(shader->result.program, options);
+  if (!spirv.ok()) {
+    fmt::print(stderr, "skinview shader spirv: {}: {}\n", a.file, spirv.error);
+    return kExitFailure;
+  }
+  // The words as they are in memory: little-endian on every machine skinview runs on.
+  if (auto written = writeBytes(a.out, reinterpret_cast<const char*>(spirv.words.data()),
+                                spirv.words.size() * sizeof(uint32_t));
+      !written) {
+    fmt::print(stderr, "skinview shader spirv: {}\n", written.error());
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+vs11::CompileOptions compileOptions(const ShaderArgs& a) {
+  vs11::CompileOptions options;
+  options.fileName = a.file;
+  options.includePaths = a.includes;
+  options.defines = a.defines;
+  options.constantCount = a.constantCount;
+  return options;
+}
+
+int parseDecl(const ShaderArgs& a, const char* command, std::vector<vs11::InputOverride>& overrides) {
+  if (a.decl.empty()) return kExitOk;
+  vs11::InputOverrideParse parsed = vs11::parseInputOverrides(a.decl);
+  if (!parsed.error.empty()) {
+    fmt::print(stderr, "skinview shader {}: --decl '{}': {} (expected e.g. v2=blendindices,v3=normal)\n", command,
+               a.decl, parsed.error);
+    return kExitUsage;
+  }
+  overrides = std::move(parsed.overrides);
+  return kExitOk;
+}
+
+std::optional<CompiledShader> compileShader(const ShaderArgs& a, const char* command,
+                                            const std::vector<vs11::InputOverride>& overrides) {
+  Result<std::string> source = readText(a.file);
+  if (!source) {
+    fmt::print(stderr, "skinview shader {}: {}\n", command, source.error());
+    return std::nullopt;
+  }
+  CompiledShader shader;
+  shader.result = vs11::compile(*source, compileOptions(a));
+  fmt::print(stderr, "{}", shader.result.formatted());  // warnings too
+  if (!shader.result.ok()) {
+    fmt::print(stderr, "skinview shader {}: {} has errors\n", command, a.file);
+    return std::nullopt;
+  }
+  shader.bindings = vs11::resolveInputBindings(shader.result.program, overrides);
+  return shader;
+}
+
+CommandRunner addShaderCommand(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<ShaderArgs>();
+  CLI::App* shader = app.add_subcommand("shader", "Translate and run DirectX vs_1_1 vertex shaders (vs11)");
+  shader->require_subcommand(1);
+
+  CLI::App* check = shader->add_subcommand("check", "Print the diagnostics on standard output (exit 1 on errors, 0 otherwise)");
+  addCommonOptions(check, *args);
+
+  CLI::App* glsl = shader->add_subcommand("glsl", "Translate to GLSL 450 (Vulkan); standard output without -o");
+  addCommonOptions(glsl, *args);
+  glsl->add_option("-o", args->out, "Output file (missing folders are created)");
+
+  CLI::App* spirv = shader->add_subcommand("spirv", "Translate to a SPIR-V 1.3 module (little-endian words)");
+  addCommonOptions(spirv, *args);
+  spirv->add_option("-o", args->out, "Output .spv file (missing folders are created)")->required();
+
+  CLI::App* run = shader->add_subcommand("run", "Run the shader on one vertex, or one per case, and print JSON");
+  addCommonOptions(run, *args);
+  addRunOptions(run, *args);
+
+  return [args, check, glsl, spirv, run, &global]() -> int {
+    if (check->parsed()) return runCheck(*args);
+    if (glsl->parsed()) return runGlsl(*args);
+    if (spirv->parsed()) return runSpirv(*args);
+    if (run->parsed()) return runShader(*args, global);
+    return kExitUsage;
+  };
+}
+
+}  // namespace skinview::app
