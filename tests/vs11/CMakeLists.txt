@@ -3,6 +3,7 @@ skinview_add_test(vs11_tests
     diagnostics_test.cpp
     disassembler_test.cpp
     glsl_emitter_test.cpp
+    golden_glsl_test.cpp
     input_mapping_test.cpp
     interpreter_test.cpp
     lexer_test.cpp
@@ -20,3 +21,6 @@ skinview_add_test(vs11_tests
 if(GLSLANG_VALIDATOR)
   target_compile_definitions(vs11_tests PRIVATE VS11_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")
 endif()
+# spirv-val (Debian spirv-tools) validates the emitted SPIR-V in golden_glsl_test.
+find_program(SPIRV_VAL spirv-val REQUIRED)
+target_compile_definitions(vs11_tests PRIVATE SKINVIEW_SPIRV_VAL="${SPIRV_VAL}")
