@@ -5,6 +5,10 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define SKINVIEW_HAVE_AVX2_PATH 1
+#endif
 #include <string>
 #include <vector>
 
@@ -151,6 +155,63 @@ void skinFour(const SkinningInput& in, const float* S, size_t bones, bool invers
 }
 #endif
 
+#if defined(SKINVIEW_HAVE_AVX2_PATH)
+// Four influences with AVX2 + FMA, chosen at run time when the CPU has them:
+// columns 0-1 and 2-3 of each matrix are 8 contiguous floats, so the blend is
+// 8 fused multiply-adds per vertex.
+__attribute__((target("avx2,fma"))) void skinFourAvx2(const SkinningInput& in, const float* S,
+                                                       bool inverseTranspose, const SkinningOutput& out) {
+  const bool normals = !in.normals.empty();
+  const size_t count = in.positions.size();
+  for (size_t v = 0; v < count; ++v) {
+    const uint16_t* j = &in.joints[v * 4];
+    const float* w = &in.weights[v * 4];
+    const float* s0 = S + 16 * j[0];  // joints validated at load (validateInfluences)
+    const float* s1 = S + 16 * j[1];
+    const float* s2 = S + 16 * j[2];
+    const float* s3 = S + 16 * j[3];
+    __m256 w0 = _mm256_set1_ps(w[0]), w1 = _mm256_set1_ps(w[1]), w2 = _mm256_set1_ps(w[2]), w3 = _mm256_set1_ps(w[3]);
+    __m256 c01 = _mm256_mul_ps(w0, _mm256_loadu_ps(s0));
+    __m256 c23 = _mm256_mul_ps(w0, _mm256_loadu_ps(s0 + 8));
+    c01 = _mm256_fmadd_ps(w1, _mm256_loadu_ps(s1), c01);
+    c23 = _mm256_fmadd_ps(w1, _mm256_loadu_ps(s1 + 8), c23);
+    c01 = _mm256_fmadd_ps(w2, _mm256_loadu_ps(s2), c01);
+    c23 = _mm256_fmadd_ps(w2, _mm256_loadu_ps(s2 + 8), c23);
+    c01 = _mm256_fmadd_ps(w3, _mm256_loadu_ps(s3), c01);
+    c23 = _mm256_fmadd_ps(w3, _mm256_loadu_ps(s3 + 8), c23);
+    const __m128 c0 = _mm256_castps256_ps128(c01), c1 = _mm256_extractf128_ps(c01, 1);
+    const __m128 c2 = _mm256_castps256_ps128(c23), c3 = _mm256_extractf128_ps(c23, 1);
+    const glm::vec3 p = in.positions[v];
+    const __m128 r = _mm_fmadd_ps(c0, _mm_set1_ps(p.x), _mm_fmadd_ps(c1, _mm_set1_ps(p.y), _mm_fmadd_ps(c2, _mm_set1_ps(p.z), c3)));
+    alignas(16) float result[4];
+    _mm_store_ps(result, r);
+    out.positions[v] = glm::vec3(result[0], result[1], result[2]);
+    if (normals) {
+      const glm::vec3 n = in.normals[v];
+      if (!inverseTranspose) {
+        const __m128 t = _mm_fmadd_ps(c0, _mm_set1_ps(n.x), _mm_fmadd_ps(c1, _mm_set1_ps(n.y), _mm_mul_ps(c2, _mm_set1_ps(n.z))));
+        _mm_store_ps(result, t);
+        const glm::vec3 tn(result[0], result[1], result[2]);
+        const float len = std::sqrt(tn.x * tn.x + tn.y * tn.y + tn.z * tn.z);
+        out.normals[v] = len > 0.0f ? tn / len : tn;
+      } else {
+        alignas(16) float m0[4], m1[4], m2[4];
+        _mm_store_ps(m0, c0);
+        _mm_store_ps(m1, c1);
+        _mm_store_ps(m2, c2);
+        const glm::mat3 blended(m0[0], m0[1], m0[2], m1[0], m1[1], m1[2], m2[0], m2[1], m2[2]);
+        out.normals[v] = transformNormal(blended, n, true);
+      }
+    }
+  }
+}
+
+bool cpuHasAvx2Fma() {
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return has;
+}
+#endif
+
 // Any influence count, scalar.
 void skinAny(const SkinningInput& in, const float* S, size_t bones, bool inverseTranspose, const SkinningOutput& out) {
   const bool normals = !in.normals.empty();
@@ -184,6 +245,12 @@ Result<void> skinFast(const SkinningInput& in, std::span<const glm::mat4> palett
   if (auto ok = validateSizes(in, palette.size(), out); !ok) return ok;
   if (in.positions.empty()) return {};
   const float* S = &palette[0][0][0];  // 16 floats per matrix, column-major
+#if defined(SKINVIEW_HAVE_AVX2_PATH)
+  if (in.influences == 4 && cpuHasAvx2Fma()) {
+    skinFourAvx2(in, S, paletteHasScale, out);
+    return {};
+  }
+#endif
 #if defined(__SSE2__)
   if (in.influences == 4) {
     skinFour(in, S, palette.size(), paletteHasScale, out);
