@@ -13,6 +13,8 @@ add_library(engine STATIC
   gpu/memory.cpp
   gpu/offscreen_target.cpp
   gpu/pipeline.cpp
+  gpu/commands.cpp
+  gpu/descriptors.cpp
   gpu/render_pass.cpp
   anim/transform.cpp
   anim/skeleton.cpp

@@ -76,6 +76,7 @@ Result<Device> createDevice(const Instance& instance, const DeviceOptions& optio
 
   VkDevice handle = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDevice(physical, &info, nullptr, &handle));
+  device.enabled_ = options.features;
   device.device_ = DeviceHandle(handle);
   loadDeviceFunctions(handle);
   vkGetDeviceQueue(handle, device.queueFamily_, 0, &device.queue_);

@@ -30,6 +30,8 @@ class Device {
   const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return memory_; }
   VkQueue graphicsQueue() const { return queue_; }
   uint32_t graphicsQueueFamily() const { return queueFamily_; }
+  // The features enabled at creation (exactly those required, see createDevice).
+  const FeatureRequirements& enabledFeatures() const { return enabled_; }
 
  private:
   friend Result<Device> createDevice(const Instance& instance, const DeviceOptions& options);
@@ -39,6 +41,7 @@ class Device {
   DeviceHandle device_;
   VkQueue queue_ = VK_NULL_HANDLE;
   uint32_t queueFamily_ = 0;
+  FeatureRequirements enabled_;
 };
 
 // Chooses a physical device (see chooseDevice) and creates the logical device.

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "engine/gpu/check.hpp"
+#include "engine/gpu/device_select.hpp"
 #include "engine/gpu/loader.hpp"
 
 namespace skinview::gpu {
@@ -50,10 +51,6 @@ std::vector<Props> enumerate(Fn&& fn) {
   return items;
 }
 
-std::string versionString(uint32_t v) {
-  return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
-         std::to_string(VK_API_VERSION_PATCH(v));
-}
 
 }  // namespace
 
@@ -68,7 +65,7 @@ Result<Instance> createInstance(const InstanceOptions& options) {
   uint32_t loaderVersion = VK_API_VERSION_1_0;
   if (vkEnumerateInstanceVersion != nullptr) VK_CHECK(vkEnumerateInstanceVersion(&loaderVersion));
   if (loaderVersion < kRequiredApiVersion) {
-    return makeError("the Vulkan loader offers version " + versionString(loaderVersion) +
+    return makeError("the Vulkan loader offers version " + apiVersionString(loaderVersion) +
                      "; skinview needs 1.2 or later (install a current libvulkan1)");
   }
 

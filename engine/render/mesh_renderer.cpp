@@ -5,7 +5,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "engine/gpu/check.hpp"
+#include "engine/gpu/descriptors.hpp"
 #include "engine/gpu/loader.hpp"
 #include "engine/gpu/pipeline.hpp"
 #include "shaders/mesh.frag.spv.h"
@@ -42,56 +42,18 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
   r.uniforms_ = gpu::createBuffer(device, sizeof(shared::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                   gpu::MemoryUse::HostVisible);
 
-  VkDescriptorSetLayoutBinding binding{};
-  binding.binding = 0;
-  binding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-  binding.descriptorCount = 1;
-  binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-  VkDescriptorSetLayoutCreateInfo setInfo{};
-  setInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-  setInfo.bindingCount = 1;
-  setInfo.pBindings = &binding;
-  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
-  r.setLayout_ = gpu::DescriptorSetLayout(device, setLayout);
-
-  VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
-  VkDescriptorPoolCreateInfo poolInfo{};
-  poolInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-  poolInfo.maxSets = 1;
-  poolInfo.poolSizeCount = 1;
-  poolInfo.pPoolSizes = &poolSize;
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-  r.pool_ = gpu::DescriptorPool(device, pool);
-
-  VkDescriptorSetAllocateInfo allocInfo{};
-  allocInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-  allocInfo.descriptorPool = pool;
-  allocInfo.descriptorSetCount = 1;
-  allocInfo.pSetLayouts = &setLayout;
-  VK_CHECK(vkAllocateDescriptorSets(device, &allocInfo, &r.set_));
-
-  VkDescriptorBufferInfo bufferInfo{r.uniforms_.buffer, 0, sizeof(shared::FrameUniforms)};
-  VkWriteDescriptorSet write{};
-  write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-  write.dstSet = r.set_;
-  write.dstBinding = 0;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-  write.pBufferInfo = &bufferInfo;
-  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
-
-  VkPipelineLayoutCreateInfo layoutInfo{};
-  layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-  layoutInfo.setLayoutCount = 1;
-  layoutInfo.pSetLayouts = &setLayout;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-  r.layout_ = gpu::PipelineLayout(device, layout);
+  const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+                                             VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  r.setLayout_ = gpu::createDescriptorSetLayout(device, {&binding, 1});
+  const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
+  r.pool_ = gpu::createDescriptorPool(device, {&poolSize, 1}, 1);
+  r.set_ = gpu::allocateDescriptorSet(device, r.pool_, r.setLayout_);
+  gpu::writeBufferDescriptor(device, r.set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, r.uniforms_.buffer,
+                             sizeof(shared::FrameUniforms));
+  r.layout_ = gpu::createPipelineLayout(device, r.setLayout_);
 
   gpu::GraphicsPipelineDesc desc;
-  desc.layout = layout;
+  desc.layout = r.layout_;
   desc.renderPass = renderPass;
   desc.vertexSpirv = mesh_vert_spv;
   desc.fragmentSpirv = mesh_frag_spv;

@@ -1,13 +1,10 @@
 #include "engine/render/offscreen_render.hpp"
 
 #include "engine/gpu/check.hpp"
+#include "engine/gpu/commands.hpp"
 #include "engine/gpu/loader.hpp"
 
 namespace skinview::render {
-namespace {
-// A frame that has not finished after this long is reported, never waited on forever.
-constexpr uint64_t kFrameTimeoutNs = 120ull * 1000 * 1000 * 1000;
-}  // namespace
 
 Result<OffscreenRenderer> OffscreenRenderer::create(const gpu::Device& device, VkExtent2D size) {
   Result<gpu::OffscreenTarget> target = gpu::createOffscreenTarget(device, size);
@@ -17,26 +14,9 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const gpu::Device& device, V
   r.device_ = &device;
   r.target_ = std::move(target).value();
 
-  VkCommandPoolCreateInfo poolInfo{};
-  poolInfo.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
-  poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  poolInfo.queueFamilyIndex = device.graphicsQueueFamily();
-  VkCommandPool pool = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
-  r.pool_ = gpu::CommandPool(device, pool);
-
-  VkCommandBufferAllocateInfo allocInfo{};
-  allocInfo.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-  allocInfo.commandPool = pool;
-  allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  allocInfo.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(device, &allocInfo, &r.cmd_));
-
-  VkFenceCreateInfo fenceInfo{};
-  fenceInfo.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-  VkFence fence = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
-  r.fence_ = gpu::Fence(device, fence);
+  r.pool_ = gpu::createCommandPool(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
+  r.cmd_ = gpu::allocateCommandBuffer(device, r.pool_);
+  r.fence_ = gpu::createFence(device);
   return r;
 }
 
@@ -65,14 +45,7 @@ image::Rgba8Image OffscreenRenderer::render(const MeshRenderer& mesh, const glm:
   target_.recordReadback(cmd_);
   VK_CHECK(vkEndCommandBuffer(cmd_));
 
-  VkSubmitInfo submit{};
-  submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
-  submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &cmd_;
-  VkFence fence = fence_;
-  VK_CHECK(vkResetFences(device, 1, &fence));
-  VK_CHECK(vkQueueSubmit(device.graphicsQueue(), 1, &submit, fence));
-  VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, kFrameTimeoutNs));
+  gpu::submitAndWait(device, cmd_, fence_);
   return target_.readPixels();
 }
 

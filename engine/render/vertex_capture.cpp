@@ -5,6 +5,8 @@
 #include <string>
 
 #include "engine/gpu/check.hpp"
+#include "engine/gpu/commands.hpp"
+#include "engine/gpu/descriptors.hpp"
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/loader.hpp"
 #include "engine/gpu/memory.hpp"
@@ -12,8 +14,6 @@
 
 namespace skinview::render {
 namespace {
-
-constexpr uint64_t kTimeoutNs = 120ull * 1000 * 1000 * 1000;
 
 Result<void> validateJob(const gpu::Device& device, const VertexCaptureJob& job) {
   if (job.vertexSpirv.empty()) return makeError("vertex capture: no vertex shader");
@@ -27,10 +27,10 @@ Result<void> validateJob(const gpu::Device& device, const VertexCaptureJob& job)
                        " vertices of stride " + std::to_string(a.stride) + " need more");
     }
   }
-  VkPhysicalDeviceFeatures features{};
-  vkGetPhysicalDeviceFeatures(device.physical(), &features);
-  if (!features.vertexPipelineStoresAndAtomics) {
-    return makeError("vertex capture: the device lacks vertexPipelineStoresAndAtomics");
+  // Enabled, not merely supported: using a feature the device was created
+  // without is a validation error.
+  if (!device.enabledFeatures().vertexPipelineStoresAndAtomics) {
+    return makeError("vertex capture: the device was created without vertexPipelineStoresAndAtomics");
   }
   return {};
 }
@@ -62,56 +62,18 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
       gpu::createBuffer(device, captureBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::HostVisible);
   std::memset(capture.mapped, 0, captureBytes);
 
-  VkDescriptorSetLayoutBinding bindings[2]{};
-  bindings[0] = {job.constantBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr};
-  bindings[1] = {job.captureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr};
-  VkDescriptorSetLayoutCreateInfo setInfo{};
-  setInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-  setInfo.bindingCount = 2;
-  setInfo.pBindings = bindings;
-  VkDescriptorSetLayout rawSetLayout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &rawSetLayout));
-  gpu::DescriptorSetLayout setLayout(device, rawSetLayout);
-
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
-  VkDescriptorPoolCreateInfo poolInfo{};
-  poolInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-  poolInfo.maxSets = 1;
-  poolInfo.poolSizeCount = 2;
-  poolInfo.pPoolSizes = sizes;
-  VkDescriptorPool rawPool = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &rawPool));
-  gpu::DescriptorPool pool(device, rawPool);
-
-  VkDescriptorSetAllocateInfo allocInfo{};
-  allocInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-  allocInfo.descriptorPool = pool;
-  allocInfo.descriptorSetCount = 1;
-  allocInfo.pSetLayouts = &rawSetLayout;
-  VkDescriptorSet set = VK_NULL_HANDLE;  // freed with the pool
-  VK_CHECK(vkAllocateDescriptorSets(device, &allocInfo, &set));
-  VkDescriptorBufferInfo constantInfo{constants.buffer, 0, constantBytes};
-  VkDescriptorBufferInfo captureInfo{capture.buffer, 0, captureBytes};
-  VkWriteDescriptorSet writes[2]{};
-  writes[0].sType = writes[1].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-  writes[0].dstSet = writes[1].dstSet = set;
-  writes[0].dstBinding = job.constantBinding;
-  writes[0].descriptorCount = 1;
-  writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-  writes[0].pBufferInfo = &constantInfo;
-  writes[1].dstBinding = job.captureBinding;
-  writes[1].descriptorCount = 1;
-  writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  writes[1].pBufferInfo = &captureInfo;
-  vkUpdateDescriptorSets(device, 2, writes, 0, nullptr);
-
-  VkPipelineLayoutCreateInfo layoutInfo{};
-  layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-  layoutInfo.setLayoutCount = 1;
-  layoutInfo.pSetLayouts = &rawSetLayout;
-  VkPipelineLayout rawLayout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &rawLayout));
-  gpu::PipelineLayout layout(device, rawLayout);
+  const VkDescriptorSetLayoutBinding bindings[2] = {
+      {job.constantBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+      {job.captureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
+  gpu::DescriptorSetLayout setLayout = gpu::createDescriptorSetLayout(device, bindings);
+  const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
+  gpu::DescriptorPool pool = gpu::createDescriptorPool(device, sizes, 1);
+  const VkDescriptorSet set = gpu::allocateDescriptorSet(device, pool, setLayout);  // freed with the pool
+  gpu::writeBufferDescriptor(device, set, job.constantBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, constants.buffer,
+                             constantBytes);
+  gpu::writeBufferDescriptor(device, set, job.captureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, capture.buffer,
+                             captureBytes);
+  gpu::PipelineLayout layout = gpu::createPipelineLayout(device, setLayout);
 
   // A render pass without attachments: the vertex stage is all that runs.
   VkSubpassDescription subpass{};
@@ -182,19 +144,8 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
   VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &rawPipeline));
   gpu::Pipeline pipeline(device, rawPipeline);
 
-  VkCommandPoolCreateInfo cmdPoolInfo{};
-  cmdPoolInfo.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
-  cmdPoolInfo.queueFamilyIndex = device.graphicsQueueFamily();
-  VkCommandPool rawCmdPool = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateCommandPool(device, &cmdPoolInfo, nullptr, &rawCmdPool));
-  gpu::CommandPool cmdPool(device, rawCmdPool);
-  VkCommandBufferAllocateInfo cmdInfo{};
-  cmdInfo.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-  cmdInfo.commandPool = rawCmdPool;
-  cmdInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  cmdInfo.commandBufferCount = 1;
-  VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the pool
-  VK_CHECK(vkAllocateCommandBuffers(device, &cmdInfo, &cmd));
+  gpu::CommandPool cmdPool = gpu::createCommandPool(device);
+  const VkCommandBuffer cmd = gpu::allocateCommandBuffer(device, cmdPool);  // freed with the pool
 
   VkCommandBufferBeginInfo begin{};
   begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
@@ -218,17 +169,8 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
   vkCmdEndRenderPass(cmd);
   VK_CHECK(vkEndCommandBuffer(cmd));
 
-  VkFenceCreateInfo fenceInfo{};
-  fenceInfo.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-  VkFence rawFence = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &rawFence));
-  gpu::Fence fence(device, rawFence);
-  VkSubmitInfo submit{};
-  submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
-  submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &cmd;
-  VK_CHECK(vkQueueSubmit(device.graphicsQueue(), 1, &submit, rawFence));
-  VK_CHECK(vkWaitForFences(device, 1, &rawFence, VK_TRUE, kTimeoutNs));
+  gpu::Fence fence = gpu::createFence(device);
+  gpu::submitAndWait(device, cmd, fence);
 
   std::vector<glm::vec4> result(size_t{job.vertexCount} * job.vec4sPerVertex);
   std::memcpy(result.data(), capture.mapped, result.size() * sizeof(glm::vec4));

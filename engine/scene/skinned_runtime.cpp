@@ -104,15 +104,13 @@ Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size
     const float t = count == 1 ? 0.0f : duration * static_cast<float>(i) / static_cast<float>(count - 1);
     Result<PosedMesh> posed = poseReference(runtime, animation, t);
     if (!posed) return makeError(posed.error());
-    const Bounds b = toStaticMesh(runtime, *posed).bounds();
-    if (!all) {
-      all = b;
-    } else {
-      all->min = glm::min(all->min, b.min);
-      all->max = glm::max(all->max, b.max);
+    for (const glm::vec3& p : posed->positions) {
+      if (!all) all = Bounds{p, p};
+      all->min = glm::min(all->min, p);
+      all->max = glm::max(all->max, p);
     }
   }
-  return *all;
+  return all.value_or(Bounds{});
 }
 
 }  // namespace skinview::scene

@@ -60,13 +60,10 @@ Result<void> validateInfluences(const SkinningInput& in, uint32_t boneCount) {
     const std::string where = "vertex " + std::to_string(vertex) + ", influence " + std::to_string(slot);
     if (!std::isfinite(in.weights[i])) return makeError(where + ": the weight is not a finite number");
     if (in.weights[i] < 0.0f) return makeError(where + ": the weight " + std::to_string(in.weights[i]) + " is negative");
-    if (in.weights[i] > 0.0f && in.joints[i] >= boneCount) {
-      return makeError(where + ": bone index " + std::to_string(in.joints[i]) + " is out of range (the skeleton has " +
-                       std::to_string(boneCount) + " bones)");
-    }
+    // Even a zero weight must name a bone: the fast path reads the matrix.
     if (in.joints[i] >= boneCount) {
       return makeError(where + ": bone index " + std::to_string(in.joints[i]) + " is out of range (the skeleton has " +
-                       std::to_string(boneCount) + " bones, even a zero weight must name one)");
+                       std::to_string(boneCount) + " bones)");
     }
   }
   return {};

@@ -1,0 +1,47 @@
+#include "engine/gpu/commands.hpp"
+
+#include "engine/gpu/check.hpp"
+#include "engine/gpu/loader.hpp"
+
+namespace skinview::gpu {
+
+CommandPool createCommandPool(const Device& device, VkCommandPoolCreateFlags flags) {
+  VkCommandPoolCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
+  info.flags = flags;
+  info.queueFamilyIndex = device.graphicsQueueFamily();
+  VkCommandPool pool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateCommandPool(device, &info, nullptr, &pool));
+  return CommandPool(device, pool);
+}
+
+VkCommandBuffer allocateCommandBuffer(const Device& device, VkCommandPool pool) {
+  VkCommandBufferAllocateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+  info.commandPool = pool;
+  info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  info.commandBufferCount = 1;
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateCommandBuffers(device, &info, &cmd));
+  return cmd;
+}
+
+Fence createFence(const Device& device) {
+  VkFenceCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+  VkFence fence = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFence(device, &info, nullptr, &fence));
+  return Fence(device, fence);
+}
+
+void submitAndWait(const Device& device, VkCommandBuffer cmd, VkFence fence) {
+  VkSubmitInfo submit{};
+  submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cmd;
+  VK_CHECK(vkResetFences(device, 1, &fence));
+  VK_CHECK(vkQueueSubmit(device.graphicsQueue(), 1, &submit, fence));
+  VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, kSubmitTimeoutNs));
+}
+
+}  // namespace skinview::gpu

@@ -1,0 +1,28 @@
+#pragma once
+// Command pools, command buffers, fences and the submit-and-wait of headless
+// work: the set-up every one-shot GPU job repeats.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+
+#include "engine/gpu/device.hpp"
+#include "engine/gpu/handles.hpp"
+
+namespace skinview::gpu {
+
+// A frame that has not finished after this long is reported, never waited on forever.
+inline constexpr uint64_t kSubmitTimeoutNs = 120ull * 1000 * 1000 * 1000;
+
+// A pool on the device's graphics queue family.
+CommandPool createCommandPool(const Device& device, VkCommandPoolCreateFlags flags = 0);
+
+// One primary command buffer; freed with its pool.
+VkCommandBuffer allocateCommandBuffer(const Device& device, VkCommandPool pool);
+
+Fence createFence(const Device& device);
+
+// Submits `cmd` to the graphics queue signalling `fence` (reset first) and
+// waits up to kSubmitTimeoutNs; a time-out throws VulkanError (VK_TIMEOUT).
+void submitAndWait(const Device& device, VkCommandBuffer cmd, VkFence fence);
+
+}  // namespace skinview::gpu
