@@ -40,6 +40,10 @@ find_package(glfw3 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(PNG REQUIRED)
+# libstb-dev: stb_image's declarations (<stb/stb_image.h>) and its compiled
+# library, which tinygltf's shared library already decodes images with.
+find_library(SKINVIEW_STB_LIBRARY stb REQUIRED)
+find_path(SKINVIEW_STB_INCLUDE stb/stb_image.h REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)

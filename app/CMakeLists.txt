@@ -12,6 +12,9 @@ add_executable(skinview
   option_parsing.cpp
   shader_command.cpp
   shader_run.cpp
+  shader_source.cpp
+  compare_command.cpp
 )
 target_link_libraries(skinview PRIVATE engine CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json skinview_warnings)
-target_compile_definitions(skinview PRIVATE SKINVIEW_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(skinview PRIVATE SKINVIEW_VERSION="${PROJECT_VERSION}"
+  SKINVIEW_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders/skin")

@@ -18,7 +18,8 @@ struct GlobalOptions {
 };
 
 // Creates the instance and device for a command; prints the reason on failure.
-std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global);
+// `features`: device features the command needs beyond the defaults.
+std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features = {});
 
 // Exit code after the work: kExitValidation when validation reported messages.
 int finish(const gpu::Instance& instance, int code);
@@ -27,6 +28,8 @@ using CommandRunner = std::function<int()>;
 
 CommandRunner addDevicesCommand(CLI::App& app, const GlobalOptions& global);
 CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global);
+// GPU skinning (vs_1_1 through vs11) against the CPU reference skinner.
+CommandRunner addCompareCommand(CLI::App& app, const GlobalOptions& global);
 // shader check|glsl|spirv|run: the vs11 translator; only `run --backend gpu` touches Vulkan.
 CommandRunner addShaderCommand(CLI::App& app, const GlobalOptions& global);
 

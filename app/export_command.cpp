@@ -18,7 +18,7 @@ namespace skinview::app {
 namespace {
 
 struct ExportArgs {
-  std::string model;  // empty: the built-in arm
+  ModelArguments model;
   std::string out;
 };
 
@@ -27,13 +27,13 @@ struct ExportArgs {
 CommandRunner addExportNativeCommand(CLI::App& app) {
   auto args = std::make_shared<ExportArgs>();
   CLI::App* cmd = app.add_subcommand("export-native", "Write a model (default: the built-in arm) in the native format");
-  cmd->add_option("model", args->model,
-                  "Model file (" + model::supportedModelExtensions() + "); default: the built-in arm");
+  addModelArguments(*cmd, args->model);
   cmd->add_option("--out", args->out, "Output path, conventionally NAME.skv.json (missing folders are created)")
       ->required();
 
   return [args]() -> int {
     Result<ModelSource> source = loadModelArgument(args->model);
+    if (source) printImportNotes(*source);
     if (!source) {
       fmt::print(stderr, "skinview export-native: {}\n", source.error());
       return kExitFailure;

@@ -5,10 +5,11 @@
 
 namespace skinview::app {
 
-std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global) {
+std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features) {
   gpu::GpuContextOptions options;
   options.instance.validation = global.validation;
   options.device.request = global.device;
+  options.device.features = features;
   Result<gpu::GpuContext> context = gpu::createGpuContext(options);
   if (!context) {
     fmt::print(stderr, "skinview: {}\n", context.error());

@@ -1,5 +1,6 @@
 // skinview info [MODEL]: what a model holds (bones, mesh, influences,
 // animations), without touching Vulkan.
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "app/model_source.hpp"
+#include "app/shader_source.hpp"
 #include "engine/model/model_loader.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 
@@ -17,7 +19,8 @@ namespace skinview::app {
 namespace {
 
 struct InfoArgs {
-  std::string model;  // empty: the built-in arm
+  ModelArguments model;
+  ShaderArguments shader;
 };
 
 // The bone tree, depth first from each root, children in index order,
@@ -82,17 +85,60 @@ void printAnimations(const scene::SkinnedRuntime& runtime) {
   }
 }
 
+// The palette, draw ranges, materials and textures (imported models).
+void printDrawData(const scene::SkinnedModel& model, const scene::SkinnedRuntime& runtime) {
+  fmt::print("palette: {} matrices{}\n", runtime.paletteSize(),
+             model.palette.empty() ? " (one per bone)" : " (imported: skin joints, and mesh nodes that move rigidly)");
+  const scene::MaterialLibrary& library = model.materials;
+  fmt::print("submeshes: {}\n", std::max<size_t>(model.mesh.submeshes.size(), 1));
+  fmt::print("materials: {}\n", library.materials.size());
+  for (size_t m = 0; m < library.materials.size(); ++m) {
+    const scene::Material& material = library.materials[m];
+    const glm::vec4& f = material.baseColorFactor;
+    std::string texture = "no texture";
+    if (material.baseColorTexture) {
+      const scene::Texture& t = library.textures[*material.baseColorTexture];
+      texture = fmt::format("texture {} '{}' {}x{}", *material.baseColorTexture, t.name, t.width, t.height);
+    }
+    fmt::print("  {} {}: base colour ({:g}, {:g}, {:g}, {:g}), {}\n", m, material.name, static_cast<double>(f.r),
+               static_cast<double>(f.g), static_cast<double>(f.b), static_cast<double>(f.a), texture);
+  }
+}
+
+// How the model fits a vs_1_1 shader's constant budget.
+int printShaderFit(const ShaderArguments& args, const scene::SkinnedRuntime& runtime) {
+  Result<vsskin::SkinningShader> shader = loadShaderArgument(args, runtime);
+  if (!shader) {
+    fmt::print(stderr, "skinview info: {}\n", shader.error());
+    return kExitFailure;
+  }
+  const vsskin::ShaderInterface& i = shader->interface;
+  fmt::print("shader: {} ({} influences, {} indices, palette from c{}, {} registers per bone, {} space)\n",
+             shader->path.string(), i.influences, vsskin::indexFormatName(i.indexFormat), i.paletteFirst,
+             i.registersPerBone, i.paletteSpace == vsskin::PaletteSpace::World ? "world" : "view");
+  fmt::print("constants: {} registers, {} bones per batch\n", shader->constantCount, shader->bonesPerBatch());
+  Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(*shader, runtime);
+  if (!mesh) {
+    fmt::print(stderr, "skinview info: {}\n", mesh.error());
+    return kExitFailure;
+  }
+  fmt::print("batches: {} ({} vertices after duplication at batch seams, {} in the model)\n",
+             mesh->batched.batches.size(), mesh->batched.vertexCount(), runtime.vertexCount());
+  return kExitOk;
+}
+
 }  // namespace
 
 CommandRunner addInfoCommand(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* cmd = app.add_subcommand("info", "Describe a model: bone tree, mesh counts, influences, animations");
-  cmd->add_option("model", args->model,
-                  "Model file (" + model::supportedModelExtensions() + "); default: the built-in arm");
+  addModelArguments(*cmd, args->model);
+  addShaderArguments(*cmd, args->shader);
+  const CLI::App* command = cmd;
 
-  return [args]() -> int {
+  return [args, command]() -> int {
     Result<ModelSource> source = loadModelArgument(args->model);
-    if (!source) {
+        if (!source) {
       fmt::print(stderr, "skinview info: {}\n", source.error());
       return kExitFailure;
     }
@@ -108,7 +154,15 @@ CommandRunner addInfoCommand(CLI::App& app) {
                source->path.empty() ? " (built in)" : " (" + source->path + ")");
     printBones(model.skeleton);
     printMesh(model.mesh);
+    printDrawData(model, *runtime);
     printAnimations(*runtime);
+    if (!model.importNotes.empty()) {
+      fmt::print("import notes: {}\n", model.importNotes.size());
+      for (const std::string& note : model.importNotes) fmt::print("  {}\n", note);
+    }
+    if (command->count("--shader") || command->count("--binding") || command->count("--constants")) {
+      return printShaderFit(args->shader, *runtime);
+    }
     return kExitOk;
   };
 }

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   std::map<std::string, CommandRunner> runners;
   runners["devices"] = addDevicesCommand(app, global);
   runners["render"] = addRenderCommand(app, global);
+  runners["compare"] = addCompareCommand(app, global);
   runners["shader"] = addShaderCommand(app, global);
   runners["info"] = addInfoCommand(app);
   runners["pose"] = addPoseCommand(app);

@@ -1,19 +1,47 @@
 #include "app/model_source.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 #include <fmt/core.h>
 
 #include "engine/model/model_loader.hpp"
 #include "engine/scene/arm.hpp"
+#include "engine/scene/chain_rig.hpp"
 
 namespace skinview::app {
 
-Result<ModelSource> loadModelArgument(const std::string& path) {
-  if (path.empty()) return ModelSource{scene::makeArmModel(), "the built-in arm", ""};
-  Result<scene::SkinnedModel> model = model::loadModel(path);
+void addModelArguments(CLI::App& cmd, ModelArguments& args) {
+  cmd.add_option("model", args.path,
+                 "Model file (" + model::supportedModelExtensions() +
+                     "), or builtin:arm, builtin:chainN (a chain of N bones, 2..1024); default: the built-in arm");
+  cmd.add_flag("--keep-weights", args.keepWeights,
+               "glTF: keep skin weights that do not sum to 1 as they are (default: renormalise them)");
+}
+
+Result<ModelSource> loadModelArgument(const ModelArguments& args) {
+  const std::string& path = args.path;
+  if (path.empty() || path == "builtin:arm") return ModelSource{scene::makeArmModel(), "the built-in arm", ""};
+  if (path.rfind("builtin:", 0) == 0) {
+    const std::string name = path.substr(8);
+    uint32_t bones = 0;
+    auto [end, ec] = std::from_chars(name.data() + std::min<size_t>(5, name.size()), name.data() + name.size(), bones);
+    if (name.rfind("chain", 0) == 0 && ec == std::errc() && end == name.data() + name.size() && bones >= 2 &&
+        bones <= anim::kMaxBones) {
+      return ModelSource{scene::makeChainRig(bones), "the built-in " + std::to_string(bones) + "-bone chain", ""};
+    }
+    return makeError("'" + path + "': no such built-in model (builtin:arm, builtin:chainN with N from 2 to " +
+                     std::to_string(anim::kMaxBones) + ")");
+  }
+  model::ModelLoadOptions options;
+  options.keepWeights = args.keepWeights;
+  Result<scene::SkinnedModel> model = model::loadModel(path, options);
   if (!model) return makeError(model.error());
   return ModelSource{std::move(model).value(), path, path};
+}
+
+void printImportNotes(const ModelSource& source) {
+  for (const std::string& note : source.model.importNotes) fmt::print(stderr, "note: {}\n", note);
 }
 
 std::string listAnimations(const scene::SkinnedRuntime& runtime) {

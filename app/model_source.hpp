@@ -4,6 +4,8 @@
 // built-in arm when none is given.
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "engine/scene/skinned_model.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/util/result.hpp"
@@ -16,9 +18,22 @@ struct ModelSource {
   std::string path;   // the file, empty for the built-in arm
 };
 
-// `path` empty: the built-in arm. Otherwise the loader's message on failure
-// (it names the file).
-Result<ModelSource> loadModelArgument(const std::string& path);
+// The MODEL positional and the load options every model command takes.
+struct ModelArguments {
+  std::string path;  // empty: the built-in arm
+  bool keepWeights = false;
+};
+
+// Adds MODEL and --keep-weights to `cmd`.
+void addModelArguments(CLI::App& cmd, ModelArguments& args);
+
+// `args.path` empty: the built-in arm. Otherwise the loader's message on
+// failure (it names the file). The importer's notes stay in
+// model.importNotes; printImportNotes shows them.
+Result<ModelSource> loadModelArgument(const ModelArguments& args);
+
+// The importer's notes, one "note: ..." line each, on stderr.
+void printImportNotes(const ModelSource& source);
 
 // "available: 0 'walk', 1 'run'" (or that there are none), for messages.
 std::string listAnimations(const scene::SkinnedRuntime& runtime);

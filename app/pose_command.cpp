@@ -22,7 +22,7 @@ namespace skinview::app {
 namespace {
 
 struct PoseArgs {
-  std::string model;  // empty: the built-in arm
+  ModelArguments model;
   std::string anim;   // empty: the first animation
   std::string time;   // empty: not given
   bool bindPose = false;
@@ -34,8 +34,7 @@ struct PoseArgs {
 CommandRunner addPoseCommand(CLI::App& app) {
   auto args = std::make_shared<PoseArgs>();
   CLI::App* cmd = app.add_subcommand("pose", "Write the mesh posed at a time (CPU reference skinning) as OBJ");
-  cmd->add_option("model", args->model,
-                  "Model file (" + model::supportedModelExtensions() + "); default: the built-in arm");
+  addModelArguments(*cmd, args->model);
   CLI::Option* anim = cmd->add_option("--anim", args->anim, "Animation by name or index (default: the first)");
   CLI::Option* time = cmd->add_option("--time", args->time,
                                       "Seconds into the animation, >= 0 (past the end: the last pose, with a warning)");
@@ -60,6 +59,7 @@ CommandRunner addPoseCommand(CLI::App& app) {
     }
 
     Result<ModelSource> source = loadModelArgument(args->model);
+    if (source) printImportNotes(*source);
     if (!source) {
       fmt::print(stderr, "skinview pose: {}\n", source.error());
       return kExitFailure;

@@ -12,13 +12,16 @@
 #include "engine/image/png_io.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "app/model_source.hpp"
+#include "app/shader_source.hpp"
+#include "engine/render/camera.hpp"
+#include "engine/render/vs_skin_still.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 
 namespace skinview::app {
 namespace {
 
 struct RenderArgs {
-  std::string model;  // empty: the built-in arm
+  ModelArguments model;
   std::string anim;   // empty: the first animation
   std::string time = "1.2";
   bool bindPose = false;
@@ -27,14 +30,39 @@ struct RenderArgs {
   std::string background = "0.11,0.12,0.14";
   float azimuth = 20.0f;
   float elevation = 15.0f;
+  std::string skinning = "cpu";
+  ShaderArguments shader;
 };
+
+// The GPU path: the model skinned by a vs_1_1 shader (ours or --shader),
+// lit per vertex by it (docs/gpu-skinning.md). Prints what it used.
+Result<image::Rgba8Image> renderGpuSkinned(const gpu::Device& device, const RenderArgs& args,
+                                           const scene::SkinnedRuntime& runtime, std::optional<size_t> animation,
+                                           float seconds, const render::StillOptions& options) {
+  Result<vsskin::SkinningShader> shader = loadShaderArgument(args.shader, runtime);
+  if (!shader) return makeError(shader.error());
+  Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(*shader, runtime);
+  if (!mesh) return makeError(mesh.error());
+  Result<std::vector<glm::mat4>> palette = scene::samplePalette(runtime, animation, seconds);
+  if (!palette) return makeError(palette.error());
+  Result<render::VsSkinStillRenderer> renderer =
+      render::VsSkinStillRenderer::create(device, options.size, *shader, *mesh, *runtime.materials);
+  if (!renderer) return makeError(renderer.error());
+  const float aspect = static_cast<float>(options.size.width) / static_cast<float>(options.size.height);
+  const render::OrbitCamera camera = render::frameBounds(*options.framing, aspect, options.azimuthDegrees,
+                                                         options.elevationDegrees, options.fovYDegrees);
+  fmt::print("skinned on the GPU by {} ({} influences, {} batches of at most {} bones in {} constants)\n",
+             shader->path.string(), shader->interface.influences, renderer->batchCount(), shader->bonesPerBatch(),
+             shader->constantCount);
+  return renderer->render(*palette, render::vsSkinSceneConstants(camera, aspect), options.background);
+}
 
 }  // namespace
 
 CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Render a model (default: the built-in arm) headlessly to a PNG file");
-  cmd->add_option("model", args->model, "Model file (.skv.json); default: the built-in arm");
+  addModelArguments(*cmd, args->model);
   CLI::Option* anim = cmd->add_option("--anim", args->anim, "Animation by name or index (default: the first)");
   cmd->add_option("--time", args->time, "Seconds into the animation (past the end: the last pose)")
       ->capture_default_str();
@@ -47,8 +75,15 @@ CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--elevation", args->elevation, "Camera elevation in degrees, -89 to 89")
       ->check(CLI::Range(-89.0f, 89.0f))
       ->capture_default_str();
+  cmd->add_option("--skinning", args->skinning,
+                  "cpu: the reference skinner, lit per pixel; gpu: a translated vs_1_1 shader, lit per vertex by it "
+                  "(--shader and --binding imply gpu)")
+      ->check(CLI::IsMember({"cpu", "gpu"}))
+      ->capture_default_str();
+  addShaderArguments(*cmd, args->shader);
+  const CLI::App* command = cmd;
 
-  return [args, &global]() -> int {
+  return [args, &global, command]() -> int {
     Result<ImageSize> size = parseImageSize(args->size, gpu::kMaxOffscreenDimension);
     if (!size) {
       fmt::print(stderr, "skinview render: {}\n", size.error());
@@ -71,6 +106,7 @@ CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global) {
       return kExitUsage;
     }
     Result<ModelSource> source = loadModelArgument(args->model);
+    if (source) printImportNotes(*source);
     if (!source) {
       fmt::print(stderr, "skinview render: {}\n", source.error());
       return kExitFailure;
@@ -117,7 +153,10 @@ CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global) {
     options.elevationDegrees = args->elevation;
     options.framing = *framing;
     const auto renderStart = std::chrono::steady_clock::now();
-    Result<image::Rgba8Image> picture = render::renderStill(device, scene::toStaticMesh(*runtime, *posed), options);
+    const bool gpuSkinning = args->skinning == "gpu" || command->count("--shader") || command->count("--binding");
+    Result<image::Rgba8Image> picture =
+        gpuSkinning ? renderGpuSkinned(device, *args, *runtime, animation, *seconds, options)
+                    : render::renderStill(device, scene::toStaticMesh(*runtime, *posed), options);
     if (!picture) {
       fmt::print(stderr, "skinview render: {}\n", picture.error());
       return finish(gpuContext->instance, kExitFailure);

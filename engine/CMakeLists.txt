@@ -16,15 +16,32 @@ add_library(engine STATIC
   gpu/commands.cpp
   gpu/descriptors.cpp
   gpu/render_pass.cpp
+  gpu/texture.cpp
   anim/transform.cpp
   anim/skeleton.cpp
   anim/pose.cpp
   anim/animation.cpp
   skin/skinning.cpp
+  skin/skinning_sse2.cpp
+  skin/skinning_avx2.cpp
+  skin/skinning_avx512.cpp
   scene/mesh.cpp
   scene/skinned_runtime.cpp
   scene/arm.cpp
+  scene/chain_rig.cpp
+  vsskin/shader_interface.cpp
+  vsskin/batching.cpp
+  vsskin/constant_file.cpp
+  vsskin/vertex_stream.cpp
+  vsskin/skinning_shader.cpp
   model/native_format.cpp
+  model/model_loader.cpp
+  model/gltf/gltf_loader.cpp
+  model/gltf/gltf_accessor.cpp
+  model/gltf/gltf_skeleton.cpp
+  model/gltf/gltf_material.cpp
+  model/gltf/gltf_mesh.cpp
+  model/gltf/gltf_animation.cpp
   model/obj_writer.cpp
   util/text_file.cpp
   scene/procedural_mesh.cpp
@@ -32,6 +49,9 @@ add_library(engine STATIC
   render/mesh_renderer.cpp
   render/offscreen_render.cpp
   render/vertex_capture.cpp
+  render/vs_skin_still.cpp
+  render/vs_skin_renderer.cpp
+  render/vs_skin_capture.cpp
 )
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(engine PUBLIC
@@ -41,4 +61,4 @@ target_compile_definitions(engine PUBLIC
   SKINVIEW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(engine
   PUBLIC vs11 Vulkan::Headers glm::glm skinview_shaders
-  PRIVATE skinview_warnings PNG::PNG fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE skinview_warnings TinyGLTF::TinyGLTF ${SKINVIEW_STB_LIBRARY} PNG::PNG fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)

@@ -7,6 +7,7 @@ file(MAKE_DIRECTORY ${SKINVIEW_SHADER_OUT}/shaders)
 set(glsl_sources
   mesh.vert
   mesh.frag
+  fixed_function.frag
 )
 
 set(generated_headers)

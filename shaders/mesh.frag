@@ -1,18 +1,34 @@
 #version 450
-// The first renderer's fragment stage: hemisphere ambient, one directional
-// light (Lambert) and a Blinn-Phong highlight. The result is written to a
-// UNORM target as is, in display space, as D3D9-era fixed function did (see
-// docs/rendering.md).
+// The mesh renderer's fragment stage: hemisphere ambient, one directional
+// light (Lambert) and a Blinn-Phong highlight, over a per-draw albedo
+// (shared/material_constants.h says how it is formed). Texture, factor and
+// vertex colour are linear; the result is written to a UNORM target as is, in
+// display space, as D3D9-era fixed function did (see docs/rendering.md).
 #extension GL_GOOGLE_include_directive : require
 #include "shared/frame_uniforms.h"
+#include "shared/material_constants.h"
 
 layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms frame; };
+// The material's base colour texture (an SRGB image: sampling returns linear
+// values), or a 1x1 white one when the material has none.
+layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
+layout(std430, push_constant) uniform MaterialBlock { MaterialConstants material; };
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec2 texcoord;
+layout(location = 3) in vec4 vertexColor;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  // flags come from a push constant, so the branches are uniform per draw and
+  // the texture's implicit derivatives stay defined.
+  vec4 factor = (material.flags & MATERIAL_USE_FRAME_BASE_COLOR) != 0u ? vec4(frame.baseColor.rgb, 1.0)
+                                                                        : material.baseColorFactor;
+  vec4 texel = vec4(1.0);
+  if ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u) texel = texture(baseColorTexture, texcoord);
+  vec3 albedo = (factor * texel * vertexColor).rgb;
+
   vec3 n = normalize(worldNormal);
   vec3 toLight = -frame.lightDirection.xyz;
   vec3 toEye = normalize(frame.cameraPosition.xyz - worldPosition);
@@ -20,6 +36,6 @@ void main() {
   vec3 ambient = mix(frame.ambientGround.rgb, frame.ambientSky.rgb, 0.5 * n.y + 0.5);
   vec3 halfway = normalize(toLight + toEye);
   float specular = diffuse > 0.0 ? pow(max(dot(n, halfway), 0.0), 32.0) * frame.baseColor.a : 0.0;
-  vec3 color = frame.baseColor.rgb * (ambient + frame.lightColor.rgb * diffuse) + frame.lightColor.rgb * specular;
+  vec3 color = albedo * (ambient + frame.lightColor.rgb * diffuse) + frame.lightColor.rgb * specular;
   outColor = vec4(clamp(color, 0.0, 1.0), 1.0);
 }

@@ -49,6 +49,7 @@ using Buffer = OwnedHandle<VkDevice, VkBuffer, &vkDestroyBuffer>;
 using DeviceMemory = OwnedHandle<VkDevice, VkDeviceMemory, &vkFreeMemory>;
 using Image = OwnedHandle<VkDevice, VkImage, &vkDestroyImage>;
 using ImageView = OwnedHandle<VkDevice, VkImageView, &vkDestroyImageView>;
+using Sampler = OwnedHandle<VkDevice, VkSampler, &vkDestroySampler>;
 using RenderPass = OwnedHandle<VkDevice, VkRenderPass, &vkDestroyRenderPass>;
 using Framebuffer = OwnedHandle<VkDevice, VkFramebuffer, &vkDestroyFramebuffer>;
 using ShaderModule = OwnedHandle<VkDevice, VkShaderModule, &vkDestroyShaderModule>;

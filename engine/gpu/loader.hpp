@@ -68,6 +68,9 @@
   X(vkCmdCopyBuffer)                    \
   X(vkCmdCopyImageToBuffer)             \
   X(vkCmdCopyBufferToImage)             \
+  X(vkCmdBlitImage)                     \
+  X(vkCreateSampler)                    \
+  X(vkDestroySampler)                   \
   X(vkCreateBuffer)                     \
   X(vkDestroyBuffer)                    \
   X(vkGetBufferMemoryRequirements)      \

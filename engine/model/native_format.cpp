@@ -482,6 +482,15 @@ Result<std::string> formatNativeModel(const scene::SkinnedModel& model) {
                    kNativeFormatVersion);
     w.string(model.name, "the model name");
     w.out += ",\n";
+    if (!model.palette.empty()) {
+      Writer::error("has an imported joint palette (glTF skins and mesh nodes), which the native format does not hold");
+    }
+    if (!model.materials.empty()) Writer::error("has materials, which the native format does not hold");
+    for (size_t v = 0; v < model.mesh.vertices.size(); ++v) {
+      if (model.mesh.vertices[v].color != glm::vec4(1.0f)) {
+        Writer::error(fmt::format("vertex {} has a colour, which the native format does not hold", v));
+      }
+    }
     writeBones(w, model.skeleton);
     writeMesh(w, model.mesh);
     writeAnimations(w, model.animations);

@@ -54,7 +54,7 @@ Result<scene::SkinnedModel> loadNativeModel(const std::filesystem::path& path, c
 // same bytes) and exact: parsing it gives back a model equal to `model` in
 // every float bit (negative zero included). Fails, naming the element, when
 // the model holds what the format cannot: a bind scale other than 1, imported
-// inverse bind matrices, scale keys, cubic-spline keys, rotation and
+// inverse bind matrices, an imported palette, materials, vertex colours, scale keys, cubic-spline keys, rotation and
 // translation keys of one track at different times or with different
 // interpolation, non-finite numbers, names that are not UTF-8.
 Result<std::string> formatNativeModel(const scene::SkinnedModel& model);

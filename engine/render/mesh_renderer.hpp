@@ -3,14 +3,27 @@
 // any colour + depth render pass made by gpu::createColorDepthRenderPass. It
 // records into a command buffer it does not own, so the offscreen renderer and
 // the window share it; presentation stays outside.
+//
+// Materials (docs/rendering.md): each Submesh is one indexed draw. Descriptor
+// set 0 holds FrameUniforms (binding 0, uniform buffer, vertex + fragment);
+// set 1, one per material plus one for the default look, holds the base colour
+// texture (binding 0, combined image sampler, fragment); the per-draw
+// shared::MaterialConstants are a fragment-stage push constant. A mesh without
+// submeshes, and a submesh without a material, draw in the default look:
+// FrameUniforms.baseColor as albedo over a 1x1 white texture.
 #include <vulkan/vulkan.h>
+
+#include <string>
+#include <vector>
 
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
+#include "engine/gpu/texture.hpp"
 #include "engine/render/camera.hpp"
 #include "engine/scene/mesh.hpp"
 #include "shaders/shared/frame_uniforms.h"
+#include "shaders/shared/material_constants.h"
 
 namespace skinview::render {
 
@@ -18,30 +31,63 @@ namespace skinview::render {
 // ambient, a skin-like albedo.
 shared::FrameUniforms litFrameUniforms(const OrbitCamera& camera, float aspect);
 
+// The Vulkan sampler state for a glTF sampler: filters, mip mode (none when
+// mipmapFilter is nullopt), wrap S -> U and T -> V.
+gpu::SamplerDesc samplerDesc(const scene::TextureSampler& sampler);
+
 class MeshRenderer {
  public:
-  // Uploads `mesh` (at least one triangle) and builds the pipeline for
-  // `renderPass`. Throws gpu::VulkanError on a failed Vulkan call.
+  // Uploads `mesh` (at least one triangle) with every texture of its material
+  // library (once each, in one submission that this call waits for) and builds
+  // the pipeline for `renderPass`. Throws std::invalid_argument when a
+  // submesh's range leaves the index list, or names a material or texture
+  // that the library does not have (or there is no library), or a texture's
+  // size or byte count is wrong; gpu::VulkanError on a failed Vulkan call.
   static MeshRenderer create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh);
 
   // Writes the uniform block. The caller makes sure no submitted frame that
   // reads it is still executing (one frame in flight).
   void setUniforms(const shared::FrameUniforms& uniforms);
 
-  // Records the draw; call inside the render pass the renderer was made for.
+  // Records the draws (one per submesh); call inside the render pass the
+  // renderer was made for.
   void record(VkCommandBuffer cmd, VkExtent2D extent) const;
 
+  // Things the renderer did differently from what the mesh asked, one line
+  // each, for the caller to show (for instance a texture that wanted mipmaps
+  // on a device that cannot blit them). Empty normally.
+  const std::vector<std::string>& notes() const { return notes_; }
+
+  // The number of draws record() makes (1 for a mesh without submeshes).
+  size_t drawCount() const { return draws_.size(); }
+
  private:
+  struct Draw {
+    uint32_t firstIndex = 0;
+    uint32_t indexCount = 0;
+    VkDescriptorSet materialSet = VK_NULL_HANDLE;  // set 1; freed with pool_
+    shared::MaterialConstants constants{};
+  };
+  struct SamplerEntry {
+    gpu::SamplerDesc desc;
+    gpu::Sampler sampler;
+  };
+
   MeshRenderer() = default;
+  // Members in creation order: destroyed in reverse, the pipeline first.
   gpu::BufferResource vertices_;
   gpu::BufferResource indices_;
   gpu::BufferResource uniforms_;
-  gpu::DescriptorSetLayout setLayout_;
+  std::vector<gpu::TextureImage> textures_;  // the library's, in library order, then the white one last
+  std::vector<SamplerEntry> samplers_;       // one per distinct SamplerDesc
+  gpu::DescriptorSetLayout frameSetLayout_;
+  gpu::DescriptorSetLayout materialSetLayout_;
   gpu::DescriptorPool pool_;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with pool_
+  VkDescriptorSet frameSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
   gpu::PipelineLayout layout_;
   gpu::Pipeline pipeline_;
-  uint32_t indexCount_ = 0;
+  std::vector<Draw> draws_;
+  std::vector<std::string> notes_;
 };
 
 }  // namespace skinview::render

@@ -21,6 +21,10 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const gpu::Device& device, V
 }
 
 image::Rgba8Image OffscreenRenderer::render(const MeshRenderer& mesh, const glm::vec4& clearColor) {
+  return render([&mesh](VkCommandBuffer cmd, VkExtent2D extent) { mesh.record(cmd, extent); }, clearColor);
+}
+
+image::Rgba8Image OffscreenRenderer::render(const DrawRecorder& record, const glm::vec4& clearColor) {
   const gpu::Device& device = *device_;
   // vkBeginCommandBuffer resets the buffer (the pool allows it); the previous
   // frame's fence wait guarantees it is no longer executing.
@@ -40,7 +44,7 @@ image::Rgba8Image OffscreenRenderer::render(const MeshRenderer& mesh, const glm:
   pass.clearValueCount = 2;
   pass.pClearValues = clears;
   vkCmdBeginRenderPass(cmd_, &pass, VK_SUBPASS_CONTENTS_INLINE);
-  mesh.record(cmd_, target_.extent());
+  record(cmd_, target_.extent());
   vkCmdEndRenderPass(cmd_);
   target_.recordReadback(cmd_);
   VK_CHECK(vkEndCommandBuffer(cmd_));

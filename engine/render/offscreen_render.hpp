@@ -2,6 +2,7 @@
 // Headless frames: render into an OffscreenTarget, wait, read the pixels back.
 #include <vulkan/vulkan.h>
 
+#include <functional>
 #include <optional>
 
 #include <glm/glm.hpp>
@@ -27,6 +28,11 @@ class OffscreenRenderer {
   // Records and submits one frame drawn by `mesh`, waits for it, returns its
   // pixels. `clearColor` is RGBA in [0, 1], written as is (UNORM target).
   image::Rgba8Image render(const MeshRenderer& mesh, const glm::vec4& clearColor);
+
+  // The same with any recorder of draws for target().renderPass() (a
+  // VsSkinRenderer, say): `record` is called inside the render pass.
+  using DrawRecorder = std::function<void(VkCommandBuffer, VkExtent2D)>;
+  image::Rgba8Image render(const DrawRecorder& record, const glm::vec4& clearColor);
 
  private:
   OffscreenRenderer() = default;

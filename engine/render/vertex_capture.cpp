@@ -76,73 +76,16 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
   gpu::PipelineLayout layout = gpu::createPipelineLayout(device, setLayout);
 
   // A render pass without attachments: the vertex stage is all that runs.
-  VkSubpassDescription subpass{};
-  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-  VkSubpassDependency toHost{};
-  toHost.srcSubpass = 0;
-  toHost.dstSubpass = VK_SUBPASS_EXTERNAL;
-  toHost.srcStageMask = VK_PIPELINE_STAGE_VERTEX_SHADER_BIT;
-  toHost.dstStageMask = VK_PIPELINE_STAGE_HOST_BIT;
-  toHost.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-  VkRenderPassCreateInfo passInfo{};
-  passInfo.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
-  passInfo.subpassCount = 1;
-  passInfo.pSubpasses = &subpass;
-  passInfo.dependencyCount = 1;
-  passInfo.pDependencies = &toHost;
-  VkRenderPass rawPass = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateRenderPass(device, &passInfo, nullptr, &rawPass));
-  gpu::RenderPass renderPass(device, rawPass);
-  VkFramebufferCreateInfo fbInfo{};
-  fbInfo.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-  fbInfo.renderPass = rawPass;
-  fbInfo.width = 1;
-  fbInfo.height = 1;
-  fbInfo.layers = 1;
-  VkFramebuffer rawFramebuffer = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateFramebuffer(device, &fbInfo, nullptr, &rawFramebuffer));
-  gpu::Framebuffer framebuffer(device, rawFramebuffer);
+  gpu::RenderPass renderPass = createCaptureRenderPass(device);
+  gpu::Framebuffer framebuffer = createCaptureFramebuffer(device, renderPass);
 
-  gpu::ShaderModule vertex = gpu::createShaderModule(device, job.vertexSpirv);
-  VkPipelineShaderStageCreateInfo stage{};
-  stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-  stage.stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stage.module = vertex;
-  stage.pName = "main";
   std::vector<VkVertexInputBindingDescription> bindingDescs;
   std::vector<VkVertexInputAttributeDescription> attributeDescs;
   for (uint32_t i = 0; i < job.attributes.size(); ++i) {
     bindingDescs.push_back({i, job.attributes[i].stride, VK_VERTEX_INPUT_RATE_VERTEX});
     attributeDescs.push_back({job.attributes[i].location, i, job.attributes[i].format, 0});
   }
-  VkPipelineVertexInputStateCreateInfo vertexInput{};
-  vertexInput.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
-  vertexInput.vertexBindingDescriptionCount = static_cast<uint32_t>(bindingDescs.size());
-  vertexInput.pVertexBindingDescriptions = bindingDescs.data();
-  vertexInput.vertexAttributeDescriptionCount = static_cast<uint32_t>(attributeDescs.size());
-  vertexInput.pVertexAttributeDescriptions = attributeDescs.data();
-  VkPipelineInputAssemblyStateCreateInfo assembly{};
-  assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
-  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineRasterizationStateCreateInfo raster{};
-  raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
-  raster.rasterizerDiscardEnable = VK_TRUE;
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_NONE;
-  raster.lineWidth = 1.0f;
-  VkGraphicsPipelineCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
-  info.stageCount = 1;
-  info.pStages = &stage;
-  info.pVertexInputState = &vertexInput;
-  info.pInputAssemblyState = &assembly;
-  info.pRasterizationState = &raster;
-  info.layout = layout;
-  info.renderPass = rawPass;
-  VkPipeline rawPipeline = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &rawPipeline));
-  gpu::Pipeline pipeline(device, rawPipeline);
+  gpu::Pipeline pipeline = createCapturePipeline(device, layout, renderPass, job.vertexSpirv, bindingDescs, attributeDescs);
 
   gpu::CommandPool cmdPool = gpu::createCommandPool(device);
   const VkCommandBuffer cmd = gpu::allocateCommandBuffer(device, cmdPool);  // freed with the pool
@@ -153,7 +96,7 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
   VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
   VkRenderPassBeginInfo passBegin{};
   passBegin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-  passBegin.renderPass = rawPass;
+  passBegin.renderPass = renderPass;
   passBegin.framebuffer = framebuffer;
   passBegin.renderArea = {{0, 0}, {1, 1}};
   vkCmdBeginRenderPass(cmd, &passBegin, VK_SUBPASS_CONTENTS_INLINE);
@@ -175,6 +118,78 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
   std::vector<glm::vec4> result(size_t{job.vertexCount} * job.vec4sPerVertex);
   std::memcpy(result.data(), capture.mapped, result.size() * sizeof(glm::vec4));
   return result;
+}
+
+gpu::RenderPass createCaptureRenderPass(const gpu::Device& device) {
+  VkSubpassDescription subpass{};
+  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  VkSubpassDependency toHost{};
+  toHost.srcSubpass = 0;
+  toHost.dstSubpass = VK_SUBPASS_EXTERNAL;
+  toHost.srcStageMask = VK_PIPELINE_STAGE_VERTEX_SHADER_BIT;
+  toHost.dstStageMask = VK_PIPELINE_STAGE_HOST_BIT;
+  toHost.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+  toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  VkRenderPassCreateInfo passInfo{};
+  passInfo.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
+  passInfo.subpassCount = 1;
+  passInfo.pSubpasses = &subpass;
+  passInfo.dependencyCount = 1;
+  passInfo.pDependencies = &toHost;
+  VkRenderPass rawPass = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateRenderPass(device, &passInfo, nullptr, &rawPass));
+  return gpu::RenderPass(device, rawPass);
+}
+
+gpu::Framebuffer createCaptureFramebuffer(const gpu::Device& device, VkRenderPass renderPass) {
+  VkFramebufferCreateInfo fbInfo{};
+  fbInfo.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+  fbInfo.renderPass = renderPass;
+  fbInfo.width = 1;
+  fbInfo.height = 1;
+  fbInfo.layers = 1;
+  VkFramebuffer rawFramebuffer = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFramebuffer(device, &fbInfo, nullptr, &rawFramebuffer));
+  return gpu::Framebuffer(device, rawFramebuffer);
+}
+
+gpu::Pipeline createCapturePipeline(const gpu::Device& device, VkPipelineLayout layout, VkRenderPass renderPass,
+                                    std::span<const uint32_t> vertexSpirv,
+                                    std::span<const VkVertexInputBindingDescription> bindings,
+                                    std::span<const VkVertexInputAttributeDescription> attributes) {
+  gpu::ShaderModule vertex = gpu::createShaderModule(device, vertexSpirv);
+  VkPipelineShaderStageCreateInfo stage{};
+  stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  stage.stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stage.module = vertex;
+  stage.pName = "main";
+  VkPipelineVertexInputStateCreateInfo vertexInput{};
+  vertexInput.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
+  vertexInput.vertexBindingDescriptionCount = static_cast<uint32_t>(bindings.size());
+  vertexInput.pVertexBindingDescriptions = bindings.data();
+  vertexInput.vertexAttributeDescriptionCount = static_cast<uint32_t>(attributes.size());
+  vertexInput.pVertexAttributeDescriptions = attributes.data();
+  VkPipelineInputAssemblyStateCreateInfo assembly{};
+  assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineRasterizationStateCreateInfo raster{};
+  raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
+  raster.rasterizerDiscardEnable = VK_TRUE;
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = VK_CULL_MODE_NONE;
+  raster.lineWidth = 1.0f;
+  VkGraphicsPipelineCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
+  info.stageCount = 1;
+  info.pStages = &stage;
+  info.pVertexInputState = &vertexInput;
+  info.pInputAssemblyState = &assembly;
+  info.pRasterizationState = &raster;
+  info.layout = layout;
+  info.renderPass = renderPass;
+  VkPipeline rawPipeline = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &rawPipeline));
+  return gpu::Pipeline(device, rawPipeline);
 }
 
 }  // namespace skinview::render

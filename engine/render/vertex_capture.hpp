@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include "engine/gpu/device.hpp"
+#include "engine/gpu/handles.hpp"
 #include "engine/util/result.hpp"
 
 namespace skinview::render {
@@ -40,5 +41,19 @@ struct VertexCaptureJob {
 // name the job field at fault (an attribute too short for the vertex count, a
 // missing feature, no SPIR-V).
 Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const VertexCaptureJob& job);
+
+// The pieces captureVertices is made of, for captures that draw differently
+// (engine/render/vs_skin_capture.* draws indexed batches with their own
+// constants). A render pass with one subpass and no attachments, whose
+// dependency makes vertex-shader writes visible to host reads once it ends...
+gpu::RenderPass createCaptureRenderPass(const gpu::Device& device);
+// ... its 1x1 framebuffer ...
+gpu::Framebuffer createCaptureFramebuffer(const gpu::Device& device, VkRenderPass renderPass);
+// ... and a triangle-list pipeline of the vertex stage alone, rasterization
+// discarded, no culling. The SPIR-V need only live for the call.
+gpu::Pipeline createCapturePipeline(const gpu::Device& device, VkPipelineLayout layout, VkRenderPass renderPass,
+                                    std::span<const uint32_t> vertexSpirv,
+                                    std::span<const VkVertexInputBindingDescription> bindings,
+                                    std::span<const VkVertexInputAttributeDescription> attributes);
 
 }  // namespace skinview::render

@@ -1,6 +1,7 @@
 #include "engine/scene/skinned_runtime.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "engine/anim/pose.hpp"
@@ -10,6 +11,68 @@ namespace skinview::scene {
 skin::SkinningInput SkinnedRuntime::skinningInput() const {
   return skin::SkinningInput{kMaxInfluences, joints, weights, positions, normals};
 }
+
+namespace {
+
+bool finite(const glm::vec2& v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const glm::vec4& v) { return finite(glm::vec3(v)) && std::isfinite(v.w); }
+bool finite(const glm::mat4& m) { return finite(m[0]) && finite(m[1]) && finite(m[2]) && finite(m[3]); }
+
+Result<void> validateVertices(const SkinnedMesh& mesh) {
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const SkinnedVertex& v = mesh.vertices[i];
+    const char* bad = !finite(v.position) ? "position"
+                      : !finite(v.normal)  ? "normal"
+                      : !finite(v.texcoord) ? "texture coordinate"
+                      : !finite(v.color)   ? "colour"
+                                           : nullptr;
+    if (bad) return makeError("mesh: vertex " + std::to_string(i) + " has a non-finite " + bad);
+    if (glm::dot(v.normal, v.normal) == 0.0f) return makeError("mesh: vertex " + std::to_string(i) + " has a zero normal");
+  }
+  return {};
+}
+
+Result<void> validateSubmeshes(const SkinnedMesh& mesh, const MaterialLibrary& materials) {
+  uint64_t covered = 0;
+  for (size_t s = 0; s < mesh.submeshes.size(); ++s) {
+    const Submesh& sub = mesh.submeshes[s];
+    const std::string where = "mesh: submesh " + std::to_string(s);
+    if (sub.firstIndex != covered || sub.indexCount % 3 != 0 || sub.indexCount == 0) {
+      return makeError(where + " covers indices " + std::to_string(sub.firstIndex) + ".." +
+                       std::to_string(uint64_t{sub.firstIndex} + sub.indexCount) +
+                       "; submeshes must be non-empty whole triangles, in order, without gaps");
+    }
+    covered += sub.indexCount;
+    if (sub.material && *sub.material >= materials.materials.size()) {
+      return makeError(where + " names material " + std::to_string(*sub.material) + "; the model has " +
+                       std::to_string(materials.materials.size()));
+    }
+  }
+  if (!mesh.submeshes.empty() && covered != mesh.indices.size()) {
+    return makeError("mesh: the submeshes cover " + std::to_string(covered) + " of " +
+                     std::to_string(mesh.indices.size()) + " indices");
+  }
+  for (size_t m = 0; m < materials.materials.size(); ++m) {
+    const Material& material = materials.materials[m];
+    if (!finite(material.baseColorFactor)) return makeError("material " + std::to_string(m) + ": non-finite base colour");
+    if (material.baseColorTexture && *material.baseColorTexture >= materials.textures.size()) {
+      return makeError("material " + std::to_string(m) + " names texture " + std::to_string(*material.baseColorTexture) +
+                       "; the model has " + std::to_string(materials.textures.size()));
+    }
+  }
+  for (size_t t = 0; t < materials.textures.size(); ++t) {
+    const Texture& texture = materials.textures[t];
+    if (texture.width == 0 || texture.height == 0 ||
+        texture.rgba.size() != uint64_t{texture.width} * texture.height * 4) {
+      return makeError("texture " + std::to_string(t) + " (" + texture.name + "): " + std::to_string(texture.rgba.size()) +
+                       " bytes for " + std::to_string(texture.width) + "x" + std::to_string(texture.height) + " RGBA");
+    }
+  }
+  return {};
+}
+
+}  // namespace
 
 Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
   SkinnedRuntime r;
@@ -31,6 +94,27 @@ Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
                        "; the mesh has " + std::to_string(mesh.vertices.size()));
     }
   }
+  if (auto ok = validateVertices(mesh); !ok) return makeError(ok.error());
+  if (auto ok = validateSubmeshes(mesh, model.materials); !ok) return makeError(ok.error());
+  if (model.palette.empty()) {
+    for (uint32_t b = 0; b < r.skeleton.boneCount(); ++b) r.paletteBones.push_back(b);
+    r.paletteInverseBind = r.skeleton.inverseBind;
+  } else {
+    if (model.palette.size() > kMaxPaletteSize) {
+      return makeError("palette: " + std::to_string(model.palette.size()) + " entries; at most " +
+                       std::to_string(kMaxPaletteSize) + " are supported");
+    }
+    for (size_t j = 0; j < model.palette.size(); ++j) {
+      const PaletteJoint& joint = model.palette[j];
+      if (joint.bone >= r.skeleton.boneCount()) {
+        return makeError("palette: entry " + std::to_string(j) + " names bone " + std::to_string(joint.bone) +
+                         "; the skeleton has " + std::to_string(r.skeleton.boneCount()));
+      }
+      if (!finite(joint.inverseBind)) return makeError("palette: entry " + std::to_string(j) + " has a non-finite inverse bind");
+      r.paletteBones.push_back(joint.bone);
+      r.paletteInverseBind.push_back(joint.inverseBind);
+    }
+  }
   const size_t n = mesh.vertices.size();
   r.positions.reserve(n);
   r.normals.reserve(n);
@@ -41,18 +125,21 @@ Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
     r.positions.push_back(v.position);
     r.normals.push_back(v.normal);
     r.texcoords.push_back(v.texcoord);
+    r.colors.push_back(v.color);
     r.joints.insert(r.joints.end(), v.joints.begin(), v.joints.end());
     r.weights.insert(r.weights.end(), v.weights.begin(), v.weights.end());
   }
-  if (auto ok = skin::validateInfluences(r.skinningInput(), r.skeleton.boneCount()); !ok) {
+  if (auto ok = skin::validateInfluences(r.skinningInput(), r.paletteSize()); !ok) {
     return makeError("mesh: " + ok.error());
   }
   r.indices = mesh.indices;
+  r.submeshes = mesh.submeshes;
+  r.materials = std::make_shared<const MaterialLibrary>(model.materials);
   return r;
 }
 
-Result<std::vector<glm::mat4>> samplePalette(const SkinnedRuntime& runtime, std::optional<size_t> animation,
-                                             float time) {
+Result<std::vector<glm::mat4>> sampleModelPose(const SkinnedRuntime& runtime, std::optional<size_t> animation,
+                                               float time) {
   const anim::Skeleton& s = runtime.skeleton;
   std::vector<anim::Transform> local = s.bindPose;
   if (animation) {
@@ -65,9 +152,17 @@ Result<std::vector<glm::mat4>> samplePalette(const SkinnedRuntime& runtime, std:
       return makeError(ok.error());
     }
   }
-  std::vector<glm::mat4> model(s.boneCount()), palette(s.boneCount());
+  std::vector<glm::mat4> model(s.boneCount());
   if (auto ok = anim::localToModel(s.parents, local, model); !ok) return makeError(ok.error());
-  if (auto ok = anim::buildPalette(model, s.inverseBind, palette); !ok) return makeError(ok.error());
+  return model;
+}
+
+Result<std::vector<glm::mat4>> samplePalette(const SkinnedRuntime& runtime, std::optional<size_t> animation,
+                                             float time) {
+  Result<std::vector<glm::mat4>> model = sampleModelPose(runtime, animation, time);
+  if (!model) return makeError(model.error());
+  std::vector<glm::mat4> palette(runtime.paletteSize());
+  for (size_t j = 0; j < palette.size(); ++j) palette[j] = (*model)[runtime.paletteBones[j]] * runtime.paletteInverseBind[j];
   return palette;
 }
 
@@ -91,8 +186,12 @@ Mesh toStaticMesh(const SkinnedRuntime& runtime, const PosedMesh& posed) {
   for (size_t v = 0; v < posed.positions.size(); ++v) {
     mesh.vertices[v].position = posed.positions[v];
     mesh.vertices[v].normal = v < posed.normals.size() ? posed.normals[v] : glm::vec3(0.0f, 1.0f, 0.0f);
+    if (v < runtime.texcoords.size()) mesh.vertices[v].texcoord = runtime.texcoords[v];
+    if (v < runtime.colors.size()) mesh.vertices[v].color = runtime.colors[v];
   }
   mesh.indices = runtime.indices;
+  mesh.submeshes = runtime.submeshes;
+  mesh.materials = runtime.materials;
   return mesh;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The runtime form of a SkinnedModel: validated skeleton and animations, and
 // the vertex data split into the spans the skinning jobs take.
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -21,17 +22,27 @@ struct SkinnedRuntime {
   std::vector<glm::vec3> positions;  // bind pose
   std::vector<glm::vec3> normals;
   std::vector<glm::vec2> texcoords;
-  std::vector<uint16_t> joints;      // kMaxInfluences per vertex
+  std::vector<glm::vec4> colors;
+  std::vector<uint16_t> joints;      // kMaxInfluences per vertex, indices into the palette
   std::vector<float> weights;        // kMaxInfluences per vertex
   std::vector<uint32_t> indices;
+  std::vector<Submesh> submeshes;    // empty: one range, default look
+  std::shared_ptr<const MaterialLibrary> materials;  // never null
+  // The palette: entry j is model(paletteBones[j]) * paletteInverseBind[j].
+  // A native model has one entry per bone with the skeleton's inverse binds.
+  std::vector<uint32_t> paletteBones;
+  std::vector<glm::mat4> paletteInverseBind;
 
   skin::SkinningInput skinningInput() const;
   size_t vertexCount() const { return positions.size(); }
+  uint32_t paletteSize() const { return static_cast<uint32_t>(paletteBones.size()); }
 };
 
-// Validates everything (skeleton, animations, influences, indices < vertex
-// count, a triangle list) and builds the runtime form. The message names the
-// model element at fault.
+// Validates everything (skeleton, animations, palette entries naming bones,
+// finite inverse binds, influences naming palette entries, finite vertex
+// attributes, indices < vertex count, a triangle list, submeshes covering the
+// indices and naming materials and textures that exist) and builds the
+// runtime form. The message names the model element at fault.
 Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model);
 
 struct PosedMesh {
@@ -44,12 +55,17 @@ struct PosedMesh {
 // when `animation` is empty.
 Result<PosedMesh> poseReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time);
 
-// The palette (model-space pose * inverse bind) at `time` of `animation`, or
-// of the bind pose.
+// The palette (model-space pose * inverse bind, one matrix per palette entry)
+// at `time` of `animation`, or of the bind pose.
 Result<std::vector<glm::mat4>> samplePalette(const SkinnedRuntime& runtime, std::optional<size_t> animation,
                                              float time);
 
-// A posed mesh as a static mesh for the renderer (indices from `runtime`).
+// The model-space bone matrices at `time` of `animation`, or of the bind pose.
+Result<std::vector<glm::mat4>> sampleModelPose(const SkinnedRuntime& runtime, std::optional<size_t> animation,
+                                               float time);
+
+// A posed mesh as a static mesh for the renderer (indices, texcoords, colours,
+// submeshes and materials from `runtime`).
 Mesh toStaticMesh(const SkinnedRuntime& runtime, const PosedMesh& posed);
 
 // Bounds of the mesh over a whole animation (sampled `samples` times, ends

@@ -1,16 +1,11 @@
 #include "engine/skin/skinning.hpp"
 
 #include <cmath>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-#if defined(__x86_64__) && defined(__GNUC__)
-#include <immintrin.h>
-#define SKINVIEW_HAVE_AVX2_PATH 1
-#endif
+#include <cstring>
 #include <string>
 #include <vector>
+
+#include "engine/skin/skinning_kernels.hpp"
 
 namespace skinview::skin {
 namespace {
@@ -60,10 +55,10 @@ Result<void> validateInfluences(const SkinningInput& in, uint32_t boneCount) {
     const std::string where = "vertex " + std::to_string(vertex) + ", influence " + std::to_string(slot);
     if (!std::isfinite(in.weights[i])) return makeError(where + ": the weight is not a finite number");
     if (in.weights[i] < 0.0f) return makeError(where + ": the weight " + std::to_string(in.weights[i]) + " is negative");
-    // Even a zero weight must name a bone: the fast path reads the matrix.
+    // Even a zero weight must name a matrix: the fast path reads it.
     if (in.joints[i] >= boneCount) {
-      return makeError(where + ": bone index " + std::to_string(in.joints[i]) + " is out of range (the skeleton has " +
-                       std::to_string(boneCount) + " bones)");
+      return makeError(where + ": joint index " + std::to_string(in.joints[i]) + " is out of range (the palette has " +
+                       std::to_string(boneCount) + " matrices)");
     }
   }
   return {};
@@ -107,155 +102,163 @@ Result<void> skinReference(const SkinningInput& in, std::span<const glm::mat4> p
   return {};
 }
 
-namespace {
+namespace detail {
 
-#if defined(__SSE2__)
-// Four influences: blend the four matrices column by column in SSE registers
-// (the columns of a glm::mat4 are 16 contiguous bytes), then transform once.
-void skinFour(const SkinningInput& in, const float* S, size_t bones, bool inverseTranspose, const SkinningOutput& out) {
-  const bool normals = !in.normals.empty();
-  for (size_t v = 0; v < in.positions.size(); ++v) {
-    const uint16_t* j = &in.joints[v * 4];
-    const float* w = &in.weights[v * 4];
-    __m128 c[4];
-    for (int col = 0; col < 4; ++col) c[col] = _mm_setzero_ps();
-    for (int i = 0; i < 4; ++i) {
-      const float* s = S + 16 * (j[i] < bones ? j[i] : 0);  // validated at load; never read outside
-      const __m128 wi = _mm_set1_ps(w[i]);
-      for (int col = 0; col < 4; ++col) c[col] = _mm_add_ps(c[col], _mm_mul_ps(wi, _mm_loadu_ps(s + 4 * col)));
-    }
-    const glm::vec3 p = in.positions[v];
-    const __m128 r = _mm_add_ps(_mm_add_ps(_mm_mul_ps(c[0], _mm_set1_ps(p.x)), _mm_mul_ps(c[1], _mm_set1_ps(p.y))),
-                                _mm_add_ps(_mm_mul_ps(c[2], _mm_set1_ps(p.z)), c[3]));
-    alignas(16) float result[4];
-    _mm_store_ps(result, r);
-    out.positions[v] = glm::vec3(result[0], result[1], result[2]);
-    if (normals) {
-      const glm::vec3 n = in.normals[v];
-      if (!inverseTranspose) {  // the blended 3x3 applied in the registers, as for positions
-        const __m128 t = _mm_add_ps(_mm_add_ps(_mm_mul_ps(c[0], _mm_set1_ps(n.x)), _mm_mul_ps(c[1], _mm_set1_ps(n.y))),
-                                    _mm_mul_ps(c[2], _mm_set1_ps(n.z)));
-        _mm_store_ps(result, t);
-        const glm::vec3 tn(result[0], result[1], result[2]);
-        const float len = glm::length(tn);
-        out.normals[v] = len > 0.0f ? tn / len : tn;
-      } else {
-        alignas(16) float m0[4], m1[4], m2[4];
-        _mm_store_ps(m0, c[0]);
-        _mm_store_ps(m1, c[1]);
-        _mm_store_ps(m2, c[2]);
-        const glm::mat3 blended(m0[0], m0[1], m0[2], m1[0], m1[1], m1[2], m2[0], m2[1], m2[2]);
-        out.normals[v] = transformNormal(blended, n, true);
-      }
-    }
-  }
-}
-#endif
-
-#if defined(SKINVIEW_HAVE_AVX2_PATH)
-// Four influences with AVX2 + FMA, chosen at run time when the CPU has them:
-// columns 0-1 and 2-3 of each matrix are 8 contiguous floats, so the blend is
-// 8 fused multiply-adds per vertex.
-__attribute__((target("avx2,fma"))) void skinFourAvx2(const SkinningInput& in, const float* S,
-                                                       bool inverseTranspose, const SkinningOutput& out) {
-  const bool normals = !in.normals.empty();
-  const size_t count = in.positions.size();
-  for (size_t v = 0; v < count; ++v) {
-    const uint16_t* j = &in.joints[v * 4];
-    const float* w = &in.weights[v * 4];
-    const float* s0 = S + 16 * j[0];  // joints validated at load (validateInfluences)
-    const float* s1 = S + 16 * j[1];
-    const float* s2 = S + 16 * j[2];
-    const float* s3 = S + 16 * j[3];
-    __m256 w0 = _mm256_set1_ps(w[0]), w1 = _mm256_set1_ps(w[1]), w2 = _mm256_set1_ps(w[2]), w3 = _mm256_set1_ps(w[3]);
-    __m256 c01 = _mm256_mul_ps(w0, _mm256_loadu_ps(s0));
-    __m256 c23 = _mm256_mul_ps(w0, _mm256_loadu_ps(s0 + 8));
-    c01 = _mm256_fmadd_ps(w1, _mm256_loadu_ps(s1), c01);
-    c23 = _mm256_fmadd_ps(w1, _mm256_loadu_ps(s1 + 8), c23);
-    c01 = _mm256_fmadd_ps(w2, _mm256_loadu_ps(s2), c01);
-    c23 = _mm256_fmadd_ps(w2, _mm256_loadu_ps(s2 + 8), c23);
-    c01 = _mm256_fmadd_ps(w3, _mm256_loadu_ps(s3), c01);
-    c23 = _mm256_fmadd_ps(w3, _mm256_loadu_ps(s3 + 8), c23);
-    const __m128 c0 = _mm256_castps256_ps128(c01), c1 = _mm256_extractf128_ps(c01, 1);
-    const __m128 c2 = _mm256_castps256_ps128(c23), c3 = _mm256_extractf128_ps(c23, 1);
-    const glm::vec3 p = in.positions[v];
-    const __m128 r = _mm_fmadd_ps(c0, _mm_set1_ps(p.x), _mm_fmadd_ps(c1, _mm_set1_ps(p.y), _mm_fmadd_ps(c2, _mm_set1_ps(p.z), c3)));
-    alignas(16) float result[4];
-    _mm_store_ps(result, r);
-    out.positions[v] = glm::vec3(result[0], result[1], result[2]);
-    if (normals) {
-      const glm::vec3 n = in.normals[v];
-      if (!inverseTranspose) {
-        const __m128 t = _mm_fmadd_ps(c0, _mm_set1_ps(n.x), _mm_fmadd_ps(c1, _mm_set1_ps(n.y), _mm_mul_ps(c2, _mm_set1_ps(n.z))));
-        _mm_store_ps(result, t);
-        const glm::vec3 tn(result[0], result[1], result[2]);
-        const float len = std::sqrt(tn.x * tn.x + tn.y * tn.y + tn.z * tn.z);
-        out.normals[v] = len > 0.0f ? tn / len : tn;
-      } else {
-        alignas(16) float m0[4], m1[4], m2[4];
-        _mm_store_ps(m0, c0);
-        _mm_store_ps(m1, c1);
-        _mm_store_ps(m2, c2);
-        const glm::mat3 blended(m0[0], m0[1], m0[2], m1[0], m1[1], m1[2], m2[0], m2[1], m2[2]);
-        out.normals[v] = transformNormal(blended, n, true);
-      }
-    }
-  }
-}
-
-bool cpuHasAvx2Fma() {
-  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return has;
-}
-#endif
-
-// Any influence count, scalar.
-void skinAny(const SkinningInput& in, const float* S, size_t bones, bool inverseTranspose, const SkinningOutput& out) {
-  const bool normals = !in.normals.empty();
-  const uint32_t n = in.influences;
-  for (size_t v = 0; v < in.positions.size(); ++v) {
+// Any influence count, scalar: the fallback without SSE2, and the yardstick
+// the SIMD kernels are tested against besides the reference.
+void skinScalar(const Job& job) {
+  const uint32_t n = job.influences;
+  const float* S = job.palette;
+  for (size_t v = 0; v < job.count; ++v) {
     float m[12] = {};  // top three rows, column by column
     for (uint32_t i = 0; i < n; ++i) {
       const size_t k = v * n + i;
-      const float w = in.weights[k];
-      const float* s = S + 16 * (in.joints[k] < bones ? in.joints[k] : 0);  // validated at load
+      const float w = job.weights[k];
+      const float* s = S + 16 * (job.joints[k] < job.bones ? job.joints[k] : 0);  // validated at load
       for (int c = 0; c < 4; ++c) {
         m[3 * c + 0] += w * s[4 * c + 0];
         m[3 * c + 1] += w * s[4 * c + 1];
         m[3 * c + 2] += w * s[4 * c + 2];
       }
     }
-    const glm::vec3 p = in.positions[v];
-    out.positions[v] = glm::vec3(m[0] * p.x + m[3] * p.y + m[6] * p.z + m[9], m[1] * p.x + m[4] * p.y + m[7] * p.z + m[10],
-                                 m[2] * p.x + m[5] * p.y + m[8] * p.z + m[11]);
-    if (normals) {
+    const float* pIn = job.positions + 3 * v;
+    const float p[3] = {pIn[0], pIn[1], pIn[2]};  // read before writing: the output may be the input
+    float* o = job.outPositions + 3 * v;
+    o[0] = m[0] * p[0] + m[3] * p[1] + m[6] * p[2] + m[9];
+    o[1] = m[1] * p[0] + m[4] * p[1] + m[7] * p[2] + m[10];
+    o[2] = m[2] * p[0] + m[5] * p[1] + m[8] * p[2] + m[11];
+    if (job.normals != nullptr) {
       const glm::mat3 blended(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]);
-      out.normals[v] = transformNormal(blended, in.normals[v], inverseTranspose);
+      const float* nIn = job.normals + 3 * v;
+      const glm::vec3 t = transformNormal(blended, glm::vec3(nIn[0], nIn[1], nIn[2]), job.inverseTranspose);
+      float* nOut = job.outNormals + 3 * v;
+      nOut[0] = t.x;
+      nOut[1] = t.y;
+      nOut[2] = t.z;
     }
   }
 }
 
+const char* kernelName(Kernel kernel) {
+  switch (kernel) {
+    case Kernel::Scalar: return "scalar";
+    case Kernel::Sse2: return "sse2";
+    case Kernel::Avx2: return "avx2";
+    case Kernel::Avx512: return "avx512";
+  }
+  return "?";
+}
+
+bool kernelSupported(Kernel kernel) {
+  switch (kernel) {
+    case Kernel::Scalar: return true;
+#if defined(SKINVIEW_SKIN_X86)
+    case Kernel::Sse2: return true;
+    case Kernel::Avx2: {
+      static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+      return has;
+    }
+    case Kernel::Avx512: {
+      static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                              __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+      return has;
+    }
+#else
+    case Kernel::Sse2:
+    case Kernel::Avx2:
+    case Kernel::Avx512: return false;
+#endif
+  }
+  return false;
+}
+
+Kernel bestKernel() {
+  static const Kernel best = [] {
+    for (Kernel k : {Kernel::Avx512, Kernel::Avx2, Kernel::Sse2}) {
+      if (kernelSupported(k)) return k;
+    }
+    return Kernel::Scalar;
+  }();
+  return best;
+}
+
+namespace {
+
+// The palette as the SIMD kernels like it: each matrix in one cache line. A
+// std::vector<glm::mat4> is only 16-byte aligned, and then a quarter to all of
+// the matrix loads straddle two lines, which cost 15-25% of the throughput of
+// the AVX2 kernel and 30-40% of the AVX-512 one (1 M vertices, 100 bones).
+// Copied when misaligned and the mesh is large enough for the copy to pay, or
+// when not `required`-aligned.
+struct alignas(64) CacheLineMatrix {
+  float m[16];
+};
+
+const float* alignedPalette(std::span<const glm::mat4> palette, size_t vertices, uintptr_t required,
+                            std::vector<CacheLineMatrix>& copy) {
+  const float* S = &palette[0][0][0];
+  const uintptr_t address = reinterpret_cast<uintptr_t>(S);
+  const bool pays = vertices >= 4 * palette.size();
+  if (address % alignof(CacheLineMatrix) == 0 || (!pays && address % required == 0)) return S;
+  copy.resize(palette.size());
+  std::memcpy(copy.data(), S, palette.size() * sizeof(CacheLineMatrix));
+  return copy[0].m;
+}
+
 }  // namespace
+
+Result<void> skinFastWith(Kernel kernel, const SkinningInput& in, std::span<const glm::mat4> palette,
+                          bool paletteHasScale, const SkinningOutput& out) {
+  if (auto ok = validateSizes(in, palette.size(), out); !ok) return ok;
+  if (!kernelSupported(kernel)) {
+    return makeError(std::string("skinning: this CPU cannot run the ") + kernelName(kernel) + " kernel");
+  }
+  if (in.positions.empty()) return {};
+  static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && sizeof(glm::mat4) == 16 * sizeof(float));
+  static_assert(sizeof(CacheLineMatrix) == sizeof(glm::mat4));
+  const bool normals = !in.normals.empty();
+  Job job;
+  job.count = in.positions.size();
+  job.influences = in.influences;
+  job.joints = in.joints.data();
+  job.weights = in.weights.data();
+  job.positions = &in.positions[0].x;
+  job.normals = normals ? &in.normals[0].x : nullptr;
+  job.bones = palette.size();
+  job.inverseTranspose = paletteHasScale;
+  job.outPositions = &out.positions[0].x;
+  job.outNormals = normals ? &out.normals[0].x : nullptr;
+  std::vector<CacheLineMatrix> copy;
+  switch (kernel) {
+    case Kernel::Scalar:
+      job.palette = &palette[0][0][0];
+      skinScalar(job);
+      break;
+#if defined(SKINVIEW_SKIN_X86)
+    case Kernel::Sse2:
+      job.palette = alignedPalette(palette, job.count, 16, copy);
+      skinSse2(job);
+      break;
+    case Kernel::Avx2:
+      job.palette = alignedPalette(palette, job.count, 1, copy);
+      skinAvx2(job);
+      break;
+    case Kernel::Avx512:
+      job.palette = alignedPalette(palette, job.count, 1, copy);
+      skinAvx512(job);
+      break;
+#else
+    default: break;
+#endif
+  }
+  return {};
+}
+
+}  // namespace detail
 
 Result<void> skinFast(const SkinningInput& in, std::span<const glm::mat4> palette, bool paletteHasScale,
                       const SkinningOutput& out) {
-  if (auto ok = validateSizes(in, palette.size(), out); !ok) return ok;
-  if (in.positions.empty()) return {};
-  const float* S = &palette[0][0][0];  // 16 floats per matrix, column-major
-#if defined(SKINVIEW_HAVE_AVX2_PATH)
-  if (in.influences == 4 && cpuHasAvx2Fma()) {
-    skinFourAvx2(in, S, paletteHasScale, out);
-    return {};
-  }
-#endif
-#if defined(__SSE2__)
-  if (in.influences == 4) {
-    skinFour(in, S, palette.size(), paletteHasScale, out);
-    return {};
-  }
-#endif
-  skinAny(in, S, palette.size(), paletteHasScale, out);
-  return {};
+  return detail::skinFastWith(detail::bestKernel(), in, palette, paletteHasScale, out);
 }
 
 }  // namespace skinview::skin

@@ -5,7 +5,11 @@
 // - skinReference: double precision, any influence count, written like the
 //   equation; the yardstick for everything else, the GPU included.
 // - skinFast: single precision, blends the matrices per vertex and transforms
-//   once; a specialised loop for 4 influences.
+//   once. Positions within 1e-5 of the model size of skinReference, normals
+//   within 1e-5 (under scale, where the blended 3x3 is nearly singular, to
+//   about 1e-7 times its condition number: float can do no better through an
+//   inverse). SIMD kernels (AVX-512, AVX2+FMA, SSE2; skinning_kernels.hpp)
+//   chosen at run time for the CPU, unrolled for 1 to 4 influences; scalar elsewhere.
 // Weights are used as given (normalising them is a loader policy).
 //
 // Normals: transformed by the blended matrix's upper 3x3 and renormalised when
@@ -35,9 +39,9 @@ struct SkinningOutput {
   std::span<glm::vec3> normals;  // must be sized like the input normals
 };
 
-// Checks the data once (at load): every joint < boneCount; every weight finite
+// Checks the data once (at load): every joint < paletteSize; every weight finite
 // and >= 0; sizes consistent. The message names the vertex and the slot.
-Result<void> validateInfluences(const SkinningInput& input, uint32_t boneCount);
+Result<void> validateInfluences(const SkinningInput& input, uint32_t paletteSize);
 
 // Checks that the spans fit together (cheap; every run checks it).
 Result<void> validateSizes(const SkinningInput& input, size_t paletteSize, const SkinningOutput& output);
@@ -50,6 +54,9 @@ bool paletteHasScale(std::span<const glm::mat4> palette);
 Result<void> skinReference(const SkinningInput& input, std::span<const glm::mat4> palette, bool paletteHasScale,
                            const SkinningOutput& output);
 
+// Joints must be < palette.size(), as validateInfluences checks at load:
+// skinFast reads the matrices without checking them again. The outputs may be
+// the inputs (skinning in place).
 Result<void> skinFast(const SkinningInput& input, std::span<const glm::mat4> palette, bool paletteHasScale,
                       const SkinningOutput& output);
 

@@ -170,7 +170,7 @@ TEST(ModelCli, HelpListsTheModelCommandsAndOptions) {
   // The unknown-command message lists the registered commands.
   ProcessResult unknown = runSkinview({"posse"});
   EXPECT_EQ(unknown.exitCode, 2);
-  EXPECT_CONTAINS(unknown.err, "unknown command 'posse' (commands: devices, export-native, info, pose, render, shader;");
+  EXPECT_CONTAINS(unknown.err, "unknown command 'posse' (commands: compare, devices, export-native, info, pose, render, shader;");
 }
 
 TEST(ModelCliBadFiles, BrokenModelFileAndUnwritableOutput) {
@@ -258,7 +258,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadModelInvocation{"UnknownModelType",
                            {"pose", "arm.fbx", "--time", "1", "--out", "never-written.obj"},
                            1,
-                           "arm.fbx: unknown model file type (supported: .skv.json)"},
+                           "arm.fbx: unknown model file type (supported: .skv.json, .gltf, .glb)"},
         BadModelInvocation{"InfoMissingModel", {"info", "nope.skv.json"}, 1, "nope.skv.json: file not found"},
         BadModelInvocation{"InfoTwoModels", {"info", "a.skv.json", "b.skv.json"}, 2, "b.skv.json"}),
     [](const ::testing::TestParamInfo<BadModelInvocation>& p) { return p.param.name; });

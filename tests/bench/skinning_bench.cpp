@@ -12,6 +12,7 @@
 #include "engine/scene/arm.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/skin/skinning.hpp"
+#include "engine/skin/skinning_kernels.hpp"
 
 using namespace skinview;
 
@@ -50,13 +51,18 @@ Workload& workload() {
   return w;
 }
 
+// `inverseTranspose` passes paletteHasScale = true (the palette has none; the
+// normals then take the inverse-transpose path all the same).
 template <auto Skin>
-void skinBench(benchmark::State& state, bool withNormals) {
+void skinBench(benchmark::State& state, bool withNormals, bool inverseTranspose = false) {
   Workload& w = workload();
   skin::SkinningInput in{4, w.joints, w.weights, w.positions, withNormals ? std::span<const glm::vec3>(w.normals) : std::span<const glm::vec3>()};
   skin::SkinningOutput out{w.outPositions, withNormals ? std::span<glm::vec3>(w.outNormals) : std::span<glm::vec3>()};
   for (auto _ : state) {
-    if (!Skin(in, w.palette, false, out)) state.SkipWithError("skinning failed");
+    if (!Skin(in, w.palette, inverseTranspose, out)) {
+      state.SkipWithError("skinning failed");
+      break;
+    }
     benchmark::DoNotOptimize(w.outPositions.data());
   }
   state.counters["vertices/s"] =
@@ -65,10 +71,46 @@ void skinBench(benchmark::State& state, bool withNormals) {
 
 void BM_SkinFast_Positions(benchmark::State& s) { skinBench<skin::skinFast>(s, false); }
 void BM_SkinFast_PositionsNormals(benchmark::State& s) { skinBench<skin::skinFast>(s, true); }
+void BM_SkinFast_PositionsNormalsScaled(benchmark::State& s) { skinBench<skin::skinFast>(s, true, true); }
 void BM_SkinReference_Positions(benchmark::State& s) { skinBench<skin::skinReference>(s, false); }
 BENCHMARK(BM_SkinFast_Positions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SkinFast_PositionsNormals)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinFast_PositionsNormalsScaled)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SkinReference_Positions)->Unit(benchmark::kMillisecond);
+
+// Each kernel behind skinFast, forced (skipped where the CPU lacks it).
+template <skin::detail::Kernel K>
+Result<void> skinWithKernel(const skin::SkinningInput& in, std::span<const glm::mat4> palette, bool scale,
+                            const skin::SkinningOutput& out) {
+  return skin::detail::skinFastWith(K, in, palette, scale, out);
+}
+
+template <skin::detail::Kernel K>
+void kernelBench(benchmark::State& state, bool withNormals) {
+  if (!skin::detail::kernelSupported(K)) {
+    state.SkipWithError("this CPU cannot run the kernel");
+    return;
+  }
+  skinBench<skinWithKernel<K>>(state, withNormals);
+}
+
+using skin::detail::Kernel;
+void BM_SkinKernel_Positions_Scalar(benchmark::State& s) { kernelBench<Kernel::Scalar>(s, false); }
+void BM_SkinKernel_Positions_Sse2(benchmark::State& s) { kernelBench<Kernel::Sse2>(s, false); }
+void BM_SkinKernel_Positions_Avx2(benchmark::State& s) { kernelBench<Kernel::Avx2>(s, false); }
+void BM_SkinKernel_Positions_Avx512(benchmark::State& s) { kernelBench<Kernel::Avx512>(s, false); }
+void BM_SkinKernel_PositionsNormals_Scalar(benchmark::State& s) { kernelBench<Kernel::Scalar>(s, true); }
+void BM_SkinKernel_PositionsNormals_Sse2(benchmark::State& s) { kernelBench<Kernel::Sse2>(s, true); }
+void BM_SkinKernel_PositionsNormals_Avx2(benchmark::State& s) { kernelBench<Kernel::Avx2>(s, true); }
+void BM_SkinKernel_PositionsNormals_Avx512(benchmark::State& s) { kernelBench<Kernel::Avx512>(s, true); }
+BENCHMARK(BM_SkinKernel_Positions_Scalar)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinKernel_Positions_Sse2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinKernel_Positions_Avx2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinKernel_Positions_Avx512)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinKernel_PositionsNormals_Scalar)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinKernel_PositionsNormals_Sse2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinKernel_PositionsNormals_Avx2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinKernel_PositionsNormals_Avx512)->Unit(benchmark::kMillisecond);
 
 // Sampling a 100-bone animation with 3 channels of 200 linear keys per bone,
 // playing forward at 60 frames per second (the cursor's case).

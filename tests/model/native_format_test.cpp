@@ -157,8 +157,11 @@ TEST(NativeFormatSave, RefusesWhatTheFormatCannotHold) {
        "cubic-spline"},
       {"times", [](scene::SkinnedModel& m) { m.animations[0].tracks[0].translation.times[1] = 1.5f; },
        "different times"},
-      {"nan", [](scene::SkinnedModel& m) { m.mesh.vertices[3].texcoord.x = std::nanf(""); }, "vertex 3 texcoord"},
+      {"nan", [](scene::SkinnedModel& m) { m.mesh.vertices[3].texcoord.x = std::nanf(""); }, "vertex 3 has a non-finite texture coordinate"},
       {"utf8", [](scene::SkinnedModel& m) { m.name = "bad \xff name"; }, "not valid UTF-8"},
+      {"palette", [](scene::SkinnedModel& m) { m.palette.assign(3, {}); }, "imported joint palette"},
+      {"materials", [](scene::SkinnedModel& m) { m.materials.materials.push_back({}); }, "has materials"},
+      {"colour", [](scene::SkinnedModel& m) { m.mesh.vertices[2].color = glm::vec4(0.5f); }, "vertex 2 has a colour"},
   };
   for (const Case& c : cases) {
     scene::SkinnedModel model = makeSmallModel();

@@ -1,0 +1,35 @@
+#include "app/shader_source.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <optional>
+
+namespace skinview::app {
+
+void addShaderArguments(CLI::App& cmd, ShaderArguments& args) {
+  cmd.add_option("--shader", args.shader,
+                 "vs_1_1 skinning shader (.vsh) to skin with; default: ours for the model's influence count");
+  cmd.add_option("--binding", args.binding,
+                 "Interface file for --shader (docs/gpu-skinning.md); default: the shader's own annotations");
+  cmd.add_option("--constants", args.constants, "Size of the vs_1_1 constant file: 96 (DX8 era) up to 256")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+}
+
+std::string ourShaderFolder() {
+  if (const char* env = std::getenv("SKINVIEW_SHADER_DIR"); env && *env) return env;
+  return SKINVIEW_SHADER_DIR;
+}
+
+Result<vsskin::SkinningShader> loadShaderArgument(const ShaderArguments& args, const scene::SkinnedRuntime& runtime) {
+  std::string path = args.shader;
+  if (path.empty()) {
+    const uint32_t influences = std::max(1u, vsskin::maxInfluences(runtime));
+    path = ourShaderFolder() + "/skin" + std::to_string(influences) + "_dx9.vsh";
+  }
+  std::optional<std::filesystem::path> sidecar;
+  if (!args.binding.empty()) sidecar = args.binding;
+  return vsskin::loadSkinningShader(path, sidecar, args.constants);
+}
+
+}  // namespace skinview::app

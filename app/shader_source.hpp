@@ -1,0 +1,31 @@
+#pragma once
+// The --shader, --binding and --constants options of the commands that drive
+// a vs_1_1 skinning shader (info, render, compare), and the choice of one of
+// our own shaders (shaders/skin) when none is named.
+#include <cstdint>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "engine/scene/skinned_runtime.hpp"
+#include "engine/util/result.hpp"
+#include "engine/vsskin/skinning_shader.hpp"
+
+namespace skinview::app {
+
+struct ShaderArguments {
+  std::string shader;   // empty: ours for the model's influence count
+  std::string binding;  // sidecar interface file; empty: the shader's annotations
+  uint32_t constants = vsskin::kDefaultConstantCount;
+};
+
+void addShaderArguments(CLI::App& cmd, ShaderArguments& args);
+
+// The folder of our vs_1_1 shaders: $SKINVIEW_SHADER_DIR, else the source
+// tree's shaders/skin (the build records it).
+std::string ourShaderFolder();
+
+// Loads the named shader, or our DX9 shader for `runtime`'s influence count.
+Result<vsskin::SkinningShader> loadShaderArgument(const ShaderArguments& args, const scene::SkinnedRuntime& runtime);
+
+}  // namespace skinview::app

@@ -1,0 +1,241 @@
+#include "engine/gpu/texture.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <stdexcept>
+
+#include "engine/gpu/check.hpp"
+#include "engine/gpu/commands.hpp"
+#include "engine/gpu/loader.hpp"
+#include "engine/gpu/memory.hpp"
+
+namespace skinview::gpu {
+namespace {
+
+std::string describe(const TextureSource& source) { return "texture '" + std::string(source.name) + "'"; }
+
+void validate(const TextureSource& source, const VkPhysicalDeviceLimits& limits) {
+  const VkExtent2D e = source.extent;
+  if (e.width < 1 || e.height < 1 || e.width > limits.maxImageDimension2D || e.height > limits.maxImageDimension2D) {
+    throw std::invalid_argument(describe(source) + ": size " + std::to_string(e.width) + "x" +
+                                std::to_string(e.height) + " is outside 1x1.." +
+                                std::to_string(limits.maxImageDimension2D) + "x" +
+                                std::to_string(limits.maxImageDimension2D));
+  }
+  const size_t expected = size_t{e.width} * e.height * 4;
+  if (source.rgba.size() != expected) {
+    throw std::invalid_argument(describe(source) + ": " + std::to_string(source.rgba.size()) + " bytes of RGBA for " +
+                                std::to_string(e.width) + "x" + std::to_string(e.height) + " texels (expected " +
+                                std::to_string(expected) + ")");
+  }
+}
+
+// A 2D, optimally tiled kTextureFormat image with `levels` mip levels in its
+// own device-local memory, and a view of all levels.
+TextureImage createTextureImage(const Device& device, VkExtent2D extent, uint32_t levels) {
+  TextureImage t;
+  t.extent = extent;
+  t.mipLevels = levels;
+  VkImageCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = kTextureFormat;
+  info.extent = {extent.width, extent.height, 1};
+  info.mipLevels = levels;
+  info.arrayLayers = 1;
+  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  // TRANSFER_SRC only when levels are blitted from their predecessors.
+  info.usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  if (levels > 1) info.usage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkImage image = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
+  t.image = Image(device, image);
+
+  VkMemoryRequirements requirements{};
+  vkGetImageMemoryRequirements(device, image, &requirements);
+  const std::optional<uint32_t> type = findMemoryType(device.memoryProperties(), requirements.memoryTypeBits,
+                                                      VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  if (!type) {
+    throw VulkanError(VK_ERROR_OUT_OF_DEVICE_MEMORY, "no device-local Vulkan memory type fits a texture (type bits " +
+                                                         std::to_string(requirements.memoryTypeBits) + ")");
+  }
+  VkMemoryAllocateInfo alloc{};
+  alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
+  alloc.allocationSize = requirements.size;
+  alloc.memoryTypeIndex = *type;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
+  t.memory = DeviceMemory(device, memory);
+  VK_CHECK(vkBindImageMemory(device, image, memory, 0));
+
+  VkImageViewCreateInfo viewInfo{};
+  viewInfo.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
+  viewInfo.image = image;
+  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  viewInfo.format = kTextureFormat;
+  viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
+  VkImageView view = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateImageView(device, &viewInfo, nullptr, &view));
+  t.view = ImageView(device, view);
+  return t;
+}
+
+// A layout transition of mip levels [firstLevel, firstLevel + levelCount).
+void transition(VkCommandBuffer cmd, VkImage image, uint32_t firstLevel, uint32_t levelCount, VkImageLayout from,
+                VkImageLayout to, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess, VkPipelineStageFlags dstStage,
+                VkAccessFlags dstAccess) {
+  VkImageMemoryBarrier barrier{};
+  barrier.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
+  barrier.srcAccessMask = srcAccess;
+  barrier.dstAccessMask = dstAccess;
+  barrier.oldLayout = from;
+  barrier.newLayout = to;
+  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.image = image;
+  barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, firstLevel, levelCount, 0, 1};
+  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
+}
+
+int32_t levelSide(uint32_t side, uint32_t level) { return static_cast<int32_t>(std::max(side >> level, 1u)); }
+
+// Records the copy of `offset` in `staging` into level 0 of `t`, the blits of
+// the further levels, and the transitions that leave every level in
+// SHADER_READ_ONLY_OPTIMAL for the fragment stage.
+void recordUpload(VkCommandBuffer cmd, VkBuffer staging, VkDeviceSize offset, const TextureImage& t) {
+  const VkPipelineStageFlags transfer = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  const VkPipelineStageFlags fragment = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
+  transition(cmd, t.image, 0, t.mipLevels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+             VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, transfer, VK_ACCESS_TRANSFER_WRITE_BIT);
+
+  VkBufferImageCopy copy{};
+  copy.bufferOffset = offset;
+  copy.bufferRowLength = 0;  // tightly packed rows
+  copy.bufferImageHeight = 0;
+  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  copy.imageExtent = {t.extent.width, t.extent.height, 1};
+  vkCmdCopyBufferToImage(cmd, staging, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+
+  // Level i is blitted from level i - 1, which turns source first and is
+  // released to the shader right after.
+  for (uint32_t level = 1; level < t.mipLevels; ++level) {
+    transition(cmd, t.image, level - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+               transfer, VK_ACCESS_TRANSFER_WRITE_BIT, transfer, VK_ACCESS_TRANSFER_READ_BIT);
+    VkImageBlit blit{};
+    blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
+    blit.srcOffsets[1] = {levelSide(t.extent.width, level - 1), levelSide(t.extent.height, level - 1), 1};
+    blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    blit.dstOffsets[1] = {levelSide(t.extent.width, level), levelSide(t.extent.height, level), 1};
+    vkCmdBlitImage(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.image,
+                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
+    // The blit only read level - 1: an execution dependency orders the
+    // transition after it, no memory to make available.
+    transition(cmd, t.image, level - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, transfer, 0, fragment, VK_ACCESS_SHADER_READ_BIT);
+  }
+  transition(cmd, t.image, t.mipLevels - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, transfer, VK_ACCESS_TRANSFER_WRITE_BIT, fragment,
+             VK_ACCESS_SHADER_READ_BIT);
+}
+
+}  // namespace
+
+uint32_t fullMipLevelCount(VkExtent2D extent) {
+  const uint32_t side = std::max({extent.width, extent.height, 1u});
+  return static_cast<uint32_t>(std::bit_width(side));
+}
+
+std::optional<std::string> mipChainUnsupportedReason(VkFormatFeatureFlags features) {
+  std::string missing;
+  auto need = [&](VkFormatFeatureFlags bit, const char* name) {
+    if ((features & bit) != 0) return;
+    missing += missing.empty() ? "" : ", ";
+    missing += name;
+  };
+  need(VK_FORMAT_FEATURE_BLIT_SRC_BIT, "BLIT_SRC");
+  need(VK_FORMAT_FEATURE_BLIT_DST_BIT, "BLIT_DST");
+  need(VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT, "SAMPLED_IMAGE_FILTER_LINEAR");
+  if (missing.empty()) return std::nullopt;
+  return "no mipmaps: the device cannot blit VK_FORMAT_R8G8B8A8_SRGB with linear filtering (optimal tiling lacks " +
+         missing + ")";
+}
+
+std::vector<TextureImage> uploadTextures(const Device& device, std::span<const TextureSource> sources) {
+  std::vector<TextureImage> result;
+  if (sources.empty()) return result;
+  for (const TextureSource& source : sources) validate(source, device.limits());
+
+  VkFormatProperties properties{};
+  vkGetPhysicalDeviceFormatProperties(device.physical(), kTextureFormat, &properties);
+  const std::optional<std::string> noMips = mipChainUnsupportedReason(properties.optimalTilingFeatures);
+
+  // One staging buffer for all sources; every size is a multiple of 4 bytes,
+  // so each offset satisfies vkCmdCopyBufferToImage's alignment (texel size 4).
+  VkDeviceSize stagingBytes = 0;
+  for (const TextureSource& source : sources) stagingBytes += source.rgba.size();
+  BufferResource staging = createBuffer(device, stagingBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
+
+  CommandPool pool = createCommandPool(device, VK_COMMAND_POOL_CREATE_TRANSIENT_BIT);
+  VkCommandBuffer cmd = allocateCommandBuffer(device, pool);
+  VkCommandBufferBeginInfo begin{};
+  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+
+  result.reserve(sources.size());
+  VkDeviceSize offset = 0;
+  for (const TextureSource& source : sources) {
+    // Host-coherent staging memory: no flush needed before the submission.
+    std::memcpy(static_cast<uint8_t*>(staging.mapped) + offset, source.rgba.data(), source.rgba.size());
+    const bool mips = source.mipmapped && !noMips;
+    TextureImage t = createTextureImage(device, source.extent, mips ? fullMipLevelCount(source.extent) : 1u);
+    if (source.mipmapped && noMips) t.mipFallbackReason = describe(source) + ": " + *noMips;
+    recordUpload(cmd, staging.buffer, offset, t);
+    offset += source.rgba.size();
+    result.push_back(std::move(t));
+  }
+  VK_CHECK(vkEndCommandBuffer(cmd));
+  Fence fence = createFence(device);
+  submitAndWait(device, cmd, fence);
+  return result;  // the staging buffer and the pool go once the work has finished
+}
+
+Sampler createSampler(const Device& device, const SamplerDesc& desc) {
+  VkSamplerCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
+  info.magFilter = desc.magFilter;
+  info.minFilter = desc.minFilter;
+  info.mipmapMode = desc.mipmapMode.value_or(VK_SAMPLER_MIPMAP_MODE_NEAREST);
+  info.addressModeU = desc.addressU;
+  info.addressModeV = desc.addressV;
+  info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;  // 2D images: unused
+  info.mipLodBias = 0.0f;
+  info.anisotropyEnable = VK_FALSE;
+  info.compareEnable = VK_FALSE;
+  info.minLod = 0.0f;
+  info.maxLod = desc.mipmapMode ? VK_LOD_CLAMP_NONE : 0.25f;
+  info.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
+  info.unnormalizedCoordinates = VK_FALSE;
+  VkSampler sampler = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
+  return Sampler(device, sampler);
+}
+
+void writeTextureDescriptor(const Device& device, VkDescriptorSet set, uint32_t binding, const TextureImage& texture,
+                            VkSampler sampler) {
+  VkDescriptorImageInfo imageInfo{sampler, texture.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet write{};
+  write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+  write.dstSet = set;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  write.pImageInfo = &imageInfo;
+  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
+
+}  // namespace skinview::gpu

@@ -1,0 +1,143 @@
+// Materials, textures and images: the base colour part of glTF's
+// metallic-roughness model. An image that could not be loaded is a note, not a
+// failure: the material keeps its factor (the glTF samples' own advice for
+// viewers).
+#include <string>
+
+#include "engine/model/gltf/gltf_context.hpp"
+
+namespace skinview::model::gltf {
+namespace {
+
+scene::TextureFilter filterOf(int f) {
+  return f == TINYGLTF_TEXTURE_FILTER_NEAREST || f == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST ||
+                 f == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR
+             ? scene::TextureFilter::Nearest
+             : scene::TextureFilter::Linear;
+}
+
+scene::TextureWrap wrapOf(int w, const std::string& where) {
+  switch (w) {
+    case TINYGLTF_TEXTURE_WRAP_REPEAT: return scene::TextureWrap::Repeat;
+    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return scene::TextureWrap::ClampToEdge;
+    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return scene::TextureWrap::MirroredRepeat;
+    default: fail(where + ": wrap mode " + std::to_string(w) + " is not a glTF wrap mode");
+  }
+}
+
+scene::TextureSampler samplerOf(const tinygltf::Model& g, int index, const std::string& where) {
+  scene::TextureSampler s;  // glTF's defaults when there is no sampler
+  if (index < 0) return s;
+  if (static_cast<size_t>(index) >= g.samplers.size()) {
+    fail(where + ": sampler " + std::to_string(index) + " does not exist (the file has " +
+         std::to_string(g.samplers.size()) + ")");
+  }
+  const tinygltf::Sampler& gs = g.samplers[static_cast<size_t>(index)];
+  const std::string sw = element("samplers", static_cast<size_t>(index));
+  if (gs.magFilter >= 0) s.magFilter = filterOf(gs.magFilter);
+  if (gs.minFilter >= 0) {
+    s.minFilter = filterOf(gs.minFilter);
+    switch (gs.minFilter) {
+      case TINYGLTF_TEXTURE_FILTER_NEAREST:
+      case TINYGLTF_TEXTURE_FILTER_LINEAR: s.mipmapFilter.reset(); break;
+      case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+      case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: s.mipmapFilter = scene::TextureFilter::Nearest; break;
+      default: s.mipmapFilter = scene::TextureFilter::Linear; break;
+    }
+  }
+  s.wrapS = wrapOf(gs.wrapS, sw + ".wrapS");
+  s.wrapT = wrapOf(gs.wrapT, sw + ".wrapT");
+  return s;
+}
+
+// The image as 8-bit RGBA, or nullopt (with a note) when it was not loaded.
+std::optional<scene::Texture> imageOf(ImportContext& ctx, int index, const std::string& where) {
+  const tinygltf::Model& g = ctx.gltf;
+  if (index < 0 || static_cast<size_t>(index) >= g.images.size()) {
+    fail(where + ": image " + std::to_string(index) + " does not exist (the file has " + std::to_string(g.images.size()) + ")");
+  }
+  const tinygltf::Image& image = g.images[static_cast<size_t>(index)];
+  scene::Texture t;
+  t.name = !image.uri.empty() && image.uri.rfind("data:", 0) != 0 ? image.uri
+           : !image.name.empty()                                  ? image.name
+                                                                  : element("images", static_cast<size_t>(index));
+  const uint64_t texels = uint64_t(image.width > 0 ? image.width : 0) * uint64_t(image.height > 0 ? image.height : 0);
+  if (image.image.empty() || texels == 0) {
+    ctx.note("images[" + std::to_string(index) + "] ('" + t.name + "') could not be loaded; its materials use their base colour factor alone");
+    return std::nullopt;
+  }
+  if (texels > ctx.limits.maxTextureTexels) fail(where + ": image '" + t.name + "' is " + std::to_string(image.width) + "x" +
+                                                   std::to_string(image.height) + ", over the texel limit");
+  const int channels = image.component;
+  const int bytesPer = image.bits == 16 ? 2 : 1;
+  if (channels < 1 || channels > 4 || (image.bits != 8 && image.bits != 16) ||
+      image.image.size() != texels * static_cast<uint64_t>(channels * bytesPer)) {
+    fail(where + ": image '" + t.name + "' has an unexpected layout (" + std::to_string(channels) + " channels of " +
+         std::to_string(image.bits) + " bits)");
+  }
+  t.width = static_cast<uint32_t>(image.width);
+  t.height = static_cast<uint32_t>(image.height);
+  t.rgba.resize(texels * 4);
+  for (uint64_t p = 0; p < texels; ++p) {
+    uint8_t c[4] = {0, 0, 0, 255};
+    for (int k = 0; k < channels; ++k) {
+      // 16-bit samples keep their high byte (PNG stores them big-endian;
+      // stb_image returns native 16-bit values).
+      const size_t at = (p * static_cast<uint64_t>(channels) + static_cast<uint64_t>(k)) * static_cast<uint64_t>(bytesPer);
+      c[k] = bytesPer == 2 ? static_cast<uint8_t>((image.image[at] | (image.image[at + 1] << 8)) >> 8) : image.image[at];
+    }
+    if (channels == 1 || channels == 2) {  // grey (+ alpha)
+      c[3] = channels == 2 ? c[1] : 255;
+      c[1] = c[2] = c[0];
+    }
+    for (int k = 0; k < 4; ++k) t.rgba[p * 4 + static_cast<uint64_t>(k)] = c[k];
+  }
+  return t;
+}
+
+}  // namespace
+
+void importMaterials(ImportContext& ctx) {
+  const tinygltf::Model& g = ctx.gltf;
+  // glTF texture index -> our texture index (-1: not loaded), filled lazily so
+  // unused textures cost nothing.
+  std::vector<std::optional<int>> textureOf(g.textures.size());
+  for (size_t m = 0; m < g.materials.size(); ++m) {
+    const tinygltf::Material& gm = g.materials[m];
+    const std::string where = element("materials", m);
+    scene::Material material;
+    material.name = gm.name.empty() ? where : gm.name;
+    const auto& f = gm.pbrMetallicRoughness.baseColorFactor;
+    if (f.size() != 4) fail(where + ".pbrMetallicRoughness.baseColorFactor: has " + std::to_string(f.size()) + " numbers; expected 4");
+    material.baseColorFactor = {static_cast<float>(f[0]), static_cast<float>(f[1]), static_cast<float>(f[2]),
+                                static_cast<float>(f[3])};
+    const tinygltf::TextureInfo& info = gm.pbrMetallicRoughness.baseColorTexture;
+    if (info.index >= 0) {
+      const std::string tw = where + ".pbrMetallicRoughness.baseColorTexture";
+      if (static_cast<size_t>(info.index) >= g.textures.size()) {
+        fail(tw + ": texture " + std::to_string(info.index) + " does not exist (the file has " +
+             std::to_string(g.textures.size()) + ")");
+      }
+      if (info.texCoord != 0) {
+        ctx.note(where + " uses TEXCOORD_" + std::to_string(info.texCoord) + " for its base colour; TEXCOORD_0 is used instead");
+      }
+      std::optional<int>& ours = textureOf[static_cast<size_t>(info.index)];
+      if (!ours) {
+        const tinygltf::Texture& gt = g.textures[static_cast<size_t>(info.index)];
+        const std::string gtw = element("textures", static_cast<size_t>(info.index));
+        ours = -1;
+        if (gt.source < 0) {
+          ctx.note(gtw + " has no image; its materials use their base colour factor alone");
+        } else if (std::optional<scene::Texture> t = imageOf(ctx, gt.source, gtw)) {
+          t->sampler = samplerOf(g, gt.sampler, gtw);
+          ours = static_cast<int>(ctx.out.materials.textures.size());
+          ctx.out.materials.textures.push_back(std::move(*t));
+        }
+      }
+      if (*ours >= 0) material.baseColorTexture = static_cast<uint32_t>(*ours);
+    }
+    ctx.out.materials.materials.push_back(std::move(material));
+  }
+}
+
+}  // namespace skinview::model::gltf

@@ -1,0 +1,107 @@
+#include "engine/render/vs_skin_capture.hpp"
+
+#include <cstring>
+
+#include "engine/gpu/check.hpp"
+#include "engine/gpu/commands.hpp"
+#include "engine/gpu/descriptors.hpp"
+#include "engine/gpu/handles.hpp"
+#include "engine/gpu/loader.hpp"
+#include "engine/gpu/memory.hpp"
+#include "engine/render/vertex_capture.hpp"
+#include "engine/render/vs_skin_renderer.hpp"
+#include "vs11/spirv_backend.hpp"
+
+namespace skinview::render {
+namespace {
+
+constexpr uint32_t kConstantBinding = 0;
+constexpr uint32_t kCaptureBinding = 1;
+
+}  // namespace
+
+Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& device, const vsskin::SkinningShader& shader,
+                                                         const vsskin::PreparedMesh& mesh,
+                                                         std::span<const glm::mat4> palette,
+                                                         const vsskin::SceneConstants& scene) {
+  const std::string where = shader.path.filename().string() + ": ";
+  // Enabled, not merely supported: a store from the vertex stage of a device
+  // created without it is a validation error.
+  if (!device.enabledFeatures().vertexPipelineStoresAndAtomics) {
+    return makeError(where + "vertex capture needs a device created with vertexPipelineStoresAndAtomics");
+  }
+  // The renderer's translation plus the capture buffer at (0, 1).
+  vs11::GlslOptions glsl;
+  glsl.inputs = shader.bindings;
+  glsl.constantSet = 0;
+  glsl.constantBinding = kConstantBinding;
+  glsl.captureSet = 0;
+  glsl.captureBinding = kCaptureBinding;
+  const vs11::SpirvResult spirv = vs11::emitSpirv(shader.program, glsl);
+  if (!spirv.ok()) return makeError(where + spirv.error);
+
+  Result<SkinBatchBuffers> created = SkinBatchBuffers::create(device, shader, mesh);
+  if (!created) return makeError(created.error());
+  SkinBatchBuffers& buffers = *created;
+  buffers.writeConstants(palette, scene);
+
+  // Rows of vertices no batch names (none, for a mesh from prepareMesh) stay 0.
+  const VkDeviceSize captureBytes = VkDeviceSize{buffers.vertexCount()} * sizeof(CaptureRecord);
+  static_assert(sizeof(CaptureRecord) == vs11::kCaptureVec4sPerVertex * 16, "the capture layout is tightly packed");
+  gpu::BufferResource capture =
+      gpu::createBuffer(device, captureBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::HostVisible);
+  std::memset(capture.mapped, 0, captureBytes);
+
+  const VkDescriptorSetLayoutBinding bindings[2] = {
+      {kConstantBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+      {kCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
+  gpu::DescriptorSetLayout setLayout = gpu::createDescriptorSetLayout(device, bindings);
+  const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
+                                         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
+  gpu::DescriptorPool pool = gpu::createDescriptorPool(device, sizes, 1);
+  const VkDescriptorSet set = gpu::allocateDescriptorSet(device, pool, setLayout);  // freed with the pool
+  gpu::writeBufferDescriptor(device, set, kConstantBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                             buffers.constantBuffer(), buffers.constantRange());
+  gpu::writeBufferDescriptor(device, set, kCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, capture.buffer,
+                             captureBytes);
+  gpu::PipelineLayout layout = gpu::createPipelineLayout(device, setLayout);
+
+  gpu::RenderPass renderPass = createCaptureRenderPass(device);
+  gpu::Framebuffer framebuffer = createCaptureFramebuffer(device, renderPass);
+  gpu::Pipeline pipeline = createCapturePipeline(device, layout, renderPass, spirv.words,
+                                                 buffers.vertexInput().bindings, buffers.vertexInput().attributes);
+
+  gpu::CommandPool cmdPool = gpu::createCommandPool(device);
+  const VkCommandBuffer cmd = gpu::allocateCommandBuffer(device, cmdPool);  // freed with the pool
+  VkCommandBufferBeginInfo begin{};
+  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+  VkRenderPassBeginInfo passBegin{};
+  passBegin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+  passBegin.renderPass = renderPass;
+  passBegin.framebuffer = framebuffer;
+  passBegin.renderArea = {{0, 0}, {1, 1}};
+  vkCmdBeginRenderPass(cmd, &passBegin, VK_SUBPASS_CONTENTS_INLINE);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+  buffers.bindGeometry(cmd);
+  // One draw per batch, as VsSkinRenderer::record: gl_VertexIndex is the index
+  // value, and batches own disjoint vertices, so the draws write disjoint rows.
+  const std::vector<vsskin::SkinBatch>& batches = buffers.batches();
+  for (size_t i = 0; i < batches.size(); ++i) {
+    if (batches[i].indexCount == 0) continue;
+    const uint32_t offset = buffers.constantOffset(i);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 1, &offset);
+    vkCmdDrawIndexed(cmd, batches[i].indexCount, 1, batches[i].firstIndex, 0, 0);
+  }
+  vkCmdEndRenderPass(cmd);  // its dependency makes the stores visible to the host
+  VK_CHECK(vkEndCommandBuffer(cmd));
+  gpu::Fence fence = gpu::createFence(device);
+  gpu::submitAndWait(device, cmd, fence);
+
+  std::vector<CaptureRecord> records(buffers.vertexCount());
+  std::memcpy(records.data(), capture.mapped, captureBytes);
+  return records;
+}
+
+}  // namespace skinview::render

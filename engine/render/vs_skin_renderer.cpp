@@ -1,0 +1,370 @@
+#include "engine/render/vs_skin_renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstring>
+#include <stdexcept>
+
+#include "engine/gpu/check.hpp"
+#include "engine/gpu/descriptors.hpp"
+#include "engine/gpu/loader.hpp"
+#include "engine/gpu/pipeline.hpp"
+#include "engine/render/mesh_renderer.hpp"
+#include "shaders/fixed_function.frag.spv.h"
+#include "vs11/spirv_backend.hpp"
+
+namespace skinview::render {
+namespace {
+
+constexpr uint32_t kStreamBinding = 0;
+constexpr uint32_t kDefaultInputBinding = 1;
+constexpr std::array<float, 4> kDefaultInput{0.0f, 0.0f, 0.0f, 1.0f};
+
+// The look of a batch without a material: one opaque white texel, so that
+// sampling it (were the shader to) multiplies by exactly 1.
+constexpr std::array<uint8_t, 4> kWhiteTexel{255, 255, 255, 255};
+constexpr gpu::SamplerDesc kWhiteSampler{VK_FILTER_NEAREST, VK_FILTER_NEAREST, std::nullopt,
+                                         VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE};
+
+const char* attributeFormatName(vsskin::AttributeFormat f) {
+  switch (f) {
+    case vsskin::AttributeFormat::Float1: return "FLOAT1";
+    case vsskin::AttributeFormat::Float2: return "FLOAT2";
+    case vsskin::AttributeFormat::Float3: return "FLOAT3";
+    case vsskin::AttributeFormat::Float4: return "FLOAT4";
+    case vsskin::AttributeFormat::Bgra8Unorm: return "D3DCOLOR";
+    case vsskin::AttributeFormat::Rgba8UScaled: return "UBYTE4";
+  }
+  return "unknown";
+}
+
+const char* vkFormatName(VkFormat f) {
+  switch (f) {
+    case VK_FORMAT_R32_SFLOAT: return "VK_FORMAT_R32_SFLOAT";
+    case VK_FORMAT_R32G32_SFLOAT: return "VK_FORMAT_R32G32_SFLOAT";
+    case VK_FORMAT_R32G32B32_SFLOAT: return "VK_FORMAT_R32G32B32_SFLOAT";
+    case VK_FORMAT_R32G32B32A32_SFLOAT: return "VK_FORMAT_R32G32B32A32_SFLOAT";
+    case VK_FORMAT_B8G8R8A8_UNORM: return "VK_FORMAT_B8G8R8A8_UNORM";
+    case VK_FORMAT_R8G8B8A8_USCALED: return "VK_FORMAT_R8G8B8A8_USCALED";
+    default: return "VkFormat(?)";
+  }
+}
+
+VkDeviceSize roundUp(VkDeviceSize value, VkDeviceSize alignment) {
+  return alignment <= 1 ? value : (value + alignment - 1) / alignment * alignment;
+}
+
+// A batch without a material: `albedo` multiplies like a material's factor,
+// untextured (the caller's default look, e.g. the arm's skin colour).
+shared::MaterialConstants defaultLook(const glm::vec4& albedo) {
+  shared::MaterialConstants c{};
+  c.baseColorFactor = albedo;
+  c.flags = 0u;
+  return c;
+}
+
+shared::MaterialConstants materialLook(const scene::Material& material) {
+  shared::MaterialConstants c{};
+  c.baseColorFactor = material.baseColorFactor;
+  c.flags = material.baseColorTexture ? shared::MATERIAL_BASE_COLOR_TEXTURE : 0u;
+  return c;
+}
+
+}  // namespace
+
+Result<VkFormat> vertexFormat(vsskin::AttributeFormat format) {
+  switch (format) {
+    case vsskin::AttributeFormat::Float1: return VK_FORMAT_R32_SFLOAT;
+    case vsskin::AttributeFormat::Float2: return VK_FORMAT_R32G32_SFLOAT;
+    case vsskin::AttributeFormat::Float3: return VK_FORMAT_R32G32B32_SFLOAT;
+    case vsskin::AttributeFormat::Float4: return VK_FORMAT_R32G32B32A32_SFLOAT;
+    case vsskin::AttributeFormat::Bgra8Unorm: return VK_FORMAT_B8G8R8A8_UNORM;
+    case vsskin::AttributeFormat::Rgba8UScaled: return VK_FORMAT_R8G8B8A8_USCALED;
+  }
+  return makeError("vertex stream attribute format " + std::to_string(static_cast<int>(format)) + " is not one vsskin defines");
+}
+
+BufferFeatureQuery deviceBufferFeatures(const gpu::Device& device) {
+  const VkPhysicalDevice physical = device.physical();
+  return [physical](VkFormat format) {
+    VkFormatProperties properties{};
+    vkGetPhysicalDeviceFormatProperties(physical, format, &properties);
+    return properties.bufferFeatures;
+  };
+}
+
+Result<SkinVertexInput> skinVertexInput(const vsskin::SkinningShader& shader, const vsskin::VertexStream& stream,
+                                        const BufferFeatureQuery& features) {
+  const std::string where = shader.path.filename().string() + ": ";
+  SkinVertexInput input;
+  input.bindings.push_back({kStreamBinding, stream.stride, VK_VERTEX_INPUT_RATE_VERTEX});
+  std::array<bool, vs11::kInputRegisters> provided{};
+  for (const vsskin::StreamAttribute& a : stream.attributes) {
+    const std::string what = std::string("the vertex stream's ") + a.what + " (v" + std::to_string(a.reg) + ")";
+    if (a.reg >= vs11::kInputRegisters) return makeError(where + what + " is not a vs_1_1 input register");
+    const vs11::InputBinding& b = shader.bindings[a.reg];
+    if (!b.used) return makeError(where + what + " is an input the shader does not read");
+    if (b.location != a.location) {
+      return makeError(where + what + " is at location " + std::to_string(a.location) + ", the shader reads v" +
+                       std::to_string(a.reg) + " at " + (b.location ? std::to_string(*b.location) : "none"));
+    }
+    Result<VkFormat> format = vertexFormat(a.format);
+    if (!format) return makeError(where + what + ": " + format.error());
+    if ((features(*format) & VK_FORMAT_FEATURE_VERTEX_BUFFER_BIT) == 0) {
+      return makeError(where + what + " is " + attributeFormatName(a.format) + " (" + vkFormatName(*format) +
+                       "), which this device cannot read from a vertex buffer");
+    }
+    input.attributes.push_back({a.location, kStreamBinding, *format, a.offset});
+    provided[a.reg] = true;
+  }
+  for (uint32_t reg = 0; reg < vs11::kInputRegisters; ++reg) {
+    const vs11::InputBinding& b = shader.bindings[reg];
+    if (!b.used || !b.location || provided[reg]) continue;
+    input.attributes.push_back({*b.location, kDefaultInputBinding, VK_FORMAT_R32G32B32A32_SFLOAT, 0});
+    input.usesDefaultInput = true;
+  }
+  if (input.usesDefaultInput) input.bindings.push_back({kDefaultInputBinding, 0, VK_VERTEX_INPUT_RATE_VERTEX});
+  return input;
+}
+
+Result<SkinBatchBuffers> SkinBatchBuffers::create(const gpu::Device& device, const vsskin::SkinningShader& shader,
+                                                  const vsskin::PreparedMesh& mesh) {
+  const std::string where = shader.path.filename().string() + ": ";
+  const vsskin::BatchedMesh& batched = mesh.batched;
+  const vsskin::VertexStream& stream = mesh.stream;
+  if (stream.vertexCount != batched.vertexCount() || stream.bytes.size() != size_t{stream.vertexCount} * stream.stride) {
+    return makeError(where + "the vertex stream holds " + std::to_string(stream.bytes.size()) + " bytes for " +
+                     std::to_string(stream.vertexCount) + " vertices of " + std::to_string(stream.stride) +
+                     " bytes; the batched mesh has " + std::to_string(batched.vertexCount()) + " vertices");
+  }
+  SkinBatchBuffers b;
+  Result<SkinVertexInput> input = skinVertexInput(shader, stream, deviceBufferFeatures(device));
+  if (!input) return makeError(input.error());
+  b.input_ = std::move(input).value();
+
+  // The batch table, checked: index ranges inside the list, indices naming
+  // vertices, bones fitting the constant file (fillBatchConstants writes them
+  // without checking).
+  uint32_t drawnIndices = 0;
+  for (size_t i = 0; i < batched.batches.size(); ++i) {
+    const vsskin::SkinBatch& batch = batched.batches[i];
+    const std::string which = where + "batch " + std::to_string(i);
+    if (uint64_t{batch.firstIndex} + batch.indexCount > batched.indices.size()) {
+      return makeError(which + " draws indices " + std::to_string(batch.firstIndex) + ".." +
+                       std::to_string(uint64_t{batch.firstIndex} + batch.indexCount) + " of " +
+                       std::to_string(batched.indices.size()));
+    }
+    const uint64_t lastRegister = uint64_t{shader.interface.paletteFirst} +
+                                  uint64_t{batch.paletteEntries.size()} * shader.interface.registersPerBone;
+    if (batch.paletteEntries.size() > shader.bonesPerBatch() || lastRegister > shader.constantCount) {
+      return makeError(which + " has " + std::to_string(batch.paletteEntries.size()) + " bones; the shader's " +
+                       std::to_string(shader.constantCount) + "-register constant file holds " +
+                       std::to_string(shader.bonesPerBatch()) + " (was the mesh prepared for another shader?)");
+    }
+    for (uint32_t entry : batch.paletteEntries) b.paletteEntriesNeeded_ = std::max(b.paletteEntriesNeeded_, entry + 1);
+    drawnIndices += batch.indexCount;
+  }
+  if (drawnIndices < 3) return makeError(where + "the prepared mesh has no triangle to draw");
+  for (size_t i = 0; i < batched.indices.size(); ++i) {
+    if (batched.indices[i] >= stream.vertexCount) {
+      return makeError(where + "index " + std::to_string(i) + " names vertex " + std::to_string(batched.indices[i]) +
+                       " of " + std::to_string(stream.vertexCount));
+    }
+  }
+  b.shader_ = shader;
+  b.table_.batched.batches = batched.batches;
+  b.vertexCount_ = stream.vertexCount;
+
+  // Host-visible buffers, as MeshRenderer's: on lavapipe that is device
+  // memory too, and a mesh of this size needs no staging copy elsewhere either.
+  b.vertices_ = gpu::createBuffer(device, stream.bytes.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
+  std::memcpy(b.vertices_.mapped, stream.bytes.data(), stream.bytes.size());
+  if (b.input_.usesDefaultInput) {
+    b.defaultInput_ = gpu::createBuffer(device, sizeof(kDefaultInput), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
+    std::memcpy(b.defaultInput_.mapped, kDefaultInput.data(), sizeof(kDefaultInput));
+  }
+  const VkDeviceSize indexBytes = batched.indices.size() * sizeof(uint32_t);
+  b.indices_ = gpu::createBuffer(device, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
+  std::memcpy(b.indices_.mapped, batched.indices.data(), indexBytes);
+
+  // std140 vec4 c[N]: 16 bytes a register, no padding.
+  b.constantRange_ = VkDeviceSize{shader.constantCount} * sizeof(glm::vec4);
+  if (b.constantRange_ > device.limits().maxUniformBufferRange) {
+    return makeError(where + "the " + std::to_string(shader.constantCount) + "-register constant file exceeds the device's " +
+                     std::to_string(device.limits().maxUniformBufferRange) + "-byte uniform buffer range");
+  }
+  b.regionStride_ = roundUp(b.constantRange_, device.limits().minUniformBufferOffsetAlignment);
+  const VkDeviceSize constantBytes = b.regionStride_ * batched.batches.size();
+  b.constants_ = gpu::createBuffer(device, constantBytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryUse::HostVisible);
+  // Registers the interface does not name read 0, as the interpreter's do.
+  std::memset(b.constants_.mapped, 0, constantBytes);
+  return b;
+}
+
+void SkinBatchBuffers::writeVertices(std::span<const uint8_t> bytes) {
+  if (bytes.size() != vertices_.size) {
+    throw std::invalid_argument("vertex stream of " + std::to_string(bytes.size()) + " bytes for a buffer of " +
+                                std::to_string(vertices_.size));
+  }
+  std::memcpy(vertices_.mapped, bytes.data(), bytes.size());
+}
+
+void SkinBatchBuffers::writeConstants(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene) {
+  if (palette.size() < paletteEntriesNeeded_) {
+    throw std::invalid_argument("SkinBatchBuffers: the palette has " + std::to_string(palette.size()) +
+                                " entries; the batches name " + std::to_string(paletteEntriesNeeded_));
+  }
+  auto* base = static_cast<std::byte*>(constants_.mapped);
+  for (size_t batch = 0; batch < batches().size(); ++batch) {
+    // The mapping is at least 16-byte aligned (minMemoryMapAlignment >= 64) and
+    // so is every region: glm::vec4 may be written in place.
+    auto* registers = reinterpret_cast<glm::vec4*>(base + batch * regionStride_);
+    vsskin::fillBatchConstants(shader_, table_, batch, palette, scene, std::span(registers, shader_.constantCount));
+  }
+}
+
+void SkinBatchBuffers::bindGeometry(VkCommandBuffer cmd) const {
+  const VkBuffer buffers[2] = {vertices_.buffer, defaultInput_.buffer};
+  const VkDeviceSize offsets[2] = {0, 0};
+  vkCmdBindVertexBuffers(cmd, 0, input_.usesDefaultInput ? 2 : 1, buffers, offsets);
+  vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+}
+
+Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRenderPass renderPass,
+                                              const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
+                                              const scene::MaterialLibrary& materials, const glm::vec4& defaultAlbedo) {
+  const std::string where = shader.path.filename().string() + ": ";
+  for (size_t i = 0; i < mesh.batched.batches.size(); ++i) {
+    const std::optional<uint32_t> m = mesh.batched.batches[i].material;
+    if (m && *m >= materials.materials.size()) {
+      return makeError(where + "batch " + std::to_string(i) + " names material " + std::to_string(*m) + " of " +
+                       std::to_string(materials.materials.size()));
+    }
+  }
+  for (size_t m = 0; m < materials.materials.size(); ++m) {
+    const std::optional<uint32_t> t = materials.materials[m].baseColorTexture;
+    if (t && *t >= materials.textures.size()) {
+      return makeError("material " + std::to_string(m) + " ('" + materials.materials[m].name + "') names texture " +
+                       std::to_string(*t) + " of " + std::to_string(materials.textures.size()));
+    }
+  }
+
+  // The vertex stage: constants at (0, 0), outputs from location 0 (what
+  // fixed_function.frag reads), no flipY (the viewport flips).
+  vs11::GlslOptions glsl;
+  glsl.inputs = shader.bindings;
+  glsl.constantSet = 0;
+  glsl.constantBinding = 0;
+  glsl.firstOutputLocation = 0;
+  glsl.flipY = false;
+  const vs11::GlslResult emitted = vs11::emitGlsl(shader.program, glsl);
+  if (!emitted.error.empty()) return makeError(where + "GLSL emission failed: " + emitted.error);
+  const vs11::SpirvResult spirv = vs11::compileGlslToSpirv(emitted.source, vs11::ShaderStage::Vertex, shader.path.filename().string());
+  if (!spirv.ok()) return makeError(where + "SPIR-V compilation failed: " + spirv.error);
+
+  VsSkinRenderer r;
+  r.glsl_ = emitted.source;
+  Result<SkinBatchBuffers> buffers = SkinBatchBuffers::create(device, shader, mesh);
+  if (!buffers) return makeError(buffers.error());
+  r.buffers_ = std::move(buffers).value();
+
+  // Textures: every one of the library, once, then the white one (last).
+  std::vector<gpu::TextureSource> sources;
+  sources.reserve(materials.textures.size() + 1);
+  for (const scene::Texture& t : materials.textures) {
+    if (t.rgba.size() != size_t{t.width} * t.height * 4) {
+      return makeError("texture '" + t.name + "' holds " + std::to_string(t.rgba.size()) + " bytes, not " +
+                       std::to_string(t.width) + " x " + std::to_string(t.height) + " x 4");
+    }
+    sources.push_back({t.name, {t.width, t.height}, t.rgba, t.sampler.mipmapFilter.has_value()});
+  }
+  sources.push_back({"default white", {1, 1}, kWhiteTexel, false});
+  r.textures_ = gpu::uploadTextures(device, sources);
+  for (const gpu::TextureImage& t : r.textures_) {
+    if (!t.mipFallbackReason.empty()) r.notes_.push_back(t.mipFallbackReason);
+  }
+  auto samplerFor = [&](const gpu::SamplerDesc& desc) -> VkSampler {
+    for (const SamplerEntry& e : r.samplers_) {
+      if (e.desc == desc) return e.sampler;
+    }
+    r.samplers_.push_back({desc, gpu::createSampler(device, desc)});
+    return r.samplers_.back().sampler;
+  };
+
+  const VkDescriptorSetLayoutBinding constantBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1,
+                                                     VK_SHADER_STAGE_VERTEX_BIT, nullptr};
+  r.constantSetLayout_ = gpu::createDescriptorSetLayout(device, {&constantBinding, 1});
+  const VkDescriptorSetLayoutBinding textureBinding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                                    VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  r.materialSetLayout_ = gpu::createDescriptorSetLayout(device, {&textureBinding, 1});
+  const uint32_t materialSets = static_cast<uint32_t>(materials.materials.size()) + 1;
+  const VkDescriptorPoolSize poolSizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
+                                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, materialSets}};
+  r.pool_ = gpu::createDescriptorPool(device, poolSizes, 1 + materialSets);
+  r.constantSet_ = gpu::allocateDescriptorSet(device, r.pool_, r.constantSetLayout_);
+  gpu::writeBufferDescriptor(device, r.constantSet_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                             r.buffers_.constantBuffer(), r.buffers_.constantRange());
+
+  const VkDescriptorSet defaultSet = gpu::allocateDescriptorSet(device, r.pool_, r.materialSetLayout_);
+  gpu::writeTextureDescriptor(device, defaultSet, 0, r.textures_.back(), samplerFor(kWhiteSampler));
+  std::vector<VkDescriptorSet> librarySets;
+  librarySets.reserve(materials.materials.size());
+  for (const scene::Material& m : materials.materials) {
+    const VkDescriptorSet set = gpu::allocateDescriptorSet(device, r.pool_, r.materialSetLayout_);
+    if (m.baseColorTexture) {
+      const uint32_t t = *m.baseColorTexture;
+      gpu::writeTextureDescriptor(device, set, 0, r.textures_[t], samplerFor(samplerDesc(materials.textures[t].sampler)));
+    } else {
+      gpu::writeTextureDescriptor(device, set, 0, r.textures_.back(), samplerFor(kWhiteSampler));
+    }
+    librarySets.push_back(set);
+  }
+  const std::vector<vsskin::SkinBatch>& batches = r.buffers_.batches();
+  for (size_t i = 0; i < batches.size(); ++i) {
+    const vsskin::SkinBatch& batch = batches[i];
+    if (batch.indexCount == 0) continue;
+    Draw d{batch.firstIndex, batch.indexCount, r.buffers_.constantOffset(i), defaultSet, defaultLook(defaultAlbedo)};
+    if (batch.material) {
+      d.materialSet = librarySets[*batch.material];
+      d.material = materialLook(materials.materials[*batch.material]);
+    }
+    r.draws_.push_back(d);
+  }
+
+  const VkDescriptorSetLayout setLayouts[] = {r.constantSetLayout_, r.materialSetLayout_};
+  const VkPushConstantRange pushRange{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(shared::MaterialConstants)};
+  VkPipelineLayoutCreateInfo layoutInfo{};
+  layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
+  layoutInfo.setLayoutCount = 2;
+  layoutInfo.pSetLayouts = setLayouts;
+  layoutInfo.pushConstantRangeCount = 1;
+  layoutInfo.pPushConstantRanges = &pushRange;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+  r.layout_ = gpu::PipelineLayout(device, layout);
+
+  gpu::GraphicsPipelineDesc desc;  // MeshRenderer's cull mode, front face and depth test
+  desc.layout = r.layout_;
+  desc.renderPass = renderPass;
+  desc.vertexSpirv = spirv.words;
+  desc.fragmentSpirv = fixed_function_frag_spv;
+  desc.bindings = r.buffers_.vertexInput().bindings;
+  desc.attributes = r.buffers_.vertexInput().attributes;
+  r.pipeline_ = gpu::createGraphicsPipeline(device, desc);
+  return r;
+}
+
+void VsSkinRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  gpu::setViewportYUp(cmd, extent);
+  buffers_.bindGeometry(cmd);
+  for (const Draw& draw : draws_) {
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &constantSet_, 1, &draw.constantOffset);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(draw.material), &draw.material);
+    vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
+  }
+}
+
+}  // namespace skinview::render

@@ -1,0 +1,185 @@
+#pragma once
+// GPU skinning through a translated vs_1_1 shader (docs/gpu-skinning.md): the
+// shader's GLSL from vs11 (constants in set 0, binding 0, std140 vec4
+// c[constantCount]; outputs from location 0, which shaders/fixed_function.frag
+// reads), its vertex stream and batched indices in GPU buffers, and one
+// constant file per batch, written each frame. VsSkinRenderer draws into a
+// colour + depth render pass; engine/render/vs_skin_capture.hpp runs the same
+// shader, buffers and batches with the outputs captured instead of drawn.
+//
+// Descriptors: set 0 binding 0 is a UNIFORM_BUFFER_DYNAMIC over one batch's
+// constant region (vertex stage); set 1 binding 0 the material's base colour
+// texture, and the fragment push constant shared::MaterialConstants, as
+// MeshRenderer does. A batch without a material draws with factor 1 and a
+// white texture (the shader's diffuse and ambient constants give the colour).
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/gpu/device.hpp"
+#include "engine/gpu/handles.hpp"
+#include "engine/gpu/memory.hpp"
+#include "engine/gpu/texture.hpp"
+#include "engine/scene/material.hpp"
+#include "engine/util/result.hpp"
+#include "engine/vsskin/skinning_shader.hpp"
+#include "shaders/shared/material_constants.h"
+
+namespace skinview::render {
+
+// The Vulkan format of a vertex stream attribute: Float1..4 -> R32.._SFLOAT,
+// Bgra8Unorm (D3DCOLOR) -> B8G8R8A8_UNORM, Rgba8UScaled (UBYTE4) ->
+// R8G8B8A8_USCALED. Fails on a value outside the enumeration.
+Result<VkFormat> vertexFormat(vsskin::AttributeFormat format);
+
+// VkFormatProperties::bufferFeatures of a format (how a device can use it in a
+// buffer); deviceBufferFeatures asks the device, tests substitute their own.
+using BufferFeatureQuery = std::function<VkFormatFeatureFlags(VkFormat)>;
+BufferFeatureQuery deviceBufferFeatures(const gpu::Device& device);
+
+// The vertex input state of a skinned draw. Binding 0 is the stream (its
+// stride, per vertex). An input the program reads but the stream does not
+// carry gets binding 1, stride 0, over one (0, 0, 0, 1) float4: what D3D and
+// the vs11 interpreter give an input nobody provides.
+struct SkinVertexInput {
+  std::vector<VkVertexInputBindingDescription> bindings;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+  bool usesDefaultInput = false;  // binding 1 is present
+};
+
+// Checks that `stream` was made for `shader` (each attribute a v register the
+// program reads, at the location vs11 binds it to) and that every format can
+// be a vertex buffer (VK_FORMAT_FEATURE_VERTEX_BUFFER_BIT in `features`); the
+// message names the attribute, register and format.
+Result<SkinVertexInput> skinVertexInput(const vsskin::SkinningShader& shader, const vsskin::VertexStream& stream,
+                                        const BufferFeatureQuery& features);
+
+// What a skinned draw reads, made once: the vertex stream, the batched
+// indices, the default input, and every batch's constant file in its own
+// std140 region of one persistently mapped, coherent uniform buffer (regions
+// aligned to minUniformBufferOffsetAlignment, bound with a dynamic offset).
+// Keeps a copy of the shader and of the batch table (not of the vertex data),
+// so the arguments of create need not outlive it.
+class SkinBatchBuffers {
+ public:
+  SkinBatchBuffers() = default;  // empty; usable once assigned from create()
+
+  // Fails (naming the batch, index or attribute) when `mesh` was not prepared
+  // for `shader`: stream attributes or formats (see skinVertexInput), a batch
+  // with more bones than the constant file holds, an index range or index
+  // outside the mesh, no triangle at all.
+  static Result<SkinBatchBuffers> create(const gpu::Device& device, const vsskin::SkinningShader& shader,
+                                         const vsskin::PreparedMesh& mesh);
+
+  // Writes every batch's constant file with vsskin::fillBatchConstants; no
+  // allocation. `palette` is the runtime palette the mesh was batched from
+  // (throws std::invalid_argument when it lacks an entry a batch names). The
+  // caller makes sure no submitted work reading the constants is still
+  // executing (one frame in flight).
+  void writeConstants(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene);
+
+  // Replaces the vertex stream's bytes (same layout and size as at create;
+  // throws std::invalid_argument otherwise). For meshes skinned elsewhere and
+  // drawn through the shader with an identity palette (the CPU side of
+  // `skinview compare`). One frame in flight, as writeConstants.
+  void writeVertices(std::span<const uint8_t> bytes);
+
+  // Binds the vertex buffers (0 and, if used, 1) and the index buffer.
+  void bindGeometry(VkCommandBuffer cmd) const;
+
+  const SkinVertexInput& vertexInput() const { return input_; }
+  VkBuffer constantBuffer() const { return constants_.buffer; }
+  VkDeviceSize constantRange() const { return constantRange_; }  // bytes of one constant file
+  uint32_t constantOffset(size_t batch) const { return static_cast<uint32_t>(batch * regionStride_); }
+  const std::vector<vsskin::SkinBatch>& batches() const { return table_.batched.batches; }
+  const vsskin::SkinningShader& shader() const { return shader_; }
+  uint32_t vertexCount() const { return vertexCount_; }
+
+ private:
+  vsskin::SkinningShader shader_;
+  vsskin::PreparedMesh table_;  // batched.batches only
+  SkinVertexInput input_;
+  uint32_t vertexCount_ = 0;
+  uint32_t paletteEntriesNeeded_ = 0;  // 1 + the largest palette entry any batch names
+  VkDeviceSize constantRange_ = 0;
+  VkDeviceSize regionStride_ = 0;
+  gpu::BufferResource vertices_;
+  gpu::BufferResource defaultInput_;  // 16 bytes, (0, 0, 0, 1); made only when used
+  gpu::BufferResource indices_;
+  gpu::BufferResource constants_;     // batches().size() regions of regionStride_ bytes
+};
+
+// Draws a prepared skinned mesh with its vs_1_1 shader, one vkCmdDrawIndexed
+// per batch, each with its constant region and its material. Culling and
+// front face are MeshRenderer's (gpu::GraphicsPipelineDesc defaults: back
+// faces culled, counter-clockwise in y-up clip space); the y flip is the
+// viewport's (gpu::setViewportYUp), the shader is emitted without flipY.
+class VsSkinRenderer {
+ public:
+  // Emits the shader (vs11 GLSL, then SPIR-V), uploads the stream, indices and
+  // every texture of `materials` (one submission, waited for) and builds the
+  // pipeline for `renderPass` (made by gpu::createColorDepthRenderPass or
+  // gpu::OffscreenTarget). Fails with a readable reason for what the caller
+  // can fix: a mesh not prepared for the shader, an unsupported vertex format,
+  // a batch naming a material `materials` lacks, a texture of the wrong size,
+  // a translation error. Throws gpu::VulkanError on a failed Vulkan call.
+  // Batches without a material are drawn with `defaultAlbedo` as their factor.
+  static Result<VsSkinRenderer> create(const gpu::Device& device, VkRenderPass renderPass,
+                                       const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
+                                       const scene::MaterialLibrary& materials,
+                                       const glm::vec4& defaultAlbedo = glm::vec4(1.0f));
+
+  // Writes this frame's constants (see SkinBatchBuffers::writeConstants): one
+  // frame in flight, as MeshRenderer::setUniforms.
+  void setFrame(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene) {
+    buffers_.writeConstants(palette, scene);
+  }
+  // See SkinBatchBuffers::writeVertices.
+  void setVertices(std::span<const uint8_t> bytes) { buffers_.writeVertices(bytes); }
+
+  // Records the draws; call inside the render pass the renderer was made for.
+  void record(VkCommandBuffer cmd, VkExtent2D extent) const;
+
+  size_t batchCount() const { return buffers_.batches().size(); }
+  // The emitted vertex shader, for messages and debugging.
+  const std::string& vertexGlsl() const { return glsl_; }
+  // Things done differently from what the materials asked (a mip chain the
+  // device cannot blit), one line each. Empty normally.
+  const std::vector<std::string>& notes() const { return notes_; }
+
+ private:
+  struct Draw {
+    uint32_t firstIndex = 0;
+    uint32_t indexCount = 0;
+    uint32_t constantOffset = 0;
+    VkDescriptorSet materialSet = VK_NULL_HANDLE;  // set 1; freed with pool_
+    shared::MaterialConstants material{};
+  };
+  struct SamplerEntry {
+    gpu::SamplerDesc desc;
+    gpu::Sampler sampler;
+  };
+
+  VsSkinRenderer() = default;
+  // Members in creation order: destroyed in reverse, the pipeline first.
+  std::string glsl_;
+  SkinBatchBuffers buffers_;
+  std::vector<gpu::TextureImage> textures_;  // the library's in order, then the white one
+  std::vector<SamplerEntry> samplers_;
+  gpu::DescriptorSetLayout constantSetLayout_;
+  gpu::DescriptorSetLayout materialSetLayout_;
+  gpu::DescriptorPool pool_;
+  VkDescriptorSet constantSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
+  gpu::PipelineLayout layout_;
+  gpu::Pipeline pipeline_;
+  std::vector<Draw> draws_;
+  std::vector<std::string> notes_;
+};
+
+}  // namespace skinview::render

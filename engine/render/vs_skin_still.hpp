@@ -1,0 +1,58 @@
+#pragma once
+// Frames of a model skinned on the GPU by a vs_1_1 shader, offscreen: the
+// scene constants that give the default look, the pass-through model for the
+// CPU-skinned side of a comparison, and a renderer that keeps its target and
+// pipeline across frames (no allocation per frame).
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "engine/gpu/device.hpp"
+#include "engine/image/image.hpp"
+#include "engine/render/camera.hpp"
+#include "engine/render/offscreen_render.hpp"
+#include "engine/render/vs_skin_renderer.hpp"
+#include "engine/scene/skinned_runtime.hpp"
+#include "engine/util/result.hpp"
+#include "engine/vsskin/skinning_shader.hpp"
+
+namespace skinview::render {
+
+// The light of litFrameUniforms for a vs_1_1 shader: the same key light
+// direction and colour as `diffuse`, the mean of the sky and ground ambient
+// as `ambient` (alpha 1); view and projection from `camera`.
+vsskin::SceneConstants vsSkinSceneConstants(const OrbitCamera& camera, float aspect);
+
+// The default look's albedo (litFrameUniforms().baseColor, alpha 1): what
+// batches without a material are multiplied by.
+glm::vec4 defaultAlbedo();
+
+// `runtime` with its vertices replaced by `posed` (CPU-skinned) and one
+// identity palette entry that every vertex follows with weight 1: drawn
+// through the same shader, it shows the CPU skinning with the GPU's lighting
+// and rasterisation, so that an image comparison isolates skinning.
+scene::SkinnedRuntime preskinnedRuntime(const scene::SkinnedRuntime& runtime, const scene::PosedMesh& posed);
+
+class VsSkinStillRenderer {
+ public:
+  static Result<VsSkinStillRenderer> create(const gpu::Device& device, VkExtent2D size,
+                                            const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
+                                            const scene::MaterialLibrary& materials);
+
+  // One frame: writes the constants, draws, waits, reads back.
+  image::Rgba8Image render(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene,
+                           const glm::vec4& background);
+
+  // See VsSkinRenderer::setVertices.
+  void setVertices(std::span<const uint8_t> bytes) { skin_.setVertices(bytes); }
+
+  size_t batchCount() const { return skin_.batchCount(); }
+
+ private:
+  VsSkinStillRenderer(OffscreenRenderer target, VsSkinRenderer skin)
+      : target_(std::move(target)), skin_(std::move(skin)) {}
+  OffscreenRenderer target_;
+  VsSkinRenderer skin_;
+};
+
+}  // namespace skinview::render

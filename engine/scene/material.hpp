@@ -1,0 +1,61 @@
+#pragma once
+// Materials as the renderer draws them: glTF's metallic-roughness base colour
+// only (factor times texture times vertex colour), with the texture's sampler.
+// Importers fill a MaterialLibrary; meshes refer to it by index through
+// Submesh. Everything here is plain host data: no Vulkan.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace skinview::scene {
+
+enum class TextureFilter { Nearest, Linear };
+enum class TextureWrap { Repeat, ClampToEdge, MirroredRepeat };
+
+// glTF sampler semantics; the defaults are what glTF says when a texture has
+// no sampler (linear, mipmapped, repeat).
+struct TextureSampler {
+  TextureFilter magFilter = TextureFilter::Linear;
+  TextureFilter minFilter = TextureFilter::Linear;
+  // Minification between mip levels; nullopt means the texture is sampled
+  // without mipmaps (glTF's plain NEAREST or LINEAR minFilter).
+  std::optional<TextureFilter> mipmapFilter = TextureFilter::Linear;
+  TextureWrap wrapS = TextureWrap::Repeat;
+  TextureWrap wrapT = TextureWrap::Repeat;
+};
+
+// A decoded image, 8-bit RGBA, rows top to bottom (glTF's texcoord (0, 0) is
+// the first texel of the first row). Colour values are sRGB-encoded as stored.
+struct Texture {
+  std::string name;  // for messages: the image's name or URI
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<uint8_t> rgba;  // width * height * 4 bytes
+  TextureSampler sampler;
+};
+
+struct Material {
+  std::string name;
+  glm::vec4 baseColorFactor{1.0f};
+  std::optional<uint32_t> baseColorTexture;  // index into MaterialLibrary::textures
+};
+
+struct MaterialLibrary {
+  std::vector<Material> materials;
+  std::vector<Texture> textures;
+  bool empty() const { return materials.empty(); }
+};
+
+// A run of a mesh's triangle-list indices drawn with one material.
+struct Submesh {
+  uint32_t firstIndex = 0;
+  uint32_t indexCount = 0;
+  // Index into the MaterialLibrary; nullopt: the renderer's default look (the
+  // skin-like albedo of the built-in arm), texture white.
+  std::optional<uint32_t> material;
+};
+
+}  // namespace skinview::scene

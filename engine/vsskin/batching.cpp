@@ -1,0 +1,116 @@
+#include "engine/vsskin/batching.hpp"
+
+#include <algorithm>
+#include <string>
+#include <unordered_map>
+
+namespace skinview::vsskin {
+namespace {
+
+constexpr uint32_t kSlots = scene::kMaxInfluences;
+
+// The vertex's influences with non-zero weight, largest first.
+uint32_t sortedInfluences(const scene::SkinnedRuntime& r, uint32_t v, std::array<std::pair<float, uint16_t>, kSlots>& out) {
+  uint32_t n = 0;
+  for (uint32_t k = 0; k < kSlots; ++k) {
+    const float w = r.weights[v * kSlots + k];
+    if (w != 0.0f) out[n++] = {w, r.joints[v * kSlots + k]};
+  }
+  std::stable_sort(out.begin(), out.begin() + n, [](const auto& a, const auto& b) { return a.first > b.first; });
+  return n;
+}
+
+}  // namespace
+
+uint32_t maxInfluences(const scene::SkinnedRuntime& runtime) {
+  uint32_t most = 0;
+  std::array<std::pair<float, uint16_t>, kSlots> influences{};
+  for (uint32_t v = 0; v < runtime.vertexCount(); ++v) most = std::max(most, sortedInfluences(runtime, v, influences));
+  return most;
+}
+
+Result<BatchedMesh> buildBatches(const scene::SkinnedRuntime& runtime, uint32_t influences, uint32_t bonesPerBatch) {
+  if (influences < 1 || influences > kSlots) return makeError("a shader blends 1 to 4 bones, not " + std::to_string(influences));
+  if (bonesPerBatch < 1) return makeError("the constant file has no room for a single bone");
+  BatchedMesh out;
+  out.influences = influences;
+  const uint32_t vertexCount = static_cast<uint32_t>(runtime.vertexCount());
+  std::vector<std::array<std::pair<float, uint16_t>, kSlots>> sorted(vertexCount);
+  std::vector<uint32_t> used(vertexCount);
+  for (uint32_t v = 0; v < vertexCount; ++v) {
+    used[v] = sortedInfluences(runtime, v, sorted[v]);
+    if (used[v] > influences) {
+      return makeError("vertex " + std::to_string(v) + " has " + std::to_string(used[v]) +
+                       " influences; the shader blends " + std::to_string(influences) +
+                       " (the model needs a shader for " + std::to_string(maxInfluences(runtime)) + ")");
+    }
+    if (used[v] == 0) return makeError("vertex " + std::to_string(v) + " has no influence with a non-zero weight");
+  }
+
+  std::vector<scene::Submesh> ranges = runtime.submeshes;
+  if (ranges.empty()) ranges.push_back({0, static_cast<uint32_t>(runtime.indices.size()), std::nullopt});
+
+  for (const scene::Submesh& range : ranges) {
+    SkinBatch batch;
+    std::unordered_map<uint32_t, uint32_t> localBone;   // palette entry -> batch-local index
+    std::unordered_map<uint32_t, uint32_t> localVertex;  // runtime vertex -> batched vertex
+    auto close = [&] {
+      if (batch.indexCount) out.batches.push_back(batch);
+      batch = SkinBatch{};
+      batch.firstIndex = static_cast<uint32_t>(out.indices.size());
+      batch.material = range.material;
+      localBone.clear();
+      localVertex.clear();
+    };
+    close();
+    for (uint32_t t = range.firstIndex; t < range.firstIndex + range.indexCount; t += 3) {
+      // The bones this triangle adds to the batch.
+      std::vector<uint32_t> fresh;
+      for (uint32_t k = 0; k < 3; ++k) {
+        const uint32_t v = runtime.indices[t + k];
+        for (uint32_t i = 0; i < used[v]; ++i) {
+          const uint32_t entry = sorted[v][i].second;
+          if (!localBone.count(entry) && std::find(fresh.begin(), fresh.end(), entry) == fresh.end()) fresh.push_back(entry);
+        }
+      }
+      if (localBone.size() + fresh.size() > bonesPerBatch) {
+        close();
+        fresh.clear();
+        for (uint32_t k = 0; k < 3; ++k) {
+          const uint32_t v = runtime.indices[t + k];
+          for (uint32_t i = 0; i < used[v]; ++i) {
+            const uint32_t entry = sorted[v][i].second;
+            if (std::find(fresh.begin(), fresh.end(), entry) == fresh.end()) fresh.push_back(entry);
+          }
+        }
+        if (fresh.size() > bonesPerBatch) {
+          return makeError("triangle " + std::to_string(t / 3) + " needs " + std::to_string(fresh.size()) +
+                           " bones; a batch holds " + std::to_string(bonesPerBatch));
+        }
+      }
+      for (uint32_t entry : fresh) {
+        localBone.emplace(entry, static_cast<uint32_t>(batch.paletteEntries.size()));
+        batch.paletteEntries.push_back(entry);
+      }
+      for (uint32_t k = 0; k < 3; ++k) {
+        const uint32_t v = runtime.indices[t + k];
+        auto [it, added] = localVertex.try_emplace(v, static_cast<uint32_t>(out.sourceVertex.size()));
+        if (added) {
+          out.sourceVertex.push_back(v);
+          for (uint32_t i = 0; i < influences; ++i) {
+            const bool real = i < used[v];
+            const uint32_t entry = real ? sorted[v][i].second : sorted[v][0].second;
+            out.localJoints.push_back(static_cast<uint8_t>(localBone.at(entry)));
+            out.weights.push_back(real ? sorted[v][i].first : 0.0f);
+          }
+        }
+        out.indices.push_back(it->second);
+      }
+      batch.indexCount += 3;
+    }
+    close();
+  }
+  return out;
+}
+
+}  // namespace skinview::vsskin

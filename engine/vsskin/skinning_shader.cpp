@@ -1,0 +1,96 @@
+#include "engine/vsskin/skinning_shader.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+
+#include "vs11/assemble.hpp"
+
+namespace skinview::vsskin {
+
+Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
+                                          const std::optional<std::filesystem::path>& sidecar, uint32_t constantCount) {
+  if (constantCount < 1 || constantCount > 256) {
+    return makeError("--constants " + std::to_string(constantCount) + ": the constant file holds 1 to 256 registers");
+  }
+  SkinningShader s;
+  s.path = path;
+  s.constantCount = constantCount;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return makeError(path.string() + ": cannot be read (no such file?)");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    s.source = ss.str();
+  }
+  Result<ShaderInterface> iface =
+      sidecar ? loadShaderInterface(path, sidecar) : parseShaderInterface(s.source, path.string(), false);
+  if (!iface) return makeError(iface.error());
+  s.interface = std::move(iface).value();
+  vs11::CompileOptions options;
+  options.fileName = path.string();
+  options.constantCount = constantCount;
+  vs11::CompileResult compiled = vs11::compile(s.source, options);
+  if (!compiled.ok()) return makeError(compiled.formatted());
+  s.program = std::move(compiled.program);
+  s.bindings = vs11::resolveInputBindings(s.program);
+  for (const Literal& l : s.interface.literals) {
+    if (l.reg >= constantCount) {
+      return makeError(path.string() + ": literal c" + std::to_string(l.reg) + " is outside the " +
+                       std::to_string(constantCount) + "-register constant file");
+    }
+  }
+  for (uint32_t reg : s.interface.reservedRegisters()) {
+    if (reg >= constantCount) {
+      return makeError(path.string() + ": c" + std::to_string(reg) + " is outside the " + std::to_string(constantCount) +
+                       "-register constant file");
+    }
+  }
+  if (s.bonesPerBatch() == 0) {
+    return makeError(path.string() + ": no bone fits between the palette's c" + std::to_string(s.interface.paletteFirst) +
+                     " and the end of the " + std::to_string(constantCount) + "-register constant file");
+  }
+  return s;
+}
+
+Result<PreparedMesh> prepareMesh(const SkinningShader& shader, const scene::SkinnedRuntime& runtime) {
+  PreparedMesh m;
+  Result<BatchedMesh> batched = buildBatches(runtime, shader.interface.influences, shader.bonesPerBatch());
+  if (!batched) return makeError(shader.path.filename().string() + ": " + batched.error());
+  m.batched = std::move(batched).value();
+  Result<VertexStream> stream = buildVertexStream(shader.interface, shader.bindings, runtime, m.batched);
+  if (!stream) return makeError(shader.path.string() + ": " + stream.error());
+  m.stream = std::move(stream).value();
+  return m;
+}
+
+void fillBatchConstants(const SkinningShader& shader, const PreparedMesh& mesh, size_t batch,
+                        std::span<const glm::mat4> palette, const SceneConstants& scene, std::span<glm::vec4> registers) {
+  writeSceneConstants(shader.interface, scene, registers);
+  writeBatchPalette(shader.interface, palette, mesh.batched.batches[batch].paletteEntries, scene.view, registers);
+}
+
+std::vector<vs11::VertexOutputs> runShaderOnCpu(const SkinningShader& shader, const PreparedMesh& mesh,
+                                                std::span<const glm::mat4> palette, const SceneConstants& scene) {
+  std::vector<vs11::VertexOutputs> outputs(mesh.batched.vertexCount());
+  std::vector<glm::vec4> registers(shader.constantCount, glm::vec4(0.0f));
+  std::vector<vs11::Vec4> constants(shader.constantCount);
+  for (size_t b = 0; b < mesh.batched.batches.size(); ++b) {
+    fillBatchConstants(shader, mesh, b, palette, scene, registers);
+    for (size_t r = 0; r < registers.size(); ++r) constants[r] = {registers[r].x, registers[r].y, registers[r].z, registers[r].w};
+    // A batch's vertices are contiguous: the ones its indices name, made in order.
+    const SkinBatch& batch = mesh.batched.batches[b];
+    uint32_t lo = UINT32_MAX, hi = 0;
+    for (uint32_t i = batch.firstIndex; i < batch.firstIndex + batch.indexCount; ++i) {
+      lo = std::min(lo, mesh.batched.indices[i]);
+      hi = std::max(hi, mesh.batched.indices[i]);
+    }
+    if (lo > hi) continue;
+    const std::vector<vs11::Vec4> inputs = interpreterInputs(mesh.stream, lo, hi - lo + 1);
+    vs11::runVertices(shader.program, inputs, constants, std::span(outputs).subspan(lo, hi - lo + 1));
+  }
+  return outputs;
+}
+
+}  // namespace skinview::vsskin

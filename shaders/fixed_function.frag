@@ -1,0 +1,49 @@
+#version 450
+// The fragment stage of the translated vs_1_1 skinning shaders (engine/render/
+// vs_skin_renderer.*): what Direct3D's default texture stage 0 did with the
+// vertex shader's colours, MODULATE texture by diffuse, then add specular:
+//   colour = texture(oT0.xy) * factor * saturate(oD0) + saturate(oD1), alpha 1.
+// Inputs sit where vs11's GLSL emitter puts its outputs with
+// firstOutputLocation 0: oD0 at 0, oD1 at 1, oT0..oT7 at 2..9, oFog at 10. They
+// are all declared, so that every output of the vertex stage has a consumer;
+// only oD0, oD1 and oT0 are used (D3D's fog is off by default). The emitter
+// already saturates oD0 and oD1; the interpolated values stay in [0, 1], the
+// clamp only spells out the rule.
+//
+// Material (same push constants and set 1 as mesh.frag, see
+// shared/material_constants.h): `factor` is the material's baseColorFactor, so a
+// glTF base colour multiplies in here, like D3D's TFACTOR; with
+// MATERIAL_USE_FRAME_BASE_COLOR (the default look) it is 1, since the shader's
+// diffuse and ambient constants already carry the colour. The texture is
+// sampled only with MATERIAL_BASE_COLOR_TEXTURE; otherwise it counts as 1.
+// Everything is written to the UNORM target as is (display space), as in D3D9.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/material_constants.h"
+
+// The material's base colour texture (SRGB image: sampling returns linear
+// values), or a 1x1 white one.
+layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
+layout(std430, push_constant) uniform MaterialBlock { MaterialConstants material; };
+
+layout(location = 0) in vec4 oD0;
+layout(location = 1) in vec4 oD1;
+layout(location = 2) in vec4 oT0;
+layout(location = 3) in vec4 oT1;
+layout(location = 4) in vec4 oT2;
+layout(location = 5) in vec4 oT3;
+layout(location = 6) in vec4 oT4;
+layout(location = 7) in vec4 oT5;
+layout(location = 8) in vec4 oT6;
+layout(location = 9) in vec4 oT7;
+layout(location = 10) in float oFog;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  // flags come from a push constant: the branches are uniform per draw, so the
+  // texture's implicit derivatives stay defined.
+  vec4 factor = (material.flags & MATERIAL_USE_FRAME_BASE_COLOR) != 0u ? vec4(1.0) : material.baseColorFactor;
+  vec4 texel = vec4(1.0);
+  if ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u) texel = texture(baseColorTexture, oT0.xy);
+  vec3 color = (texel * factor).rgb * clamp(oD0.rgb, 0.0, 1.0) + clamp(oD1.rgb, 0.0, 1.0);
+  outColor = vec4(clamp(color, 0.0, 1.0), 1.0);
+}

@@ -1,0 +1,47 @@
+// MaterialConstants: the one definition of the push-constant block of
+// mesh.frag, one value per draw (per submesh), read both as C++ (with glm) and
+// as GLSL (through GL_GOOGLE_include_directive). The block is declared std430;
+// a vec4 followed by four 32-bit words needs no padding rule in either
+// language, and the static_asserts pin it.
+//
+// The albedo mesh.frag lights is
+//   factor * (BASE_COLOR_TEXTURE ? texture(baseColorTexture, uv) : 1) * vertex colour
+// with factor = USE_FRAME_BASE_COLOR ? vec4(FrameUniforms.baseColor.rgb, 1)
+//                                    : baseColorFactor.
+// All of it is linear (glTF); see docs/rendering.md for what the output is.
+#ifdef __cplusplus
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace skinview::shared {
+using vec4 = glm::vec4;
+using uint = std::uint32_t;
+#endif
+
+// Bits of MaterialConstants::flags. (Written so that the same line is valid
+// C++ and GLSL.)
+// The default look of the built-in meshes: the albedo is FrameUniforms.baseColor.rgb
+// and baseColorFactor is ignored.
+const uint MATERIAL_USE_FRAME_BASE_COLOR = 1u;
+// A base colour texture is bound and sampled; without it the shader does not
+// sample (the descriptor still points at a 1x1 white texture, so that the set is
+// always valid and the arithmetic would be the same).
+const uint MATERIAL_BASE_COLOR_TEXTURE = 2u;
+
+struct MaterialConstants {
+  vec4 baseColorFactor;  // linear RGBA multiplier (glTF baseColorFactor)
+  uint flags;            // MATERIAL_* bits
+  uint reserved0;        // zero; pads the block to 32 bytes
+  uint reserved1;
+  uint reserved2;
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(MaterialConstants) == 32, "MaterialConstants must match the std430 push-constant block");
+static_assert(offsetof(MaterialConstants, baseColorFactor) == 0);
+static_assert(offsetof(MaterialConstants, flags) == 16);
+static_assert(offsetof(MaterialConstants, reserved0) == 20);
+static_assert(offsetof(MaterialConstants, reserved2) == 28);
+}  // namespace skinview::shared
+#endif

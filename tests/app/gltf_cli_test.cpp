@@ -1,0 +1,163 @@
+// The model commands on real glTF files (../shared/models), run as a user
+// would: info's counts and notes, --keep-weights, render writing a picture
+// with the model in it, and broken files failing with the file named.
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/image/png_io.hpp"
+#include "tests/support/run_process.hpp"
+
+using skinview::testing::freshOutputDir;
+using skinview::testing::ProcessResult;
+using skinview::testing::runProcess;
+using skinview::testing::skinviewPath;
+
+namespace {
+
+ProcessResult runSkinview(std::vector<std::string> args) {
+  args.insert(args.begin(), skinviewPath());
+  return runProcess(args);
+}
+
+#define EXPECT_CONTAINS(haystack, needle) \
+  EXPECT_NE((haystack).find(needle), std::string::npos) << "expected \"" << (needle) << "\" in:\n" << (haystack)
+
+std::string sharedModel(const std::string& relative) {
+  return std::string(SKINVIEW_SOURCE_DIR) + "/../shared/models/" + relative;
+}
+
+struct ModelCase {
+  const char* file;
+  const char* vertices;   // "vertices: N" as info prints it
+  const char* triangles;  // "triangles: N"
+  const char* bones;      // "bones: N" (one per node of the scene)
+  const char* palette;    // "palette: N matrices"
+};
+
+// Counts from the files themselves: CesiumMan's one primitive has 3273
+// vertices (accessor count of POSITION) and 14016 indices; 22 nodes; 19
+// joints. RiggedSimple: 160 vertices, 564 indices, 5 nodes, 2 joints.
+// SimpleSkin: 10 vertices, 24 indices, 3 nodes, 2 joints. BoxAnimated: two
+// mesh nodes (24 + 296 vertices), 4 nodes, no skin: one palette entry per mesh
+// node.
+const ModelCase kModels[] = {
+    {"CesiumMan/CesiumMan.gltf", "vertices: 3273", "triangles: 4672", "bones: 22", "palette: 19 matrices"},
+    {"RiggedSimple/RiggedSimple.gltf", "vertices: 160", "triangles: 188", "bones: 5", "palette: 2 matrices"},
+    {"SimpleSkin/SimpleSkin.gltf", "vertices: 10", "triangles: 8", "bones: 3", "palette: 2 matrices"},
+    {"BoxAnimated/BoxAnimated.gltf", "vertices: 320", "triangles: 254", "bones: 4", "palette: 2 matrices"},
+    {"InterpolationTest/InterpolationTest.gltf", "vertices: 220", "triangles: 110", "bones: 12", "palette: 10 matrices"},
+    {"InterpolationTest/InterpolationTest_missing_image.gltf", "vertices: 220", "triangles: 110", "bones: 12",
+     "palette: 10 matrices"},
+};
+
+class GltfModelCli : public ::testing::TestWithParam<ModelCase> {};
+
+TEST_P(GltfModelCli, InfoPrintsTheFilesCounts) {
+  const ModelCase& c = GetParam();
+  const ProcessResult r = runSkinview({"info", sharedModel(c.file)});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_CONTAINS(r.out, c.vertices);
+  EXPECT_CONTAINS(r.out, c.triangles);
+  EXPECT_CONTAINS(r.out, c.bones);
+  EXPECT_CONTAINS(r.out, c.palette);
+}
+
+// A render of the model's first animation has the model in it: enough pixels
+// differ from the background colour.
+TEST_P(GltfModelCli, RenderDrawsTheModel) {
+  const ModelCase& c = GetParam();
+  const std::string dir = freshOutputDir("gltf_render_" + std::filesystem::path(c.file).stem().string());
+  const std::string out = dir + "/frame.png";
+  const ProcessResult r =
+      runSkinview({"render", sharedModel(c.file), "--size", "96x72", "--background", "0,0,0", "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto png = skinview::image::readPng(out);
+  ASSERT_TRUE(png) << png.error();
+  size_t covered = 0;
+  const auto& px = png->image.pixels;
+  for (size_t i = 0; i + 3 < px.size(); i += 4) covered += (px[i] | px[i + 1] | px[i + 2]) != 0 ? 1u : 0u;
+  const size_t total = px.size() / 4;
+  EXPECT_GT(covered, total / 50) << "the model covers too little of the frame";
+  EXPECT_LT(covered, total) << "the model fills the whole frame: framing is wrong";
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedModels, GltfModelCli, ::testing::ValuesIn(kModels),
+                         [](const ::testing::TestParamInfo<ModelCase>& p) {
+                           std::string name = std::filesystem::path(p.param.file).stem().string();
+                           for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+                           return name;
+                         });
+
+TEST(GltfCli, CesiumManReportsRenormalisedWeightsOnce) {
+  const ProcessResult info = runSkinview({"info", sharedModel("CesiumMan/CesiumMan.gltf")});
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  EXPECT_CONTAINS(info.out, "210 vertices had weights not summing to 1; renormalised");
+  const ProcessResult kept = runSkinview({"info", sharedModel("CesiumMan/CesiumMan.gltf"), "--keep-weights"});
+  ASSERT_EQ(kept.exitCode, 0) << kept.err;
+  EXPECT_CONTAINS(kept.out, "210 vertices have weights not summing to 1; kept as they are");
+  // Other commands print the note on stderr, once.
+  const std::string dir = freshOutputDir("gltf_pose_note");
+  const ProcessResult pose = runSkinview({"pose", sharedModel("CesiumMan/CesiumMan.gltf"), "--time", "0.5", "--out", dir + "/p.obj"});
+  ASSERT_EQ(pose.exitCode, 0) << pose.err;
+  const std::string note = "210 vertices had weights not summing to 1";
+  const size_t first = pose.err.find(note);
+  ASSERT_NE(first, std::string::npos) << pose.err;
+  EXPECT_EQ(pose.err.find(note, first + 1), std::string::npos) << "reported twice:\n" << pose.err;
+}
+
+TEST(GltfCli, MissingImageIsAWarningNotAFailure) {
+  const ProcessResult r = runSkinview({"info", sharedModel("InterpolationTest/InterpolationTest_missing_image.gltf")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_CONTAINS(r.out, "l.jpg");
+  EXPECT_CONTAINS(r.out, "base colour factor alone");
+}
+
+TEST(GltfCli, AnimationsSelectableByNameAndIndex) {
+  const std::string dir = freshOutputDir("gltf_anim_select");
+  const std::string model = sharedModel("InterpolationTest/InterpolationTest.gltf");
+  const ProcessResult byName =
+      runSkinview({"render", model, "--anim", "CubicSpline Rotation", "--size", "32x24", "--out", dir + "/a.png"});
+  EXPECT_EQ(byName.exitCode, 0) << byName.err;
+  EXPECT_CONTAINS(byName.out, "'CubicSpline Rotation'");
+  const ProcessResult byIndex = runSkinview({"render", model, "--anim", "4", "--size", "32x24", "--out", dir + "/b.png"});
+  EXPECT_EQ(byIndex.exitCode, 0) << byIndex.err;
+  EXPECT_CONTAINS(byIndex.out, "'CubicSpline Rotation'");
+  const ProcessResult unknown = runSkinview({"render", model, "--anim", "Walk", "--out", dir + "/c.png"});
+  EXPECT_EQ(unknown.exitCode, 2);  // a usage error, like every bad option
+  EXPECT_CONTAINS(unknown.err, "'Step Scale'");  // the available ones are listed
+}
+
+TEST(GltfCli, BrokenFilesFailNamingTheFile) {
+  const std::string dir = freshOutputDir("gltf_broken_cli");
+  const std::string notGltf = dir + "/notes.gltf";
+  std::ofstream(notGltf) << "this is not JSON\n";
+  const std::string truncated = dir + "/cut.glb";
+  std::ofstream(truncated, std::ios::binary) << std::string("glTF\x02\0\0\0\x40\0\0\0", 12);
+  const std::string draco = dir + "/draco.gltf";
+  std::ofstream(draco) << R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_draco_mesh_compression"],
+                             "extensionsRequired": ["KHR_draco_mesh_compression"], "nodes": [{}]})";
+  struct Case {
+    std::string path;
+    std::string fragment;
+  };
+  for (const Case& c : {Case{dir + "/absent.gltf", "no such file"}, Case{notGltf, "notes.gltf"},
+                        Case{truncated, "cut.glb"}, Case{draco, "KHR_draco_mesh_compression"}}) {
+    const std::string fileName = std::filesystem::path(c.path).filename().string();
+    const ProcessResult info = runSkinview({"info", c.path});
+    EXPECT_EQ(info.exitCode, 1) << c.path << "\n" << info.err;
+    EXPECT_CONTAINS(info.err, c.fragment);
+    EXPECT_CONTAINS(info.err, fileName);
+    const ProcessResult render = runSkinview({"render", c.path, "--out", dir + "/x.png"});
+    EXPECT_EQ(render.exitCode, 1) << c.path << "\n" << render.err;
+    EXPECT_CONTAINS(render.err, c.fragment);
+    EXPECT_CONTAINS(render.err, fileName);
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
+}
+
+}  // namespace

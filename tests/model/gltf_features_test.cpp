@@ -1,0 +1,335 @@
+// glTF features the shared models do not exercise, each on a small document
+// built by the test (tests/model/gltf_test_support.hpp): several skins,
+// skins without inverse binds, more than four influences, all-zero weights,
+// sparse accessors, KHR_mesh_quantization, byte strides, strips and fans,
+// vertex colours, matrix nodes, rigid mesh nodes, ignored mesh-node
+// transforms, morph targets. Expected values come from the numbers written
+// into each document, not from the loader.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/model/gltf_loader.hpp"
+#include "engine/scene/skinned_runtime.hpp"
+#include "tests/model/gltf_test_support.hpp"
+
+namespace skinview::testing::gltf {
+namespace {
+
+using model::loadGltfModel;
+
+// Writes the document as .gltf in a fresh folder and loads it.
+Result<scene::SkinnedModel> load(const Builder& b, const model::GltfLoadOptions& options = {}) {
+  const std::filesystem::path path = freshDir() / "doc.gltf";
+  writeText(path, gltfText(b.doc, b.bin));
+  return loadGltfModel(path, options);
+}
+
+// One triangle in the xy plane, three vertices.
+const std::vector<glm::vec3> kTriangle = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+
+void addMeshNode(Builder& b, Json primitive, Json node = Json::object()) {
+  b.doc["meshes"].push_back({{"primitives", Json::array({primitive})}});
+  node["mesh"] = b.doc["meshes"].size() - 1;
+  b.doc["nodes"].push_back(node);
+}
+
+std::vector<glm::vec3> posedPositions(const scene::SkinnedModel& m, std::optional<size_t> anim = {}, float t = 0) {
+  auto runtime = scene::buildSkinnedRuntime(m);
+  EXPECT_TRUE(runtime) << runtime.error();
+  if (!runtime) return {};
+  auto posed = scene::poseReference(*runtime, anim, t);
+  EXPECT_TRUE(posed) << posed.error();
+  return posed ? posed->positions : std::vector<glm::vec3>{};
+}
+
+TEST(GltfFeatures, TwoSkinsShareAJointWithDifferentInverseBinds) {
+  // Node 0 is the joint of both skins, translated by (0, 2, 0). Skin 0's
+  // inverse bind is the identity, skin 1's translates by (5, 0, 0). Mesh 0
+  // (skin 0) moves by (0, 2, 0), mesh 1 (skin 1) by (5, 2, 0).
+  Builder b;
+  b.doc["nodes"] = Json::array({{{"name", "joint"}, {"translation", {0, 2, 0}}}});
+  const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(5, 0, 0));
+  std::vector<float> ibm0(16), ibm1(16);
+  for (int i = 0; i < 16; ++i) {
+    ibm0[static_cast<size_t>(i)] = glm::mat4(1.0f)[i / 4][i % 4];
+    ibm1[static_cast<size_t>(i)] = shift[i / 4][i % 4];
+  }
+  b.doc["skins"] = Json::array({{{"joints", {0}}, {"inverseBindMatrices", b.addFloats(ibm0, "MAT4")}},
+                                {{"joints", {0}}, {"inverseBindMatrices", b.addFloats(ibm1, "MAT4")}}});
+  for (int s = 0; s < 2; ++s) {
+    const size_t pos = b.addPositions(kTriangle);
+    const size_t joints = b.addUint8({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC4");
+    const size_t weights = b.addFloats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
+    addMeshNode(b, {{"attributes", {{"POSITION", pos}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}}}}, {{"skin", s}});
+  }
+  b.doc["scenes"] = Json::array({{{"nodes", {0, 1, 2}}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  ASSERT_EQ(m->palette.size(), 2u) << "one joint, two inverse binds: two entries";
+  const std::vector<glm::vec3> p = posedPositions(*m);
+  ASSERT_EQ(p.size(), 6u);
+  for (size_t v = 0; v < 3; ++v) {
+    EXPECT_LT(maxDiff(p[v], glm::dvec3(kTriangle[v]) + glm::dvec3(0, 2, 0)), 1e-6) << v;
+    EXPECT_LT(maxDiff(p[3 + v], glm::dvec3(kTriangle[v]) + glm::dvec3(5, 2, 0)), 1e-6) << v;
+  }
+}
+
+TEST(GltfFeatures, SkinWithoutInverseBindsUsesIdentityAndJointsWithoutACommonRoot) {
+  // Two root joints, (1, 0, 0) and (0, 0, 3); vertex 0 follows joint A,
+  // vertex 1 joint B, vertex 2 half each. The skinned mesh node's own
+  // translation (100, 0, 0) must be ignored.
+  Builder b;
+  b.doc["nodes"] = Json::array({{{"name", "A"}, {"translation", {1, 0, 0}}}, {{"name", "B"}, {"translation", {0, 0, 3}}}});
+  b.doc["skins"] = Json::array({{{"joints", {0, 1}}}});
+  const size_t pos = b.addPositions(kTriangle);
+  const size_t joints = b.addUint8({0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0}, "VEC4");
+  const size_t weights = b.addFloats({1, 0, 0, 0, 1, 0, 0, 0, 0.5f, 0.5f, 0, 0}, "VEC4");
+  addMeshNode(b, {{"attributes", {{"POSITION", pos}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}}}},
+              {{"skin", 0}, {"translation", {100, 0, 0}}});
+  b.doc["scenes"] = Json::array({{{"nodes", {0, 1, 2}}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  const std::vector<glm::vec3> p = posedPositions(*m);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_LT(maxDiff(p[0], {1, 0, 0}), 1e-6);
+  EXPECT_LT(maxDiff(p[1], {1, 0, 3}), 1e-6);
+  EXPECT_LT(maxDiff(p[2], {0.5, 1, 1.5}), 1e-6);
+}
+
+TEST(GltfFeatures, MoreThanFourInfluencesKeepTheLargestRenormalised) {
+  // Eight influences on vertex 0: weights 0.3 0.05 0.2 0.05 | 0.1 0.15 0.1 0.05
+  // on joints 0..7. The four largest: 0.3 (j0), 0.2 (j2), 0.15 (j5), then 0.1
+  // (j4 and j6 tie: the first read, j4, is kept). Sum 0.75 -> renormalised.
+  Builder b;
+  for (int j = 0; j < 8; ++j) b.doc["nodes"].push_back({{"name", "j" + std::to_string(j)}});
+  b.doc["skins"] = Json::array({{{"joints", {0, 1, 2, 3, 4, 5, 6, 7}}}});
+  const size_t pos = b.addPositions(kTriangle);
+  const size_t j0 = b.addUint8({0, 1, 2, 3, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC4");
+  const size_t w0 = b.addFloats({0.3f, 0.05f, 0.2f, 0.05f, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
+  const size_t j1 = b.addUint8({4, 5, 6, 7, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC4");
+  const size_t w1 = b.addFloats({0.1f, 0.15f, 0.1f, 0.05f, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC4");
+  addMeshNode(b, {{"attributes",
+                   {{"POSITION", pos}, {"JOINTS_0", j0}, {"WEIGHTS_0", w0}, {"JOINTS_1", j1}, {"WEIGHTS_1", w1}}}},
+              {{"skin", 0}});
+  b.doc["scenes"] = Json::array({{{"nodes", {0, 1, 2, 3, 4, 5, 6, 7, 8}}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  const scene::SkinnedVertex& v = m->mesh.vertices[0];
+  const char* names[4] = {"j0", "j2", "j5", "j4"};
+  const float expected[4] = {0.3f / 0.75f, 0.2f / 0.75f, 0.15f / 0.75f, 0.1f / 0.75f};
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(paletteBoneName(*m, v.joints[i]), names[i]) << i;
+    EXPECT_NEAR(v.weights[i], expected[i], 1e-6) << i;
+  }
+  EXPECT_CONTAINS(allNotes(*m), "1 vertices had more than four influences");
+  // keepWeights keeps the four largest as they are.
+  auto raw = load(b, {.keepWeights = true});
+  ASSERT_TRUE(raw) << raw.error();
+  EXPECT_NEAR(raw->mesh.vertices[0].weights[0], 0.3f, 1e-7);
+}
+
+TEST(GltfFeatures, AllZeroWeightsFollowTheMeshNode) {
+  // A parent node at (0, 0, 7) holds the skinned mesh node; vertex 1 has all
+  // weights zero and must follow the mesh node rigidly (its global transform,
+  // (0, 0, 7)), while vertices 0 and 2 follow joint J at (2, 0, 0).
+  Builder b;
+  b.doc["nodes"] = Json::array({{{"name", "J"}, {"translation", {2, 0, 0}}}, {{"name", "holder"}, {"translation", {0, 0, 7}}, {"children", {2}}}});
+  b.doc["skins"] = Json::array({{{"joints", {0}}}});
+  const size_t pos = b.addPositions(kTriangle);
+  const size_t joints = b.addUint8({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC4");
+  const size_t weights = b.addFloats({1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
+  addMeshNode(b, {{"attributes", {{"POSITION", pos}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}}}}, {{"skin", 0}});
+  b.doc["scenes"] = Json::array({{{"nodes", {0, 1}}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  const std::vector<glm::vec3> p = posedPositions(*m);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_LT(maxDiff(p[0], {2, 0, 0}), 1e-6);
+  EXPECT_LT(maxDiff(p[1], {1, 0, 7}), 1e-6);
+  EXPECT_LT(maxDiff(p[2], {2, 1, 0}), 1e-6);
+  EXPECT_CONTAINS(allNotes(*m), "1 skinned vertices have all weights zero");
+}
+
+TEST(GltfFeatures, SparseAccessorReplacesChosenElements) {
+  // POSITION: the base triangle, with a sparse override of element 1 -> (4, 5, 6).
+  Builder b;
+  const size_t pos = b.addPositions(kTriangle);
+  const std::vector<uint16_t> indices = {1};
+  const std::vector<float> values = {4, 5, 6};
+  const size_t iv = b.addView(indices.data(), 2);
+  const size_t vv = b.addView(values.data(), 12);
+  b.doc["accessors"][pos]["sparse"] = {{"count", 1},
+                                       {"indices", {{"bufferView", iv}, {"componentType", 5123}}},
+                                       {"values", {{"bufferView", vv}}}};
+  b.doc["accessors"][pos]["max"] = {4, 5, 6};
+  addMeshNode(b, {{"attributes", {{"POSITION", pos}}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  ASSERT_EQ(m->mesh.vertices.size(), 3u);
+  EXPECT_EQ(m->mesh.vertices[1].position, glm::vec3(4, 5, 6));
+  EXPECT_EQ(m->mesh.vertices[2].position, glm::vec3(0, 1, 0));
+}
+
+TEST(GltfFeatures, MeshQuantizationAndInterleavedStride) {
+  // KHR_mesh_quantization: SHORT positions (not normalised: values are units)
+  // and normalised BYTE normals, interleaved in one view with byteStride 12:
+  // x y z (3 shorts = 6 bytes), 2 bytes padding, nx ny nz (3 bytes), 1 byte.
+  Builder b;
+  std::vector<uint8_t> bytes(36, 0);
+  const int16_t positions[3][3] = {{0, 0, 0}, {10, 0, 0}, {0, 20, 0}};
+  for (size_t v = 0; v < 3; ++v) {
+    std::memcpy(&bytes[v * 12], positions[v], 6);
+    bytes[v * 12 + 8] = 0;
+    bytes[v * 12 + 9] = 0;
+    bytes[v * 12 + 10] = 127;  // +z, normalised: 127 / 127 = 1
+  }
+  const size_t view = b.addView(bytes.data(), bytes.size());
+  b.doc["bufferViews"][view]["byteStride"] = 12;
+  const size_t pos = b.addAccessor(view, 5122, 3, "VEC3");
+  b.doc["accessors"][pos]["min"] = {0, 0, 0};
+  b.doc["accessors"][pos]["max"] = {10, 20, 0};
+  const size_t nrm = b.addAccessor(view, 5120, 3, "VEC3");
+  b.doc["accessors"][nrm]["byteOffset"] = 8;
+  b.doc["accessors"][nrm]["normalized"] = true;
+  b.doc["extensionsUsed"] = {"KHR_mesh_quantization"};
+  b.doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+  addMeshNode(b, {{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  ASSERT_EQ(m->mesh.vertices.size(), 3u);
+  EXPECT_EQ(m->mesh.vertices[1].position, glm::vec3(10, 0, 0));
+  EXPECT_EQ(m->mesh.vertices[2].position, glm::vec3(0, 20, 0));
+  for (const scene::SkinnedVertex& v : m->mesh.vertices) EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
+}
+
+TEST(GltfFeatures, StripsAndFansBecomeListsPointsAreSkipped) {
+  // Four vertices of a unit square: 0 (0,0) 1 (1,0) 2 (0,1) 3 (1,1).
+  // Strip 0 1 2 3 -> (0 1 2), (1 3 2) (glTF 2.0 3.7.2.1: p_i = v_i, v_{i+1+i%2}, v_{i+2-i%2}).
+  // Fan 0 1 3 2 -> (1 3 0), (3 2 0).
+  Builder b;
+  const std::vector<glm::vec3> square = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  const size_t p1 = b.addPositions(square);
+  addMeshNode(b, {{"attributes", {{"POSITION", p1}}}, {"mode", 5}});
+  const size_t p2 = b.addPositions(square);
+  const size_t fanIndices = b.addUint16({0, 1, 3, 2}, "SCALAR");
+  addMeshNode(b, {{"attributes", {{"POSITION", p2}}}, {"indices", fanIndices}, {"mode", 6}});
+  const size_t p3 = b.addPositions(square);
+  addMeshNode(b, {{"attributes", {{"POSITION", p3}}}, {"mode", 0}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  const std::vector<uint32_t> expected = {0, 1, 2, 1, 3, 2, 4 + 1, 4 + 3, 4 + 0, 4 + 3, 4 + 2, 4 + 0};
+  EXPECT_EQ(m->mesh.indices, expected);
+  EXPECT_EQ(m->mesh.vertices.size(), 8u) << "the points primitive adds no vertices";
+  EXPECT_CONTAINS(allNotes(*m), "mode 0 (points or lines) is not drawn");
+  // Every triangle faces +z (counter-clockwise seen from +z), strips included.
+  for (size_t t = 0; t < m->mesh.indices.size(); t += 3) {
+    const glm::vec3 a = m->mesh.vertices[m->mesh.indices[t]].position;
+    const glm::vec3 n = glm::cross(m->mesh.vertices[m->mesh.indices[t + 1]].position - a,
+                                   m->mesh.vertices[m->mesh.indices[t + 2]].position - a);
+    EXPECT_GT(n.z, 0.0f) << "triangle " << t / 3;
+  }
+  // No NORMAL: smooth normals from the faces, +z here.
+  for (const scene::SkinnedVertex& v : m->mesh.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
+}
+
+TEST(GltfFeatures, VertexColoursNormalisedBytes) {
+  Builder b;
+  const size_t pos = b.addPositions(kTriangle);
+  const size_t color = b.addUint8({255, 0, 0, 0, 255, 51, 0, 0, 255}, "VEC3");
+  b.doc["accessors"][color]["normalized"] = true;
+  addMeshNode(b, {{"attributes", {{"POSITION", pos}, {"COLOR_0", color}}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  EXPECT_EQ(m->mesh.vertices[0].color, glm::vec4(1, 0, 0, 1));
+  EXPECT_NEAR(m->mesh.vertices[1].color.b, 0.2f, 1e-6f);
+  EXPECT_EQ(m->mesh.vertices[2].color.a, 1.0f);
+}
+
+TEST(GltfFeatures, RigidMeshUnderMatrixNodeFollowsItsParents) {
+  // parent: matrix = translate (1, 2, 3) * rotate 90 degrees about z; child
+  // mesh node: translation (1, 0, 0). The vertex (0, 1, 0) lands at
+  // parent * child * p = T(1,2,3) * Rz90 * (1, 1, 0) = (1 - 1, 2 + 1, 3).
+  Builder b;
+  b.doc["nodes"] = Json::array({{{"name", "parent"}, {"matrix", {0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1}}, {"children", {1}}}});
+  const size_t pos = b.addPositions(kTriangle);
+  addMeshNode(b, {{"attributes", {{"POSITION", pos}}}}, {{"translation", {1, 0, 0}}});
+  b.doc["scenes"] = Json::array({{{"nodes", {0}}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  const std::vector<glm::vec3> p = posedPositions(*m);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_LT(maxDiff(p[2], {0, 3, 3}), 1e-6);
+  EXPECT_LT(maxDiff(p[0], {1, 3, 3}), 1e-6);
+}
+
+TEST(GltfFeatures, ShearedMatrixIsRefused) {
+  Builder b;
+  b.doc["nodes"] = Json::array({{{"name", "sheared"}, {"matrix", {1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}});
+  const size_t pos = b.addPositions(kTriangle);
+  addMeshNode(b, {{"attributes", {{"POSITION", pos}}}});
+  auto m = load(b);
+  ASSERT_FALSE(m);
+  EXPECT_CONTAINS(m.error(), "nodes[0].matrix");
+  EXPECT_CONTAINS(m.error(), "shear");
+}
+
+TEST(GltfFeatures, MorphTargetsAndWeightChannelsAreNotedOnce) {
+  Builder b;
+  const size_t pos = b.addPositions(kTriangle);
+  const size_t delta = b.addPositions({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}});
+  b.doc["meshes"] = Json::array({{{"primitives", Json::array({{{"attributes", {{"POSITION", pos}}},
+                                                                 {"targets", Json::array({{{"POSITION", delta}}})}}})}}});
+  b.doc["nodes"] = Json::array({{{"mesh", 0}}});
+  const size_t times = b.addFloats({0, 1}, "SCALAR");
+  const size_t values = b.addFloats({0, 1}, "SCALAR");
+  b.doc["animations"] = Json::array({{{"name", "morph"},
+                                      {"samplers", Json::array({{{"input", times}, {"output", values}}})},
+                                      {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  const std::string notes = allNotes(*m);
+  EXPECT_CONTAINS(notes, "morph targets are ignored");
+  EXPECT_CONTAINS(notes, "morph-target weight animation is ignored");
+  EXPECT_EQ(m->animations.size(), 1u) << "the animation keeps its index";
+}
+
+TEST(GltfFeatures, RigidNodeAnimationMovesItsMesh) {
+  // A plain (unskinned) mesh node translated by a LINEAR channel from (0,0,0)
+  // at t=0 to (0, 4, 0) at t=2: at t=0.5 the mesh is up by 1.
+  Builder b;
+  const size_t pos = b.addPositions(kTriangle);
+  addMeshNode(b, {{"attributes", {{"POSITION", pos}}}}, {{"name", "box"}});
+  const size_t times = b.addFloats({0, 2}, "SCALAR");
+  const size_t values = b.addFloats({0, 0, 0, 0, 4, 0}, "VEC3");
+  b.doc["animations"] = Json::array({{{"samplers", Json::array({{{"input", times}, {"output", values}}})},
+                                      {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}})}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  ASSERT_EQ(m->animations.size(), 1u);
+  EXPECT_EQ(m->animations[0].name, "animation 0");
+  const std::vector<glm::vec3> p = posedPositions(*m, size_t{0}, 0.5f);
+  ASSERT_EQ(p.size(), 3u);
+  for (size_t v = 0; v < 3; ++v) EXPECT_LT(maxDiff(p[v], glm::dvec3(kTriangle[v]) + glm::dvec3(0, 1, 0)), 1e-6) << v;
+}
+
+TEST(GltfFeatures, GlbLoadsLikeGltf) {
+  Builder b;
+  const size_t pos = b.addPositions(kTriangle);
+  const size_t idx = b.addUint16({0, 1, 2}, "SCALAR");
+  addMeshNode(b, {{"attributes", {{"POSITION", pos}}}, {"indices", idx}});
+  const std::filesystem::path dir = freshDir();
+  writeBytes(dir / "doc.glb", glbBytes(b.doc, b.bin));
+  auto m = loadGltfModel(dir / "doc.glb");
+  ASSERT_TRUE(m) << m.error();
+  ASSERT_EQ(m->mesh.vertices.size(), 3u);
+  EXPECT_EQ(m->mesh.vertices[1].position, glm::vec3(1, 0, 0));
+  EXPECT_EQ(m->mesh.indices, (std::vector<uint32_t>{0, 1, 2}));
+}
+
+}  // namespace
+}  // namespace skinview::testing::gltf

@@ -1,0 +1,78 @@
+// Golden images of the shared glTF models (../shared/models), CPU-skinned by
+// the reference skinner and drawn with their materials, each at three times
+// of its first animation, framed on the whole animation. The CC BY 4.0
+// credit for CesiumMan and RiggedSimple sits beside the baselines, in
+// tests/golden/README.md.
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <filesystem>
+#include <string>
+
+#include "engine/image/golden.hpp"
+#include "engine/model/gltf_loader.hpp"
+#include "engine/render/offscreen_render.hpp"
+#include "engine/scene/skinned_runtime.hpp"
+#include "tests/support/gpu_test_context.hpp"
+
+using namespace skinview;
+
+namespace {
+
+struct GoldenCase {
+  const char* file;    // under ../shared/models
+  const char* golden;  // tests/golden/<golden>.png
+  float time;          // seconds into animation 0
+};
+
+// Times chosen inside each animation: CesiumMan walks for 2 s, RiggedSimple
+// bends for about 2.08 s, SimpleSkin's keys run to 5.5 s.
+const GoldenCase kCases[] = {
+    {"CesiumMan/CesiumMan.gltf", "cesium_man_t0", 0.0f},
+    {"CesiumMan/CesiumMan.gltf", "cesium_man_t0.6", 0.6f},
+    {"CesiumMan/CesiumMan.gltf", "cesium_man_t1.3", 1.3f},
+    {"RiggedSimple/RiggedSimple.gltf", "rigged_simple_t0", 0.0f},
+    {"RiggedSimple/RiggedSimple.gltf", "rigged_simple_t0.5", 0.5f},
+    {"RiggedSimple/RiggedSimple.gltf", "rigged_simple_t1", 1.0f},
+    {"SimpleSkin/SimpleSkin.gltf", "simple_skin_t0", 0.0f},
+    {"SimpleSkin/SimpleSkin.gltf", "simple_skin_t1.5", 1.5f},
+    {"SimpleSkin/SimpleSkin.gltf", "simple_skin_t3.5", 3.5f},
+};
+
+class GltfGolden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(GltfGolden, MatchesTheGoldenImage) {
+  const GoldenCase& c = GetParam();
+  SKINVIEW_REQUIRE_GPU(ctx);
+  const std::filesystem::path file = std::filesystem::path(SKINVIEW_SOURCE_DIR) / "../shared/models" / c.file;
+  Result<scene::SkinnedModel> model = model::loadGltfModel(file);
+  ASSERT_TRUE(model) << model.error();
+  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(*model);
+  ASSERT_TRUE(runtime) << runtime.error();
+  Result<scene::PosedMesh> posed = scene::poseReference(*runtime, size_t{0}, c.time);
+  ASSERT_TRUE(posed) << posed.error();
+  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, size_t{0});
+  ASSERT_TRUE(bounds) << bounds.error();
+  render::StillOptions options;
+  options.size = {240, 180};
+  options.azimuthDegrees = 30.0f;
+  options.elevationDegrees = 15.0f;
+  options.framing = *bounds;
+  auto picture = render::renderStill(ctx->device, scene::toStaticMesh(*runtime, *posed), options);
+  ASSERT_TRUE(picture) << picture.error();
+  image::GoldenOptions golden;
+  golden.baselinePath = std::filesystem::path(SKINVIEW_SOURCE_DIR) / ("tests/golden/" + std::string(c.golden) + ".png");
+  golden.outputDir = std::filesystem::path(SKINVIEW_TEST_OUTPUT_DIR) / "golden";
+  golden.name = c.golden;
+  image::GoldenOutcome outcome = image::checkGolden(*picture, render::rendererMetadata(ctx->device), golden);
+  EXPECT_TRUE(outcome.pass) << outcome.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedModels, GltfGolden, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<GoldenCase>& p) {
+                           std::string name = p.param.golden;
+                           for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+                           return name;
+                         });
+
+}  // namespace

@@ -1,0 +1,89 @@
+// Golden images of the GPU path: models skinned by our translated vs_1_1
+// shaders (lit per vertex by them, the D3D fixed-function texture stage after)
+// on lavapipe, several times each, framed on the whole animation. The CPU
+// side of the same frames is checked by `skinview compare` and
+// tests/gpu/vs_skin_gpu_test.cpp; these pin the picture itself.
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <filesystem>
+#include <string>
+
+#include "engine/image/golden.hpp"
+#include "engine/model/gltf_loader.hpp"
+#include "engine/render/camera.hpp"
+#include "engine/render/vs_skin_still.hpp"
+#include "engine/scene/arm.hpp"
+#include "engine/scene/chain_rig.hpp"
+#include "engine/scene/skinned_runtime.hpp"
+#include "tests/support/gpu_test_context.hpp"
+
+using namespace skinview;
+
+namespace {
+
+struct GpuGoldenCase {
+  const char* model;   // "arm", "chain64" or a path under ../shared/models
+  const char* shader;  // under shaders/skin
+  const char* golden;
+  float time;
+};
+
+const GpuGoldenCase kCases[] = {
+    {"arm", "skin2_dx9.vsh", "gpu_arm_t0.8", 0.8f},
+    {"arm", "skin2_dx9.vsh", "gpu_arm_t2", 2.0f},
+    {"chain64", "skin2_dx9.vsh", "gpu_chain64_t0.5", 0.5f},
+    {"chain64", "skin2_dx9.vsh", "gpu_chain64_t1.2", 1.2f},
+    {"CesiumMan/CesiumMan.gltf", "skin4_dx9.vsh", "gpu_cesium_man_t0.3", 0.3f},
+    {"CesiumMan/CesiumMan.gltf", "skin4_dx9.vsh", "gpu_cesium_man_t1.1", 1.1f},
+    {"RiggedSimple/RiggedSimple.gltf", "skin2_dx9.vsh", "gpu_rigged_simple_t0.4", 0.4f},
+    {"RiggedSimple/RiggedSimple.gltf", "skin2_dx9.vsh", "gpu_rigged_simple_t1.5", 1.5f},
+};
+
+Result<scene::SkinnedModel> loadCase(const std::string& name) {
+  if (name == "arm") return scene::makeArmModel();
+  if (name == "chain64") return scene::makeChainRig(64);
+  return model::loadGltfModel(std::filesystem::path(SKINVIEW_SOURCE_DIR) / "../shared/models" / name);
+}
+
+class GpuSkinGolden : public ::testing::TestWithParam<GpuGoldenCase> {};
+
+TEST_P(GpuSkinGolden, MatchesTheGoldenImage) {
+  const GpuGoldenCase& c = GetParam();
+  SKINVIEW_REQUIRE_GPU(ctx);
+  Result<scene::SkinnedModel> model = loadCase(c.model);
+  ASSERT_TRUE(model) << model.error();
+  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(*model);
+  ASSERT_TRUE(runtime) << runtime.error();
+  Result<vsskin::SkinningShader> shader =
+      vsskin::loadSkinningShader(std::filesystem::path(SKINVIEW_SOURCE_DIR) / "shaders/skin" / c.shader);
+  ASSERT_TRUE(shader) << shader.error();
+  Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(*shader, *runtime);
+  ASSERT_TRUE(mesh) << mesh.error();
+  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, size_t{0});
+  Result<std::vector<glm::mat4>> palette = scene::samplePalette(*runtime, size_t{0}, c.time);
+  ASSERT_TRUE(bounds && palette);
+  const VkExtent2D size{240, 180};
+  Result<render::VsSkinStillRenderer> renderer =
+      render::VsSkinStillRenderer::create(ctx->device, size, *shader, *mesh, *runtime->materials);
+  ASSERT_TRUE(renderer) << renderer.error();
+  const float aspect = 240.0f / 180.0f;
+  const render::OrbitCamera camera = render::frameBounds(*bounds, aspect, 30.0f, 15.0f);
+  const image::Rgba8Image picture =
+      renderer->render(*palette, render::vsSkinSceneConstants(camera, aspect), glm::vec4(0.11f, 0.12f, 0.14f, 1.0f));
+  image::GoldenOptions golden;
+  golden.baselinePath = std::filesystem::path(SKINVIEW_SOURCE_DIR) / ("tests/golden/" + std::string(c.golden) + ".png");
+  golden.outputDir = std::filesystem::path(SKINVIEW_TEST_OUTPUT_DIR) / "golden";
+  golden.name = c.golden;
+  image::GoldenOutcome outcome = image::checkGolden(picture, render::rendererMetadata(ctx->device), golden);
+  EXPECT_TRUE(outcome.pass) << outcome.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, GpuSkinGolden, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<GpuGoldenCase>& p) {
+                           std::string name = p.param.golden;
+                           for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+                           return name;
+                         });
+
+}  // namespace

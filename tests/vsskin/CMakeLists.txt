@@ -1,0 +1,6 @@
+# Driving vs_1_1 skinning shaders (engine/vsskin): interface annotations,
+# batching, constants and vertex streams, checked through the vs11
+# interpreter against the C++ reference skinner. No Vulkan here.
+skinview_add_test(vsskin_tests
+  SOURCES shader_interface_test.cpp batching_test.cpp interpreter_skinning_test.cpp
+  LIBS engine)

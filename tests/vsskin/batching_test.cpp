@@ -1,0 +1,86 @@
+// Batching against the constant budget: every batch's bones fit, every
+// triangle is drawn once with the same vertices and influences, and bad
+// requests are refused with the vertex or triangle named.
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "engine/scene/arm.hpp"
+#include "engine/scene/chain_rig.hpp"
+#include "engine/vsskin/batching.hpp"
+
+namespace skinview::vsskin {
+namespace {
+
+scene::SkinnedRuntime runtimeOf(const scene::SkinnedModel& m) {
+  Result<scene::SkinnedRuntime> r = scene::buildSkinnedRuntime(m);
+  EXPECT_TRUE(r) << r.error();
+  return std::move(r).value();
+}
+
+// Every batched triangle is the source triangle, in order, and each batched
+// vertex carries its source's influences under batch-local names.
+void expectFaithful(const scene::SkinnedRuntime& r, const BatchedMesh& b, uint32_t bonesPerBatch) {
+  ASSERT_EQ(b.indices.size(), r.indices.size());
+  size_t covered = 0;
+  for (const SkinBatch& batch : b.batches) {
+    EXPECT_LE(batch.paletteEntries.size(), bonesPerBatch);
+    EXPECT_EQ(batch.firstIndex, covered);
+    covered += batch.indexCount;
+    for (uint32_t i = batch.firstIndex; i < batch.firstIndex + batch.indexCount; ++i) {
+      const uint32_t v = b.indices[i];
+      ASSERT_EQ(b.sourceVertex[v], r.indices[i]) << "index " << i;
+      // Weighted bones, mapped back to palette entries, equal the source's.
+      std::multiset<std::pair<uint32_t, float>> got, want;
+      for (uint32_t k = 0; k < b.influences; ++k) {
+        const float w = b.weights[v * b.influences + k];
+        if (w != 0.0f) got.insert({batch.paletteEntries.at(b.localJoints[v * b.influences + k]), w});
+      }
+      const uint32_t src = b.sourceVertex[v];
+      for (uint32_t k = 0; k < scene::kMaxInfluences; ++k) {
+        const float w = r.weights[src * 4 + k];
+        if (w != 0.0f) want.insert({r.joints[src * 4 + k], w});
+      }
+      EXPECT_EQ(got, want) << "vertex " << src;
+    }
+  }
+  EXPECT_EQ(covered, r.indices.size());
+}
+
+TEST(Batching, ChainRigSplitsUnder96ConstantsAndNotUnder256) {
+  const scene::SkinnedRuntime r = runtimeOf(scene::makeChainRig(64));
+  Result<BatchedMesh> small = buildBatches(r, 2, 29);
+  ASSERT_TRUE(small) << small.error();
+  EXPECT_GE(small->batches.size(), 3u) << "64 bones need at least three batches of 29";
+  expectFaithful(r, *small, 29);
+  EXPECT_GT(small->vertexCount(), r.vertexCount()) << "rings at batch seams are duplicated";
+  Result<BatchedMesh> large = buildBatches(r, 2, 82);
+  ASSERT_TRUE(large) << large.error();
+  EXPECT_EQ(large->batches.size(), 1u);
+  EXPECT_EQ(large->vertexCount(), r.vertexCount());
+  expectFaithful(r, *large, 82);
+}
+
+TEST(Batching, ArmFitsOneBatchWithFourInfluenceSlots) {
+  const scene::SkinnedRuntime r = runtimeOf(scene::makeArmModel());
+  Result<BatchedMesh> b = buildBatches(r, 4, 29);
+  ASSERT_TRUE(b) << b.error();
+  EXPECT_EQ(b->batches.size(), 1u);
+  expectFaithful(r, *b, 29);
+}
+
+TEST(Batching, RefusesTooFewInfluencesAndTooSmallBatches) {
+  const scene::SkinnedRuntime r = runtimeOf(scene::makeChainRig(8));
+  Result<BatchedMesh> one = buildBatches(r, 1, 29);
+  ASSERT_FALSE(one);
+  EXPECT_NE(one.error().find("influences; the shader blends 1"), std::string::npos) << one.error();
+  Result<BatchedMesh> tiny = buildBatches(r, 2, 1);
+  ASSERT_FALSE(tiny);
+  EXPECT_NE(tiny.error().find("needs 2 bones; a batch holds 1"), std::string::npos) << tiny.error();
+  EXPECT_FALSE(buildBatches(r, 5, 29));
+  EXPECT_FALSE(buildBatches(r, 2, 0));
+  EXPECT_EQ(maxInfluences(r), 2u);
+}
+
+}  // namespace
+}  // namespace skinview::vsskin

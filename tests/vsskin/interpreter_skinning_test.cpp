@@ -1,0 +1,134 @@
+// Our vs_1_1 skinning shaders, run by the vs11 interpreter on the batched
+// vertex stream with an identity view-projection, give the C++ reference
+// skinner's positions (within 1e-5 of the model's size) for the arm, the
+// 64-bone chain split into batches, and every skinned glTF model; the DX8
+// D3DCOLOR shader and the DX9 UBYTE4 shader give identical outputs.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/model/gltf_loader.hpp"
+#include "engine/scene/arm.hpp"
+#include "engine/scene/chain_rig.hpp"
+#include "engine/vsskin/skinning_shader.hpp"
+
+namespace skinview::vsskin {
+namespace {
+
+const std::string kShaders = std::string(SKINVIEW_SOURCE_DIR) + "/shaders/skin/";
+
+struct Check {
+  double maxError = 0.0;  // model units
+  double diagonal = 0.0;
+};
+
+Check compareWithReference(const SkinningShader& shader, const scene::SkinnedRuntime& r, std::optional<size_t> anim, float t) {
+  Result<PreparedMesh> mesh = prepareMesh(shader, r);
+  EXPECT_TRUE(mesh) << mesh.error();
+  if (!mesh) return {};
+  auto palette = scene::samplePalette(r, anim, t);
+  auto posed = scene::poseReference(r, anim, t);
+  EXPECT_TRUE(palette && posed);
+  SceneConstants scene;  // identity view and projection: oPos is the model-space position
+  const std::vector<vs11::VertexOutputs> out = runShaderOnCpu(shader, *mesh, *palette, scene);
+  Check c;
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (const glm::vec3& p : posed->positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  c.diagonal = glm::length(glm::dvec3(hi - lo));
+  for (size_t v = 0; v < out.size(); ++v) {
+    const glm::vec3& want = posed->positions[mesh->batched.sourceVertex[v]];
+    const glm::dvec3 got(out[v].pos.x, out[v].pos.y, out[v].pos.z);
+    c.maxError = std::max(c.maxError, glm::length(got - glm::dvec3(want)));
+    EXPECT_EQ(out[v].pos.w, 1.0f);
+  }
+  return c;
+}
+
+SkinningShader load(const std::string& name, uint32_t constants = 96) {
+  Result<SkinningShader> s = loadSkinningShader(kShaders + name, std::nullopt, constants);
+  EXPECT_TRUE(s) << s.error();
+  return std::move(s).value();
+}
+
+scene::SkinnedRuntime runtimeOf(const scene::SkinnedModel& m) {
+  Result<scene::SkinnedRuntime> r = scene::buildSkinnedRuntime(m);
+  EXPECT_TRUE(r) << r.error();
+  return std::move(r).value();
+}
+
+TEST(InterpreterSkinning, ArmWithEveryShaderThatFits) {
+  const scene::SkinnedRuntime arm = runtimeOf(scene::makeArmModel());
+  const uint32_t needed = maxInfluences(arm);
+  for (const char* name : {"skin1_dx9.vsh", "skin2_dx9.vsh", "skin3_dx9.vsh", "skin4_dx9.vsh", "skin2_dx8.vsh", "skin4_dx8.vsh"}) {
+    const SkinningShader s = load(name);
+    if (s.interface.influences < needed) {
+      EXPECT_FALSE(prepareMesh(s, arm)) << name << " must refuse a model needing " << needed;
+      continue;
+    }
+    for (float t : {0.0f, 1.3f, 2.0f, 3.1f}) {
+      const Check c = compareWithReference(s, arm, size_t{0}, t);
+      EXPECT_LE(c.maxError, 1e-5 * c.diagonal) << name << " at " << t;
+    }
+  }
+}
+
+TEST(InterpreterSkinning, ChainRigSplitIntoBatchesMatchesTheReference) {
+  const scene::SkinnedRuntime chain = runtimeOf(scene::makeChainRig(64));
+  for (uint32_t constants : {96u, 256u}) {
+    const SkinningShader s = load("skin2_dx9.vsh", constants);
+    Result<PreparedMesh> mesh = prepareMesh(s, chain);
+    ASSERT_TRUE(mesh) << mesh.error();
+    EXPECT_EQ(mesh->batched.batches.size() > 1, constants == 96u);
+    for (float t : {0.0f, 0.45f, 1.7f}) {
+      const Check c = compareWithReference(s, chain, size_t{0}, t);
+      EXPECT_LE(c.maxError, 1e-5 * c.diagonal) << constants << " constants at " << t;
+    }
+  }
+}
+
+TEST(InterpreterSkinning, Dx8D3DColorAndDx9UByte4GiveIdenticalOutputs) {
+  const scene::SkinnedRuntime arm = runtimeOf(scene::makeArmModel());
+  const SkinningShader dx8 = load("skin4_dx8.vsh");
+  const SkinningShader dx9 = load("skin4_dx9.vsh");
+  auto m8 = prepareMesh(dx8, arm);
+  auto m9 = prepareMesh(dx9, arm);
+  ASSERT_TRUE(m8 && m9);
+  auto palette = scene::samplePalette(arm, size_t{0}, 1.5f);
+  ASSERT_TRUE(palette);
+  SceneConstants scene;
+  scene.towardLight = glm::normalize(glm::vec3(0.3f, 0.8f, 0.5f));
+  scene.diffuse = glm::vec4(0.8f, 0.6f, 0.5f, 0.0f);
+  scene.ambient = glm::vec4(0.2f, 0.2f, 0.25f, 1.0f);
+  const auto o8 = runShaderOnCpu(dx8, *m8, *palette, scene);
+  const auto o9 = runShaderOnCpu(dx9, *m9, *palette, scene);
+  ASSERT_EQ(o8.size(), o9.size());
+  for (size_t v = 0; v < o8.size(); ++v) {
+    ASSERT_EQ(o8[v].pos.x, o9[v].pos.x) << v;
+    ASSERT_EQ(o8[v].pos.y, o9[v].pos.y) << v;
+    ASSERT_EQ(o8[v].d0.x, o9[v].d0.x) << v;
+    ASSERT_EQ(o8[v].t[0].y, o9[v].t[0].y) << v;
+  }
+}
+
+TEST(InterpreterSkinning, SharedGltfModels) {
+  const std::string models = std::string(SKINVIEW_SOURCE_DIR) + "/../shared/models/";
+  for (const char* file : {"CesiumMan/CesiumMan.gltf", "RiggedSimple/RiggedSimple.gltf", "SimpleSkin/SimpleSkin.gltf"}) {
+    Result<scene::SkinnedModel> model = model::loadGltfModel(models + file);
+    ASSERT_TRUE(model) << model.error();
+    const scene::SkinnedRuntime r = runtimeOf(*model);
+    const SkinningShader s = load("skin4_dx9.vsh");
+    const float duration = r.animations.at(0).duration;
+    for (int k = 0; k < 5; ++k) {
+      const float t = duration * static_cast<float>(k) / 4.0f;
+      const Check c = compareWithReference(s, r, size_t{0}, t);
+      EXPECT_LE(c.maxError, 1e-5 * c.diagonal) << file << " at " << t;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace skinview::vsskin
