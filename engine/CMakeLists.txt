@@ -46,6 +46,7 @@ add_library(engine STATIC
   util/text_file.cpp
   scene/procedural_mesh.cpp
   render/camera.cpp
+  render/material_bindings.cpp
   render/mesh_renderer.cpp
   render/offscreen_render.cpp
   render/vertex_capture.cpp

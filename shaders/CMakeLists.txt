@@ -3,11 +3,14 @@
 # glslangValidator writes a depfile, so editing an #included header recompiles.
 set(SKINVIEW_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${SKINVIEW_SHADER_OUT}/shaders)
+file(MAKE_DIRECTORY ${SKINVIEW_SHADER_OUT}/shaders/bench)
 
 set(glsl_sources
   mesh.vert
   mesh.frag
   fixed_function.frag
+  bench/skin4_hand.vert       # tests/bench/gpu_skinning_bench.cpp only
+  bench/passthrough_lit.vert  # tests/bench/gpu_skinning_bench.cpp only
 )
 
 set(generated_headers)

@@ -23,3 +23,8 @@ add_library(vs11 STATIC
 target_include_directories(vs11 PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vs11 PRIVATE skinview_warnings
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+# Debian's glslang is built without RTTI: UBSan's vptr check would reference
+# typeinfo for glslang's classes that the library does not have.
+if(SKINVIEW_SANITIZE)
+  set_source_files_properties(spirv_backend.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()

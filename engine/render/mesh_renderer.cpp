@@ -1,13 +1,12 @@
 #include "engine/render/mesh_renderer.hpp"
 
-#include <array>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "engine/gpu/check.hpp"
 #include "engine/gpu/descriptors.hpp"
 #include "engine/gpu/loader.hpp"
 #include "engine/gpu/pipeline.hpp"
@@ -17,36 +16,11 @@
 namespace skinview::render {
 namespace {
 
-// The default look's texture: one opaque white texel, so that sampling it
-// (were the shader to) multiplies by exactly 1.
-constexpr std::array<uint8_t, 4> kWhiteTexel{255, 255, 255, 255};
-constexpr gpu::SamplerDesc kWhiteSampler{VK_FILTER_NEAREST, VK_FILTER_NEAREST, std::nullopt,
-                                         VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE};
-
-VkFilter toVk(scene::TextureFilter filter) {
-  return filter == scene::TextureFilter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
-}
-
-VkSamplerAddressMode toVk(scene::TextureWrap wrap) {
-  switch (wrap) {
-    case scene::TextureWrap::Repeat: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    case scene::TextureWrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    case scene::TextureWrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
-  }
-  return VK_SAMPLER_ADDRESS_MODE_REPEAT;
-}
-
+// A submesh without a material: FrameUniforms.baseColor as albedo, untextured.
 shared::MaterialConstants defaultLookConstants() {
   shared::MaterialConstants c{};
   c.baseColorFactor = glm::vec4(1.0f);  // ignored under MATERIAL_USE_FRAME_BASE_COLOR
   c.flags = shared::MATERIAL_USE_FRAME_BASE_COLOR;
-  return c;
-}
-
-shared::MaterialConstants materialConstants(const scene::Material& material) {
-  shared::MaterialConstants c{};
-  c.baseColorFactor = material.baseColorFactor;
-  c.flags = material.baseColorTexture ? shared::MATERIAL_BASE_COLOR_TEXTURE : 0u;
   return c;
 }
 
@@ -98,19 +72,6 @@ shared::FrameUniforms litFrameUniforms(const OrbitCamera& camera, float aspect) 
   return u;
 }
 
-gpu::SamplerDesc samplerDesc(const scene::TextureSampler& sampler) {
-  gpu::SamplerDesc d;
-  d.magFilter = toVk(sampler.magFilter);
-  d.minFilter = toVk(sampler.minFilter);
-  if (sampler.mipmapFilter) {
-    d.mipmapMode = *sampler.mipmapFilter == scene::TextureFilter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST
-                                                                          : VK_SAMPLER_MIPMAP_MODE_LINEAR;
-  }
-  d.addressU = toVk(sampler.wrapS);
-  d.addressV = toVk(sampler.wrapT);
-  return d;
-}
-
 MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh) {
   validateMesh(mesh);
   MeshRenderer r;
@@ -125,85 +86,29 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
   r.uniforms_ = gpu::createBuffer(device, sizeof(shared::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                   gpu::MemoryUse::HostVisible);
 
-  // Textures: every one of the library, once, then the white one (last).
+  // Set 1 and the push constants of every draw; see MaterialBindings.
   static const scene::MaterialLibrary kNoLibrary;
   const scene::MaterialLibrary& library = mesh.materials ? *mesh.materials : kNoLibrary;
-  std::vector<gpu::TextureSource> sources;
-  sources.reserve(library.textures.size() + 1);
-  for (const scene::Texture& t : library.textures) {
-    sources.push_back({t.name, {t.width, t.height}, t.rgba, t.sampler.mipmapFilter.has_value()});
-  }
-  sources.push_back({"default white", {1, 1}, kWhiteTexel, false});
-  r.textures_ = gpu::uploadTextures(device, sources);
-  for (const gpu::TextureImage& t : r.textures_) {
-    if (!t.mipFallbackReason.empty()) r.notes_.push_back(t.mipFallbackReason);
-  }
-  const gpu::TextureImage& white = r.textures_.back();
-
-  // One VkSampler per distinct state; few enough for a linear search.
-  auto samplerFor = [&](const gpu::SamplerDesc& desc) -> VkSampler {
-    for (const SamplerEntry& e : r.samplers_) {
-      if (e.desc == desc) return e.sampler;
-    }
-    r.samplers_.push_back({desc, gpu::createSampler(device, desc)});
-    return r.samplers_.back().sampler;
-  };
+  r.materials_ = MaterialBindings::create(device, library, defaultLookConstants());
 
   const VkDescriptorSetLayoutBinding frameBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
                                                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   r.frameSetLayout_ = gpu::createDescriptorSetLayout(device, {&frameBinding, 1});
-  const VkDescriptorSetLayoutBinding textureBinding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                                    VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  r.materialSetLayout_ = gpu::createDescriptorSetLayout(device, {&textureBinding, 1});
-
-  // Set 0 once; set 1 per library material plus the default look's.
-  const uint32_t materialSets = static_cast<uint32_t>(library.materials.size()) + 1;
-  const VkDescriptorPoolSize poolSizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
-                                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, materialSets}};
-  r.pool_ = gpu::createDescriptorPool(device, poolSizes, 1 + materialSets);
+  const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
+  r.pool_ = gpu::createDescriptorPool(device, {&poolSize, 1}, 1);
   r.frameSet_ = gpu::allocateDescriptorSet(device, r.pool_, r.frameSetLayout_);
   gpu::writeBufferDescriptor(device, r.frameSet_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, r.uniforms_.buffer,
                              sizeof(shared::FrameUniforms));
 
-  const VkDescriptorSet defaultSet = gpu::allocateDescriptorSet(device, r.pool_, r.materialSetLayout_);
-  gpu::writeTextureDescriptor(device, defaultSet, 0, white, samplerFor(kWhiteSampler));
-  std::vector<VkDescriptorSet> librarySets;
-  librarySets.reserve(library.materials.size());
-  for (const scene::Material& m : library.materials) {
-    const VkDescriptorSet set = gpu::allocateDescriptorSet(device, r.pool_, r.materialSetLayout_);
-    if (m.baseColorTexture) {
-      const uint32_t t = *m.baseColorTexture;
-      gpu::writeTextureDescriptor(device, set, 0, r.textures_[t], samplerFor(samplerDesc(library.textures[t].sampler)));
-    } else {
-      gpu::writeTextureDescriptor(device, set, 0, white, samplerFor(kWhiteSampler));
-    }
-    librarySets.push_back(set);
-  }
-
-  if (mesh.submeshes.empty()) {
-    r.draws_.push_back({0, static_cast<uint32_t>(mesh.indices.size()), defaultSet, defaultLookConstants()});
-  }
+  auto draw = [&](uint32_t firstIndex, uint32_t indexCount, std::optional<uint32_t> material) {
+    r.draws_.push_back({firstIndex, indexCount, r.materials_.descriptorSet(material), r.materials_.constants(material)});
+  };
+  if (mesh.submeshes.empty()) draw(0, static_cast<uint32_t>(mesh.indices.size()), std::nullopt);
   for (const scene::Submesh& s : mesh.submeshes) {
-    if (s.indexCount == 0) continue;
-    if (s.material) {
-      r.draws_.push_back({s.firstIndex, s.indexCount, librarySets[*s.material],
-                          materialConstants(library.materials[*s.material])});
-    } else {
-      r.draws_.push_back({s.firstIndex, s.indexCount, defaultSet, defaultLookConstants()});
-    }
+    if (s.indexCount != 0) draw(s.firstIndex, s.indexCount, s.material);
   }
 
-  const VkDescriptorSetLayout setLayouts[] = {r.frameSetLayout_, r.materialSetLayout_};
-  const VkPushConstantRange pushRange{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(shared::MaterialConstants)};
-  VkPipelineLayoutCreateInfo layoutInfo{};
-  layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-  layoutInfo.setLayoutCount = 2;
-  layoutInfo.pSetLayouts = setLayouts;
-  layoutInfo.pushConstantRangeCount = 1;
-  layoutInfo.pPushConstantRanges = &pushRange;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-  r.layout_ = gpu::PipelineLayout(device, layout);
+  r.layout_ = r.materials_.createPipelineLayout(device, r.frameSetLayout_);
 
   gpu::GraphicsPipelineDesc desc;
   desc.layout = r.layout_;

@@ -19,8 +19,8 @@
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
-#include "engine/gpu/texture.hpp"
 #include "engine/render/camera.hpp"
+#include "engine/render/material_bindings.hpp"  // also declares samplerDesc
 #include "engine/scene/mesh.hpp"
 #include "shaders/shared/frame_uniforms.h"
 #include "shaders/shared/material_constants.h"
@@ -30,10 +30,6 @@ namespace skinview::render {
 // The default look: a warm key light from the upper left front, sky/ground
 // ambient, a skin-like albedo.
 shared::FrameUniforms litFrameUniforms(const OrbitCamera& camera, float aspect);
-
-// The Vulkan sampler state for a glTF sampler: filters, mip mode (none when
-// mipmapFilter is nullopt), wrap S -> U and T -> V.
-gpu::SamplerDesc samplerDesc(const scene::TextureSampler& sampler);
 
 class MeshRenderer {
  public:
@@ -56,7 +52,7 @@ class MeshRenderer {
   // Things the renderer did differently from what the mesh asked, one line
   // each, for the caller to show (for instance a texture that wanted mipmaps
   // on a device that cannot blit them). Empty normally.
-  const std::vector<std::string>& notes() const { return notes_; }
+  const std::vector<std::string>& notes() const { return materials_.notes(); }
 
   // The number of draws record() makes (1 for a mesh without submeshes).
   size_t drawCount() const { return draws_.size(); }
@@ -65,12 +61,8 @@ class MeshRenderer {
   struct Draw {
     uint32_t firstIndex = 0;
     uint32_t indexCount = 0;
-    VkDescriptorSet materialSet = VK_NULL_HANDLE;  // set 1; freed with pool_
+    VkDescriptorSet materialSet = VK_NULL_HANDLE;  // set 1; owned by materials_
     shared::MaterialConstants constants{};
-  };
-  struct SamplerEntry {
-    gpu::SamplerDesc desc;
-    gpu::Sampler sampler;
   };
 
   MeshRenderer() = default;
@@ -78,16 +70,13 @@ class MeshRenderer {
   gpu::BufferResource vertices_;
   gpu::BufferResource indices_;
   gpu::BufferResource uniforms_;
-  std::vector<gpu::TextureImage> textures_;  // the library's, in library order, then the white one last
-  std::vector<SamplerEntry> samplers_;       // one per distinct SamplerDesc
+  MaterialBindings materials_;  // textures, samplers and set 1 of every draw
   gpu::DescriptorSetLayout frameSetLayout_;
-  gpu::DescriptorSetLayout materialSetLayout_;
-  gpu::DescriptorPool pool_;
+  gpu::DescriptorPool pool_;                   // set 0 only
   VkDescriptorSet frameSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
   gpu::PipelineLayout layout_;
   gpu::Pipeline pipeline_;
   std::vector<Draw> draws_;
-  std::vector<std::string> notes_;
 };
 
 }  // namespace skinview::render

@@ -49,11 +49,18 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
 gpu::RenderPass createCaptureRenderPass(const gpu::Device& device);
 // ... its 1x1 framebuffer ...
 gpu::Framebuffer createCaptureFramebuffer(const gpu::Device& device, VkRenderPass renderPass);
-// ... and a triangle-list pipeline of the vertex stage alone, rasterization
-// discarded, no culling. The SPIR-V need only live for the call.
+// ... a triangle-list pipeline of the vertex stage alone, rasterization
+// discarded, no culling. The SPIR-V need only live for the call ...
 gpu::Pipeline createCapturePipeline(const gpu::Device& device, VkPipelineLayout layout, VkRenderPass renderPass,
                                     std::span<const uint32_t> vertexSpirv,
                                     std::span<const VkVertexInputBindingDescription> bindings,
                                     std::span<const VkVertexInputAttributeDescription> attributes);
+// ... and the recording around the caller's binds and draws: beginCapture
+// begins `cmd` (a fresh primary buffer, one-time submit) and `renderPass` over
+// the 1x1 `framebuffer`; finishCapture ends both, submits `cmd` and waits, after
+// which the pass's dependency has made the vertex-stage stores visible to host
+// reads. Throws gpu::VulkanError on a failed call or a time-out.
+void beginCapture(VkCommandBuffer cmd, VkRenderPass renderPass, VkFramebuffer framebuffer);
+void finishCapture(const gpu::Device& device, VkCommandBuffer cmd);
 
 }  // namespace skinview::render

@@ -2,7 +2,6 @@
 
 #include <cstring>
 
-#include "engine/gpu/check.hpp"
 #include "engine/gpu/commands.hpp"
 #include "engine/gpu/descriptors.hpp"
 #include "engine/gpu/handles.hpp"
@@ -73,16 +72,7 @@ Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& devi
 
   gpu::CommandPool cmdPool = gpu::createCommandPool(device);
   const VkCommandBuffer cmd = gpu::allocateCommandBuffer(device, cmdPool);  // freed with the pool
-  VkCommandBufferBeginInfo begin{};
-  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-  VkRenderPassBeginInfo passBegin{};
-  passBegin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-  passBegin.renderPass = renderPass;
-  passBegin.framebuffer = framebuffer;
-  passBegin.renderArea = {{0, 0}, {1, 1}};
-  vkCmdBeginRenderPass(cmd, &passBegin, VK_SUBPASS_CONTENTS_INLINE);
+  beginCapture(cmd, renderPass, framebuffer);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
   buffers.bindGeometry(cmd);
   // One draw per batch, as VsSkinRenderer::record: gl_VertexIndex is the index
@@ -94,10 +84,7 @@ Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& devi
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 1, &offset);
     vkCmdDrawIndexed(cmd, batches[i].indexCount, 1, batches[i].firstIndex, 0, 0);
   }
-  vkCmdEndRenderPass(cmd);  // its dependency makes the stores visible to the host
-  VK_CHECK(vkEndCommandBuffer(cmd));
-  gpu::Fence fence = gpu::createFence(device);
-  gpu::submitAndWait(device, cmd, fence);
+  finishCapture(device, cmd);  // the stores are visible to the host after it
 
   std::vector<CaptureRecord> records(buffers.vertexCount());
   std::memcpy(records.data(), capture.mapped, captureBytes);

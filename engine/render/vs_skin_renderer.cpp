@@ -6,11 +6,9 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "engine/gpu/check.hpp"
 #include "engine/gpu/descriptors.hpp"
 #include "engine/gpu/loader.hpp"
 #include "engine/gpu/pipeline.hpp"
-#include "engine/render/mesh_renderer.hpp"
 #include "shaders/fixed_function.frag.spv.h"
 #include "vs11/spirv_backend.hpp"
 
@@ -20,12 +18,6 @@ namespace {
 constexpr uint32_t kStreamBinding = 0;
 constexpr uint32_t kDefaultInputBinding = 1;
 constexpr std::array<float, 4> kDefaultInput{0.0f, 0.0f, 0.0f, 1.0f};
-
-// The look of a batch without a material: one opaque white texel, so that
-// sampling it (were the shader to) multiplies by exactly 1.
-constexpr std::array<uint8_t, 4> kWhiteTexel{255, 255, 255, 255};
-constexpr gpu::SamplerDesc kWhiteSampler{VK_FILTER_NEAREST, VK_FILTER_NEAREST, std::nullopt,
-                                         VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE};
 
 const char* attributeFormatName(vsskin::AttributeFormat f) {
   switch (f) {
@@ -61,13 +53,6 @@ shared::MaterialConstants defaultLook(const glm::vec4& albedo) {
   shared::MaterialConstants c{};
   c.baseColorFactor = albedo;
   c.flags = 0u;
-  return c;
-}
-
-shared::MaterialConstants materialLook(const scene::Material& material) {
-  shared::MaterialConstants c{};
-  c.baseColorFactor = material.baseColorFactor;
-  c.flags = material.baseColorTexture ? shared::MATERIAL_BASE_COLOR_TEXTURE : 0u;
   return c;
 }
 
@@ -269,80 +254,35 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   if (!buffers) return makeError(buffers.error());
   r.buffers_ = std::move(buffers).value();
 
-  // Textures: every one of the library, once, then the white one (last).
-  std::vector<gpu::TextureSource> sources;
-  sources.reserve(materials.textures.size() + 1);
+  // Set 1 and the push constants of every draw; see MaterialBindings. The
+  // byte counts are checked here so that a bad texture is a Result, not the
+  // std::invalid_argument gpu::uploadTextures would throw.
   for (const scene::Texture& t : materials.textures) {
     if (t.rgba.size() != size_t{t.width} * t.height * 4) {
       return makeError("texture '" + t.name + "' holds " + std::to_string(t.rgba.size()) + " bytes, not " +
                        std::to_string(t.width) + " x " + std::to_string(t.height) + " x 4");
     }
-    sources.push_back({t.name, {t.width, t.height}, t.rgba, t.sampler.mipmapFilter.has_value()});
   }
-  sources.push_back({"default white", {1, 1}, kWhiteTexel, false});
-  r.textures_ = gpu::uploadTextures(device, sources);
-  for (const gpu::TextureImage& t : r.textures_) {
-    if (!t.mipFallbackReason.empty()) r.notes_.push_back(t.mipFallbackReason);
-  }
-  auto samplerFor = [&](const gpu::SamplerDesc& desc) -> VkSampler {
-    for (const SamplerEntry& e : r.samplers_) {
-      if (e.desc == desc) return e.sampler;
-    }
-    r.samplers_.push_back({desc, gpu::createSampler(device, desc)});
-    return r.samplers_.back().sampler;
-  };
+  r.materials_ = MaterialBindings::create(device, materials, defaultLook(defaultAlbedo));
 
   const VkDescriptorSetLayoutBinding constantBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1,
                                                      VK_SHADER_STAGE_VERTEX_BIT, nullptr};
   r.constantSetLayout_ = gpu::createDescriptorSetLayout(device, {&constantBinding, 1});
-  const VkDescriptorSetLayoutBinding textureBinding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                                    VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  r.materialSetLayout_ = gpu::createDescriptorSetLayout(device, {&textureBinding, 1});
-  const uint32_t materialSets = static_cast<uint32_t>(materials.materials.size()) + 1;
-  const VkDescriptorPoolSize poolSizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
-                                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, materialSets}};
-  r.pool_ = gpu::createDescriptorPool(device, poolSizes, 1 + materialSets);
+  const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1};
+  r.pool_ = gpu::createDescriptorPool(device, {&poolSize, 1}, 1);
   r.constantSet_ = gpu::allocateDescriptorSet(device, r.pool_, r.constantSetLayout_);
   gpu::writeBufferDescriptor(device, r.constantSet_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
                              r.buffers_.constantBuffer(), r.buffers_.constantRange());
 
-  const VkDescriptorSet defaultSet = gpu::allocateDescriptorSet(device, r.pool_, r.materialSetLayout_);
-  gpu::writeTextureDescriptor(device, defaultSet, 0, r.textures_.back(), samplerFor(kWhiteSampler));
-  std::vector<VkDescriptorSet> librarySets;
-  librarySets.reserve(materials.materials.size());
-  for (const scene::Material& m : materials.materials) {
-    const VkDescriptorSet set = gpu::allocateDescriptorSet(device, r.pool_, r.materialSetLayout_);
-    if (m.baseColorTexture) {
-      const uint32_t t = *m.baseColorTexture;
-      gpu::writeTextureDescriptor(device, set, 0, r.textures_[t], samplerFor(samplerDesc(materials.textures[t].sampler)));
-    } else {
-      gpu::writeTextureDescriptor(device, set, 0, r.textures_.back(), samplerFor(kWhiteSampler));
-    }
-    librarySets.push_back(set);
-  }
   const std::vector<vsskin::SkinBatch>& batches = r.buffers_.batches();
   for (size_t i = 0; i < batches.size(); ++i) {
     const vsskin::SkinBatch& batch = batches[i];
     if (batch.indexCount == 0) continue;
-    Draw d{batch.firstIndex, batch.indexCount, r.buffers_.constantOffset(i), defaultSet, defaultLook(defaultAlbedo)};
-    if (batch.material) {
-      d.materialSet = librarySets[*batch.material];
-      d.material = materialLook(materials.materials[*batch.material]);
-    }
-    r.draws_.push_back(d);
+    r.draws_.push_back({batch.firstIndex, batch.indexCount, r.buffers_.constantOffset(i),
+                        r.materials_.descriptorSet(batch.material), r.materials_.constants(batch.material)});
   }
 
-  const VkDescriptorSetLayout setLayouts[] = {r.constantSetLayout_, r.materialSetLayout_};
-  const VkPushConstantRange pushRange{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(shared::MaterialConstants)};
-  VkPipelineLayoutCreateInfo layoutInfo{};
-  layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-  layoutInfo.setLayoutCount = 2;
-  layoutInfo.pSetLayouts = setLayouts;
-  layoutInfo.pushConstantRangeCount = 1;
-  layoutInfo.pPushConstantRanges = &pushRange;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-  r.layout_ = gpu::PipelineLayout(device, layout);
+  r.layout_ = r.materials_.createPipelineLayout(device, r.constantSetLayout_);
 
   gpu::GraphicsPipelineDesc desc;  // MeshRenderer's cull mode, front face and depth test
   desc.layout = r.layout_;

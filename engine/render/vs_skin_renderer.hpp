@@ -25,7 +25,7 @@
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
-#include "engine/gpu/texture.hpp"
+#include "engine/render/material_bindings.hpp"
 #include "engine/scene/material.hpp"
 #include "engine/util/result.hpp"
 #include "engine/vsskin/skinning_shader.hpp"
@@ -151,35 +151,28 @@ class VsSkinRenderer {
   const std::string& vertexGlsl() const { return glsl_; }
   // Things done differently from what the materials asked (a mip chain the
   // device cannot blit), one line each. Empty normally.
-  const std::vector<std::string>& notes() const { return notes_; }
+  const std::vector<std::string>& notes() const { return materials_.notes(); }
 
  private:
   struct Draw {
     uint32_t firstIndex = 0;
     uint32_t indexCount = 0;
     uint32_t constantOffset = 0;
-    VkDescriptorSet materialSet = VK_NULL_HANDLE;  // set 1; freed with pool_
+    VkDescriptorSet materialSet = VK_NULL_HANDLE;  // set 1; owned by materials_
     shared::MaterialConstants material{};
-  };
-  struct SamplerEntry {
-    gpu::SamplerDesc desc;
-    gpu::Sampler sampler;
   };
 
   VsSkinRenderer() = default;
   // Members in creation order: destroyed in reverse, the pipeline first.
   std::string glsl_;
   SkinBatchBuffers buffers_;
-  std::vector<gpu::TextureImage> textures_;  // the library's in order, then the white one
-  std::vector<SamplerEntry> samplers_;
+  MaterialBindings materials_;  // textures, samplers and set 1 of every draw
   gpu::DescriptorSetLayout constantSetLayout_;
-  gpu::DescriptorSetLayout materialSetLayout_;
-  gpu::DescriptorPool pool_;
+  gpu::DescriptorPool pool_;                      // set 0 only
   VkDescriptorSet constantSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
   gpu::PipelineLayout layout_;
   gpu::Pipeline pipeline_;
   std::vector<Draw> draws_;
-  std::vector<std::string> notes_;
 };
 
 }  // namespace skinview::render

@@ -140,3 +140,28 @@ TEST(GpuRenderCli, SplitBatchesGiveTheImageOfOneBatch) {
 }
 
 }  // namespace
+
+namespace {
+
+// A shader laid out like the DirectX 8 SDK's (world-view palette, 4 registers
+// per bone, projection alone, view-space light), driven by a sidecar binding
+// file: compare passes, and its picture matches our own DX8 shader's within
+// the golden tolerance (the same light, computed in view instead of world space).
+TEST(GpuRenderCli, SdkLayoutShaderWithBindingFile) {
+  const std::string data = std::string(SKINVIEW_SOURCE_DIR) + "/tests/vsskin/data/";
+  const ProcessResult cmp = runSkinview({"compare", "--shader", data + "sdk_style_skin4.vsh", "--binding",
+                                         data + "sdk_style_skin4.binding", "--fps", "5", "--size", "96x72"});
+  EXPECT_EQ(cmp.exitCode, 0) << cmp.out << cmp.err;
+  const std::string dir = freshOutputDir("gpu_sdk_layout");
+  const auto sdk = renderPng(dir, "sdk", {"--shader", data + "sdk_style_skin4.vsh", "--binding",
+                                          data + "sdk_style_skin4.binding", "--time", "1.4"});
+  const auto ours = renderPng(dir, "ours", {"--shader", shader("skin4_dx8.vsh"), "--time", "1.4"});
+  const skinview::image::CompareResult diff = skinview::image::compareImages(sdk, ours);
+  EXPECT_TRUE(diff.pass) << diff.summary();
+  // Without its binding file the shader has no interface: a clear error.
+  const ProcessResult bare = runSkinview({"render", "--shader", data + "sdk_style_skin4.vsh", "--out", dir + "/x.png"});
+  EXPECT_EQ(bare.exitCode, 1);
+  EXPECT_CONTAINS(bare.err, "no interface annotations");
+}
+
+}  // namespace

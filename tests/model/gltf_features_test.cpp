@@ -333,3 +333,71 @@ TEST(GltfFeatures, GlbLoadsLikeGltf) {
 
 }  // namespace
 }  // namespace skinview::testing::gltf
+
+#include "engine/image/png_io.hpp"
+
+namespace skinview::testing::gltf {
+namespace {
+
+// A material whose base colour texture is a PNG file beside the .gltf, with a
+// NEAREST / CLAMP_TO_EDGE sampler: the texels arrive as RGBA in file order,
+// with the sampler's modes; the factor is kept.
+TEST(GltfFeatures, ExternalPngTextureWithItsSampler) {
+  const std::filesystem::path dir = freshDir();
+  image::Rgba8Image png(2, 1);
+  png.pixels = {255, 0, 0, 255, 0, 0, 255, 128};
+  ASSERT_TRUE(image::writePng(dir / "tex.png", png, {}));
+  Builder b;
+  const size_t pos = b.addPositions(kTriangle);
+  const size_t uv = b.addFloats({0, 0, 1, 0, 0, 1}, "VEC2");
+  b.doc["meshes"] = Json::array({{{"primitives", Json::array({{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}},
+                                                                 {"material", 0}}})}}});
+  b.doc["nodes"] = Json::array({{{"mesh", 0}}});
+  b.doc["images"] = Json::array({{{"uri", "tex.png"}}});
+  b.doc["samplers"] = Json::array({{{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 33071}, {"wrapT", 33648}}});
+  b.doc["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}});
+  b.doc["materials"] = Json::array({{{"name", "painted"},
+                                     {"pbrMetallicRoughness",
+                                      {{"baseColorFactor", {0.5, 1, 1, 1}}, {"baseColorTexture", {{"index", 0}}}}}}});
+  writeText(dir / "doc.gltf", gltfText(b.doc, b.bin));
+  auto m = model::loadGltfModel(dir / "doc.gltf");
+  ASSERT_TRUE(m) << m.error();
+  ASSERT_EQ(m->materials.materials.size(), 1u);
+  const scene::Material& material = m->materials.materials[0];
+  EXPECT_EQ(material.name, "painted");
+  EXPECT_EQ(material.baseColorFactor, glm::vec4(0.5f, 1, 1, 1));
+  ASSERT_TRUE(material.baseColorTexture);
+  const scene::Texture& t = m->materials.textures.at(*material.baseColorTexture);
+  EXPECT_EQ(t.name, "tex.png");
+  EXPECT_EQ(t.width, 2u);
+  EXPECT_EQ(t.height, 1u);
+  EXPECT_EQ(t.rgba, png.pixels);
+  EXPECT_EQ(t.sampler.magFilter, scene::TextureFilter::Nearest);
+  EXPECT_FALSE(t.sampler.mipmapFilter) << "plain NEAREST minification has no mipmaps";
+  EXPECT_EQ(t.sampler.wrapS, scene::TextureWrap::ClampToEdge);
+  EXPECT_EQ(t.sampler.wrapT, scene::TextureWrap::MirroredRepeat);
+  ASSERT_EQ(m->mesh.submeshes.size(), 1u);
+  EXPECT_EQ(m->mesh.submeshes[0].material, 0u);
+  EXPECT_EQ(m->mesh.vertices[1].texcoord, glm::vec2(1, 0));
+}
+
+// An image that is not a decodable picture is a note, not a failure.
+TEST(GltfFeatures, UndecodableImageIsANote) {
+  const std::filesystem::path dir = freshDir();
+  writeText(dir / "broken.png", "not a png at all");
+  Builder b;
+  const size_t pos = b.addPositions(kTriangle);
+  b.doc["meshes"] = Json::array({{{"primitives", Json::array({{{"attributes", {{"POSITION", pos}}}, {"material", 0}}})}}});
+  b.doc["nodes"] = Json::array({{{"mesh", 0}}});
+  b.doc["images"] = Json::array({{{"uri", "broken.png"}}});
+  b.doc["textures"] = Json::array({{{"source", 0}}});
+  b.doc["materials"] = Json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+  writeText(dir / "doc.gltf", gltfText(b.doc, b.bin));
+  auto m = model::loadGltfModel(dir / "doc.gltf");
+  ASSERT_TRUE(m) << m.error();
+  EXPECT_FALSE(m->materials.materials.at(0).baseColorTexture);
+  EXPECT_CONTAINS(allNotes(*m), "images[0]");
+}
+
+}  // namespace
+}  // namespace skinview::testing::gltf

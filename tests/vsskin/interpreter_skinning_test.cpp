@@ -13,6 +13,8 @@
 #include "engine/scene/chain_rig.hpp"
 #include "engine/vsskin/skinning_shader.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 namespace skinview::vsskin {
 namespace {
 
@@ -128,6 +130,45 @@ TEST(InterpreterSkinning, SharedGltfModels) {
       EXPECT_LE(c.maxError, 1e-5 * c.diagonal) << file << " at " << t;
     }
   }
+}
+
+}  // namespace
+}  // namespace skinview::vsskin
+
+namespace skinview::vsskin {
+namespace {
+
+// A shader with the DirectX 8 SDK's constant layout (world-view palette of 4
+// registers per bone, projection alone, view-space light; described by a
+// sidecar file, not annotations) is driven correctly: with identity view and
+// projection its oPos is the reference position, and with a real camera it
+// is projection * view * the reference position.
+TEST(InterpreterSkinning, SdkLayoutShaderDrivenThroughItsBindingFile) {
+  const std::string data = std::string(SKINVIEW_SOURCE_DIR) + "/tests/vsskin/data/";
+  Result<SkinningShader> s = loadSkinningShader(data + "sdk_style_skin4.vsh", data + "sdk_style_skin4.binding");
+  ASSERT_TRUE(s) << s.error();
+  EXPECT_EQ(s->interface.paletteSpace, PaletteSpace::View);
+  EXPECT_EQ(s->bonesPerBatch(), 21u);  // (96 - 9) / 4
+  const scene::SkinnedRuntime arm = runtimeOf(scene::makeArmModel());
+  const Check identity = compareWithReference(*s, arm, size_t{0}, 1.7f);
+  EXPECT_LE(identity.maxError, 1e-5 * identity.diagonal);
+
+  auto mesh = prepareMesh(*s, arm);
+  auto palette = scene::samplePalette(arm, size_t{0}, 1.7f);
+  auto posed = scene::poseReference(arm, size_t{0}, 1.7f);
+  ASSERT_TRUE(mesh && palette && posed);
+  SceneConstants camera;
+  camera.view = glm::lookAt(glm::vec3(0.5f, 0.8f, 3.0f), glm::vec3(0.2f, 0.3f, 0.0f), glm::vec3(0, 1, 0));
+  camera.projection = glm::perspectiveRH_ZO(glm::radians(40.0f), 4.0f / 3.0f, 0.1f, 20.0f);
+  const auto out = runShaderOnCpu(*s, *mesh, *palette, camera);
+  double worst = 0.0;
+  for (size_t v = 0; v < out.size(); ++v) {
+    const glm::dvec4 want = glm::dmat4(camera.projection) * glm::dmat4(camera.view) *
+                            glm::dvec4(glm::dvec3(posed->positions[mesh->batched.sourceVertex[v]]), 1.0);
+    const glm::dvec4 got(out[v].pos.x, out[v].pos.y, out[v].pos.z, out[v].pos.w);
+    worst = std::max(worst, glm::length(got - want) / std::max(1.0, std::abs(want.w)));
+  }
+  EXPECT_LT(worst, 1e-5);
 }
 
 }  // namespace
