@@ -168,11 +168,20 @@ std::string show(const std::vector<double>& v) {
 
 class GltfInterpolation : public ::testing::Test {
  protected:
+  // No assertions here: a failure in SetUpTestSuite makes GoogleTest report
+  // the tests as skipped, which CTest does not count as failed. SetUp fails
+  // each test instead, with the reason.
   static void SetUpTestSuite() {
     Result<scene::SkinnedModel> loaded = loadGltfModel(kFile);
-    ASSERT_TRUE(loaded) << loaded.error();
+    if (!loaded) {
+      loadError_ = loaded.error();
+      return;
+    }
     Result<scene::SkinnedRuntime> built = scene::buildSkinnedRuntime(*loaded);
-    ASSERT_TRUE(built) << built.error();
+    if (!built) {
+      loadError_ = built.error();
+      return;
+    }
     model_ = new scene::SkinnedModel(std::move(*loaded));
     runtime_ = new scene::SkinnedRuntime(std::move(*built));
   }
@@ -182,7 +191,7 @@ class GltfInterpolation : public ::testing::Test {
     model_ = nullptr;
     runtime_ = nullptr;
   }
-  void SetUp() override { ASSERT_NE(runtime_, nullptr); }
+  void SetUp() override { ASSERT_NE(runtime_, nullptr) << loadError_; }
 
   // The local pose of animation `index` at `t`.
   static std::vector<anim::Transform> sample(size_t index, float t, anim::SamplingCache& cache) {
@@ -194,6 +203,7 @@ class GltfInterpolation : public ::testing::Test {
 
   static inline scene::SkinnedModel* model_ = nullptr;
   static inline scene::SkinnedRuntime* runtime_ = nullptr;
+  static inline std::string loadError_;
 };
 
 TEST_F(GltfInterpolation, TheFileHasTheChannelsTheTestExpects) {
