@@ -248,8 +248,12 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
     std::string imageText;
     if (gpuRenderer) {
       const image::Rgba8Image gpuImage = gpuRenderer->render(*palette, lit, background);
-      Result<vsskin::VertexStream> stream = vsskin::buildVertexStream(
-          shader->interface, shader->bindings, render::preskinnedRuntime(*cpuRuntime, *reference), cpuMesh->batched);
+      // The pass-through model keeps its palette and influences; only the
+      // CPU-skinned vertices change from frame to frame.
+      cpuRuntime->positions = reference->positions;
+      if (reference->normals.size() == cpuRuntime->normals.size()) cpuRuntime->normals = reference->normals;
+      Result<vsskin::VertexStream> stream =
+          vsskin::buildVertexStream(shader->interface, shader->bindings, *cpuRuntime, cpuMesh->batched);
       if (!stream) {
         fmt::print(stderr, "skinview compare: {}\n", stream.error());
         return finish(context->instance, kExitFailure);

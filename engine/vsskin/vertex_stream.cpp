@@ -26,33 +26,33 @@ Result<VertexStream> buildVertexStream(const ShaderInterface& shader,
                                        const std::array<vs11::InputBinding, vs11::kInputRegisters>& bindings,
                                        const scene::SkinnedRuntime& runtime, const BatchedMesh& mesh) {
   VertexStream s;
-  auto add = [&](const char* what, uint32_t reg, AttributeFormat format) -> Result<void> {
+  auto add = [&](const char* what, AttributeRole role, uint32_t reg, AttributeFormat format) -> Result<void> {
     const vs11::InputBinding& b = bindings[reg];
     if (!b.used) return makeError(std::string("the interface's ") + what + " input v" + std::to_string(reg) + " is not read by the shader");
     if (!b.location) return makeError(std::string("the shader's ") + what + " input v" + std::to_string(reg) + " has no attribute location");
     for (const StreamAttribute& a : s.attributes) {
       if (a.reg == reg) return makeError(std::string(what) + " and " + a.what + " both name v" + std::to_string(reg));
     }
-    s.attributes.push_back({what, reg, *b.location, format, s.stride});
+    s.attributes.push_back({what, role, reg, *b.location, format, s.stride});
     s.stride += formatBytes(format);
     return {};
   };
   const uint32_t weightCount = mesh.influences - 1;
-  if (auto ok = add("position", shader.positionInput, AttributeFormat::Float3); !ok) return makeError(ok.error());
+  if (auto ok = add("position", AttributeRole::Position, shader.positionInput, AttributeFormat::Float3); !ok) return makeError(ok.error());
   if (weightCount > 0) {
     if (!shader.weightsInput) return makeError("the shader blends several bones but names no weights input");
     const AttributeFormat f = weightCount == 1 ? AttributeFormat::Float1 : weightCount == 2 ? AttributeFormat::Float2 : AttributeFormat::Float3;
-    if (auto ok = add("weights", *shader.weightsInput, f); !ok) return makeError(ok.error());
+    if (auto ok = add("weights", AttributeRole::Weights, *shader.weightsInput, f); !ok) return makeError(ok.error());
   }
   const AttributeFormat indexFormat = shader.indexFormat == IndexFormat::D3DColor ? AttributeFormat::Bgra8Unorm
                                       : shader.indexFormat == IndexFormat::UByte4 ? AttributeFormat::Rgba8UScaled
                                                                                   : AttributeFormat::Float4;
-  if (auto ok = add("indices", shader.indicesInput, indexFormat); !ok) return makeError(ok.error());
+  if (auto ok = add("indices", AttributeRole::Indices, shader.indicesInput, indexFormat); !ok) return makeError(ok.error());
   if (shader.normalInput) {
-    if (auto ok = add("normal", *shader.normalInput, AttributeFormat::Float3); !ok) return makeError(ok.error());
+    if (auto ok = add("normal", AttributeRole::Normal, *shader.normalInput, AttributeFormat::Float3); !ok) return makeError(ok.error());
   }
   if (shader.texcoordInput) {
-    if (auto ok = add("texcoord", *shader.texcoordInput, AttributeFormat::Float2); !ok) return makeError(ok.error());
+    if (auto ok = add("texcoord", AttributeRole::Texcoord, *shader.texcoordInput, AttributeFormat::Float2); !ok) return makeError(ok.error());
   }
 
   s.vertexCount = static_cast<uint32_t>(mesh.vertexCount());
@@ -63,27 +63,36 @@ Result<VertexStream> buildVertexStream(const ShaderInterface& shader,
     uint8_t* base = s.bytes.data() + size_t{v} * s.stride;
     for (const StreamAttribute& a : s.attributes) {
       uint8_t* at = base + a.offset;
-      const std::string_view what = a.what;
-      if (what == "position") {
-        const glm::vec3& p = runtime.positions[src];
-        putFloats(at, {p.x, p.y, p.z});
-      } else if (what == "normal") {
-        const glm::vec3 nrm = src < runtime.normals.size() ? runtime.normals[src] : glm::vec3(0, 1, 0);
-        putFloats(at, {nrm.x, nrm.y, nrm.z});
-      } else if (what == "texcoord") {
-        const glm::vec2 t = src < runtime.texcoords.size() ? runtime.texcoords[src] : glm::vec2(0.0f);
-        putFloats(at, {t.x, t.y});
-      } else if (what == "weights") {
-        std::memcpy(at, &mesh.weights[size_t{v} * n], weightCount * sizeof(float));
-      } else {  // indices: bone k of the vertex in byte k (D3DCOLOR and UBYTE4 alike, see the header)
-        const uint8_t* joints = &mesh.localJoints[size_t{v} * n];
-        if (a.format == AttributeFormat::Float4) {
-          const float scale = shader.indicesPremultiplied ? static_cast<float>(shader.registersPerBone) : 1.0f;
-          float f[4] = {0, 0, 0, 0};
-          for (uint32_t k = 0; k < n; ++k) f[k] = static_cast<float>(joints[k]) * scale;
-          std::memcpy(at, f, sizeof(f));
-        } else {
-          for (uint32_t k = 0; k < n; ++k) at[k] = joints[k];
+      switch (a.role) {
+        case AttributeRole::Position: {
+          const glm::vec3& p = runtime.positions[src];
+          putFloats(at, {p.x, p.y, p.z});
+          break;
+        }
+        case AttributeRole::Normal: {
+          const glm::vec3 nrm = src < runtime.normals.size() ? runtime.normals[src] : glm::vec3(0, 1, 0);
+          putFloats(at, {nrm.x, nrm.y, nrm.z});
+          break;
+        }
+        case AttributeRole::Texcoord: {
+          const glm::vec2 t = src < runtime.texcoords.size() ? runtime.texcoords[src] : glm::vec2(0.0f);
+          putFloats(at, {t.x, t.y});
+          break;
+        }
+        case AttributeRole::Weights:
+          std::memcpy(at, &mesh.weights[size_t{v} * n], weightCount * sizeof(float));
+          break;
+        case AttributeRole::Indices: {  // bone k of the vertex in byte k (D3DCOLOR and UBYTE4 alike, see the header)
+          const uint8_t* joints = &mesh.localJoints[size_t{v} * n];
+          if (a.format == AttributeFormat::Float4) {
+            const float scale = shader.indicesPremultiplied ? static_cast<float>(shader.registersPerBone) : 1.0f;
+            float f[4] = {0, 0, 0, 0};
+            for (uint32_t k = 0; k < n; ++k) f[k] = static_cast<float>(joints[k]) * scale;
+            std::memcpy(at, f, sizeof(f));
+          } else {
+            for (uint32_t k = 0; k < n; ++k) at[k] = joints[k];
+          }
+          break;
         }
       }
     }

@@ -28,8 +28,12 @@ enum class AttributeFormat {
   Rgba8UScaled,  // UBYTE4
 };
 
+// What an attribute carries; the fill loop switches on it.
+enum class AttributeRole { Position, Weights, Indices, Normal, Texcoord };
+
 struct StreamAttribute {
-  const char* what = "";  // "position", "weights", ...
+  const char* what = "";  // "position", "weights", ... for messages
+  AttributeRole role = AttributeRole::Position;
   uint32_t reg = 0;       // the shader's v register
   uint32_t location = 0;  // the Vulkan attribute location vs11 binds it to
   AttributeFormat format = AttributeFormat::Float3;

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "engine/image/golden.hpp"
+#include "tests/render/expect_golden.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "engine/scene/arm.hpp"
 #include "engine/scene/skinned_runtime.hpp"
@@ -27,12 +28,7 @@ void checkArmAt(float time, const std::string& name) {
   options.framing = *bounds;
   auto picture = render::renderStill(ctx->device, scene::toStaticMesh(*arm, *posed), options);
   ASSERT_TRUE(picture) << picture.error();
-  image::GoldenOptions golden;
-  golden.baselinePath = std::filesystem::path(SKINVIEW_SOURCE_DIR) / ("tests/golden/" + name + ".png");
-  golden.outputDir = std::filesystem::path(SKINVIEW_TEST_OUTPUT_DIR) / "golden";
-  golden.name = name;
-  image::GoldenOutcome outcome = image::checkGolden(*picture, render::rendererMetadata(ctx->device), golden);
-  EXPECT_TRUE(outcome.pass) << outcome.message;
+  skinview::testing::expectMatchesGolden(*picture, ctx->device, name);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/image/golden.hpp"
+#include "tests/render/expect_golden.hpp"
 #include "engine/image/image_compare.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "engine/scene/procedural_mesh.hpp"
@@ -43,12 +44,7 @@ TEST(FirstRenderer, MatchesTheGoldenImage) {
   ASSERT_EQ(picture->height, 240u);
   EXPECT_GT(distinctColours(*picture), 200u) << "a lit mesh has shading, not a flat fill";
 
-  image::GoldenOptions golden;
-  golden.baselinePath = std::filesystem::path(SKINVIEW_SOURCE_DIR) / "tests/golden/first_renderer.png";
-  golden.outputDir = std::filesystem::path(SKINVIEW_TEST_OUTPUT_DIR) / "golden";
-  golden.name = "first_renderer";
-  image::GoldenOutcome outcome = image::checkGolden(*picture, render::rendererMetadata(ctx->device), golden);
-  EXPECT_TRUE(outcome.pass) << outcome.message;
+  skinview::testing::expectMatchesGolden(*picture, ctx->device, "first_renderer");
 }
 
 TEST(FirstRenderer, TheSameRenderTwiceGivesIdenticalBytes) {

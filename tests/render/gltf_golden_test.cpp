@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/image/golden.hpp"
+#include "tests/render/expect_golden.hpp"
 #include "engine/model/gltf_loader.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "engine/scene/skinned_runtime.hpp"
@@ -60,19 +61,12 @@ TEST_P(GltfGolden, MatchesTheGoldenImage) {
   options.framing = *bounds;
   auto picture = render::renderStill(ctx->device, scene::toStaticMesh(*runtime, *posed), options);
   ASSERT_TRUE(picture) << picture.error();
-  image::GoldenOptions golden;
-  golden.baselinePath = std::filesystem::path(SKINVIEW_SOURCE_DIR) / ("tests/golden/" + std::string(c.golden) + ".png");
-  golden.outputDir = std::filesystem::path(SKINVIEW_TEST_OUTPUT_DIR) / "golden";
-  golden.name = c.golden;
-  image::GoldenOutcome outcome = image::checkGolden(*picture, render::rendererMetadata(ctx->device), golden);
-  EXPECT_TRUE(outcome.pass) << outcome.message;
+  skinview::testing::expectMatchesGolden(*picture, ctx->device, c.golden);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedModels, GltfGolden, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<GoldenCase>& p) {
-                           std::string name = p.param.golden;
-                           for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-                           return name;
+                           return skinview::testing::goldenTestName(p.param.golden);
                          });
 
 }  // namespace

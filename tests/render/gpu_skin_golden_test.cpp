@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/image/golden.hpp"
+#include "tests/render/expect_golden.hpp"
 #include "engine/model/gltf_loader.hpp"
 #include "engine/render/camera.hpp"
 #include "engine/render/vs_skin_still.hpp"
@@ -71,19 +72,12 @@ TEST_P(GpuSkinGolden, MatchesTheGoldenImage) {
   const render::OrbitCamera camera = render::frameBounds(*bounds, aspect, 30.0f, 15.0f);
   const image::Rgba8Image picture =
       renderer->render(*palette, render::vsSkinSceneConstants(camera, aspect), glm::vec4(0.11f, 0.12f, 0.14f, 1.0f));
-  image::GoldenOptions golden;
-  golden.baselinePath = std::filesystem::path(SKINVIEW_SOURCE_DIR) / ("tests/golden/" + std::string(c.golden) + ".png");
-  golden.outputDir = std::filesystem::path(SKINVIEW_TEST_OUTPUT_DIR) / "golden";
-  golden.name = c.golden;
-  image::GoldenOutcome outcome = image::checkGolden(picture, render::rendererMetadata(ctx->device), golden);
-  EXPECT_TRUE(outcome.pass) << outcome.message;
+  skinview::testing::expectMatchesGolden(picture, ctx->device, c.golden);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, GpuSkinGolden, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<GpuGoldenCase>& p) {
-                           std::string name = p.param.golden;
-                           for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-                           return name;
+                           return skinview::testing::goldenTestName(p.param.golden);
                          });
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/image/golden.hpp"
+#include "tests/render/expect_golden.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "engine/scene/procedural_mesh.hpp"
 #include "tests/support/gpu_test_context.hpp"
@@ -361,10 +362,5 @@ TEST(TexturedMesh, CubeMatchesTheGoldenImage) {
   auto picture = render::renderStill(ctx->device, texturedCube(), options);
   ASSERT_TRUE(picture) << picture.error();
 
-  image::GoldenOptions golden;
-  golden.baselinePath = std::filesystem::path(SKINVIEW_SOURCE_DIR) / "tests/golden/textured_cube.png";
-  golden.outputDir = std::filesystem::path(SKINVIEW_TEST_OUTPUT_DIR) / "golden";
-  golden.name = "textured_cube";
-  image::GoldenOutcome outcome = image::checkGolden(*picture, render::rendererMetadata(ctx->device), golden);
-  EXPECT_TRUE(outcome.pass) << outcome.message;
+  skinview::testing::expectMatchesGolden(*picture, ctx->device, "textured_cube");
 }

@@ -61,7 +61,6 @@ struct BadCase {
 };
 
 TEST(ShaderInterface, MalformedLinesNameFileAndLine) {
-  const std::string base = "input position v0\ninput weights v1\ninput indices v2\ninfluences 2\npalette c9\nviewprojection c1\n";
   const BadCase cases[] = {
       {"palette c300\n", "bad.binding:1: 'c300' is not a c register"},
       {"input position v16\n", "bad.binding:1: 'v16' is not a v register"},
@@ -97,7 +96,6 @@ TEST(ShaderInterface, MalformedLinesNameFileAndLine) {
   Result<ShaderInterface> none = parseShaderInterface("vs_1_1\nmov oPos, v0\n", "plain.vsh", false);
   ASSERT_FALSE(none);
   EXPECT_NE(none.error().find("plain.vsh: the shader has no interface annotations"), std::string::npos) << none.error();
-  (void)base;
 }
 
 }  // namespace
