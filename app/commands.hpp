@@ -15,13 +15,23 @@ namespace skinview::app {
 struct GlobalOptions {
   std::optional<std::string> device;  // --device NAME|INDEX
   bool validation = false;            // --validation, or SKINVIEW_VALIDATION=1
+  // --no-cache: neither the pipeline cache file nor the SPIR-V cache is read or
+  // written (main calls disableCachesForProcess); as SKINVIEW_CACHE_DIR=off.
+  bool noCache = false;
 };
 
 // Creates the instance and device for a command; prints the reason on failure.
-// `features`: device features the command needs beyond the defaults.
+// `features`: device features the command needs beyond the defaults. Unless
+// caching is off, merges the device's pipeline cache file (engine/gpu/
+// pipeline_cache.hpp) into the device's cache; a file it cannot use is noted
+// on stderr and ignored.
 std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features = {});
 
 // Exit code after the work: kExitValidation when validation reported messages.
+// The context form, when the result is kExitOk, also saves the device's
+// pipeline cache file (a failure to save is a note, not an error); the
+// instance form is for commands that made no device.
+int finish(const gpu::GpuContext& context, int code);
 int finish(const gpu::Instance& instance, int code);
 
 using CommandRunner = std::function<int()>;

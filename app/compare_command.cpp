@@ -31,6 +31,7 @@
 #include "engine/image/image_compare.hpp"
 #include "engine/image/png_io.hpp"
 #include "engine/render/camera.hpp"
+#include "engine/render/frame_sequence.hpp"
 #include "engine/render/vs_skin_capture.hpp"
 #include "engine/render/vs_skin_still.hpp"
 #include "engine/scene/skinned_runtime.hpp"
@@ -52,42 +53,25 @@ struct CompareArgs {
   std::string outDir;  // where to write the images of failing frames
 };
 
-struct FrameTimes {
-  std::vector<uint32_t> frames;  // frame numbers (at fps), for the report
-  std::vector<float> times;
-};
-
-Result<FrameTimes> chooseFrames(const CompareArgs& a, std::optional<float> duration) {
-  FrameTimes f;
+// --time, --frames and --fps as a frame plan (engine/render/frame_sequence.hpp);
+// without --time or --frames, every frame of the animation at --fps.
+Result<render::FramePlan> chooseFrames(const CompareArgs& a, std::optional<float> duration, const std::string& name) {
+  render::FrameRequest request;
+  request.fps = a.fps;
+  request.wholeAnimationByDefault = true;
+  request.animationDuration = duration;
+  request.animationName = name;
   if (!a.time.empty()) {
     Result<float> t = parseSeconds("--time", a.time);
     if (!t) return makeError(t.error());
-    f.frames.push_back(static_cast<uint32_t>(std::lround(*t * a.fps)));
-    f.times.push_back(*t);
-    return f;
+    request.time = *t;
   }
-  uint32_t first = 0, last = 0;
   if (!a.frames.empty()) {
-    const size_t colon = a.frames.find(':');
-    const auto parse = [](const std::string& s, uint32_t& out) {
-      if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return false;
-      out = static_cast<uint32_t>(std::stoul(s));
-      return true;
-    };
-    if (colon == std::string::npos || !parse(a.frames.substr(0, colon), first) ||
-        !parse(a.frames.substr(colon + 1), last) || last < first) {
-      return makeError("--frames '" + a.frames + "': expected FIRST:LAST, frame numbers with FIRST <= LAST");
-    }
-  } else {
-    // The whole animation: every frame at --fps, ends included.
-    last = duration ? static_cast<uint32_t>(std::floor(*duration * a.fps + 1e-4f)) : 0;
+    Result<std::pair<uint32_t, uint32_t>> range = render::parseFrameRange(a.frames);
+    if (!range) return makeError(range.error());
+    request.frames = *range;
   }
-  if (last - first >= 100000) return makeError("--frames: at most 100000 frames");
-  for (uint32_t n = first; n <= last; ++n) {
-    f.frames.push_back(n);
-    f.times.push_back(static_cast<float>(n) / a.fps);
-  }
-  return f;
+  return render::planFrames(request);
 }
 
 struct PositionError {
@@ -112,12 +96,9 @@ PositionError positionError(const std::vector<render::CaptureRecord>& gpu, const
 }
 
 int run(const CompareArgs& a, const GlobalOptions& global) {
-  if (!(a.fps > 0.0f) || !std::isfinite(a.fps)) {
-    fmt::print(stderr, "skinview compare: --fps must be a positive number\n");
-    return kExitUsage;
-  }
-  if (!a.time.empty() && !a.frames.empty()) {
-    fmt::print(stderr, "skinview compare: give --time or --frames, not both\n");
+  // The options alone, before the model is loaded: usage errors come first.
+  if (Result<render::FramePlan> options = chooseFrames(a, std::nullopt, ""); !options) {
+    fmt::print(stderr, "skinview compare: {}\n", options.error());
     return kExitUsage;
   }
   Result<ImageSize> size = parseImageSize(a.size, gpu::kMaxOffscreenDimension);
@@ -148,12 +129,14 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
     fmt::print(stderr, "skinview compare: {} has no animations\n", source->label);
     return kExitUsage;
   }
-  Result<FrameTimes> frames =
-      chooseFrames(a, animation ? std::optional<float>(runtime->animations[*animation].duration) : std::nullopt);
+  Result<render::FramePlan> frames =
+      animation ? chooseFrames(a, runtime->animations[*animation].duration, runtime->animations[*animation].name)
+                : chooseFrames(a, std::nullopt, "");
   if (!frames) {
     fmt::print(stderr, "skinview compare: {}\n", frames.error());
     return kExitUsage;
   }
+  for (const std::string& warning : frames->warnings) fmt::print(stderr, "skinview compare: warning: {}\n", warning);
   Result<vsskin::SkinningShader> shader = loadShaderArgument(a.shader, *runtime);
   if (!shader) {
     fmt::print(stderr, "skinview compare: {}\n", shader.error());
@@ -197,20 +180,20 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
     Result<scene::PosedMesh> bind = scene::poseReference(*runtime, std::nullopt, 0.0f);
     if (!bind) {
       fmt::print(stderr, "skinview compare: {}\n", bind.error());
-      return finish(context->instance, kExitFailure);
+      return finish(*context, kExitFailure);
     }
     cpuRuntime = render::preskinnedRuntime(*runtime, *bind);
     Result<vsskin::PreparedMesh> prepared = vsskin::prepareMesh(*shader, *cpuRuntime);
     Result<render::VsSkinStillRenderer> g = render::VsSkinStillRenderer::create(device, extent, *shader, *mesh, *runtime->materials);
     if (!prepared || !g) {
       fmt::print(stderr, "skinview compare: {}\n", !prepared ? prepared.error() : g.error());
-      return finish(context->instance, kExitFailure);
+      return finish(*context, kExitFailure);
     }
     cpuMesh = std::move(prepared).value();
     Result<render::VsSkinStillRenderer> c = render::VsSkinStillRenderer::create(device, extent, *shader, *cpuMesh, *runtime->materials);
     if (!c) {
       fmt::print(stderr, "skinview compare: {}\n", c.error());
-      return finish(context->instance, kExitFailure);
+      return finish(*context, kExitFailure);
     }
     gpuRenderer.emplace(std::move(g).value());
     cpuRenderer.emplace(std::move(c).value());
@@ -219,7 +202,7 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
   fmt::print("compare {} ({}): {} on {}, {} influences, {} batches, {} frames\n", source->label,
              animation ? "'" + runtime->animations[*animation].name + "'" : std::string("bind pose"),
              shader->path.filename().string(), device.info().name, shader->interface.influences,
-             mesh->batched.batches.size(), frames->times.size());
+             mesh->batched.batches.size(), frames->frames.size());
   fmt::print("tolerances: positions {:g} of the diagonal ({:.4g} model units); images: the golden metric\n",
              kPositionTolerance, kPositionTolerance * diagonal);
 
@@ -229,19 +212,19 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
   int worstChannel = 0;
   size_t failures = 0;
   const std::vector<glm::mat4> identity{glm::mat4(1.0f)};
-  for (size_t i = 0; i < frames->times.size(); ++i) {
-    const float t = frames->times[i];
+  for (const render::PlannedFrame& frame : frames->frames) {
+    const float t = frame.seconds;  // clamped to the animation's end
     Result<std::vector<glm::mat4>> palette = scene::samplePalette(*runtime, animation, t);
     Result<scene::PosedMesh> reference = scene::poseReference(*runtime, animation, t);
     if (!palette || !reference) {
       fmt::print(stderr, "skinview compare: {}\n", !palette ? palette.error() : reference.error());
-      return finish(context->instance, kExitFailure);
+      return finish(*context, kExitFailure);
     }
     Result<std::vector<render::CaptureRecord>> captured =
         render::captureSkinnedOutputs(device, *shader, *mesh, *palette, vsskin::SceneConstants{});
     if (!captured) {
       fmt::print(stderr, "skinview compare: {}\n", captured.error());
-      return finish(context->instance, kExitFailure);
+      return finish(*context, kExitFailure);
     }
     const PositionError e = positionError(*captured, *mesh, *reference);
     bool ok = e.max <= kPositionTolerance * diagonal;
@@ -256,7 +239,7 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
           vsskin::buildVertexStream(shader->interface, shader->bindings, *cpuRuntime, cpuMesh->batched);
       if (!stream) {
         fmt::print(stderr, "skinview compare: {}\n", stream.error());
-        return finish(context->instance, kExitFailure);
+        return finish(*context, kExitFailure);
       }
       cpuRenderer->setVertices(stream->bytes);
       const image::Rgba8Image cpuImage = cpuRenderer->render(identity, lit, background);
@@ -267,7 +250,7 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
       ok = ok && diff.pass;
       if (!ok && !a.outDir.empty()) {
         const std::filesystem::path dir(a.outDir);
-        const std::string stem = fmt::format("frame{:05}", frames->frames[i]);
+        const std::string stem = fmt::format("frame{:05}", frame.number);
         (void)image::writePng(dir / (stem + "-gpu.png"), gpuImage, {});
         (void)image::writePng(dir / (stem + "-cpu.png"), cpuImage, {});
         (void)image::writePng(dir / (stem + "-diff.png"), image::makeDiffImage(gpuImage, cpuImage), {});
@@ -276,17 +259,17 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
     worstMax = std::max(worstMax, e.max);
     worstRms = std::max(worstRms, e.rms);
     failures += ok ? 0u : 1u;
-    fmt::print("frame {:4} t={:7.3f} s: max {:.3e} ({:.2e} of diagonal), rms {:.3e}{}{}{}\n", frames->frames[i],
-               static_cast<double>(t), e.max, e.max / diagonal, e.rms, imageText.empty() ? "" : "; ", imageText,
+    fmt::print("frame {:4} t={:7.3f} s: max {:.3e} ({:.2e} of diagonal), rms {:.3e}{}{}{}\n", frame.number,
+               static_cast<double>(frame.requestedSeconds), e.max, e.max / diagonal, e.rms, imageText.empty() ? "" : "; ", imageText,
                ok ? "" : "  FAIL");
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("{}: {} of {} frames within tolerance; worst position error {:.3e} ({:.2e} of diagonal), worst rms {:.3e}",
-             failures ? "FAIL" : "PASS", frames->times.size() - failures, frames->times.size(), worstMax,
+             failures ? "FAIL" : "PASS", frames->frames.size() - failures, frames->frames.size(), worstMax,
              worstMax / diagonal, worstRms);
   if (gpuRenderer) fmt::print("; worst image: {} differing pixels, max channel difference {}", worstPixels, worstChannel);
-  fmt::print("; {:.2f} s ({:.1f} frames/s)\n", seconds, static_cast<double>(frames->times.size()) / std::max(seconds, 1e-9));
-  return finish(context->instance, failures ? kExitFailure : kExitOk);
+  fmt::print("; {:.2f} s ({:.1f} frames/s)\n", seconds, static_cast<double>(frames->frames.size()) / std::max(seconds, 1e-9));
+  return finish(*context, failures ? kExitFailure : kExitOk);
 }
 
 }  // namespace

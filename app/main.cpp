@@ -10,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "engine/util/cache_dir.hpp"
 
 namespace {
 
@@ -30,13 +31,17 @@ int main(int argc, char** argv) {
   app.footer(
       "Exit status: 0 success; 1 the work failed (a file, the Vulkan device, a render); 2 bad command line;\n"
       "3 the work finished but the Vulkan validation layer reported messages.\n"
-      "Environment: SKINVIEW_VALIDATION=1 is --validation; VK_ICD_FILENAMES and VK_LAYER_PATH are the loader's.");
+      "Environment: SKINVIEW_VALIDATION=1 is --validation; SKINVIEW_CACHE_DIR is the cache folder (default\n"
+      "$XDG_CACHE_HOME/skinview or ~/.cache/skinview; empty or off is --no-cache); MESA_SHADER_CACHE_DISABLE=true\n"
+      "turns off Mesa's own shader cache; VK_ICD_FILENAMES and VK_LAYER_PATH are the loader's.");
 
   GlobalOptions global;
   std::string device;
   app.add_option("--device", device, "Vulkan device by index or name substring (default: lavapipe)");
   app.add_flag("--validation", global.validation,
                "Enable the Khronos validation layer; messages make the exit status 3");
+  app.add_flag("--no-cache", global.noCache,
+               "Neither read nor write the on-disk caches (Vulkan pipeline cache, compiled SPIR-V)");
 
   std::map<std::string, CommandRunner> runners;
   runners["devices"] = addDevicesCommand(app, global);
@@ -79,6 +84,7 @@ int main(int argc, char** argv) {
   }
   if (!device.empty()) global.device = device;
   if (environmentFlag("SKINVIEW_VALIDATION")) global.validation = true;
+  if (global.noCache) skinview::disableCachesForProcess();
 
   try {
     for (CLI::App* sub : app.get_subcommands()) return runners.at(sub->get_name())();

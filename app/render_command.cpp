@@ -1,181 +1,284 @@
+// skinview render: stills, sequences, turntables, contact sheets and shards of
+// a model, headlessly to PNG, through the same SceneRenderer as the window.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include <fmt/core.h>
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
-#include "app/option_parsing.hpp"
 #include "app/output_path.hpp"
-#include "engine/gpu/offscreen_target.hpp"
+#include "app/progress_report.hpp"
+#include "app/render_options.hpp"
+#include "engine/gpu/render_pass.hpp"
+#include "engine/image/contact_sheet.hpp"
 #include "engine/image/png_io.hpp"
-#include "engine/render/offscreen_render.hpp"
-#include "app/model_source.hpp"
-#include "app/shader_source.hpp"
 #include "engine/render/camera.hpp"
-#include "engine/render/vs_skin_still.hpp"
+#include "engine/render/offscreen_render.hpp"
+#include "engine/render/scene_renderer.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "engine/scene/weight_heat_map.hpp"
 
 namespace skinview::app {
 namespace {
 
-struct RenderArgs {
-  ModelArguments model;
-  std::string anim;   // empty: the first animation
-  std::string time = "1.2";
-  bool bindPose = false;
-  std::string size = "640x480";
-  std::string out = "render.png";
-  std::string background = "0.11,0.12,0.14";
-  float azimuth = 20.0f;
-  float elevation = 15.0f;
-  std::string skinning = "cpu";
-  ShaderArguments shader;
-};
+using Clock = std::chrono::steady_clock;
 
-// The GPU path: the model skinned by a vs_1_1 shader (ours or --shader),
-// lit per vertex by it (docs/gpu-skinning.md). Prints what it used.
-Result<image::Rgba8Image> renderGpuSkinned(const gpu::Device& device, const RenderArgs& args,
-                                           const scene::SkinnedRuntime& runtime, std::optional<size_t> animation,
-                                           float seconds, const render::StillOptions& options) {
-  Result<vsskin::SkinningShader> shader = loadShaderArgument(args.shader, runtime);
-  if (!shader) return makeError(shader.error());
-  Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(*shader, runtime);
-  if (!mesh) return makeError(mesh.error());
-  Result<std::vector<glm::mat4>> palette = scene::samplePalette(runtime, animation, seconds);
-  if (!palette) return makeError(palette.error());
-  Result<render::VsSkinStillRenderer> renderer =
-      render::VsSkinStillRenderer::create(device, options.size, *shader, *mesh, *runtime.materials);
-  if (!renderer) return makeError(renderer.error());
-  const float aspect = static_cast<float>(options.size.width) / static_cast<float>(options.size.height);
-  const render::OrbitCamera camera = render::frameBounds(*options.framing, aspect, options.azimuthDegrees,
-                                                         options.elevationDegrees, options.fovYDegrees);
-  fmt::print("skinned on the GPU by {} ({} influences, {} batches of at most {} bones in {} constants)\n",
-             shader->path.string(), shader->interface.influences, renderer->batchCount(), shader->bonesPerBatch(),
-             shader->constantCount);
-  return renderer->render(*palette, render::vsSkinSceneConstants(camera, aspect), options.background);
+double millisecondsBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// Poses sampled for the framing bounds: 30 per second of animation (what
+// moves between two samples stays inside the framing margin), 32 to 512,
+// ends included.
+uint32_t boundsSamples(std::optional<float> duration) {
+  if (!duration || !(*duration > 0.0f)) return 1;
+  return std::clamp(static_cast<uint32_t>(std::ceil(*duration * 30.0f)) + 1, 32u, 512u);
+}
+
+// The camera of frame 0; later frames add their turntable offset to its
+// azimuth. Automatic framing covers the bounds at every azimuth the whole
+// sequence (not just this shard) shows, so that all shards frame alike.
+render::OrbitCamera baseCamera(const CameraRequest& request, const scene::Bounds& bounds, float aspect,
+                               std::optional<uint32_t> turntable) {
+  if (request.distance) {
+    return render::aimCamera(bounds, request.azimuthDegrees, request.elevationDegrees, *request.distance,
+                             request.fovYDegrees);
+  }
+  if (turntable) {
+    std::vector<float> azimuths(*turntable);
+    for (uint32_t i = 0; i < *turntable; ++i) {
+      azimuths[i] = request.azimuthDegrees + 360.0f * static_cast<float>(i) / static_cast<float>(*turntable);
+    }
+    return render::frameBoundsOrbit(bounds, aspect, azimuths, request.elevationDegrees, request.fovYDegrees);
+  }
+  return render::frameBounds(bounds, aspect, request.azimuthDegrees, request.elevationDegrees, request.fovYDegrees);
+}
+
+std::string cellLabel(const render::FrameRequest& request, const render::PlannedFrame& frame) {
+  // A turntable around one pose: the angle is what changes.
+  if (request.turntable && !request.frames && !request.duration) {
+    return fmt::format("az={:.0f}", static_cast<double>(std::fmod(frame.azimuthOffsetDegrees, 360.0f)));
+  }
+  return image::contactSheetTimeLabel(frame.seconds);
+}
+
+int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::App& cmd) {
+  const auto start = Clock::now();
+  Result<RenderSettings> settings = parseRenderSettings(args, cmd);
+  if (!settings) {
+    fmt::print(stderr, "skinview render: {}\n", settings.error());
+    return kExitUsage;
+  }
+
+  Result<ModelSource> source = loadModelArgument(args.model);
+  if (source) printImportNotes(*source);
+  if (!source) {
+    fmt::print(stderr, "skinview render: {}\n", source.error());
+    return kExitFailure;
+  }
+  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
+  if (!runtime) {
+    fmt::print(stderr, "skinview render: {}: {}\n", source->label, runtime.error());
+    return kExitFailure;
+  }
+
+  std::optional<size_t> animation;
+  render::FrameRequest request = settings->frames;
+  if (!args.bindPose && !runtime->animations.empty()) {
+    Result<size_t> found = args.anim.empty() ? Result<size_t>(size_t{0}) : findAnimation(*runtime, args.anim);
+    if (!found) {
+      fmt::print(stderr, "skinview render: {}\n", found.error());
+      return kExitUsage;
+    }
+    animation = *found;
+    request.animationDuration = runtime->animations[*found].duration;
+    request.animationName = runtime->animations[*found].name;
+  } else if (!args.anim.empty()) {
+    fmt::print(stderr, "skinview render: {} has no animations\n", source->label);
+    return kExitUsage;
+  }
+
+  Result<render::FramePlan> plan = render::planFrames(request);
+  if (!plan) {
+    fmt::print(stderr, "skinview render: {}\n", plan.error());
+    return kExitUsage;
+  }
+  for (const std::string& warning : plan->warnings) fmt::print(stderr, "skinview render: warning: {}\n", warning);
+  const bool sheet = plan->kind == render::PlanKind::ContactSheet;
+  const bool sequence = plan->kind == render::PlanKind::Sequence;
+  if (sheet && render::hasFramePlaceholder(args.out)) {
+    fmt::print(stderr, "skinview render: --out {}: a contact sheet is one file; drop {{frame}}\n", args.out);
+    return kExitUsage;
+  }
+  if (auto pattern = render::checkFramePattern(args.out, sequence); !pattern) {
+    fmt::print(stderr, "skinview render: {}\n", pattern.error());
+    return kExitUsage;
+  }
+  const uint32_t digits = render::frameNumberDigits(*plan);
+  if (plan->emptyShard()) {
+    fmt::print("shard {} of a {}-frame sequence is empty: nothing to render\n", args.shard, plan->totalFrames);
+    return kExitOk;
+  }
+  // Every output path is checked (and its folders made) before any work.
+  std::vector<std::string> outputs;
+  for (const render::PlannedFrame& frame : plan->frames) {
+    Result<std::string> path = render::frameFileName(args.out, frame.number, digits);
+    if (!path) {
+      fmt::print(stderr, "skinview render: {}\n", path.error());
+      return kExitUsage;
+    }
+    outputs.push_back(*path);
+    if (sheet) break;
+  }
+  for (const std::string& path : outputs) {
+    if (auto ready = prepareOutput(path); !ready) {
+      fmt::print(stderr, "skinview render: {}\n", ready.error());
+      return kExitFailure;
+    }
+    if (!sequence) break;  // one file; a sequence's siblings share folders mostly, but need not
+  }
+
+  render::SceneLook look;
+  look.background = settings->background;
+  look.skeleton = args.skeleton;
+  look.wireframe = args.wireframe;
+  look.grid = args.grid;
+  if (!args.weights.empty()) {
+    Result<uint32_t> bone = scene::findBoneArgument(runtime->skeleton, args.weights);
+    if (!bone) {
+      fmt::print(stderr, "skinview render: --weights: {}\n", bone.error());
+      return kExitUsage;
+    }
+    look.weightsBone = *bone;
+  }
+
+  render::SceneRendererDesc desc;
+  desc.skinning = settings->gpuSkinning ? render::SkinningPath::Gpu : render::SkinningPath::Cpu;
+  desc.look = look;
+  if (settings->gpuSkinning) {
+    Result<vsskin::SkinningShader> shader = loadShaderArgument(args.shader, *runtime);
+    if (!shader) {
+      fmt::print(stderr, "skinview render: {}\n", shader.error());
+      return kExitFailure;
+    }
+    desc.shader = std::move(shader).value();
+  }
+  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, animation, boundsSamples(request.animationDuration));
+  if (!bounds) {
+    fmt::print(stderr, "skinview render: {}\n", bounds.error());
+    return kExitFailure;
+  }
+  desc.bounds = *bounds;
+
+  std::optional<gpu::GpuContext> gpuContext = openGpu(global, render::sceneFeatures(look));
+  if (!gpuContext) return kExitFailure;
+  const gpu::Device& device = gpuContext->device;
+  Result<VkSampleCountFlagBits> samples = gpu::sampleCountFlag(device, settings->msaa);
+  if (!samples) {
+    fmt::print(stderr, "skinview render: --msaa: {}\n", samples.error());
+    return finish(*gpuContext, kExitUsage);
+  }
+  const VkExtent2D extent{settings->size.width, settings->size.height};
+  Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(device, extent, *samples);
+  if (!target) {
+    fmt::print(stderr, "skinview render: {}\n", target.error());
+    return finish(*gpuContext, kExitFailure);
+  }
+  desc.pass = target->target().passInfo();
+  Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, *runtime, desc);
+  if (!scene) {
+    fmt::print(stderr, "skinview render: {}\n", scene.error());
+    return finish(*gpuContext, kExitFailure);
+  }
+  for (const std::string& note : scene->notes()) fmt::print(stderr, "skinview render: note: {}\n", note);
+  if (settings->gpuSkinning) fmt::print("skinned on the {}\n", scene->skinningDescription());
+
+  const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
+  const render::OrbitCamera base = baseCamera(settings->camera, *bounds, aspect, request.turntable);
+  const image::TextChunks metadata = render::rendererMetadata(device);
+  const auto renderStart = Clock::now();
+  ProgressReport progress(static_cast<uint32_t>(plan->frames.size()),
+                          sequence ? chooseProgressMode(static_cast<uint32_t>(plan->frames.size()))
+                                   : ProgressMode::None);
+  std::vector<image::Rgba8Image> cells;
+  std::vector<std::string> labels;
+  for (size_t i = 0; i < plan->frames.size(); ++i) {
+    const render::PlannedFrame& frame = plan->frames[i];
+    render::OrbitCamera camera = base;
+    camera.azimuthDegrees = base.azimuthDegrees + frame.azimuthOffsetDegrees;
+    if (auto prepared = scene->prepareFrame(animation, frame.seconds, camera, aspect); !prepared) {
+      progress.finish();
+      fmt::print(stderr, "skinview render: frame {}: {}\n", frame.number, prepared.error());
+      return finish(*gpuContext, kExitFailure);
+    }
+    image::Rgba8Image picture = target->render(
+        [&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); }, look.background);
+    if (sheet) {
+      cells.push_back(std::move(picture));
+      labels.push_back(cellLabel(request, frame));
+      continue;
+    }
+    if (auto written = image::writePng(outputs[i], picture, metadata); !written) {
+      progress.finish();
+      fmt::print(stderr, "skinview render: {}\n", written.error());
+      return finish(*gpuContext, kExitFailure);
+    }
+    progress.frameDone(frame, outputs[i]);
+  }
+  progress.finish();
+  if (sheet) {
+    Result<image::Rgba8Image> composed = image::composeContactSheet(cells, plan->sheetColumns, plan->sheetRows, labels);
+    if (!composed) {
+      fmt::print(stderr, "skinview render: --contact-sheet: {}\n", composed.error());
+      return finish(*gpuContext, kExitFailure);
+    }
+    if (auto written = image::writePng(outputs[0], *composed, metadata); !written) {
+      fmt::print(stderr, "skinview render: {}\n", written.error());
+      return finish(*gpuContext, kExitFailure);
+    }
+  }
+  const auto end = Clock::now();
+
+  const std::string what =
+      animation ? fmt::format("'{}'", runtime->animations[*animation].name) : std::string("bind pose");
+  if (plan->kind == render::PlanKind::Still) {
+    fmt::print("wrote {} ({}x{}, {}, {} at {:g} s) on {}: set-up {:.0f} ms, render {:.0f} ms, total {:.0f} ms\n",
+               outputs[0], extent.width, extent.height, source->label, what,
+               static_cast<double>(plan->frames[0].seconds), device.info().name, millisecondsBetween(start, renderStart),
+               millisecondsBetween(renderStart, end), millisecondsBetween(start, end));
+  } else if (sheet) {
+    const double renderMs = millisecondsBetween(renderStart, end);
+    fmt::print("wrote {} ({}x{} cells of {}x{}, {}, {}) on {}: set-up {:.0f} ms, render {:.0f} ms ({} frames, {:.1f} "
+               "frames/s), total {:.0f} ms\n",
+               outputs[0], plan->sheetColumns, plan->sheetRows, extent.width, extent.height, source->label, what,
+               device.info().name, millisecondsBetween(start, renderStart), renderMs, cells.size(),
+               1000.0 * static_cast<double>(cells.size()) / std::max(renderMs, 1e-3), millisecondsBetween(start, end));
+  } else {
+    const std::string shardText = args.shard.empty() ? std::string()
+                                                     : fmt::format(" (shard {} of {} frames)", args.shard, plan->totalFrames);
+    fmt::print("wrote frames {}..{} to {}{} ({}x{}, {}, {}) on {}: set-up {:.0f} ms; {}\n", plan->frames.front().number,
+               plan->frames.back().number, args.out, shardText, extent.width, extent.height, source->label, what,
+               device.info().name, millisecondsBetween(start, renderStart), progress.summary());
+  }
+  return finish(*gpuContext, kExitOk);
 }
 
 }  // namespace
 
 CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a model (default: the built-in arm) headlessly to a PNG file");
-  addModelArguments(*cmd, args->model);
-  CLI::Option* anim = cmd->add_option("--anim", args->anim, "Animation by name or index (default: the first)");
-  cmd->add_option("--time", args->time, "Seconds into the animation (past the end: the last pose)")
-      ->capture_default_str();
-  cmd->add_flag("--bind-pose", args->bindPose, "Render the bind pose instead of an animation")->excludes(anim);
-  cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT, 1 to 8192 each")->capture_default_str();
-  cmd->add_option("--out", args->out, "Output PNG path (missing folders are created)")->capture_default_str();
-  cmd->add_option("--background", args->background, "Clear colour R,G,B[,A] in [0,1] or #RRGGBB")
-      ->capture_default_str();
-  cmd->add_option("--azimuth", args->azimuth, "Camera azimuth in degrees about +y")->capture_default_str();
-  cmd->add_option("--elevation", args->elevation, "Camera elevation in degrees, -89 to 89")
-      ->check(CLI::Range(-89.0f, 89.0f))
-      ->capture_default_str();
-  cmd->add_option("--skinning", args->skinning,
-                  "cpu: the reference skinner, lit per pixel; gpu: a translated vs_1_1 shader, lit per vertex by it "
-                  "(--shader and --binding imply gpu)")
-      ->check(CLI::IsMember({"cpu", "gpu"}))
-      ->capture_default_str();
-  addShaderArguments(*cmd, args->shader);
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Render a model (default: the built-in arm) headlessly to PNG: a still, a sequence ({frame} in --out), a "
+      "turntable or a contact sheet");
+  addRenderOptions(*cmd, *args);
   const CLI::App* command = cmd;
-
-  return [args, &global, command]() -> int {
-    Result<ImageSize> size = parseImageSize(args->size, gpu::kMaxOffscreenDimension);
-    if (!size) {
-      fmt::print(stderr, "skinview render: {}\n", size.error());
-      return kExitUsage;
-    }
-    Result<glm::vec4> background = parseColor(args->background);
-    if (!background) {
-      fmt::print(stderr, "skinview render: {}\n", background.error());
-      return kExitUsage;
-    }
-    const std::filesystem::path out = args->out;
-    if (auto ready = prepareOutput(out); !ready) {
-      fmt::print(stderr, "skinview render: {}\n", ready.error());
-      return kExitFailure;
-    }
-
-    Result<float> seconds = parseSeconds("--time", args->time);
-    if (!seconds) {
-      fmt::print(stderr, "skinview render: {}\n", seconds.error());
-      return kExitUsage;
-    }
-    Result<ModelSource> source = loadModelArgument(args->model);
-    if (source) printImportNotes(*source);
-    if (!source) {
-      fmt::print(stderr, "skinview render: {}\n", source.error());
-      return kExitFailure;
-    }
-    Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
-    if (!runtime) {
-      fmt::print(stderr, "skinview render: {}: {}\n", source->label, runtime.error());
-      return kExitFailure;
-    }
-    std::optional<size_t> animation;
-    if (!args->bindPose && !runtime->animations.empty()) {
-      Result<size_t> found = args->anim.empty() ? Result<size_t>(size_t{0}) : findAnimation(*runtime, args->anim);
-      if (!found) {
-        fmt::print(stderr, "skinview render: {}\n", found.error());
-        return kExitUsage;
-      }
-      animation = *found;
-      const float duration = runtime->animations[*found].duration;
-      if (*seconds > duration) {
-        fmt::print(stderr, "skinview render: warning: --time {:g} is past the end of '{}' ({:g} s); the last pose is shown\n",
-                   static_cast<double>(*seconds), runtime->animations[*found].name, static_cast<double>(duration));
-      }
-    } else if (!args->anim.empty()) {
-      fmt::print(stderr, "skinview render: {} has no animations\n", source->label);
-      return kExitUsage;
-    }
-    // CPU reference skinning until the GPU path lands; framed on the whole animation.
-    Result<scene::PosedMesh> posed = scene::poseReference(*runtime, animation, *seconds);
-    Result<scene::Bounds> framing = scene::animationBounds(*runtime, animation);
-    if (!posed || !framing) {
-      fmt::print(stderr, "skinview render: {}\n", !posed ? posed.error() : framing.error());
-      return kExitFailure;
-    }
-
-    const auto start = std::chrono::steady_clock::now();
-    std::optional<gpu::GpuContext> gpuContext = openGpu(global);
-    if (!gpuContext) return kExitFailure;
-    const gpu::Device& device = gpuContext->device;
-
-    render::StillOptions options;
-    options.size = {size->width, size->height};
-    options.background = *background;
-    options.azimuthDegrees = args->azimuth;
-    options.elevationDegrees = args->elevation;
-    options.framing = *framing;
-    const auto renderStart = std::chrono::steady_clock::now();
-    const bool gpuSkinning = args->skinning == "gpu" || command->count("--shader") || command->count("--binding");
-    Result<image::Rgba8Image> picture =
-        gpuSkinning ? renderGpuSkinned(device, *args, *runtime, animation, *seconds, options)
-                    : render::renderStill(device, scene::toStaticMesh(*runtime, *posed), options);
-    if (!picture) {
-      fmt::print(stderr, "skinview render: {}\n", picture.error());
-      return finish(gpuContext->instance, kExitFailure);
-    }
-    const auto renderEnd = std::chrono::steady_clock::now();
-    if (auto written = image::writePng(out, *picture, render::rendererMetadata(device)); !written) {
-      fmt::print(stderr, "skinview render: {}\n", written.error());
-      return finish(gpuContext->instance, kExitFailure);
-    }
-    const auto end = std::chrono::steady_clock::now();
-    auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-    fmt::print("wrote {} ({}x{}, {}, {}) on {}: set-up {:.0f} ms, render {:.0f} ms, total {:.0f} ms\n", out.string(),
-               size->width, size->height, source->label,
-               animation ? fmt::format("'{}' at {:g} s", runtime->animations[*animation].name, static_cast<double>(*seconds))
-                         : std::string("bind pose"),
-               device.info().name, ms(start, renderStart), ms(renderStart, renderEnd),
-               ms(start, end));
-    return finish(gpuContext->instance, kExitOk);
-  };
+  return [args, &global, command]() -> int { return runRender(*args, global, *command); };
 }
 
 }  // namespace skinview::app

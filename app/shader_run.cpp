@@ -375,7 +375,7 @@ int runShader(const ShaderArgs& a, const GlobalOptions& global) {
     Result<std::vector<Layout>> gpuResults = runOnGpu(context->device, *shader, cases);
     if (!gpuResults) {
       fmt::print(stderr, "skinview shader run: {}: {}\n", a.file, gpuResults.error());
-      return finish(context->instance, kExitFailure);
+      return finish(*context, kExitFailure);
     }
     results = std::move(*gpuResults);
   } else {
@@ -390,7 +390,7 @@ int runShader(const ShaderArgs& a, const GlobalOptions& global) {
     for (size_t i = 0; i < results.size(); ++i) out += (i ? ",\n " : "\n ") + toJson(results[i], written);
     fmt::print("{}\n", out + (results.empty() ? "]" : "\n]"));
   }
-  return context ? finish(context->instance, kExitOk) : kExitOk;
+  return context ? finish(*context, kExitOk) : kExitOk;
 }
 
 }  // namespace skinview::app

@@ -5,11 +5,14 @@ add_library(engine STATIC
   image/png_io.cpp
   image/image_compare.cpp
   image/golden.cpp
+  image/text_label.cpp
+  image/contact_sheet.cpp
   gpu/loader.cpp
   gpu/check.cpp
   gpu/instance.cpp
   gpu/device_select.cpp
   gpu/device.cpp
+  gpu/pipeline_cache.cpp
   gpu/memory.cpp
   gpu/offscreen_target.cpp
   gpu/pipeline.cpp
@@ -29,11 +32,13 @@ add_library(engine STATIC
   scene/skinned_runtime.cpp
   scene/arm.cpp
   scene/chain_rig.cpp
+  scene/weight_heat_map.cpp
   vsskin/shader_interface.cpp
   vsskin/batching.cpp
   vsskin/constant_file.cpp
   vsskin/vertex_stream.cpp
   vsskin/skinning_shader.cpp
+  vsskin/spirv_cache.cpp
   model/native_format.cpp
   model/model_loader.cpp
   model/gltf/gltf_loader.cpp
@@ -44,8 +49,12 @@ add_library(engine STATIC
   model/gltf/gltf_animation.cpp
   model/obj_writer.cpp
   util/text_file.cpp
+  util/cache_dir.cpp
+  util/cache_file.cpp
+  util/sha256.cpp
   scene/procedural_mesh.cpp
   render/camera.cpp
+  render/frame_sequence.cpp
   render/material_bindings.cpp
   render/mesh_renderer.cpp
   render/offscreen_render.cpp
@@ -53,6 +62,9 @@ add_library(engine STATIC
   render/vs_skin_still.cpp
   render/vs_skin_renderer.cpp
   render/vs_skin_capture.cpp
+  render/overlay_renderer.cpp
+  render/overlay_geometry.cpp
+  render/scene_renderer.cpp
 )
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(engine PUBLIC

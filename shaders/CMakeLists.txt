@@ -9,6 +9,8 @@ set(glsl_sources
   mesh.vert
   mesh.frag
   fixed_function.frag
+  overlay.vert
+  overlay.frag
   bench/skin4_hand.vert       # tests/bench/gpu_skinning_bench.cpp only
   bench/passthrough_lit.vert  # tests/bench/gpu_skinning_bench.cpp only
 )

@@ -39,6 +39,10 @@ layout(location = 10) in float oFog;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  if ((material.flags & MATERIAL_UNLIT) != 0u) {
+    outColor = material.baseColorFactor;
+    return;
+  }
   // flags come from a push constant: the branches are uniform per draw, so the
   // texture's implicit derivatives stay defined.
   vec4 factor = (material.flags & MATERIAL_USE_FRAME_BASE_COLOR) != 0u ? vec4(1.0) : material.baseColorFactor;

@@ -21,6 +21,10 @@ layout(location = 3) in vec4 vertexColor;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  if ((material.flags & MATERIAL_UNLIT) != 0u) {
+    outColor = material.baseColorFactor;
+    return;
+  }
   // flags come from a push constant, so the branches are uniform per draw and
   // the texture's implicit derivatives stay defined.
   vec4 factor = (material.flags & MATERIAL_USE_FRAME_BASE_COLOR) != 0u ? vec4(frame.baseColor.rgb, 1.0)

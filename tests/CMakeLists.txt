@@ -7,7 +7,10 @@ function(skinview_add_test name)
   target_compile_definitions(${name} PRIVATE
     SKINVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SKINVIEW_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output/${name}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # The suite's own cache folder (engine/util/cache_dir.hpp), never the user's
+  # ~/.cache; the skinview processes the CLI tests start inherit it.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 300 ENVIRONMENT "SKINVIEW_CACHE_DIR=${CMAKE_BINARY_DIR}/test-output/cache")
 endfunction()
 
 add_subdirectory(support)

@@ -3,6 +3,7 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
+#include <glslang/build_info.h>
 
 #include <mutex>
 
@@ -87,6 +88,14 @@ SpirvResult compileGlslToSpirv(const std::string& source, ShaderStage stage, con
   }
   r.words.assign(spirv.begin(), spirv.end());
   return r;
+}
+
+const std::string& spirvBackendVersion() {
+  static const std::string version =
+      "glslang " + std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) + "." +
+      std::to_string(GLSLANG_VERSION_PATCH) + GLSLANG_VERSION_FLAVOR + ", generator " +
+      std::to_string(glslang::GetSpirvGeneratorVersion()) + ", GLSL 450 for Vulkan 1.1, SPIR-V 1.3, validated";
+  return version;
 }
 
 SpirvResult emitSpirv(const Program& program, const GlslOptions& options) {

@@ -30,4 +30,12 @@ SpirvResult compileGlslToSpirv(const std::string& source, ShaderStage stage, con
 // passed validation.
 SpirvResult emitSpirv(const Program& program, const GlslOptions& options = {});
 
+// What determines the words compileGlslToSpirv produces besides its source and stage: the
+// glslang release and SPIR-V generator version this library was built with, and the fixed
+// targets and options above. Part of every SPIR-V cache key (engine/vsskin/spirv_cache.hpp),
+// so that a rebuild against another glslang misses instead of reusing old modules. Change
+// it whenever the compile options change. Example: "glslang 12.0.0, generator 11, GLSL 450
+// for Vulkan 1.1, SPIR-V 1.3, validated".
+const std::string& spirvBackendVersion();
+
 }  // namespace vs11

@@ -80,7 +80,27 @@ Result<Device> createDevice(const Instance& instance, const DeviceOptions& optio
   device.device_ = DeviceHandle(handle);
   loadDeviceFunctions(handle);
   vkGetDeviceQueue(handle, device.queueFamily_, 0, &device.queue_);
+  device.pipelineCache_ = createPipelineCache(handle);
   return device;
+}
+
+std::filesystem::path pipelineCacheFilePath(const Device& device, const std::filesystem::path& cacheFolder) {
+  return cacheFolder / pipelineCacheFileName(device.pipelineCacheIdentity());
+}
+
+Result<void> loadPipelineCacheFile(Device& device, const std::filesystem::path& path) {
+  Result<std::vector<std::byte>> data = readPipelineCacheFile(path, device.pipelineCacheIdentity());
+  if (!data) return makeError(data.error());
+  if (data->empty()) return {};
+  PipelineCache loaded = createPipelineCache(device, *data);
+  const VkPipelineCache source = loaded.get();
+  VK_CHECK(vkMergePipelineCaches(device, device.pipelineCache(), 1, &source));
+  return {};
+}
+
+Result<void> savePipelineCacheFile(const Device& device, const std::filesystem::path& path) {
+  return writePipelineCacheFile(path, pipelineCacheData(device, device.pipelineCache()),
+                                device.pipelineCacheIdentity());
 }
 
 Result<GpuContext> createGpuContext(const GpuContextOptions& options) {

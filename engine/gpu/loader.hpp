@@ -98,6 +98,7 @@
   X(vkCreatePipelineCache)              \
   X(vkDestroyPipelineCache)             \
   X(vkGetPipelineCacheData)             \
+  X(vkMergePipelineCaches)              \
   X(vkCreateGraphicsPipelines)          \
   X(vkDestroyPipeline)                  \
   X(vkCreateDescriptorSetLayout)        \

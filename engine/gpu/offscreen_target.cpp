@@ -22,25 +22,45 @@ Result<void> validateOffscreenExtent(VkExtent2D extent, const VkPhysicalDeviceLi
   return {};
 }
 
-Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent) {
+Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent, VkSampleCountFlagBits samples) {
   if (auto valid = validateOffscreenExtent(extent, device.limits()); !valid) return makeError(valid.error());
+  if (auto supported = sampleCountFlag(device, static_cast<uint32_t>(samples)); !supported) {
+    return makeError(supported.error());
+  }
+  const bool multisampled = samples != VK_SAMPLE_COUNT_1_BIT;
 
   OffscreenTarget target;
   target.extent_ = extent;
+  target.samples_ = samples;
   const VkFormat depthFormat = chooseDepthFormat(device);
   target.color_ = createImage(device, {extent, kOffscreenColorFormat,
                                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                        VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT});
+  if (multisampled) {
+    target.multisampleColor_ = createImage(
+        device, {extent, kOffscreenColorFormat,
+                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                 VK_IMAGE_ASPECT_COLOR_BIT, samples});
+  }
   target.depth_ = createImage(device, {extent, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                       VK_IMAGE_ASPECT_DEPTH_BIT, VK_SAMPLE_COUNT_1_BIT});
-  target.renderPass_ = createColorDepthRenderPass(
-      device, {kOffscreenColorFormat, depthFormat, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
+                                       VK_IMAGE_ASPECT_DEPTH_BIT, samples});
+  RenderPassDesc pass;
+  pass.colorFormat = kOffscreenColorFormat;
+  pass.depthFormat = depthFormat;
+  pass.colorFinalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  pass.samples = samples;
+  target.renderPass_ = createColorDepthRenderPass(device, pass);
 
-  VkImageView views[] = {target.color_.view, target.depth_.view};
+  // Attachment order of createColorDepthRenderPass: colour, depth, resolve.
+  VkImageView views[3] = {target.color_.view, target.depth_.view, VK_NULL_HANDLE};
+  if (multisampled) {
+    views[0] = target.multisampleColor_.view;
+    views[2] = target.color_.view;
+  }
   VkFramebufferCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
   info.renderPass = target.renderPass_;
-  info.attachmentCount = 2;
+  info.attachmentCount = multisampled ? 3 : 2;
   info.pAttachments = views;
   info.width = extent.width;
   info.height = extent.height;

@@ -12,6 +12,7 @@
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
+#include "engine/gpu/render_pass.hpp"
 #include "engine/image/image.hpp"
 #include "engine/util/result.hpp"
 
@@ -26,10 +27,15 @@ inline constexpr uint32_t kMaxOffscreenDimension = 8192;
 // names the size and the limit.
 Result<void> validateOffscreenExtent(VkExtent2D extent, const VkPhysicalDeviceLimits& limits);
 
+// With samples > 1 (MSAA), colour and depth are multisampled transient
+// images resolved into the single-sample colour image that is read back.
 class OffscreenTarget {
  public:
   VkExtent2D extent() const { return extent_; }
   VkRenderPass renderPass() const { return renderPass_; }
+  VkSampleCountFlagBits samples() const { return samples_; }
+  // What pipelines drawing into this target are built for.
+  PassInfo passInfo() const { return {renderPass_, samples_}; }
   VkFramebuffer framebuffer() const { return framebuffer_; }
 
   // Records, after the render pass has ended (colour in TRANSFER_SRC_OPTIMAL),
@@ -42,15 +48,21 @@ class OffscreenTarget {
   image::Rgba8Image readPixels() const;
 
  private:
-  friend Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent);
+  friend Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent,
+                                                      VkSampleCountFlagBits samples);
   VkExtent2D extent_{};
-  ImageResource color_;
+  VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+  ImageResource color_;           // single-sample: what is read back
+  ImageResource multisampleColor_;  // samples_ > 1 only
   ImageResource depth_;
   RenderPass renderPass_;
   Framebuffer framebuffer_;
   BufferResource readback_;
 };
 
-Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent);
+// `samples` must be one the device supports (gpu::sampleCountFlag checks a
+// user's value with a readable message); otherwise an error.
+Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent,
+                                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
 }  // namespace skinview::gpu

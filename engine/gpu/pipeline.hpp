@@ -28,7 +28,17 @@ struct GraphicsPipelineDesc {
   VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   bool depthTest = true;
   bool depthWrite = true;
+  VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+  // Constant and slope-scaled depth bias (both 0: off). Negative values pull
+  // fragments toward the camera: a wireframe drawn over its own surface.
+  float depthBiasConstant = 0.0f;
+  float depthBiasSlope = 0.0f;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  // Colour = src * srcAlpha + dst * (1 - srcAlpha); alpha = srcAlpha + dst
+  // alpha * (1 - srcAlpha), so an opaque target stays opaque.
+  bool alphaBlend = false;
+  // VK_NULL_HANDLE: the device's own cache (Device::pipelineCache, kept on
+  // disk by the app between runs).
   VkPipelineCache cache = VK_NULL_HANDLE;
 };
 

@@ -3,33 +3,47 @@
 #include "engine/gpu/check.hpp"
 #include "engine/gpu/loader.hpp"
 
+#include <string>
+
 namespace skinview::gpu {
 
 RenderPass createColorDepthRenderPass(const Device& device, const RenderPassDesc& desc) {
-  VkAttachmentDescription attachments[2]{};
+  const bool multisampled = desc.samples != VK_SAMPLE_COUNT_1_BIT;
+  VkAttachmentDescription attachments[3]{};
   attachments[0].format = desc.colorFormat;
-  attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
+  attachments[0].samples = desc.samples;
   attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  // Multisampled colour lives only until the resolve at the end of the subpass.
+  attachments[0].storeOp = multisampled ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
   attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
   attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  attachments[0].finalLayout = desc.colorFinalLayout;
+  attachments[0].finalLayout = multisampled ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL : desc.colorFinalLayout;
   attachments[1].format = desc.depthFormat;
-  attachments[1].samples = VK_SAMPLE_COUNT_1_BIT;
+  attachments[1].samples = desc.samples;
   attachments[1].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   attachments[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
   attachments[1].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   attachments[1].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  attachments[2].format = desc.colorFormat;
+  attachments[2].samples = VK_SAMPLE_COUNT_1_BIT;
+  attachments[2].loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // every pixel is written by the resolve
+  attachments[2].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  attachments[2].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  attachments[2].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  attachments[2].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  attachments[2].finalLayout = desc.colorFinalLayout;
 
   VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
   VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+  VkAttachmentReference resolveRef{2, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
   VkSubpassDescription subpass{};
   subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
   subpass.colorAttachmentCount = 1;
   subpass.pColorAttachments = &colorRef;
+  subpass.pResolveAttachments = multisampled ? &resolveRef : nullptr;
   subpass.pDepthStencilAttachment = &depthRef;
 
   VkSubpassDependency dependencies[2]{};
@@ -62,7 +76,7 @@ RenderPass createColorDepthRenderPass(const Device& device, const RenderPassDesc
 
   VkRenderPassCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
-  info.attachmentCount = 2;
+  info.attachmentCount = multisampled ? 3 : 2;
   info.pAttachments = attachments;
   info.subpassCount = 1;
   info.pSubpasses = &subpass;
@@ -78,6 +92,27 @@ VkFormat chooseDepthFormat(const Device& device) {
   vkGetPhysicalDeviceFormatProperties(device.physical(), VK_FORMAT_D32_SFLOAT, &props);
   if (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) return VK_FORMAT_D32_SFLOAT;
   return VK_FORMAT_D16_UNORM;
+}
+
+std::vector<uint32_t> supportedSampleCounts(const Device& device) {
+  const VkSampleCountFlags flags =
+      device.limits().framebufferColorSampleCounts & device.limits().framebufferDepthSampleCounts;
+  std::vector<uint32_t> counts;
+  for (uint32_t count = 1; count <= 64; count *= 2) {
+    if (flags & count) counts.push_back(count);  // VkSampleCountFlagBits value n is n samples
+  }
+  return counts;
+}
+
+Result<VkSampleCountFlagBits> sampleCountFlag(const Device& device, uint32_t count) {
+  const std::vector<uint32_t> counts = supportedSampleCounts(device);
+  for (uint32_t supported : counts) {
+    if (supported == count) return static_cast<VkSampleCountFlagBits>(count);
+  }
+  std::string list;
+  for (uint32_t supported : counts) list += (list.empty() ? "" : ", ") + std::to_string(supported);
+  return makeError(std::to_string(count) + " samples per pixel are not supported by " + device.info().name +
+                   " (it supports " + list + ")");
 }
 
 }  // namespace skinview::gpu

@@ -72,9 +72,11 @@ shared::FrameUniforms litFrameUniforms(const OrbitCamera& camera, float aspect) 
   return u;
 }
 
-MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh) {
+MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh,
+                                  VkSampleCountFlagBits samples, bool wireframe) {
   validateMesh(mesh);
   MeshRenderer r;
+  r.vertexCount_ = mesh.vertices.size();
   const VkDeviceSize vertexBytes = mesh.vertices.size() * sizeof(scene::MeshVertex);
   const VkDeviceSize indexBytes = mesh.indices.size() * sizeof(uint32_t);
   // Host-visible buffers: on lavapipe that is device memory too, and a static
@@ -122,8 +124,26 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
       {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::MeshVertex, texcoord)},
       {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::MeshVertex, color)},
   };
+  desc.samples = samples;
   r.pipeline_ = gpu::createGraphicsPipeline(device, desc);
+  if (wireframe) {
+    desc.polygonMode = VK_POLYGON_MODE_LINE;
+    desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    desc.depthWrite = false;
+    desc.depthBiasConstant = -1.0f;
+    desc.depthBiasSlope = -1.0f;
+    desc.alphaBlend = true;  // lines of a dense mesh would hide its shading
+    r.wirePipeline_ = gpu::createGraphicsPipeline(device, desc);
+  }
   return r;
+}
+
+void MeshRenderer::setVertices(std::span<const scene::MeshVertex> vertices) {
+  if (vertices.size() != vertexCount_) {
+    throw std::invalid_argument("MeshRenderer::setVertices: " + std::to_string(vertices.size()) +
+                                " vertices for a mesh of " + std::to_string(vertexCount_));
+  }
+  std::memcpy(vertices_.mapped, vertices.data(), vertices.size_bytes());
 }
 
 void MeshRenderer::setUniforms(const shared::FrameUniforms& uniforms) {
@@ -141,6 +161,27 @@ void MeshRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
   for (const Draw& draw : draws_) {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(draw.constants), &draw.constants);
+    vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
+  }
+}
+
+void MeshRenderer::recordWireframe(VkCommandBuffer cmd, VkExtent2D extent, const glm::vec4& color) const {
+  if (wirePipeline_.get() == VK_NULL_HANDLE) {
+    throw std::logic_error("MeshRenderer::recordWireframe: the renderer was made without a wireframe pipeline");
+  }
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, wirePipeline_);
+  gpu::setViewportYUp(cmd, extent);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frameSet_, 0, nullptr);
+  const VkBuffer vertexBuffer = vertices_.buffer;
+  const VkDeviceSize offset = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
+  vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+  shared::MaterialConstants unlit{};
+  unlit.baseColorFactor = color;
+  unlit.flags = shared::MATERIAL_UNLIT;
+  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(unlit), &unlit);
+  for (const Draw& draw : draws_) {
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
     vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
   }
 }

@@ -13,6 +13,7 @@
 // FrameUniforms.baseColor as albedo over a 1x1 white texture.
 #include <vulkan/vulkan.h>
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,16 @@ class MeshRenderer {
   // submesh's range leaves the index list, or names a material or texture
   // that the library does not have (or there is no library), or a texture's
   // size or byte count is wrong; gpu::VulkanError on a failed Vulkan call.
-  static MeshRenderer create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh);
+  // `samples` is the pass's rasterization sample count (gpu::PassInfo).
+  // With `wireframe`, a second pipeline (polygon mode LINE, which needs the
+  // device feature fillModeNonSolid) is built for recordWireframe.
+  static MeshRenderer create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh,
+                             VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false);
+
+  // Replaces the vertices (same count as at create; throws
+  // std::invalid_argument otherwise): a mesh skinned on the CPU each frame.
+  // One frame in flight, as setUniforms.
+  void setVertices(std::span<const scene::MeshVertex> vertices);
 
   // Writes the uniform block. The caller makes sure no submitted frame that
   // reads it is still executing (one frame in flight).
@@ -48,6 +58,11 @@ class MeshRenderer {
   // Records the draws (one per submesh); call inside the render pass the
   // renderer was made for.
   void record(VkCommandBuffer cmd, VkExtent2D extent) const;
+
+  // Records the triangle edges in `color` (unlit, display space, blended by its alpha), depth-tested
+  // against and biased toward the camera over the surface record() drew.
+  // Requires create(..., wireframe = true).
+  void recordWireframe(VkCommandBuffer cmd, VkExtent2D extent, const glm::vec4& color) const;
 
   // Things the renderer did differently from what the mesh asked, one line
   // each, for the caller to show (for instance a texture that wanted mipmaps
@@ -76,7 +91,9 @@ class MeshRenderer {
   VkDescriptorSet frameSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
   gpu::PipelineLayout layout_;
   gpu::Pipeline pipeline_;
+  gpu::Pipeline wirePipeline_;  // only with create(..., wireframe = true)
   std::vector<Draw> draws_;
+  size_t vertexCount_ = 0;
 };
 
 }  // namespace skinview::render

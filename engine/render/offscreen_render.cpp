@@ -6,8 +6,9 @@
 
 namespace skinview::render {
 
-Result<OffscreenRenderer> OffscreenRenderer::create(const gpu::Device& device, VkExtent2D size) {
-  Result<gpu::OffscreenTarget> target = gpu::createOffscreenTarget(device, size);
+Result<OffscreenRenderer> OffscreenRenderer::create(const gpu::Device& device, VkExtent2D size,
+                                                    VkSampleCountFlagBits samples) {
+  Result<gpu::OffscreenTarget> target = gpu::createOffscreenTarget(device, size, samples);
   if (!target) return makeError(target.error());
 
   OffscreenRenderer r;

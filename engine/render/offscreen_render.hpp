@@ -21,7 +21,9 @@ class OffscreenRenderer {
  public:
   // Fails with a readable reason when `size` is outside the documented or
   // device limits (see gpu::validateOffscreenExtent).
-  static Result<OffscreenRenderer> create(const gpu::Device& device, VkExtent2D size);
+  // `samples` above 1: MSAA (see gpu::OffscreenTarget).
+  static Result<OffscreenRenderer> create(const gpu::Device& device, VkExtent2D size,
+                                          VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
   const gpu::OffscreenTarget& target() const { return target_; }
 

@@ -194,7 +194,7 @@ gpu::Pipeline createCapturePipeline(const gpu::Device& device, VkPipelineLayout 
   info.layout = layout;
   info.renderPass = renderPass;
   VkPipeline rawPipeline = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &rawPipeline));
+  VK_CHECK(vkCreateGraphicsPipelines(device, device.pipelineCache(), 1, &info, nullptr, &rawPipeline));
   return gpu::Pipeline(device, rawPipeline);
 }
 

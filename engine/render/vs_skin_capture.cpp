@@ -9,6 +9,7 @@
 #include "engine/gpu/memory.hpp"
 #include "engine/render/vertex_capture.hpp"
 #include "engine/render/vs_skin_renderer.hpp"
+#include "engine/vsskin/spirv_cache.hpp"
 #include "vs11/spirv_backend.hpp"
 
 namespace skinview::render {
@@ -36,7 +37,7 @@ Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& devi
   glsl.constantBinding = kConstantBinding;
   glsl.captureSet = 0;
   glsl.captureBinding = kCaptureBinding;
-  const vs11::SpirvResult spirv = vs11::emitSpirv(shader.program, glsl);
+  const vs11::SpirvResult spirv = vsskin::emitSpirvCached(shader.program, glsl);
   if (!spirv.ok()) return makeError(where + spirv.error);
 
   Result<SkinBatchBuffers> created = SkinBatchBuffers::create(device, shader, mesh);

@@ -9,6 +9,7 @@
 #include "engine/gpu/descriptors.hpp"
 #include "engine/gpu/loader.hpp"
 #include "engine/gpu/pipeline.hpp"
+#include "engine/vsskin/spirv_cache.hpp"
 #include "shaders/fixed_function.frag.spv.h"
 #include "vs11/spirv_backend.hpp"
 
@@ -218,7 +219,8 @@ void SkinBatchBuffers::bindGeometry(VkCommandBuffer cmd) const {
 
 Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRenderPass renderPass,
                                               const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
-                                              const scene::MaterialLibrary& materials, const glm::vec4& defaultAlbedo) {
+                                              const scene::MaterialLibrary& materials, const glm::vec4& defaultAlbedo,
+                                              VkSampleCountFlagBits samples, bool wireframe) {
   const std::string where = shader.path.filename().string() + ": ";
   for (size_t i = 0; i < mesh.batched.batches.size(); ++i) {
     const std::optional<uint32_t> m = mesh.batched.batches[i].material;
@@ -245,7 +247,8 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   glsl.flipY = false;
   const vs11::GlslResult emitted = vs11::emitGlsl(shader.program, glsl);
   if (!emitted.error.empty()) return makeError(where + "GLSL emission failed: " + emitted.error);
-  const vs11::SpirvResult spirv = vs11::compileGlslToSpirv(emitted.source, vs11::ShaderStage::Vertex, shader.path.filename().string());
+  const vs11::SpirvResult spirv =
+      vsskin::compileGlslToSpirvCached(emitted.source, vs11::ShaderStage::Vertex, shader.path.filename().string());
   if (!spirv.ok()) return makeError(where + "SPIR-V compilation failed: " + spirv.error);
 
   VsSkinRenderer r;
@@ -291,7 +294,17 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   desc.fragmentSpirv = fixed_function_frag_spv;
   desc.bindings = r.buffers_.vertexInput().bindings;
   desc.attributes = r.buffers_.vertexInput().attributes;
+  desc.samples = samples;
   r.pipeline_ = gpu::createGraphicsPipeline(device, desc);
+  if (wireframe) {
+    desc.polygonMode = VK_POLYGON_MODE_LINE;
+    desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    desc.depthWrite = false;
+    desc.depthBiasConstant = -1.0f;
+    desc.depthBiasSlope = -1.0f;
+    desc.alphaBlend = true;  // lines of a dense mesh would hide its shading
+    r.wirePipeline_ = gpu::createGraphicsPipeline(device, desc);
+  }
   return r;
 }
 
@@ -303,6 +316,24 @@ void VsSkinRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &constantSet_, 1, &draw.constantOffset);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(draw.material), &draw.material);
+    vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
+  }
+}
+
+void VsSkinRenderer::recordWireframe(VkCommandBuffer cmd, VkExtent2D extent, const glm::vec4& color) const {
+  if (wirePipeline_.get() == VK_NULL_HANDLE) {
+    throw std::logic_error("VsSkinRenderer::recordWireframe: the renderer was made without a wireframe pipeline");
+  }
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, wirePipeline_);
+  gpu::setViewportYUp(cmd, extent);
+  buffers_.bindGeometry(cmd);
+  shared::MaterialConstants unlit{};
+  unlit.baseColorFactor = color;
+  unlit.flags = shared::MATERIAL_UNLIT;
+  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(unlit), &unlit);
+  for (const Draw& draw : draws_) {
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &constantSet_, 1, &draw.constantOffset);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
     vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
   }
 }

@@ -130,10 +130,14 @@ class VsSkinRenderer {
   // a batch naming a material `materials` lacks, a texture of the wrong size,
   // a translation error. Throws gpu::VulkanError on a failed Vulkan call.
   // Batches without a material are drawn with `defaultAlbedo` as their factor.
+  // `samples` is the pass's sample count; `wireframe` also builds the
+  // polygon-mode-LINE pipeline of recordWireframe (device feature
+  // fillModeNonSolid).
   static Result<VsSkinRenderer> create(const gpu::Device& device, VkRenderPass renderPass,
                                        const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
                                        const scene::MaterialLibrary& materials,
-                                       const glm::vec4& defaultAlbedo = glm::vec4(1.0f));
+                                       const glm::vec4& defaultAlbedo = glm::vec4(1.0f),
+                                       VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false);
 
   // Writes this frame's constants (see SkinBatchBuffers::writeConstants): one
   // frame in flight, as MeshRenderer::setUniforms.
@@ -145,6 +149,12 @@ class VsSkinRenderer {
 
   // Records the draws; call inside the render pass the renderer was made for.
   void record(VkCommandBuffer cmd, VkExtent2D extent) const;
+
+  // The same draws as triangle edges in `color` (unlit, blended by its alpha), depth-tested against
+  // and biased toward the camera over what record() drew: the vs_1_1 shader
+  // skins them again, so the lines follow the GPU-skinned surface. Requires
+  // create(..., wireframe = true).
+  void recordWireframe(VkCommandBuffer cmd, VkExtent2D extent, const glm::vec4& color) const;
 
   size_t batchCount() const { return buffers_.batches().size(); }
   // The emitted vertex shader, for messages and debugging.
@@ -172,6 +182,7 @@ class VsSkinRenderer {
   VkDescriptorSet constantSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
   gpu::PipelineLayout layout_;
   gpu::Pipeline pipeline_;
+  gpu::Pipeline wirePipeline_;  // only with create(..., wireframe = true)
   std::vector<Draw> draws_;
 };
 

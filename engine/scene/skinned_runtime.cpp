@@ -166,6 +166,31 @@ Result<std::vector<glm::mat4>> samplePalette(const SkinnedRuntime& runtime, std:
   return palette;
 }
 
+PoseSampler::PoseSampler(const SkinnedRuntime& runtime)
+    : runtime_(&runtime),
+      local_(runtime.skeleton.bindPose),
+      model_(runtime.skeleton.boneCount()),
+      palette_(runtime.paletteSize()) {}
+
+Result<void> PoseSampler::sample(std::optional<size_t> animation, float time) {
+  const SkinnedRuntime& r = *runtime_;
+  std::copy(r.skeleton.bindPose.begin(), r.skeleton.bindPose.end(), local_.begin());
+  if (animation) {
+    if (*animation >= r.animations.size()) {
+      return makeError("animation " + std::to_string(*animation) + " does not exist (the model has " +
+                       std::to_string(r.animations.size()) + ")");
+    }
+    if (cachedAnimation_ != animation) cache_ = {};  // cursors are per animation
+    cachedAnimation_ = animation;
+    if (auto ok = anim::sampleAnimation(r.animations[*animation], r.skeleton, time, cache_, local_); !ok) {
+      return makeError(ok.error());
+    }
+  }
+  if (auto ok = anim::localToModel(r.skeleton.parents, local_, model_); !ok) return makeError(ok.error());
+  for (size_t j = 0; j < palette_.size(); ++j) palette_[j] = model_[r.paletteBones[j]] * r.paletteInverseBind[j];
+  return {};
+}
+
 Result<PosedMesh> poseReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time) {
   Result<std::vector<glm::mat4>> palette = samplePalette(runtime, animation, time);
   if (!palette) return makeError(palette.error());
@@ -198,12 +223,17 @@ Mesh toStaticMesh(const SkinnedRuntime& runtime, const PosedMesh& posed) {
 Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation, uint32_t samples) {
   const float duration = animation && *animation < runtime.animations.size() ? runtime.animations[*animation].duration : 0.0f;
   const uint32_t count = animation && duration > 0.0f ? std::max(samples, 2u) : 1u;
+  // skinFast into buffers made once: bounds need no double precision, and
+  // a render samples hundreds of poses before its first frame.
+  PoseSampler sampler(runtime);
+  std::vector<glm::vec3> positions(runtime.vertexCount());
+  const skin::SkinningInput input{kMaxInfluences, runtime.joints, runtime.weights, runtime.positions, {}};
   std::optional<Bounds> all;
   for (uint32_t i = 0; i < count; ++i) {
     const float t = count == 1 ? 0.0f : duration * static_cast<float>(i) / static_cast<float>(count - 1);
-    Result<PosedMesh> posed = poseReference(runtime, animation, t);
-    if (!posed) return makeError(posed.error());
-    for (const glm::vec3& p : posed->positions) {
+    if (auto ok = sampler.sample(animation, t); !ok) return makeError(ok.error());
+    if (auto ok = skin::skinFast(input, sampler.palette(), false, {positions, {}}); !ok) return makeError(ok.error());
+    for (const glm::vec3& p : positions) {
       if (!all) all = Bounds{p, p};
       all->min = glm::min(all->min, p);
       all->max = glm::max(all->max, p);

@@ -3,6 +3,7 @@
 // the vertex data split into the spans the skinning jobs take.
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -63,6 +64,31 @@ Result<std::vector<glm::mat4>> samplePalette(const SkinnedRuntime& runtime, std:
 // The model-space bone matrices at `time` of `animation`, or of the bind pose.
 Result<std::vector<glm::mat4>> sampleModelPose(const SkinnedRuntime& runtime, std::optional<size_t> animation,
                                                float time);
+
+// Samples poses of one runtime into buffers sized once, so that a render
+// loop allocates nothing per frame. Keeps a pointer to `runtime`, which must
+// outlive it and not change.
+class PoseSampler {
+ public:
+  explicit PoseSampler(const SkinnedRuntime& runtime);
+
+  // The pose at `time` of `animation` (clamped to its keys), or the bind
+  // pose. Fails on an animation index the runtime does not have.
+  Result<void> sample(std::optional<size_t> animation, float time);
+
+  // Of the last successful sample(): model-space bone matrices (one per
+  // bone) and the palette (one per palette entry).
+  std::span<const glm::mat4> modelPose() const { return model_; }
+  std::span<const glm::mat4> palette() const { return palette_; }
+
+ private:
+  const SkinnedRuntime* runtime_;
+  std::vector<anim::Transform> local_;
+  std::vector<glm::mat4> model_;
+  std::vector<glm::mat4> palette_;
+  anim::SamplingCache cache_;
+  std::optional<size_t> cachedAnimation_;  // whose cursors cache_ holds
+};
 
 // A posed mesh as a static mesh for the renderer (indices, texcoords, colours,
 // submeshes and materials from `runtime`).

@@ -28,6 +28,9 @@ const uint MATERIAL_USE_FRAME_BASE_COLOR = 1u;
 // sample (the descriptor still points at a 1x1 white texture, so that the set is
 // always valid and the arithmetic would be the same).
 const uint MATERIAL_BASE_COLOR_TEXTURE = 2u;
+// Unlit: the fragment is baseColorFactor as it is, nothing else (wireframe
+// lines over a surface). Overrides the other bits.
+const uint MATERIAL_UNLIT = 4u;
 
 struct MaterialConstants {
   vec4 baseColorFactor;  // linear RGBA multiplier (glTF baseColorFactor)

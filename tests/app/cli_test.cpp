@@ -110,7 +110,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInvocation{"SizeNotANumber", {"render", "--size", "abc"}, 2, "is not WIDTHxHEIGHT"},
         BadInvocation{"SizeNegative", {"render", "--size", "-5x10"}, 2, "is not WIDTHxHEIGHT"},
         BadInvocation{"BackgroundOutOfRange", {"render", "--background", "2,0,0"}, 2, "--background '2,0,0'"},
-        BadInvocation{"ElevationOutOfRange", {"render", "--elevation", "95"}, 2, "--elevation"},
+        BadInvocation{"ElevationOutOfRange", {"render", "--camera", "0,95"}, 2, "--camera"},
         BadInvocation{"UnknownOption", {"render", "--no-such-option"}, 2, "--no-such-option"},
         BadInvocation{"UnknownCommand", {"frobnicate"}, 2, "unknown command 'frobnicate'"},
         BadInvocation{"NoCommand", {}, 2, "subcommand"}),

@@ -20,7 +20,8 @@ using skinview::testing::skinviewPath;
 namespace {
 
 ProcessResult runSkinview(std::vector<std::string> args) {
-  args.insert(args.begin(), skinviewPath());
+  // Validation on: a message turns exit status 0 into 3, which the tests see.
+  args.insert(args.begin(), {skinviewPath(), "--validation"});
   return runProcess(args);
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,6 +21,10 @@ SharedContext& shared() {
   // teardown: destroying Vulkan objects from a static destructor after the
   // test framework has finished is where validation output gets lost.
   static SharedContext* instance = [] {
+    // ctest points our caches into the build tree; a test binary run by hand
+    // must not write into the user's ~/.cache either.
+    const std::string cache = (std::filesystem::temp_directory_path() / "skinview-test-cache").string();
+    ::setenv("SKINVIEW_CACHE_DIR", cache.c_str(), 0);
     auto* s = new SharedContext;
     gpu::GpuContextOptions options;
     options.instance.validation = true;

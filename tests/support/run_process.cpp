@@ -43,7 +43,13 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::map<st
   const std::string stem = (dir / ("run-" + std::to_string(::getpid()) + "-" + std::to_string(++counter))).string();
 
   std::string command = "env";
-  for (const auto& [key, value] : environment) command += value.empty() ? " -u " + key : " " + quote(key + "=" + value);
+  // env takes its -u options before any NAME=VALUE.
+  for (const auto& [key, value] : environment) {
+    if (value.empty()) command += " -u " + key;
+  }
+  for (const auto& [key, value] : environment) {
+    if (!value.empty()) command += " " + quote(key + "=" + value);
+  }
   command += " timeout 120";
   for (const std::string& a : argv) command += " " + quote(a);
   command += " </dev/null >" + quote(stem + ".out") + " 2>" + quote(stem + ".err");

@@ -2,5 +2,5 @@
 # batching, constants and vertex streams, checked through the vs11
 # interpreter against the C++ reference skinner. No Vulkan here.
 skinview_add_test(vsskin_tests
-  SOURCES shader_interface_test.cpp batching_test.cpp interpreter_skinning_test.cpp
+  SOURCES shader_interface_test.cpp batching_test.cpp interpreter_skinning_test.cpp spirv_cache_test.cpp
   LIBS engine)

@@ -1,0 +1,66 @@
+#pragma once
+// OverlayRenderer: coloured line lists drawn over a frame (the ground grid,
+// the skeleton; shaders/overlay.*), into any colour + depth pass. Two lists
+// per frame: one depth-tested against the surfaces already drawn (hidden
+// behind them), one drawn on top of everything (visible through the mesh).
+// The vertices live in one persistently mapped buffer sized at creation, so a
+// frame allocates nothing.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "engine/gpu/device.hpp"
+#include "engine/gpu/handles.hpp"
+#include "engine/gpu/memory.hpp"
+#include "engine/gpu/render_pass.hpp"
+
+namespace skinview::render {
+
+// One end of a line: a model-space position and an RGBA8 colour (R in the
+// low byte), written as is (display space).
+struct OverlayVertex {
+  glm::vec3 position{0.0f};
+  uint32_t rgba = 0xffffffffu;
+};
+static_assert(sizeof(OverlayVertex) == 16, "OverlayVertex is the vertex layout of shaders/overlay.vert");
+
+// Packs a colour with components in [0, 1] (clamped) into OverlayVertex::rgba.
+uint32_t packRgba8(const glm::vec4& color);
+
+class OverlayRenderer {
+ public:
+  OverlayRenderer() = default;  // empty; usable once assigned from create()
+
+  // Room for `maxVertices` line ends in both lists together. Throws
+  // gpu::VulkanError on a failed Vulkan call.
+  static OverlayRenderer create(const gpu::Device& device, const gpu::PassInfo& pass, uint32_t maxVertices);
+
+  // This frame's lines: pairs of vertices (an even count each); together at
+  // most maxVertices (throws std::invalid_argument otherwise). One frame in
+  // flight: no submitted frame reading the buffer may still be executing.
+  void setLines(std::span<const OverlayVertex> depthTested, std::span<const OverlayVertex> onTop);
+  void setViewProjection(const glm::mat4& viewProjection) { viewProjection_ = viewProjection; }
+
+  // Record inside the pass: the depth-tested list after the surfaces, the
+  // on-top list last.
+  void recordDepthTested(VkCommandBuffer cmd, VkExtent2D extent) const;
+  void recordOnTop(VkCommandBuffer cmd, VkExtent2D extent) const;
+
+ private:
+  void recordRange(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline, uint32_t first, uint32_t count) const;
+
+  // Members in creation order: destroyed in reverse, the pipelines first.
+  gpu::BufferResource vertices_;
+  uint32_t capacity_ = 0;
+  gpu::PipelineLayout layout_;
+  gpu::Pipeline depthTestedPipeline_;
+  gpu::Pipeline onTopPipeline_;
+  uint32_t depthTestedCount_ = 0;
+  uint32_t onTopCount_ = 0;
+  glm::mat4 viewProjection_{1.0f};
+};
+
+}  // namespace skinview::render

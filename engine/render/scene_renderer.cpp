@@ -1,0 +1,140 @@
+#include "engine/render/scene_renderer.hpp"
+
+#include <algorithm>
+
+#include "engine/render/vs_skin_still.hpp"
+#include "engine/scene/weight_heat_map.hpp"
+#include "engine/skin/skinning.hpp"
+
+namespace skinview::render {
+namespace {
+
+// Dark, half covering: edges show without hiding the shading of a dense mesh.
+const glm::vec4 kWireColor{0.05f, 0.05f, 0.08f, 0.35f};
+
+bool streamHasTexcoord(const vsskin::VertexStream& stream) {
+  return std::any_of(stream.attributes.begin(), stream.attributes.end(),
+                     [](const vsskin::StreamAttribute& a) { return a.role == vsskin::AttributeRole::Texcoord; });
+}
+
+}  // namespace
+
+gpu::FeatureRequirements sceneFeatures(const SceneLook& look) {
+  gpu::FeatureRequirements features;
+  features.fillModeNonSolid = look.wireframe;
+  return features;
+}
+
+Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const scene::SkinnedRuntime& runtime,
+                                            const SceneRendererDesc& desc) {
+  SceneRenderer r;
+  r.look_ = desc.look;
+  r.path_ = desc.skinning;
+  if (desc.look.weightsBone) {
+    if (*desc.look.weightsBone >= runtime.skeleton.boneCount()) {
+      return makeError("bone " + std::to_string(*desc.look.weightsBone) + " does not exist (the skeleton has " +
+                       std::to_string(runtime.skeleton.boneCount()) + ")");
+    }
+    r.runtime_ = std::make_unique<scene::SkinnedRuntime>(scene::weightHeatMapRuntime(runtime, *desc.look.weightsBone));
+  } else {
+    r.runtime_ = std::make_unique<scene::SkinnedRuntime>(runtime);
+  }
+  const scene::SkinnedRuntime& model = *r.runtime_;
+  r.sampler_ = std::make_unique<scene::PoseSampler>(model);
+
+  if (desc.skinning == SkinningPath::Gpu) {
+    if (!desc.shader) return makeError("GPU skinning needs a vs_1_1 shader");
+    const vsskin::SkinningShader& shader = *desc.shader;
+    Result<vsskin::PreparedMesh> prepared = vsskin::prepareMesh(shader, model);
+    if (!prepared) return makeError(prepared.error());
+    if (desc.look.weightsBone && !streamHasTexcoord(prepared->stream)) {
+      return makeError(shader.path.filename().string() +
+                       " reads no texture coordinate, which the weights heat map rides in (use a shader with a "
+                       "texcoord input passed to oT0, or --skinning cpu)");
+    }
+    Result<VsSkinRenderer> skin = VsSkinRenderer::create(device, desc.pass.renderPass, shader, *prepared,
+                                                         *model.materials, defaultAlbedo(), desc.pass.samples,
+                                                         desc.look.wireframe);
+    if (!skin) return makeError(skin.error());
+    r.skin_.emplace(std::move(skin).value());
+    r.description_ = "GPU by " + shader.path.string() + " (" + std::to_string(shader.interface.influences) +
+                     " influences, " + std::to_string(r.skin_->batchCount()) + " batches of at most " +
+                     std::to_string(shader.bonesPerBatch()) + " bones in " + std::to_string(shader.constantCount) +
+                     " constants)";
+  } else {
+    // The bind pose as the initial vertices; prepareFrame overwrites
+    // positions and normals.
+    scene::PosedMesh bind{model.positions, model.normals};
+    const scene::Mesh mesh = scene::toStaticMesh(model, bind);
+    r.vertices_ = mesh.vertices;
+    r.skinnedPositions_.resize(model.vertexCount());
+    r.skinnedNormals_.resize(model.normals.size());
+    r.mesh_.emplace(MeshRenderer::create(device, desc.pass.renderPass, mesh, desc.pass.samples, desc.look.wireframe));
+    r.description_ = "CPU by skinFast";
+  }
+
+  uint32_t overlayVertices = 0;
+  if (desc.look.grid) {
+    r.grid_ = groundGrid(desc.bounds);
+    overlayVertices += static_cast<uint32_t>(r.grid_.lines.size());
+  }
+  if (desc.look.skeleton) {
+    r.skeleton_ = skeletonLayout(model, desc.look.weightsBone, 0.015f * std::max(desc.bounds.radius(), 1e-4f));
+    r.skeletonLines_.resize(r.skeleton_.vertexCount());
+    overlayVertices += r.skeleton_.vertexCount();
+  }
+  if (overlayVertices > 0) r.overlay_.emplace(OverlayRenderer::create(device, desc.pass, overlayVertices));
+  return r;
+}
+
+Result<void> SceneRenderer::prepareFrame(std::optional<size_t> animation, float seconds, const OrbitCamera& view,
+                                         float aspect) {
+  // The grid reaches past the model: keep it between the planes.
+  OrbitCamera camera = view;
+  if (look_.grid) includeInDepthRange(camera, grid_.extent);
+  if (auto sampled = sampler_->sample(animation, seconds); !sampled) return sampled;
+  const std::span<const glm::mat4> palette = sampler_->palette();
+  if (path_ == SkinningPath::Gpu) {
+    skin_->setFrame(palette, vsSkinSceneConstants(camera, aspect));
+  } else {
+    if (auto skinned = skin::skinFast(runtime_->skinningInput(), palette, skin::paletteHasScale(palette),
+                                      {skinnedPositions_, skinnedNormals_});
+        !skinned) {
+      return skinned;
+    }
+    for (size_t v = 0; v < vertices_.size(); ++v) {
+      vertices_[v].position = skinnedPositions_[v];
+      if (v < skinnedNormals_.size()) vertices_[v].normal = skinnedNormals_[v];
+    }
+    mesh_->setVertices(vertices_);
+    mesh_->setUniforms(litFrameUniforms(camera, aspect));
+  }
+  if (overlay_) {
+    if (look_.skeleton) {
+      skeletonLines(skeleton_, sampler_->modelPose(), runtime_->skeleton.lengths, skeletonLines_);
+    }
+    overlay_->setLines(grid_.lines, skeletonLines_);
+    overlay_->setViewProjection(camera.projection(aspect) * camera.view());
+  }
+  return {};
+}
+
+void SceneRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
+  if (mesh_) {
+    mesh_->record(cmd, extent);
+    if (look_.wireframe) mesh_->recordWireframe(cmd, extent, kWireColor);
+  } else {
+    skin_->record(cmd, extent);
+    if (look_.wireframe) skin_->recordWireframe(cmd, extent, kWireColor);
+  }
+  if (overlay_) {
+    overlay_->recordDepthTested(cmd, extent);
+    overlay_->recordOnTop(cmd, extent);
+  }
+}
+
+size_t SceneRenderer::batchCount() const { return skin_ ? skin_->batchCount() : mesh_->drawCount(); }
+
+std::vector<std::string> SceneRenderer::notes() const { return skin_ ? skin_->notes() : mesh_->notes(); }
+
+}  // namespace skinview::render

@@ -1,0 +1,109 @@
+#pragma once
+// SceneRenderer: the frame code every view of a skinned model shares (the
+// headless `skinview render`, and the window): the model skinned on the CPU
+// (skinFast, lit per pixel by MeshRenderer) or on the GPU (a vs_1_1 shader
+// through VsSkinRenderer), optionally as a weights heat map, with the
+// overlays (wireframe, ground grid, skeleton). It records into any colour +
+// depth pass the caller owns; targets and presentation stay outside.
+//
+// One frame in flight: prepareFrame writes buffers that the previous frame's
+// commands read, so the caller waits for that frame first (the offscreen
+// renderer always does).
+#include <vulkan/vulkan.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/gpu/device.hpp"
+#include "engine/gpu/render_pass.hpp"
+#include "engine/render/camera.hpp"
+#include "engine/render/mesh_renderer.hpp"
+#include "engine/render/overlay_geometry.hpp"
+#include "engine/render/overlay_renderer.hpp"
+#include "engine/render/vs_skin_renderer.hpp"
+#include "engine/scene/skinned_runtime.hpp"
+#include "engine/util/result.hpp"
+#include "engine/vsskin/skinning_shader.hpp"
+
+namespace skinview::render {
+
+enum class SkinningPath { Cpu, Gpu };
+
+struct SceneLook {
+  glm::vec4 background{0.11f, 0.12f, 0.14f, 1.0f};  // clear colour, RGBA in [0, 1], written as is
+  bool skeleton = false;   // bones drawn over everything, visible through the mesh
+  bool wireframe = false;  // triangle edges over the surface (device feature fillModeNonSolid)
+  bool grid = false;       // a ground grid under the model, hidden behind it
+  std::optional<uint32_t> weightsBone;  // a heat map of this bone's weights (scene/weight_heat_map.hpp)
+};
+
+struct SceneRendererDesc {
+  gpu::PassInfo pass;
+  SkinningPath skinning = SkinningPath::Cpu;
+  // The GPU path's shader (loaded for this runtime); unused on the CPU path.
+  std::optional<vsskin::SkinningShader> shader;
+  SceneLook look;
+  // Where the model goes over everything that will be shown (the whole
+  // animation): places the grid and sizes the joint markers.
+  scene::Bounds bounds;
+};
+
+// The device features a look needs beyond the defaults.
+gpu::FeatureRequirements sceneFeatures(const SceneLook& look);
+
+class SceneRenderer {
+ public:
+  // Copies what it needs of `runtime` (a heat-map variant when
+  // look.weightsBone is set). Fails with a readable reason: a bone out of
+  // range, a shader that cannot draw this model or the heat map (it must
+  // pass a texture coordinate through), a translation error.
+  static Result<SceneRenderer> create(const gpu::Device& device, const scene::SkinnedRuntime& runtime,
+                                      const SceneRendererDesc& desc);
+
+  SceneRenderer(SceneRenderer&&) noexcept = default;
+  SceneRenderer& operator=(SceneRenderer&&) noexcept = default;
+
+  // Poses the model at `seconds` of `animation` (nullopt: the bind pose) for
+  // `camera`, and writes everything record() reads. Allocates nothing.
+  Result<void> prepareFrame(std::optional<size_t> animation, float seconds, const OrbitCamera& camera, float aspect);
+
+  // Records the frame's draws into the pass the renderer was made for.
+  void record(VkCommandBuffer cmd, VkExtent2D extent) const;
+
+  const SceneLook& look() const { return look_; }
+  // How the model is skinned, to follow "skinned on the ": "CPU by skinFast",
+  // "GPU by shaders/skin/skin4_dx9.vsh (4 influences, 2 batches of at most 29
+  // bones in 96 constants)".
+  const std::string& skinningDescription() const { return description_; }
+  size_t batchCount() const;
+  // Notes of the renderers (a texture drawn without mipmaps), one line each.
+  std::vector<std::string> notes() const;
+
+ private:
+  SceneRenderer() = default;
+
+  // unique_ptr: PoseSampler points into the runtime, which must not move.
+  std::unique_ptr<scene::SkinnedRuntime> runtime_;
+  std::unique_ptr<scene::PoseSampler> sampler_;
+  SceneLook look_;
+  SkinningPath path_ = SkinningPath::Cpu;
+  std::string description_;
+  // CPU path
+  std::optional<MeshRenderer> mesh_;
+  std::vector<glm::vec3> skinnedPositions_;
+  std::vector<glm::vec3> skinnedNormals_;
+  std::vector<scene::MeshVertex> vertices_;
+  // GPU path
+  std::optional<VsSkinRenderer> skin_;
+  // Overlays
+  std::optional<OverlayRenderer> overlay_;
+  GroundGrid grid_;
+  SkeletonLayout skeleton_;
+  std::vector<OverlayVertex> skeletonLines_;
+};
+
+}  // namespace skinview::render

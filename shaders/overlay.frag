@@ -1,0 +1,6 @@
+#version 450
+// Overlay lines: the interpolated vertex colour, unlit.
+layout(location = 0) in vec4 color;
+layout(location = 0) out vec4 outColor;
+
+void main() { outColor = color; }

@@ -1,0 +1,318 @@
+// `skinview render` as a user drives it: a small golden image (160x120) for
+// every look and camera option, sequences and shards writing exactly the
+// frames asked for, the progress report, clamped times, and a clear message
+// with exit status 2 for every bad option.
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/image/golden.hpp"
+#include "engine/image/png_io.hpp"
+#include "tests/support/run_process.hpp"
+
+using skinview::testing::freshOutputDir;
+using skinview::testing::ProcessResult;
+using skinview::testing::runProcess;
+using skinview::testing::skinviewPath;
+namespace fs = std::filesystem;
+
+namespace {
+
+ProcessResult runSkinview(std::vector<std::string> args, const std::map<std::string, std::string>& env = {}) {
+  // Validation on: a message turns exit status 0 into 3, which the tests see.
+  args.insert(args.begin(), {skinviewPath(), "--validation"});
+  return runProcess(args, env);
+}
+
+#define EXPECT_CONTAINS(haystack, needle) \
+  EXPECT_NE((haystack).find(needle), std::string::npos) << "expected \"" << (needle) << "\" in:\n" << (haystack)
+
+std::string sharedModel(const std::string& relative) {
+  return std::string(SKINVIEW_SOURCE_DIR) + "/../shared/models/" + relative;
+}
+
+// `file` (a PNG skinview wrote) against tests/golden/<name>.png.
+void expectFileMatchesGolden(const std::string& file, const std::string& name) {
+  skinview::Result<skinview::image::PngFile> png = skinview::image::readPng(file);
+  ASSERT_TRUE(png) << png.error();
+  skinview::image::GoldenOptions golden;
+  golden.baselinePath = fs::path(SKINVIEW_SOURCE_DIR) / ("tests/golden/" + name + ".png");
+  golden.outputDir = fs::path(SKINVIEW_TEST_OUTPUT_DIR) / "golden";
+  golden.name = name;
+  const skinview::image::GoldenOutcome outcome = skinview::image::checkGolden(png->image, png->text, golden);
+  EXPECT_TRUE(outcome.pass) << outcome.message;
+}
+
+std::set<std::string> filesIn(const std::string& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename().string());
+  return names;
+}
+
+// Two PNG files hold the same pixels (a readable failure, not byte dumps).
+::testing::AssertionResult samePicture(const std::string& a, const std::string& b) {
+  skinview::Result<skinview::image::PngFile> x = skinview::image::readPng(a), y = skinview::image::readPng(b);
+  if (!x || !y) return ::testing::AssertionFailure() << "cannot read " << (x ? b : a);
+  if (x->image == y->image) return ::testing::AssertionSuccess() << a << " and " << b << " are the same picture";
+  return ::testing::AssertionFailure() << a << " and " << b << " differ";
+}
+
+struct OptionCase {
+  const char* name;  // the golden: tests/golden/render_<name>.png
+  std::vector<std::string> args;
+};
+void PrintTo(const OptionCase& c, std::ostream* os) { *os << c.name; }
+
+const std::string kCesiumMan = sharedModel("CesiumMan/CesiumMan.gltf");
+const std::string kInterpolation = sharedModel("InterpolationTest/InterpolationTest.gltf");
+
+std::vector<OptionCase> optionCases() {
+  return {
+      {"default", {}},
+      {"background", {"--background", "#203048"}},
+      {"msaa4", {"--msaa", "4"}},
+      {"skeleton", {"--skeleton"}},
+      {"wireframe", {"--wireframe"}},
+      {"grid", {"--grid"}},
+      {"weights_forearm", {"--weights", "forearm"}},
+      {"weights_forearm_t0.3", {"--weights", "forearm", "--time", "0.3"}},
+      {"weights_index0", {"--weights", "0"}},
+      {"bind_pose", {"--bind-pose"}},
+      {"time0.4", {"--time", "0.4"}},
+      {"camera_angles", {"--camera", "-60,35"}},
+      {"camera_distance", {"--camera", "30,10,6"}},
+      {"fov25", {"--fov", "25"}},
+      {"view_front", {"--view", "front"}},
+      {"view_side", {"--view", "side"}},
+      {"view_top", {"--view", "top"}},
+      {"view_three_quarter", {"--view", "three-quarter"}},
+      {"everything", {"--skeleton", "--wireframe", "--grid", "--msaa", "4", "--weights", "hand"}},
+      {"gpu", {"--skinning", "gpu"}},
+      {"gpu_wireframe_skeleton", {"--skinning", "gpu", "--wireframe", "--skeleton", "--grid"}},
+      {"gpu_weights", {"--skinning", "gpu", "--weights", "forearm"}},
+      {"gpu_dx8_msaa4", {"--shader", std::string(SKINVIEW_SOURCE_DIR) + "/shaders/skin/skin4_dx8.vsh", "--msaa", "4"}},
+      {"cesium_man_front_skeleton_grid", {kCesiumMan, "--view", "front", "--skeleton", "--grid", "--time", "0.5"}},
+      {"cesium_man_weights", {kCesiumMan, "--weights", "node 13", "--time", "1"}},
+      {"anim_by_name", {kInterpolation, "--anim", "Linear Rotation", "--time", "0.8", "--view", "front"}},
+      {"anim_by_index", {kInterpolation, "--anim", "7", "--time", "0.9", "--view", "front", "--grid"}},
+  };
+}
+
+class RenderOptionGolden : public ::testing::TestWithParam<OptionCase> {};
+
+TEST_P(RenderOptionGolden, MatchesItsGolden) {
+  const OptionCase& c = GetParam();
+  const std::string out = freshOutputDir(std::string("option-") + c.name) + "/out.png";
+  std::vector<std::string> args = {"render", "--size", "160x120", "--out", out};
+  args.insert(args.end(), c.args.begin(), c.args.end());
+  ProcessResult r = runSkinview(args);
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_CONTAINS(r.out, "wrote " + out);
+  expectFileMatchesGolden(out, std::string("render_") + c.name);
+}
+
+INSTANTIATE_TEST_SUITE_P(Options, RenderOptionGolden, ::testing::ValuesIn(optionCases()),
+                         [](const ::testing::TestParamInfo<OptionCase>& p) {
+                           std::string n = p.param.name;
+                           std::replace(n.begin(), n.end(), '.', '_');
+                           return n;
+                         });
+
+// Options change the picture: a look option that silently did nothing would
+// still match a golden made while it did nothing, so each differs from the
+// default render.
+TEST(RenderOptions, EachLookOptionChangesThePicture) {
+  const std::string dir = freshOutputDir("option-differs");
+  auto render = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"render", "--size", "160x120", "--out", dir + "/" + name + ".png"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    ProcessResult r = runSkinview(args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return skinview::image::readPng(dir + "/" + name + ".png").value().image;
+  };
+  const auto plain = render("plain", {});
+  for (const auto& [name, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"skeleton", {"--skeleton"}}, {"wireframe", {"--wireframe"}}, {"grid", {"--grid"}},
+           {"weights", {"--weights", "forearm"}}, {"msaa", {"--msaa", "4"}}, {"fov", {"--fov", "30"}}}) {
+    EXPECT_FALSE(render(name, extra) == plain) << name << " did not change the picture";
+  }
+}
+
+TEST(RenderOptions, AnimationByNameAndByIndexAreTheSame) {
+  const std::string dir = freshOutputDir("anim-name-index");
+  ProcessResult byName = runSkinview({"render", kInterpolation, "--size", "64x48", "--anim", "Linear Rotation",
+                                      "--time", "0.8", "--out", dir + "/name.png"});
+  ProcessResult byIndex = runSkinview({"render", kInterpolation, "--size", "64x48", "--anim", "5", "--time", "0.8",
+                                       "--out", dir + "/index.png"});
+  ASSERT_EQ(byName.exitCode, 0) << byName.err;
+  ASSERT_EQ(byIndex.exitCode, 0) << byIndex.err;
+  EXPECT_TRUE(samePicture(dir + "/name.png", dir + "/index.png"));
+  ProcessResult other = runSkinview({"render", kInterpolation, "--size", "64x48", "--anim", "Step Rotation", "--time",
+                                     "0.8", "--out", dir + "/other.png"});
+  ASSERT_EQ(other.exitCode, 0) << other.err;
+  EXPECT_FALSE(samePicture(dir + "/name.png", dir + "/other.png"));
+}
+
+TEST(RenderSequence, WritesExactlyTheFramesAsked) {
+  const std::string dir = freshOutputDir("sequence-frames");
+  ProcessResult r = runSkinview({"render", "--size", "32x24", "--frames", "3:9", "--fps", "10", "--out",
+                                 dir + "/sub/arm_{frame}.png"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  std::set<std::string> expected;
+  for (int n = 3; n <= 9; ++n) expected.insert("arm_000" + std::to_string(n) + ".png");
+  EXPECT_EQ(filesIn(dir + "/sub"), expected);
+  EXPECT_CONTAINS(r.out, "wrote frames 3..9");
+  EXPECT_CONTAINS(r.out, "rendered 7 frames in");
+  // Not a terminal: one line per frame.
+  EXPECT_CONTAINS(r.out, "frame 3 (t=0.300 s) -> " + dir + "/sub/arm_0003.png");
+
+  const std::string loop = freshOutputDir("sequence-duration");
+  r = runSkinview({"render", "--size", "32x24", "--duration", "0.5", "--fps", "10", "--out", loop + "/f{frame:2}.png"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_EQ(filesIn(loop), (std::set<std::string>{"f00.png", "f01.png", "f02.png", "f03.png", "f04.png"}));
+
+  // {frame} alone: the whole animation at --fps, ends included (4 s at 4 fps: 0..16).
+  const std::string whole = freshOutputDir("sequence-whole");
+  r = runSkinview({"render", "--size", "32x24", "--fps", "4", "--out", whole + "/{frame}.png"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_EQ(filesIn(whole).size(), 17u);
+  EXPECT_TRUE(filesIn(whole).count("0016.png"));
+}
+
+// Shards split one sequence: together they write every frame exactly once,
+// and each frame is the same picture as in the unsharded render.
+TEST(RenderShards, TogetherWriteEveryFrameOnceAndTheSamePictures) {
+  const std::string all = freshOutputDir("shards-all");
+  ProcessResult r = runSkinview({"render", "--size", "48x36", "--duration", "1", "--fps", "7", "--turntable", "5",
+                                 "--out", all + "/{frame}.png"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::set<std::string> every = filesIn(all);
+  ASSERT_EQ(every.size(), 7u);
+  std::multiset<std::string> together;
+  for (int k = 1; k <= 3; ++k) {
+    const std::string dir = freshOutputDir("shards-" + std::to_string(k));
+    r = runSkinview({"render", "--size", "48x36", "--duration", "1", "--fps", "7", "--turntable", "5", "--shard",
+                     std::to_string(k) + "/3", "--out", dir + "/{frame}.png"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const std::string& name : filesIn(dir)) {
+      together.insert(name);
+      EXPECT_TRUE(samePicture(dir + "/" + name, all + "/" + name)) << "shard " << k;
+    }
+  }
+  EXPECT_EQ(together, std::multiset<std::string>(every.begin(), every.end()));
+  // More shards than frames: the extra ones are empty, not an error.
+  const std::string empty = freshOutputDir("shards-empty");
+  r = runSkinview({"render", "--size", "32x24", "--frames", "0:1", "--shard", "5/6", "--out", empty + "/{frame}.png"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_CONTAINS(r.out, "nothing to render");
+  EXPECT_TRUE(filesIn(empty).empty());
+}
+
+TEST(RenderTurntable, OrbitsOnceOverNFramesAndMatchesItsGolden) {
+  const std::string dir = freshOutputDir("turntable");
+  ProcessResult r = runSkinview({"render", "--size", "160x120", "--turntable", "8", "--out", dir + "/t{frame}.png"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_EQ(filesIn(dir).size(), 8u);
+  expectFileMatchesGolden(dir + "/t0003.png", "render_turntable8_frame3");
+  // Frame 0 and frame 4 (half a turn) differ; a turn of 8 is back at frame 0's view after 8.
+  EXPECT_FALSE(samePicture(dir + "/t0000.png", dir + "/t0004.png"));
+}
+
+TEST(RenderContactSheet, LaysOutTheAnimationWithTimeLabels) {
+  const std::string out = freshOutputDir("contact-sheet") + "/sheet.png";
+  ProcessResult r = runSkinview({"render", "--size", "160x120", "--contact-sheet", "3x2", "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_CONTAINS(r.out, "3x2 cells of 160x120");
+  skinview::Result<skinview::image::PngFile> png = skinview::image::readPng(out);
+  ASSERT_TRUE(png);
+  EXPECT_GT(png->image.width, 3u * 160);
+  EXPECT_GT(png->image.height, 2u * 120);
+  expectFileMatchesGolden(out, "render_contact_sheet_3x2");
+}
+
+TEST(RenderTime, PastTheEndWarnsAndShowsTheLastPose) {
+  const std::string dir = freshOutputDir("time-clamp");
+  ProcessResult late = runSkinview({"render", "--size", "64x48", "--time", "50", "--out", dir + "/late.png"});
+  ASSERT_EQ(late.exitCode, 0) << late.err;
+  EXPECT_CONTAINS(late.err, "warning");
+  EXPECT_CONTAINS(late.err, "past the end of 'bicep_flex'");
+  ProcessResult end = runSkinview({"render", "--size", "64x48", "--time", "4", "--out", dir + "/end.png"});
+  ASSERT_EQ(end.exitCode, 0) << end.err;
+  EXPECT_EQ(end.err.find("warning"), std::string::npos) << end.err;
+  EXPECT_TRUE(samePicture(dir + "/late.png", dir + "/end.png"));
+}
+
+TEST(RenderProgress, DrawsABarWhenAskedAndPrintsTheSummary) {
+  const std::string dir = freshOutputDir("progress-bar");
+  ProcessResult r = runSkinview({"render", "--size", "32x24", "--frames", "0:4", "--out", dir + "/{frame}.png"},
+                                {{"SKINVIEW_PROGRESS", "bar"}});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_CONTAINS(r.err, "5/5");
+  EXPECT_CONTAINS(r.err, "frames/s");
+  EXPECT_EQ(r.out.find("frame 0 (t="), std::string::npos) << r.out;
+  EXPECT_CONTAINS(r.out, "rendered 5 frames in");
+}
+
+struct BadOption {
+  const char* name;
+  std::vector<std::string> args;
+  const char* message;
+};
+void PrintTo(const BadOption& c, std::ostream* os) { *os << c.name; }
+
+class RenderBadOption : public ::testing::TestWithParam<BadOption> {};
+
+TEST_P(RenderBadOption, ClearMessageAndExitStatus2) {
+  const BadOption& c = GetParam();
+  const std::string dir = freshOutputDir(std::string("bad-") + c.name);
+  std::vector<std::string> args = {"render", "--size", "32x24"};
+  args.insert(args.end(), c.args.begin(), c.args.end());
+  if (std::find(c.args.begin(), c.args.end(), "--out") == c.args.end()) {
+    args.push_back("--out");
+    args.push_back(dir + "/out.png");
+  }
+  ProcessResult r = runSkinview(args);
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_CONTAINS(r.err, c.message);
+  EXPECT_EQ(r.err.find("terminate called"), std::string::npos);
+  EXPECT_TRUE(filesIn(dir).empty()) << "nothing is written on a bad option";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, RenderBadOption,
+    ::testing::Values(
+        BadOption{"FramesReversed", {"--frames", "9:3", "--out", "x{frame}.png"}, "--frames"},
+        BadOption{"FramesNotARange", {"--frames", "abc"}, "--frames"},
+        BadOption{"FpsZero", {"--frames", "0:3", "--fps", "0", "--out", "x{frame}.png"}, "--fps"},
+        BadOption{"DurationNegative", {"--duration", "-1"}, "--duration"},
+        BadOption{"TimeAndFrames", {"--time", "1", "--frames", "0:3"}, "--time"},
+        BadOption{"FramesAndDuration", {"--frames", "0:3", "--duration", "1"}, "--duration"},
+        BadOption{"SequenceWithoutFramePlaceholder", {"--frames", "0:3"}, "{frame}"},
+        BadOption{"BadFramePlaceholder", {"--frames", "0:3", "--out", "x{frame:x}.png"}, "{frame"},
+        BadOption{"ShardZero", {"--frames", "0:3", "--shard", "0/3", "--out", "x{frame}.png"}, "--shard"},
+        BadOption{"ShardBeyondCount", {"--frames", "0:3", "--shard", "4/3", "--out", "x{frame}.png"}, "--shard"},
+        BadOption{"ShardOfContactSheet", {"--contact-sheet", "2x2", "--shard", "1/2"}, "--shard"},
+        BadOption{"ContactSheetZero", {"--contact-sheet", "0x2"}, "--contact-sheet"},
+        BadOption{"ContactSheetHuge", {"--contact-sheet", "65x2"}, "--contact-sheet"},
+        BadOption{"ContactSheetWithFramePlaceholder", {"--contact-sheet", "2x2", "--out", "s{frame}.png"}, "{frame}"},
+        BadOption{"MsaaNotAPowerOfTwo", {"--msaa", "3"}, "--msaa 3"},
+        BadOption{"MsaaUnsupported", {"--msaa", "64"}, "it supports 1"},
+        BadOption{"CameraTooManyNumbers", {"--camera", "1,2,3,4"}, "--camera"},
+        BadOption{"CameraElevation", {"--camera", "0,95"}, "--camera"},
+        BadOption{"CameraDistanceZero", {"--camera", "0,10,0"}, "--camera"},
+        BadOption{"CameraNotNumbers", {"--camera", "left"}, "--camera"},
+        BadOption{"ViewUnknown", {"--view", "sideways"}, "presets: front"},
+        BadOption{"FovZero", {"--fov", "0"}, "--fov"},
+        BadOption{"FovHuge", {"--fov", "179"}, "--fov"},
+        BadOption{"TurntableZero", {"--turntable", "0"}, "--turntable"},
+        BadOption{"WeightsUnknownBone", {"--weights", "elbow"}, "no bone named 'elbow'"},
+        BadOption{"WeightsBoneOutOfRange", {"--weights", "99"}, "bone 99 does not exist"},
+        BadOption{"AnimUnknown", {"--anim", "dance"}, "bicep_flex"},
+        BadOption{"BindPoseWithAnim", {"--bind-pose", "--anim", "0"}, "--anim"}),
+    [](const ::testing::TestParamInfo<BadOption>& p) { return p.param.name; });
+
+}  // namespace
