@@ -1,4 +1,19 @@
-# skinview: the executable (CLI, and later the window).
+# skinview: the executable (CLI and the viewer window).
+add_subdirectory(viewer)
+
+# Dear ImGui (libimgui-dev): the library with its GLFW back end, and its
+# Vulkan back end compiled here from the sources Debian ships, with
+# IMGUI_IMPL_VULKAN_NO_PROTOTYPES so that it calls Vulkan through our loader
+# (libimgui.a's own copy links vkXxx symbols directly, which we do not).
+find_library(SKINVIEW_IMGUI_LIBRARY imgui REQUIRED)
+find_path(SKINVIEW_IMGUI_INCLUDE imgui.h PATH_SUFFIXES imgui REQUIRED)
+find_file(SKINVIEW_IMGUI_VULKAN_BACKEND imgui_impl_vulkan.cpp
+  PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH REQUIRED)
+add_library(skinview_imgui_vulkan STATIC ${SKINVIEW_IMGUI_VULKAN_BACKEND})
+target_include_directories(skinview_imgui_vulkan SYSTEM PUBLIC ${SKINVIEW_IMGUI_INCLUDE} ${SKINVIEW_IMGUI_INCLUDE}/backends)
+target_compile_definitions(skinview_imgui_vulkan PUBLIC IMGUI_IMPL_VULKAN_NO_PROTOTYPES VK_NO_PROTOTYPES)
+target_link_libraries(skinview_imgui_vulkan PUBLIC Vulkan::Headers ${SKINVIEW_IMGUI_LIBRARY})
+
 add_executable(skinview
   main.cpp
   gpu_session.cpp
@@ -16,7 +31,14 @@ add_executable(skinview
   shader_source.cpp
   compare_command.cpp
   progress_report.cpp
+  view_command.cpp
+  viewer/glfw_window.cpp
+  viewer/imgui_layer.cpp
+  viewer/viewer_input.cpp
+  viewer/viewer_panel.cpp
+  viewer/viewer_window.cpp
 )
-target_link_libraries(skinview PRIVATE engine CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json skinview_warnings)
+target_link_libraries(skinview PRIVATE skinview_viewer_logic engine skinview_imgui_vulkan glfw CLI11::CLI11 fmt::fmt
+  nlohmann_json::nlohmann_json skinview_warnings)
 target_compile_definitions(skinview PRIVATE SKINVIEW_VERSION="${PROJECT_VERSION}"
   SKINVIEW_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders/skin")

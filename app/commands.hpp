@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/gpu/device.hpp"
 
@@ -26,6 +27,11 @@ struct GlobalOptions {
 // pipeline_cache.hpp) into the device's cache; a file it cannot use is noted
 // on stderr and ignored.
 std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features = {});
+// The same with extensions: the window's instance extensions for its surface
+// and VK_KHR_swapchain on the device.
+std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features,
+                                       const std::vector<std::string>& instanceExtensions,
+                                       const std::vector<std::string>& deviceExtensions);
 
 // Exit code after the work: kExitValidation when validation reported messages.
 // The context form, when the result is kExitOk, also saves the device's
@@ -38,6 +44,8 @@ using CommandRunner = std::function<int()>;
 
 CommandRunner addDevicesCommand(CLI::App& app, const GlobalOptions& global);
 CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global);
+// The interactive window (app/viewer/).
+CommandRunner addViewCommand(CLI::App& app, const GlobalOptions& global);
 // GPU skinning (vs_1_1 through vs11) against the CPU reference skinner.
 CommandRunner addCompareCommand(CLI::App& app, const GlobalOptions& global);
 // shader check|glsl|spirv|run: the vs11 translator; only `run --backend gpu` touches Vulkan.

@@ -32,10 +32,18 @@ int reportValidation(const gpu::Instance& instance, int code) {
 }  // namespace
 
 std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features) {
+  return openGpu(global, features, {}, {});
+}
+
+std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features,
+                                       const std::vector<std::string>& instanceExtensions,
+                                       const std::vector<std::string>& deviceExtensions) {
   gpu::GpuContextOptions options;
   options.instance.validation = global.validation;
+  options.instance.extensions = instanceExtensions;
   options.device.request = global.device;
   options.device.features = features;
+  options.device.extensions = deviceExtensions;
   Result<gpu::GpuContext> context = gpu::createGpuContext(options);
   if (!context) {
     fmt::print(stderr, "skinview: {}\n", context.error());

@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
       "3 the work finished but the Vulkan validation layer reported messages.\n"
       "Environment: SKINVIEW_VALIDATION=1 is --validation; SKINVIEW_CACHE_DIR is the cache folder (default\n"
       "$XDG_CACHE_HOME/skinview or ~/.cache/skinview; empty or off is --no-cache); MESA_SHADER_CACHE_DISABLE=true\n"
-      "turns off Mesa's own shader cache; VK_ICD_FILENAMES and VK_LAYER_PATH are the loader's.");
+      "turns off Mesa's own shader cache; SKINVIEW_PROGRESS=bar|lines|none chooses render's progress report;\n"
+      "DISPLAY is the X server view opens its window on; VK_ICD_FILENAMES and VK_LAYER_PATH are the loader's.");
 
   GlobalOptions global;
   std::string device;
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
   std::map<std::string, CommandRunner> runners;
   runners["devices"] = addDevicesCommand(app, global);
   runners["render"] = addRenderCommand(app, global);
+  runners["view"] = addViewCommand(app, global);
   runners["compare"] = addCompareCommand(app, global);
   runners["shader"] = addShaderCommand(app, global);
   runners["info"] = addInfoCommand(app);

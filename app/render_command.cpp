@@ -32,14 +32,6 @@ double millisecondsBetween(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-// Poses sampled for the framing bounds: 30 per second of animation (what
-// moves between two samples stays inside the framing margin), 32 to 512,
-// ends included.
-uint32_t boundsSamples(std::optional<float> duration) {
-  if (!duration || !(*duration > 0.0f)) return 1;
-  return std::clamp(static_cast<uint32_t>(std::ceil(*duration * 30.0f)) + 1, 32u, 512u);
-}
-
 // The camera of frame 0; later frames add their turntable offset to its
 // azimuth. Automatic framing covers the bounds at every azimuth the whole
 // sequence (not just this shard) shows, so that all shards frame alike.
@@ -59,10 +51,12 @@ render::OrbitCamera baseCamera(const CameraRequest& request, const scene::Bounds
   return render::frameBounds(bounds, aspect, request.azimuthDegrees, request.elevationDegrees, request.fovYDegrees);
 }
 
-std::string cellLabel(const render::FrameRequest& request, const render::PlannedFrame& frame) {
-  // A turntable around one pose: the angle is what changes.
+std::string cellLabel(const render::FrameRequest& request, const render::PlannedFrame& frame, float baseAzimuth) {
+  // A turntable around one pose: the camera's azimuth is what changes.
   if (request.turntable && !request.frames && !request.duration) {
-    return fmt::format("az={:.0f}", static_cast<double>(std::fmod(frame.azimuthOffsetDegrees, 360.0f)));
+    float azimuth = std::fmod(baseAzimuth + frame.azimuthOffsetDegrees, 360.0f);
+    if (azimuth < 0.0f) azimuth += 360.0f;
+    return fmt::format("az={:.0f}", static_cast<double>(azimuth));
   }
   return image::contactSheetTimeLabel(frame.seconds);
 }
@@ -111,6 +105,14 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
   for (const std::string& warning : plan->warnings) fmt::print(stderr, "skinview render: warning: {}\n", warning);
   const bool sheet = plan->kind == render::PlanKind::ContactSheet;
   const bool sequence = plan->kind == render::PlanKind::Sequence;
+  if (sheet) {
+    if (auto size = image::checkContactSheetSize(plan->sheetColumns, plan->sheetRows, settings->size.width,
+                                                 settings->size.height);
+        !size) {
+      fmt::print(stderr, "skinview render: --contact-sheet: {}\n", size.error());
+      return kExitUsage;
+    }
+  }
   if (sheet && render::hasFramePlaceholder(args.out)) {
     fmt::print(stderr, "skinview render: --out {}: a contact sheet is one file; drop {{frame}}\n", args.out);
     return kExitUsage;
@@ -124,7 +126,7 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
     fmt::print("shard {} of a {}-frame sequence is empty: nothing to render\n", args.shard, plan->totalFrames);
     return kExitOk;
   }
-  // Every output path is checked (and its folders made) before any work.
+  // Every output name is formed before any work.
   std::vector<std::string> outputs;
   for (const render::PlannedFrame& frame : plan->frames) {
     Result<std::string> path = render::frameFileName(args.out, frame.number, digits);
@@ -134,13 +136,6 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
     }
     outputs.push_back(*path);
     if (sheet) break;
-  }
-  for (const std::string& path : outputs) {
-    if (auto ready = prepareOutput(path); !ready) {
-      fmt::print(stderr, "skinview render: {}\n", ready.error());
-      return kExitFailure;
-    }
-    if (!sequence) break;  // one file; a sequence's siblings share folders mostly, but need not
   }
 
   render::SceneLook look;
@@ -168,7 +163,7 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
     }
     desc.shader = std::move(shader).value();
   }
-  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, animation, boundsSamples(request.animationDuration));
+  Result<scene::Bounds> bounds = scene::framingBounds(*runtime, animation);
   if (!bounds) {
     fmt::print(stderr, "skinview render: {}\n", bounds.error());
     return kExitFailure;
@@ -182,6 +177,14 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
   if (!samples) {
     fmt::print(stderr, "skinview render: --msaa: {}\n", samples.error());
     return finish(*gpuContext, kExitUsage);
+  }
+  // Every output path is checked (and its folders made) before any frame,
+  // after the options the device decides on.
+  for (const std::string& path : outputs) {
+    if (auto ready = prepareOutput(path); !ready) {
+      fmt::print(stderr, "skinview render: {}\n", ready.error());
+      return finish(*gpuContext, kExitFailure);
+    }
   }
   const VkExtent2D extent{settings->size.width, settings->size.height};
   Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(device, extent, *samples);
@@ -220,7 +223,7 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
         [&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); }, look.background);
     if (sheet) {
       cells.push_back(std::move(picture));
-      labels.push_back(cellLabel(request, frame));
+      labels.push_back(cellLabel(request, frame, base.azimuthDegrees));
       continue;
     }
     if (auto written = image::writePng(outputs[i], picture, metadata); !written) {
@@ -253,10 +256,11 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
                millisecondsBetween(renderStart, end), millisecondsBetween(start, end));
   } else if (sheet) {
     const double renderMs = millisecondsBetween(renderStart, end);
-    fmt::print("wrote {} ({}x{} cells of {}x{}, {}, {}) on {}: set-up {:.0f} ms, render {:.0f} ms ({} frames, {:.1f} "
+    fmt::print("wrote {} ({}x{} cells of {}x{}, {}, {}) on {}: set-up {:.0f} ms, render {:.0f} ms ({} frame{}, {:.1f} "
                "frames/s), total {:.0f} ms\n",
                outputs[0], plan->sheetColumns, plan->sheetRows, extent.width, extent.height, source->label, what,
                device.info().name, millisecondsBetween(start, renderStart), renderMs, cells.size(),
+               cells.size() == 1 ? "" : "s",
                1000.0 * static_cast<double>(cells.size()) / std::max(renderMs, 1e-3), millisecondsBetween(start, end));
   } else {
     const std::string shardText = args.shard.empty() ? std::string()

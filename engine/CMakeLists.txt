@@ -20,6 +20,7 @@ add_library(engine STATIC
   gpu/descriptors.cpp
   gpu/render_pass.cpp
   gpu/texture.cpp
+  gpu/swapchain.cpp
   anim/transform.cpp
   anim/skeleton.cpp
   anim/pose.cpp

@@ -42,7 +42,9 @@ Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D e
                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
                  VK_IMAGE_ASPECT_COLOR_BIT, samples});
   }
-  target.depth_ = createImage(device, {extent, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+  // Depth is never read after the pass: transient.
+  target.depth_ = createImage(device, {extent, depthFormat,
+                                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
                                        VK_IMAGE_ASPECT_DEPTH_BIT, samples});
   RenderPassDesc pass;
   pass.colorFormat = kOffscreenColorFormat;

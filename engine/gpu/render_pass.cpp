@@ -112,7 +112,7 @@ Result<VkSampleCountFlagBits> sampleCountFlag(const Device& device, uint32_t cou
   std::string list;
   for (uint32_t supported : counts) list += (list.empty() ? "" : ", ") + std::to_string(supported);
   return makeError(std::to_string(count) + " samples per pixel are not supported by " + device.info().name +
-                   " (it supports " + list + ")");
+                   "; it supports " + list);
 }
 
 }  // namespace skinview::gpu

@@ -46,6 +46,21 @@ CellOrigin contactSheetCellOrigin(uint32_t index, uint32_t columns, uint32_t cel
   return {gap + column * (cellWidth + gap), gap + row * (cellHeight + gap)};
 }
 
+Result<void> checkContactSheetSize(uint32_t columns, uint32_t rows, uint32_t cellWidth, uint32_t cellHeight,
+                                   uint32_t gap) {
+  const uint64_t width = uint64_t{columns} * cellWidth + (uint64_t{columns} + 1) * gap;
+  const uint64_t height = uint64_t{rows} * cellHeight + (uint64_t{rows} + 1) * gap;
+  if (width > kMaxContactSheetPixelsPerSide || height > kMaxContactSheetPixelsPerSide ||
+      width * height > kMaxContactSheetPixels) {
+    return makeError(fmt::format(
+        "contact sheet {}x{} of {}x{} cells would be {}x{} pixels: at most {} per side and {} Mpixels; use fewer "
+        "cells or a smaller --size",
+        columns, rows, cellWidth, cellHeight, width, height, kMaxContactSheetPixelsPerSide,
+        kMaxContactSheetPixels >> 20));
+  }
+  return {};
+}
+
 Result<Rgba8Image> composeContactSheet(std::span<const Rgba8Image> cells, uint32_t columns, uint32_t rows,
                                        std::span<const std::string> labels, const ContactSheetStyle& style) {
   if (columns < 1 || rows < 1) return makeError(fmt::format("contact sheet {}x{}: needs at least 1x1", columns, rows));
@@ -71,14 +86,9 @@ Result<Rgba8Image> composeContactSheet(std::span<const Rgba8Image> cells, uint32
                                    c.width, c.height, cw, ch));
     }
   }
+  if (Result<void> size = checkContactSheetSize(columns, rows, cw, ch, style.gap); !size) return makeError(size.error());
   const uint64_t width = uint64_t{columns} * cw + (uint64_t{columns} + 1) * style.gap;
   const uint64_t height = uint64_t{rows} * ch + (uint64_t{rows} + 1) * style.gap;
-  if (width > kMaxContactSheetSide || height > kMaxContactSheetSide || width * height > kMaxContactSheetPixels) {
-    return makeError(fmt::format(
-        "contact sheet {}x{} of {}x{} cells would be {}x{} pixels: at most {} per side and {} Mpixels; use fewer "
-        "cells or a smaller --size",
-        columns, rows, cw, ch, width, height, kMaxContactSheetSide, kMaxContactSheetPixels >> 20));
-  }
 
   Rgba8Image sheet(static_cast<uint32_t>(width), static_cast<uint32_t>(height));
   fill(sheet, style.gapColor);

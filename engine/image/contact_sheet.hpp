@@ -11,7 +11,7 @@
 
 namespace skinview::image {
 
-inline constexpr uint32_t kMaxContactSheetSide = 16384;             // pixels, width and height each
+inline constexpr uint32_t kMaxContactSheetPixelsPerSide = 16384;             // pixels, width and height each
 inline constexpr uint64_t kMaxContactSheetPixels = 128ull << 20;  // 128 Mpixels (512 MiB of RGBA)
 
 struct ContactSheetStyle {
@@ -47,8 +47,13 @@ CellOrigin contactSheetCellOrigin(uint32_t index, uint32_t columns, uint32_t cel
 // nothing). `labels` is empty (no labels) or has one entry per cell.
 // Errors: no cells, too many, a cell of another size or with a wrong pixel
 // count (named by index), a label count that matches neither, or a sheet
-// beyond kMaxContactSheetSide per side or kMaxContactSheetPixels (with the
+// beyond kMaxContactSheetPixelsPerSide per side or kMaxContactSheetPixels (with the
 // computed size).
+// The sheet's size limits for cells of `cellWidth` x `cellHeight` with `gap`
+// pixels around them, before any cell is rendered; the message gives the size.
+Result<void> checkContactSheetSize(uint32_t columns, uint32_t rows, uint32_t cellWidth, uint32_t cellHeight,
+                                   uint32_t gap = ContactSheetStyle{}.gap);
+
 Result<Rgba8Image> composeContactSheet(std::span<const Rgba8Image> cells, uint32_t columns, uint32_t rows,
                                        std::span<const std::string> labels, const ContactSheetStyle& style = {});
 

@@ -1,5 +1,8 @@
 #include "engine/image/png_io.hpp"
 
+#include <stdlib.h>
+#include <unistd.h>
+
 #include <png.h>
 
 #include <cerrno>
@@ -97,6 +100,10 @@ bool encodePng(const EncodeJob* job, PngErrorSink* sink) {
   }
   png_init_io(png, job->file);
   png_set_compression_level(png, kCompressionLevel);
+  // One filter (Sub) instead of libpng's per-row adaptive choice: that choice
+  // was half the time of a rendered frame (1280x720: 49 -> 25 ms per image,
+  // files about 30 % larger). Lossless either way: the pixels are the same.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_IHDR(png, info, job->width, job->height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (job->textCount > 0) png_set_text(png, info, job->text, job->textCount);
@@ -278,10 +285,22 @@ Result<void> writePng(const std::filesystem::path& path, const Rgba8Image& image
     }
   }
 
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  FileHandle file(std::fopen(temporary.c_str(), "wb"));
-  if (!file) return makeError(fmt::format("cannot write '{}': {}", shown, errnoText(errno)));
+  // A temporary name of this process's own beside the target, renamed over
+  // it at the end: concurrent writers (shards of one render) never share a
+  // half-written file, and readers see the old picture or the new one.
+  std::string temporary = (parent.empty() ? std::string(".") : parent.string());
+  temporary += "/.";
+  temporary += path.filename().string();
+  temporary += ".tmp-XXXXXX";
+  const int fd = ::mkstemp(temporary.data());
+  if (fd < 0) return makeError(fmt::format("cannot write '{}': {}", shown, errnoText(errno)));
+  FileHandle file(::fdopen(fd, "wb"));
+  if (!file) {
+    const int saved = errno;
+    ::close(fd);
+    std::remove(temporary.c_str());
+    return makeError(fmt::format("cannot write '{}': {}", shown, errnoText(saved)));
+  }
 
   PngErrorSink sink{};
   const EncodeJob job{file.get(), image.pixels.data(), image.width, image.height, chunks.data(),

@@ -71,10 +71,17 @@ Result<void> checkExclusions(const FrameRequest& r) {
   return {};
 }
 
+// A frame number from seconds * fps, saturated: times come from files (an
+// animation's duration) and must not overflow the conversion.
+uint32_t frameNumberOf(double frames) {
+  if (!(frames > 0.0)) return 0;
+  return frames >= 4294967295.0 ? UINT32_MAX : static_cast<uint32_t>(std::lround(frames));
+}
+
 Result<void> checkValues(const FrameRequest& r) {
-  if (!std::isfinite(r.fps) || !(r.fps > 0.0f) || r.fps > kMaxFps) {
-    return makeError(fmt::format("--fps {} is out of range: frames per second must be finite, above 0 and at most {}",
-                                 r.fps, kMaxFps));
+  if (!std::isfinite(r.fps) || !(r.fps >= kMinFps) || r.fps > kMaxFps) {
+    return makeError(fmt::format("--fps {} is out of range: frames per second must be from {} to {}", r.fps, kMinFps,
+                                 kMaxFps));
   }
   if (r.time) {
     if (Result<void> ok = checkTime("--time", *r.time); !ok) return ok;
@@ -96,9 +103,9 @@ Result<void> checkValues(const FrameRequest& r) {
   }
   if (r.contactSheet) {
     const auto [cols, rows] = *r.contactSheet;
-    if (cols < 1 || rows < 1 || cols > kMaxContactSheetSide || rows > kMaxContactSheetSide) {
+    if (cols < 1 || rows < 1 || cols > kMaxContactSheetCellsPerSide || rows > kMaxContactSheetCellsPerSide) {
       return makeError(fmt::format("--contact-sheet {}x{} is out of range: columns and rows from 1 to {}", cols,
-                                   rows, kMaxContactSheetSide));
+                                   rows, kMaxContactSheetCellsPerSide));
     }
   }
   if (r.shard && (r.shard->first < 1 || r.shard->first > r.shard->second)) {
@@ -149,7 +156,7 @@ Result<Range> chooseRange(const FrameRequest& r) {
     const float at = r.time ? *r.time : defaultStillSeconds(r.animationDuration);
     range.option = r.time ? fmt::format("--time {}", *r.time) : std::string("the default time");
     range.fixedSeconds = at;
-    range.firstNumber = static_cast<uint32_t>(std::lround(static_cast<double>(at) * fps));
+    range.firstNumber = frameNumberOf(static_cast<double>(at) * fps);
   } else {
     const double duration = r.animationDuration.value_or(0.0f);
     const double last = std::floor(duration * fps + kEndToleranceFrames);
@@ -242,7 +249,7 @@ Result<FramePlan> planContactSheet(const Range& range, const FrameRequest& r) {
       // Over the whole animation, the last cell is its very end.
       f.requestedSeconds = static_cast<float>(static_cast<double>(*r.animationDuration) * i / (cells - 1.0));
       f.seconds = clampToAnimation(f.requestedSeconds, r);
-      f.number = static_cast<uint32_t>(std::lround(static_cast<double>(f.requestedSeconds) * static_cast<double>(r.fps)));
+      f.number = frameNumberOf(static_cast<double>(f.requestedSeconds) * static_cast<double>(r.fps));
     }
     f.index = i;
     plan.largestFrameNumber = std::max(plan.largestFrameNumber, f.number);
@@ -349,9 +356,9 @@ Result<std::pair<uint32_t, uint32_t>> parseContactSheet(const std::string& text)
   if (!parsePair(text, "xX", grid)) {
     return makeError("--contact-sheet '" + text + "' is not COLSxROWS (for example 4x3)");
   }
-  if (grid.first < 1 || grid.second < 1 || grid.first > kMaxContactSheetSide || grid.second > kMaxContactSheetSide) {
+  if (grid.first < 1 || grid.second < 1 || grid.first > kMaxContactSheetCellsPerSide || grid.second > kMaxContactSheetCellsPerSide) {
     return makeError(fmt::format("--contact-sheet {} is out of range: columns and rows from 1 to {}", text,
-                                 kMaxContactSheetSide));
+                                 kMaxContactSheetCellsPerSide));
   }
   return grid;
 }

@@ -27,14 +27,15 @@ inline constexpr float kDefaultStillFraction = 0.3f;
 float defaultStillSeconds(std::optional<float> animationDuration);
 
 inline constexpr uint32_t kMaxSequenceFrames = 100000;
+inline constexpr float kMinFps = 0.001f;  // one frame in about 17 minutes
 inline constexpr float kMaxFps = 1000.0f;
-inline constexpr uint32_t kMaxContactSheetSide = 64;  // columns and rows, each
+inline constexpr uint32_t kMaxContactSheetCellsPerSide = 64;  // columns and rows, each
 
 struct FrameRequest {
   std::optional<float> time;                             // --time T: a still (or a turntable) at T seconds
   std::optional<std::pair<uint32_t, uint32_t>> frames;   // --frames A:B: frame numbers A..B, both included
   std::optional<float> duration;                         // --duration D: frames 0..round(D*fps)-1, a loop of D s
-  float fps = 30.0f;                                     // --fps, in (0, kMaxFps]
+  float fps = 30.0f;                                     // --fps, in [kMinFps, kMaxFps]
   std::optional<uint32_t> turntable;                     // --turntable N: the camera orbits once every N frames
   std::optional<std::pair<uint32_t, uint32_t>> contactSheet;  // --contact-sheet COLSxROWS
   std::optional<std::pair<uint32_t, uint32_t>> shard;         // --shard K/N: the K-th of N blocks, 1 <= K <= N
@@ -51,7 +52,7 @@ struct PlannedFrame {
   uint32_t number = 0;       // frame number, for {frame} and messages
   float seconds = 0.0f;      // the time to pose, clamped to the animation's end
   float requestedSeconds = 0.0f;  // before clamping (equal unless past the end)
-  float azimuthOffsetDegrees = 0.0f;  // added to --azimuth: 360 * index / N for --turntable N, in [0, 360)
+  float azimuthOffsetDegrees = 0.0f;  // added to the camera's azimuth: 360 * index / N for --turntable N, in [0, 360)
 };
 
 enum class PlanKind {
@@ -74,7 +75,7 @@ struct FramePlan {
 
 // Rules (each violation is an error naming the options):
 //  - --time excludes --frames and --duration; --frames and --duration exclude
-//    each other. Times must be finite and >= 0; --fps finite, in (0, 1000].
+//    each other. Times must be finite and >= 0; --fps in [0.001, 1000].
 //  - No range: a still at --time or the default time; --turntable N makes it
 //    N frames (numbers 0..N-1) at that time, orbiting; a contact sheet, or
 //    wholeAnimationByDefault, takes the whole animation: frames

@@ -84,7 +84,8 @@ SkeletonLayout skeletonLayout(const scene::SkinnedRuntime& runtime, std::optiona
     // reach their children (the native convention puts a child at the tip).
     int32_t p = s.parents[b];
     while (p >= 0 && !isJoint[static_cast<size_t>(p)]) p = s.parents[static_cast<size_t>(p)];
-    if (p >= 0 && !(s.lengths[static_cast<size_t>(p)] > 0.0f)) {
+    const bool parentReachesChild = p >= 0 && static_cast<size_t>(p) < s.lengths.size() && s.lengths[static_cast<size_t>(p)] > 0.0f;
+    if (p >= 0 && !parentReachesChild) {
       layout.segments.push_back({static_cast<uint32_t>(p), b});
     }
   }
@@ -107,7 +108,10 @@ void skeletonLines(const SkeletonLayout& layout, std::span<const glm::mat4> mode
     const glm::vec3 head = origin(m);
     const glm::vec3 tail = segment.childBone ? origin(modelPose[*segment.childBone])
                                              : glm::vec3(m * glm::vec4(0.0f, lengths[segment.bone], 0.0f, 1.0f));
-    const bool highlighted = layout.highlight && (*layout.highlight == segment.bone);
+    // A bone's own segments, and for imported skeletons the link that ends at
+    // it (a leaf joint owns no segment).
+    const bool highlighted =
+        layout.highlight && (*layout.highlight == segment.bone || segment.childBone == layout.highlight);
     const uint32_t rgba = highlighted ? kHighlightColor : kBoneColor;
     const glm::vec3 axis = tail - head;
     const float length = glm::length(axis);
@@ -129,10 +133,11 @@ void skeletonLines(const SkeletonLayout& layout, std::span<const glm::mat4> mode
   for (uint32_t joint : layout.joints) {
     const glm::mat4& m = modelPose[joint];
     const glm::vec3 o = origin(m);
+    const uint32_t rgba = layout.highlight == joint ? kHighlightColor : kJointColor;
     for (int axis = 0; axis < 3; ++axis) {
       glm::vec3 e(0.0f);
       e[axis] = layout.markerSize;
-      put(o - e, o + e, kJointColor);
+      put(o - e, o + e, rgba);
     }
   }
 }

@@ -27,9 +27,17 @@ gpu::FeatureRequirements sceneFeatures(const SceneLook& look) {
 
 Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const scene::SkinnedRuntime& runtime,
                                             const SceneRendererDesc& desc) {
+  if (desc.look.wireframe && !device.enabledFeatures().fillModeNonSolid) {
+    return makeError("--wireframe needs the device feature fillModeNonSolid, which was not enabled (or " +
+                     device.info().name + " lacks it)");
+  }
   SceneRenderer r;
   r.look_ = desc.look;
   r.path_ = desc.skinning;
+  const bool switchable = desc.overlaysSwitchable;
+  r.wireframeBuilt_ = desc.look.wireframe || (switchable && device.enabledFeatures().fillModeNonSolid);
+  r.gridBuilt_ = desc.look.grid || switchable;
+  r.skeletonBuilt_ = desc.look.skeleton || switchable;
   if (desc.look.weightsBone) {
     if (*desc.look.weightsBone >= runtime.skeleton.boneCount()) {
       return makeError("bone " + std::to_string(*desc.look.weightsBone) + " does not exist (the skeleton has " +
@@ -54,11 +62,12 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
     }
     Result<VsSkinRenderer> skin = VsSkinRenderer::create(device, desc.pass.renderPass, shader, *prepared,
                                                          *model.materials, defaultAlbedo(), desc.pass.samples,
-                                                         desc.look.wireframe);
+                                                         r.wireframeBuilt_);
     if (!skin) return makeError(skin.error());
     r.skin_.emplace(std::move(skin).value());
     r.description_ = "GPU by " + shader.path.string() + " (" + std::to_string(shader.interface.influences) +
-                     " influences, " + std::to_string(r.skin_->batchCount()) + " batches of at most " +
+                     " influences, " + std::to_string(r.skin_->batchCount()) +
+                     (r.skin_->batchCount() == 1 ? " batch" : " batches") + " of at most " +
                      std::to_string(shader.bonesPerBatch()) + " bones in " + std::to_string(shader.constantCount) +
                      " constants)";
   } else {
@@ -69,16 +78,16 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
     r.vertices_ = mesh.vertices;
     r.skinnedPositions_.resize(model.vertexCount());
     r.skinnedNormals_.resize(model.normals.size());
-    r.mesh_.emplace(MeshRenderer::create(device, desc.pass.renderPass, mesh, desc.pass.samples, desc.look.wireframe));
+    r.mesh_.emplace(MeshRenderer::create(device, desc.pass.renderPass, mesh, desc.pass.samples, r.wireframeBuilt_));
     r.description_ = "CPU by skinFast";
   }
 
   uint32_t overlayVertices = 0;
-  if (desc.look.grid) {
+  if (r.gridBuilt_) {
     r.grid_ = groundGrid(desc.bounds);
     overlayVertices += static_cast<uint32_t>(r.grid_.lines.size());
   }
-  if (desc.look.skeleton) {
+  if (r.skeletonBuilt_) {
     r.skeleton_ = skeletonLayout(model, desc.look.weightsBone, 0.015f * std::max(desc.bounds.radius(), 1e-4f));
     r.skeletonLines_.resize(r.skeleton_.vertexCount());
     overlayVertices += r.skeleton_.vertexCount();
@@ -113,7 +122,9 @@ Result<void> SceneRenderer::prepareFrame(std::optional<size_t> animation, float 
     if (look_.skeleton) {
       skeletonLines(skeleton_, sampler_->modelPose(), runtime_->skeleton.lengths, skeletonLines_);
     }
-    overlay_->setLines(grid_.lines, skeletonLines_);
+    const std::span<const OverlayVertex> none;
+    overlay_->setLines(look_.grid ? std::span<const OverlayVertex>(grid_.lines) : none,
+                       look_.skeleton ? std::span<const OverlayVertex>(skeletonLines_) : none);
     overlay_->setViewProjection(camera.projection(aspect) * camera.view());
   }
   return {};
@@ -131,6 +142,18 @@ void SceneRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
     overlay_->recordDepthTested(cmd, extent);
     overlay_->recordOnTop(cmd, extent);
   }
+}
+
+Result<void> SceneRenderer::setOverlays(bool skeleton, bool wireframe, bool grid) {
+  if (skeleton && !skeletonBuilt_) return makeError("the renderer was built without the skeleton overlay");
+  if (grid && !gridBuilt_) return makeError("the renderer was built without the grid");
+  if (wireframe && !wireframeBuilt_) {
+    return makeError("no wireframe: the device lacks the feature fillModeNonSolid, or the renderer was built without it");
+  }
+  look_.skeleton = skeleton;
+  look_.wireframe = wireframe;
+  look_.grid = grid;
+  return {};
 }
 
 size_t SceneRenderer::batchCount() const { return skin_ ? skin_->batchCount() : mesh_->drawCount(); }

@@ -50,6 +50,10 @@ struct SceneRendererDesc {
   // Where the model goes over everything that will be shown (the whole
   // animation): places the grid and sizes the joint markers.
   scene::Bounds bounds;
+  // Builds every overlay up front (the wireframe pipeline when the device
+  // has fillModeNonSolid enabled, room for the grid and the skeleton), so
+  // that setOverlays can switch them per frame: the window's toggles.
+  bool overlaysSwitchable = false;
 };
 
 // The device features a look needs beyond the defaults.
@@ -71,10 +75,18 @@ class SceneRenderer {
   // `camera`, and writes everything record() reads. Allocates nothing.
   Result<void> prepareFrame(std::optional<size_t> animation, float seconds, const OrbitCamera& camera, float aspect);
 
+  // Switches the skeleton, wireframe and grid of look() for the next
+  // prepareFrame. Fails when one is switched on that the renderer was not
+  // built for (overlaysSwitchable false, or no fillModeNonSolid for the
+  // wireframe); look() is unchanged then.
+  Result<void> setOverlays(bool skeleton, bool wireframe, bool grid);
+
   // Records the frame's draws into the pass the renderer was made for.
   void record(VkCommandBuffer cmd, VkExtent2D extent) const;
 
   const SceneLook& look() const { return look_; }
+  bool wireframeAvailable() const { return wireframeBuilt_; }
+  size_t vertexCount() const { return runtime_->vertexCount(); }
   // How the model is skinned, to follow "skinned on the ": "CPU by skinFast",
   // "GPU by shaders/skin/skin4_dx9.vsh (4 influences, 2 batches of at most 29
   // bones in 96 constants)".
@@ -91,6 +103,9 @@ class SceneRenderer {
   std::unique_ptr<scene::PoseSampler> sampler_;
   SceneLook look_;
   SkinningPath path_ = SkinningPath::Cpu;
+  bool wireframeBuilt_ = false;
+  bool gridBuilt_ = false;
+  bool skeletonBuilt_ = false;
   std::string description_;
   // CPU path
   std::optional<MeshRenderer> mesh_;

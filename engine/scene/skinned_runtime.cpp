@@ -242,4 +242,11 @@ Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size
   return all.value_or(Bounds{});
 }
 
+Result<Bounds> framingBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation) {
+  const float duration = animation && *animation < runtime.animations.size() ? runtime.animations[*animation].duration : 0.0f;
+  const uint32_t samples =
+      duration > 0.0f ? std::clamp(static_cast<uint32_t>(std::ceil(duration * 30.0f)) + 1, 32u, 512u) : 1u;
+  return animationBounds(runtime, animation, samples);
+}
+
 }  // namespace skinview::scene

@@ -13,6 +13,7 @@
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/skinned_model.hpp"
 #include "engine/skin/skinning.hpp"
+#include "engine/util/aligned_allocator.hpp"
 #include "engine/util/result.hpp"
 
 namespace skinview::scene {
@@ -85,7 +86,7 @@ class PoseSampler {
   const SkinnedRuntime* runtime_;
   std::vector<anim::Transform> local_;
   std::vector<glm::mat4> model_;
-  std::vector<glm::mat4> palette_;
+  std::vector<glm::mat4, CacheLineAllocator<glm::mat4>> palette_;  // aligned: skinFast copies nothing
   anim::SamplingCache cache_;
   std::optional<size_t> cachedAnimation_;  // whose cursors cache_ holds
 };
@@ -97,5 +98,12 @@ Mesh toStaticMesh(const SkinnedRuntime& runtime, const PosedMesh& posed);
 // Bounds of the mesh over a whole animation (sampled `samples` times, ends
 // included), or of the bind pose; for framing a camera that never loses the model.
 Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation, uint32_t samples = 32);
+
+// The bounds every view frames its camera on (`skinview render` and the
+// window alike, so that their pictures agree): animationBounds with 30
+// samples per second of the animation (what moves between two samples stays
+// inside the framing margin), 32 to 512, ends included; the bind pose alone
+// without an animation.
+Result<Bounds> framingBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation);
 
 }  // namespace skinview::scene

@@ -73,7 +73,7 @@ Result<std::optional<std::vector<std::byte>>> readCacheFile(const std::filesyste
 Result<void> writeFileAtomically(const std::filesystem::path& path, std::span<const std::byte> bytes) {
   // Appended piece by piece: GCC 12 at -O2 warns (-Wrestrict, a false positive)
   // on "." + std::string.
-  std::string temporary = path.parent_path().string();
+  std::string temporary = path.parent_path().empty() ? std::string(".") : path.parent_path().string();
   temporary += "/.";
   temporary += path.filename().string();
   temporary += ".tmp-XXXXXX";

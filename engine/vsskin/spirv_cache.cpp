@@ -40,9 +40,34 @@ void hashField(Sha256& hash, std::string_view field) {
   hash.update("\n");
 }
 
-// The words of a cache entry, or std::nullopt when it fails the checks listed in
-// the header (a torn, truncated or foreign file).
-std::optional<std::vector<uint32_t>> wordsOfEntry(std::span<const std::byte> bytes) {
+// An entry is the module's words followed by the SHA-256 of their bytes. The
+// digest catches what a structural check cannot (a flipped bit inside an
+// operand, a module cut at a function boundary): a cache hit skips SPIRV-Tools
+// validation, and an invalid module can crash a driver.
+constexpr size_t kDigestBytes = 32;
+
+Sha256Digest digestOf(std::span<const std::byte> bytes) {
+  Sha256 hash;
+  hash.update(bytes);
+  return hash.digest();
+}
+
+std::vector<std::byte> entryOf(std::span<const uint32_t> words) {
+  const std::span<const std::byte> bytes = std::as_bytes(words);
+  const Sha256Digest digest = digestOf(bytes);
+  std::vector<std::byte> entry(bytes.begin(), bytes.end());
+  for (uint8_t b : digest) entry.push_back(static_cast<std::byte>(b));
+  return entry;
+}
+
+// The words of a cache entry, or std::nullopt when it fails a check: the
+// digest, whole words, the SPIR-V header, instruction lengths that end exactly
+// at the end, and OpFunctionEnd last (a torn, truncated or foreign file).
+std::optional<std::vector<uint32_t>> wordsOfEntry(std::span<const std::byte> entry) {
+  if (entry.size() < kDigestBytes) return std::nullopt;
+  const std::span<const std::byte> bytes = entry.first(entry.size() - kDigestBytes);
+  const Sha256Digest digest = digestOf(bytes);
+  if (std::memcmp(digest.data(), entry.data() + bytes.size(), kDigestBytes) != 0) return std::nullopt;
   if (bytes.size() % 4 != 0 || bytes.size() < kSpirvHeaderWords * 4) return std::nullopt;
   std::vector<uint32_t> words(bytes.size() / 4);
   std::memcpy(words.data(), bytes.data(), bytes.size());
@@ -55,9 +80,7 @@ std::optional<std::vector<uint32_t>> wordsOfEntry(std::span<const std::byte> byt
     lastOpcode = words[at] & 0xffff;
     at += wordCount;
   }
-  // Functions come last in a module, so a shader's last instruction is the
-  // OpFunctionEnd of its last function: a file cut at an instruction boundary
-  // is caught too.
+  // Functions come last in a module: its last instruction is an OpFunctionEnd.
   if (lastOpcode != kOpFunctionEnd) return std::nullopt;
   return words;
 }
@@ -76,7 +99,7 @@ vs11::SpirvResult compileCounted(const std::string& source, vs11::ShaderStage st
 
 std::string spirvCacheKey(const std::string& source, vs11::ShaderStage stage) {
   Sha256 hash;
-  hashField(hash, "skinview SPIR-V cache entry 1");
+  hashField(hash, "skinview SPIR-V cache entry 2");  // 2: words + SHA-256
   hashField(hash, SKINVIEW_VERSION);
   hashField(hash, vs11::spirvBackendVersion());
   hashField(hash, stageName(stage));
@@ -104,7 +127,7 @@ vs11::SpirvResult compileGlslToSpirvCached(const std::string& source, vs11::Shad
   vs11::SpirvResult compiled = compileCounted(source, stage, name);
   if (!compiled.ok()) return compiled;
   Result<void> written = createCacheFolder(folder);
-  if (written) written = writeFileAtomically(entry, std::as_bytes(std::span(compiled.words)));
+  if (written) written = writeFileAtomically(entry, entryOf(compiled.words));
   if (!written) noteUnwritableOnce(written.error());
   return compiled;
 }

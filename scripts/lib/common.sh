@@ -10,6 +10,7 @@ SKINVIEW_PACKAGES=(
   glslang-dev glslang-tools spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libpng-dev libcli11-dev libfmt-dev
+  libimgui-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
 )

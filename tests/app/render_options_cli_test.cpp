@@ -218,8 +218,15 @@ TEST(RenderTurntable, OrbitsOnceOverNFramesAndMatchesItsGolden) {
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_EQ(filesIn(dir).size(), 8u);
   expectFileMatchesGolden(dir + "/t0003.png", "render_turntable8_frame3");
-  // Frame 0 and frame 4 (half a turn) differ; a turn of 8 is back at frame 0's view after 8.
+  // Frame 0 and frame 4 (half a turn) differ.
   EXPECT_FALSE(samePicture(dir + "/t0000.png", dir + "/t0004.png"));
+  // With a range the orbit repeats every N frames: frame 4 of a turn of 4 is frame 0's view.
+  const std::string loop = freshOutputDir("turntable-loop");
+  r = runSkinview({"render", "--size", "64x48", "--bind-pose", "--turntable", "4", "--frames", "0:4", "--out",
+                   loop + "/{frame}.png"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(samePicture(loop + "/0000.png", loop + "/0004.png"));
+  EXPECT_FALSE(samePicture(loop + "/0000.png", loop + "/0002.png"));
 }
 
 TEST(RenderContactSheet, LaysOutTheAnimationWithTimeLabels) {
@@ -269,8 +276,15 @@ class RenderBadOption : public ::testing::TestWithParam<BadOption> {};
 TEST_P(RenderBadOption, ClearMessageAndExitStatus2) {
   const BadOption& c = GetParam();
   const std::string dir = freshOutputDir(std::string("bad-") + c.name);
-  std::vector<std::string> args = {"render", "--size", "32x24"};
-  args.insert(args.end(), c.args.begin(), c.args.end());
+  std::vector<std::string> args = {"render"};
+  if (std::find(c.args.begin(), c.args.end(), "--size") == c.args.end()) {
+    args.push_back("--size");
+    args.push_back("32x24");
+  }
+  for (const std::string& a : c.args) {
+    // Output names go into the case's folder, where "nothing written" is checked.
+    args.push_back(a.find("{frame") != std::string::npos && a.find('/') == std::string::npos ? dir + "/" + a : a);
+  }
   if (std::find(c.args.begin(), c.args.end(), "--out") == c.args.end()) {
     args.push_back("--out");
     args.push_back(dir + "/out.png");
@@ -312,6 +326,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"WeightsUnknownBone", {"--weights", "elbow"}, "no bone named 'elbow'"},
         BadOption{"WeightsBoneOutOfRange", {"--weights", "99"}, "bone 99 does not exist"},
         BadOption{"AnimUnknown", {"--anim", "dance"}, "bicep_flex"},
+        BadOption{"TimeNegative", {"--time", "-1"}, "--time -1 is negative"},
+        BadOption{"TimeNotFinite", {"--time", "inf"}, "--time"},
+        BadOption{"FpsTiny", {"--frames", "0:1", "--fps", "1e-40", "--out", "x{frame}.png"}, "--fps"},
+        BadOption{"ContactSheetTooLarge", {"--contact-sheet", "64x64", "--size", "4096x4096"}, "would be"},
+        BadOption{"CpuSkinningWithShader", {"--skinning", "cpu", "--shader", "shaders/skin/skin2_dx9.vsh"}, "--skinning cpu"},
         BadOption{"BindPoseWithAnim", {"--bind-pose", "--anim", "0"}, "--anim"}),
     [](const ::testing::TestParamInfo<BadOption>& p) { return p.param.name; });
 

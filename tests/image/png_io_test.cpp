@@ -1,6 +1,11 @@
 #include "engine/image/png_io.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+#include <vector>
 #include <png.h>
 
 #include <algorithm>
@@ -13,6 +18,15 @@
 
 namespace skinview::image {
 namespace {
+
+// writePng's temporary files are ".<name>.tmp-XXXXXX" beside the target.
+bool hasTemporaryFile(const std::filesystem::path& dir) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename().string().find(".tmp") != std::string::npos) return true;
+  }
+  return false;
+}
+
 
 using test::freshDir;
 using test::noiseImage;
@@ -152,7 +166,7 @@ TEST(PngIo, RoundTripKeepsPixelsAndText) {
   const auto path = dir / "round.png";
   const Result<void> written = writePng(path, image, text);
   ASSERT_TRUE(written.ok()) << written.error();
-  EXPECT_FALSE(std::filesystem::exists(dir / "round.png.tmp"));
+  EXPECT_FALSE(hasTemporaryFile(dir)) << "the temporary file is renamed over the target";
 
   const Result<PngFile> read = readPng(path);
   ASSERT_TRUE(read.ok()) << read.error();
@@ -407,7 +421,7 @@ TEST(PngIo, WritingOverAFolderFailsAndLeavesNoTemporaryFile) {
   const Result<void> written = writePng(dir / "taken.png", noiseImage(2, 2, 1));
   ASSERT_FALSE(written.ok());
   EXPECT_NE(written.error().find((dir / "taken.png").string()), std::string::npos) << written.error();
-  EXPECT_FALSE(std::filesystem::exists(dir / "taken.png.tmp"));
+  EXPECT_FALSE(hasTemporaryFile(dir)) << "a failed write leaves no temporary file";
   EXPECT_TRUE(std::filesystem::is_directory(dir / "taken.png"));
 }
 
@@ -426,6 +440,31 @@ TEST(PngIo, RejectsMalformedImagesAndTextWithoutWriting) {
   }
   EXPECT_FALSE(writePng(path, noiseImage(2, 2, 1), {{"Key", std::string("nul\0byte", 8)}}).ok());
   EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+// Shards of one render may write the same file at once (a re-run over a
+// running one): each writer has its own temporary file, so the file is always
+// one whole picture, never a mix, and no temporary file stays behind.
+TEST(PngWrite, ConcurrentWritersOfOneFileLeaveOneWholePicture) {
+  const auto dir = freshDir();
+  const auto path = dir / "shared.png";
+  std::vector<Rgba8Image> pictures;
+  for (uint32_t i = 0; i < 4; ++i) pictures.push_back(noiseImage(64, 48, 100 + i));
+  std::vector<std::thread> writers;
+  std::atomic<int> failures{0};
+  for (uint32_t i = 0; i < pictures.size(); ++i) {
+    writers.emplace_back([&, i] {
+      for (int round = 0; round < 8; ++round) {
+        if (!writePng(path, pictures[i]).ok()) ++failures;
+      }
+    });
+  }
+  for (std::thread& t : writers) t.join();
+  EXPECT_EQ(failures.load(), 0);
+  const Result<PngFile> read = readPng(path);
+  ASSERT_TRUE(read.ok()) << read.error();
+  EXPECT_TRUE(std::find(pictures.begin(), pictures.end(), read.value().image) != pictures.end());
+  EXPECT_FALSE(hasTemporaryFile(dir));
 }
 
 }  // namespace

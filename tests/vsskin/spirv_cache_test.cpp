@@ -134,7 +134,7 @@ TEST(SpirvCache, AMissWritesTheEntryAndAHitSkipsGlslang) {
   EXPECT_EQ(miss.words, direct.words);
   const fs::path entry = entryPath(dir, kVertex, vs11::ShaderStage::Vertex);
   ASSERT_TRUE(fs::exists(entry));
-  EXPECT_EQ(fs::file_size(entry), direct.words.size() * 4);
+  EXPECT_EQ(fs::file_size(entry), direct.words.size() * 4 + 32);  // the words, then their SHA-256
   EXPECT_EQ(std::distance(fs::directory_iterator(dir / "spirv"), fs::directory_iterator()), 1)
       << "the entry and nothing else (no temporary file)";
 
@@ -163,6 +163,9 @@ TEST(SpirvCache, BadEntriesAreCompiledAgainAndRewritten) {
   std::string garbageWordCount = original;
   garbageWordCount[20 + 2] = '\xff';  // first instruction claims 0xffxx words
   garbageWordCount[20 + 3] = '\x7f';
+  // Structurally still a module (an operand changed): only the digest tells.
+  std::string flipped = original;
+  flipped[(original.size() - 32) / 2] ^= 0x10;
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"bad magic", badMagic},
       {"byte-swapped", byteSwapped},
@@ -172,6 +175,8 @@ TEST(SpirvCache, BadEntriesAreCompiledAgainAndRewritten) {
       {"header only", original.substr(0, 20)},
       {"empty", ""},
       {"instruction past the end", garbageWordCount},
+      {"a bit flipped inside an instruction", flipped},
+      {"digest cut off", original.substr(0, original.size() - 32)},
   };
   for (const auto& [name, bytes] : cases) {
     writeAll(entry, bytes);

@@ -1,0 +1,517 @@
+#include "app/viewer/viewer_window.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <memory>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include <GLFW/glfw3.h>
+#include <fmt/core.h>
+
+#include "app/exit_codes.hpp"
+#include "app/viewer/glfw_window.hpp"
+#include "app/viewer/imgui_layer.hpp"
+#include "app/viewer/viewer_controls.hpp"
+#include "app/viewer/viewer_input.hpp"
+#include "app/viewer/viewer_panel.hpp"
+#include "engine/gpu/check.hpp"
+#include "engine/gpu/commands.hpp"
+#include "engine/gpu/loader.hpp"
+#include "engine/gpu/memory.hpp"
+#include "engine/gpu/swapchain.hpp"
+#include "engine/image/png_io.hpp"
+#include "engine/render/offscreen_render.hpp"
+#include "engine/render/scene_renderer.hpp"
+#include "engine/scene/skinned_runtime.hpp"
+
+namespace skinview::viewer {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The camera's vertical field of view: `skinview render`'s default.
+constexpr float kFovYDegrees = 40.0f;
+
+// The loaded model and what the frame code needs of it.
+struct LoadedModel {
+  std::string label;
+  std::unique_ptr<scene::SkinnedRuntime> runtime;  // stable address: SceneRenderer copies, PoseSampler points
+  std::optional<vsskin::SkinningShader> shader;   // empty: no GPU skinning for this model
+  std::string shaderProblem;                       // why, when empty
+  SceneFacts facts;
+};
+
+Result<LoadedModel> loadModel(const app::ModelArguments& arguments, const app::ShaderArguments& shaderArguments) {
+  Result<app::ModelSource> source = app::loadModelArgument(arguments);
+  if (!source) return makeError(source.error());
+  app::printImportNotes(*source);
+  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
+  if (!runtime) return makeError(source->label + ": " + runtime.error());
+  LoadedModel m;
+  m.label = source->label;
+  m.runtime = std::make_unique<scene::SkinnedRuntime>(std::move(runtime).value());
+  Result<vsskin::SkinningShader> shader = app::loadShaderArgument(shaderArguments, *m.runtime);
+  if (shader) {
+    m.shader = std::move(shader).value();
+  } else {
+    m.shaderProblem = shader.error();
+  }
+  m.facts = sceneFactsFor(*m.runtime, m.shader.has_value());
+  return m;
+}
+
+// What one frame in flight needs: its command buffer, the fence it signals,
+// and the semaphore the acquire signals.
+struct FrameSync {
+  gpu::CommandPool pool;
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  gpu::Fence fence;  // unsignalled at first: waited for only after a submit
+  gpu::Semaphore imageAvailable;
+  bool submitted = false;
+};
+
+gpu::Semaphore createSemaphore(const gpu::Device& device) {
+  VkSemaphoreCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
+  VkSemaphore s = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateSemaphore(device, &info, nullptr, &s));
+  return gpu::Semaphore(device, s);
+}
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
+                  VkAccessFlags dstAccess, VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
+  VkImageMemoryBarrier b{};
+  b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
+  b.srcAccessMask = srcAccess;
+  b.dstAccessMask = dstAccess;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+class Viewer {
+ public:
+  Viewer(const ViewerOptions& options, const app::GlobalOptions& global) : options_(options), global_(global) {}
+  int run();
+
+ private:
+  Result<void> open();
+  Result<void> buildRenderer();
+  void handleWindowEvents(bool scripted);
+  void apply(const ScriptAction& action);
+  Result<void> applyRequests();
+  Result<void> updateFraming();
+  bool drawFrame(bool screenshot, const std::filesystem::path& screenshotPath);
+  Result<void> writeScreenshot(const std::filesystem::path& path, VkExtent2D extent);
+  std::filesystem::path nextScreenshotPath();
+
+  const ViewerOptions& options_;
+  const app::GlobalOptions& global_;
+  // Members in creation order; destroyed in reverse (renderer before device,
+  // swapchain before surface, surface before instance, window last).
+  std::unique_ptr<GlfwLibrary> glfw_;
+  std::unique_ptr<GlfwWindow> window_;
+  std::optional<gpu::GpuContext> gpu_;
+  gpu::Surface surface_;
+  std::optional<gpu::SwapchainTarget> swapchain_;
+  std::unique_ptr<ImGuiLayer> imgui_;
+  FrameSync sync_;
+  gpu::BufferResource readback_;  // screenshots: the swapchain image's bytes
+  std::optional<LoadedModel> model_;
+  std::optional<render::SceneRenderer> scene_;
+  // What the camera frames: the current animation's framingBounds, as
+  // `skinview render` frames it (recomputed when the animation changes).
+  scene::Bounds bounds_;
+  std::optional<size_t> boundsAnimation_;
+  bool boundsValid_ = false;
+  ViewerState state_;
+  ViewerState built_;  // the state scene_ was built for (weights bone, skinning path)
+  DragTracker drag_;
+  PanelFigures figures_;
+  std::filesystem::path screenshotPath_;
+  int screenshotCounter_ = 0;
+  bool resizePending_ = false;
+  int exitCode_ = app::kExitOk;
+};
+
+Result<void> Viewer::open() {
+  Result<std::unique_ptr<GlfwLibrary>> glfw = GlfwLibrary::init();
+  if (!glfw) return makeError(glfw.error());
+  glfw_ = std::move(glfw).value();
+  Result<std::vector<std::string>> extensions = GlfwLibrary::requiredInstanceExtensions();
+  if (!extensions) return makeError(extensions.error());
+
+  Result<LoadedModel> model = loadModel(options_.model, options_.shader);
+  if (!model) return makeError(model.error());
+  model_ = std::move(model).value();
+
+  Result<std::unique_ptr<GlfwWindow>> window = GlfwWindow::create(
+      "skinview - " + model_->label, static_cast<int>(options_.width), static_cast<int>(options_.height));
+  if (!window) return makeError(window.error());
+  window_ = std::move(window).value();
+
+  gpu::FeatureRequirements features;
+  features.fillModeNonSolid = true;  // the wireframe toggle
+  gpu_ = app::openGpu(global_, features, *extensions, {VK_KHR_SWAPCHAIN_EXTENSION_NAME});
+  if (!gpu_) return makeError("cannot open the Vulkan device (see above)");
+  const gpu::Device& device = gpu_->device;
+  Result<gpu::Surface> surface = window_->createSurface(gpu_->instance);
+  if (!surface) return makeError(surface.error());
+  surface_ = std::move(surface).value();
+
+  gpu::SwapchainOptions swapchainOptions;
+  swapchainOptions.vsync = options_.vsync;
+  Result<VkSampleCountFlagBits> samples = gpu::sampleCountFlag(device, options_.msaa);
+  if (!samples) return makeError("--msaa: " + samples.error());
+  swapchainOptions.samples = *samples;
+  Result<gpu::SwapchainTarget> swapchain =
+      gpu::SwapchainTarget::create(device, surface_, window_->framebufferSize(), swapchainOptions);
+  if (!swapchain) return makeError(swapchain.error());
+  swapchain_.emplace(std::move(swapchain).value());
+
+  Result<std::unique_ptr<ImGuiLayer>> imgui =
+      ImGuiLayer::create(gpu_->instance, device, window_->handle(), swapchain_->passInfo(), swapchain_->imageCount());
+  if (!imgui) return makeError(imgui.error());
+  imgui_ = std::move(imgui).value();
+
+  sync_.pool = gpu::createCommandPool(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
+  sync_.cmd = gpu::allocateCommandBuffer(device, sync_.pool);
+  sync_.fence = gpu::createFence(device);
+  sync_.imageAvailable = createSemaphore(device);
+
+  state_ = initialViewerState(model_->facts, !options_.paused);
+  state_.gpuSkinning = options_.gpuSkinning && model_->shader.has_value();
+  if (options_.gpuSkinning && !model_->shader) {
+    fmt::print(stderr, "skinview view: no GPU skinning for this model: {}\n", model_->shaderProblem);
+  }
+  if (!options_.anim.empty()) {
+    Result<size_t> found = app::findAnimation(*model_->runtime, options_.anim);
+    if (!found) return makeError(found.error());
+    selectAnimation(state_, *found, model_->facts);
+  }
+  return buildRenderer();
+}
+
+Result<void> Viewer::updateFraming() {
+  const std::optional<size_t> animation = animationFor(state_);
+  if (boundsValid_ && animation == boundsAnimation_) return {};
+  Result<scene::Bounds> bounds = scene::framingBounds(*model_->runtime, animation);
+  if (!bounds) return makeError(bounds.error());
+  bounds_ = *bounds;
+  boundsAnimation_ = animation;
+  boundsValid_ = true;
+  return {};
+}
+
+Result<void> Viewer::buildRenderer() {
+  if (auto framed = updateFraming(); !framed) return framed;
+  const gpu::Device& device = gpu_->device;
+  VK_CHECK(vkDeviceWaitIdle(device));
+  scene_.reset();
+  render::SceneRendererDesc desc;
+  desc.pass = swapchain_->passInfo();
+  desc.skinning = skinningFor(state_);
+  if (desc.skinning == render::SkinningPath::Gpu) desc.shader = *model_->shader;
+  desc.look = lookFor(state_, options_.background);
+  desc.bounds = bounds_;
+  desc.overlaysSwitchable = true;
+  Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, *model_->runtime, desc);
+  if (!scene) return makeError(scene.error());
+  scene_.emplace(std::move(scene).value());
+  built_ = state_;
+  figures_.skinning = scene_->skinningDescription();
+  figures_.vertices = scene_->vertexCount();
+  figures_.bones = model_->runtime->skeleton.boneCount();
+  figures_.batches = scene_->batchCount();
+  return {};
+}
+
+std::filesystem::path Viewer::nextScreenshotPath() {
+  return options_.screenshotFolder / fmt::format("skinview-{:03}.png", ++screenshotCounter_);
+}
+
+void Viewer::apply(const ScriptAction& action) {
+  const ViewGeometry geometry{window_->windowSize(), bounds_, kFovYDegrees};
+  std::visit(
+      [&](const auto& e) {
+        using E = std::decay_t<decltype(e)>;
+        if constexpr (std::is_same_v<E, KeyEvent>) {
+          applyKey(state_, e.key, e.modifiers, model_->facts);
+        } else if constexpr (std::is_same_v<E, MouseDownEvent>) {
+          drag_.press(e.button, e.position, e.modifiers);
+        } else if constexpr (std::is_same_v<E, MouseMoveEvent>) {
+          if (auto d = drag_.move(e.position)) applyDrag(state_, d->button, d->modifiers, d->deltaPixels, geometry);
+        } else if constexpr (std::is_same_v<E, MouseUpEvent>) {
+          if (auto d = drag_.release(e.button, e.position)) {
+            applyDrag(state_, d->button, d->modifiers, d->deltaPixels, geometry);
+          }
+        } else if constexpr (std::is_same_v<E, ScrollEvent>) {
+          applyScroll(state_, e.steps);
+        } else if constexpr (std::is_same_v<E, DropEvent>) {
+          const std::filesystem::path paths[] = {e.path};
+          applyDrop(state_, paths);
+        } else if constexpr (std::is_same_v<E, ResizeEvent>) {
+          window_->setSize(static_cast<int>(e.width), static_cast<int>(e.height));
+          resizePending_ = true;
+        } else if constexpr (std::is_same_v<E, ScreenshotEvent>) {
+          state_.screenshotRequested = true;
+          screenshotPath_ = e.path;
+        } else if constexpr (std::is_same_v<E, QuitEvent>) {
+          state_.quitRequested = true;
+        }
+      },
+      action);
+}
+
+void Viewer::handleWindowEvents(bool scripted) {
+  window_->pollEvents();
+  for (const WindowEvent& e : window_->takeEvents()) {
+    if (e.kind == WindowEvent::Kind::Resize) {
+      resizePending_ = true;
+      continue;
+    }
+    if (scripted) continue;  // the script is the only input
+    // The panel takes what is over it (sliders, checkboxes).
+    const bool mouse = e.kind == WindowEvent::Kind::MouseButton || e.kind == WindowEvent::Kind::Scroll;
+    if (mouse && imgui_->wantsMouse() && !drag_.dragging()) continue;
+    if (e.kind == WindowEvent::Kind::Key && imgui_->wantsKeyboard()) continue;
+    if (std::optional<ScriptAction> input = mapWindowEvent(e)) apply(*input);
+  }
+  if (window_->shouldClose()) state_.quitRequested = true;
+}
+
+// Acts on what the inputs changed: a dropped model, a new weights bone or
+// skinning path (a new SceneRenderer), the overlays (switched in place).
+Result<void> Viewer::applyRequests() {
+  if (state_.reloadModel) {
+    app::ModelArguments arguments = options_.model;
+    arguments.path = state_.reloadModel->string();
+    state_.reloadModel.reset();
+    Result<LoadedModel> model = loadModel(arguments, options_.shader);
+    if (!model) {
+      // A bad drop is reported and the current model stays.
+      fmt::print(stderr, "skinview view: {}\n", model.error());
+    } else {
+      VK_CHECK(vkDeviceWaitIdle(gpu_->device));
+      scene_.reset();
+      model_ = std::move(model).value();
+      boundsValid_ = false;
+      const ViewerState previous = state_;
+      state_ = initialViewerState(model_->facts, previous.playing);
+      state_.panelVisible = previous.panelVisible;
+      state_.gpuSkinning = previous.gpuSkinning && model_->shader.has_value();
+      window_->setTitle("skinview - " + model_->label);
+      fmt::print("opened {}\n", model_->label);
+      return buildRenderer();
+    }
+  }
+  if (state_.gpuSkinning && !model_->shader) state_.gpuSkinning = false;
+  if (auto framed = updateFraming(); !framed) return framed;
+  if (state_.weightsBone != built_.weightsBone || state_.gpuSkinning != built_.gpuSkinning) return buildRenderer();
+  const bool wireframe = state_.wireframe && scene_->wireframeAvailable();
+  return scene_->setOverlays(state_.skeleton, wireframe, state_.grid);
+}
+
+bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotPath) {
+  const gpu::Device& device = gpu_->device;
+  if (sync_.submitted) {
+    const VkFence fence = sync_.fence;
+  VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+    sync_.submitted = false;
+  }
+  if (resizePending_ || !swapchain_->ready()) {
+    swapchain_->recreate(window_->framebufferSize());
+    resizePending_ = false;
+    if (!swapchain_->ready()) return false;  // minimised
+  }
+  const VkExtent2D extent = swapchain_->extent();
+  const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
+  const render::OrbitCamera camera = cameraFor(state_, bounds_, aspect, kFovYDegrees);
+  if (auto prepared = scene_->prepareFrame(animationFor(state_), static_cast<float>(state_.seconds), camera, aspect);
+      !prepared) {
+    fmt::print(stderr, "skinview view: {}\n", prepared.error());
+    exitCode_ = app::kExitFailure;
+    state_.quitRequested = true;
+    return false;
+  }
+
+  const gpu::AcquiredImage acquired = swapchain_->acquire(sync_.imageAvailable);
+  if (!acquired.index) {
+    resizePending_ = true;
+    return false;
+  }
+  const uint32_t index = *acquired.index;
+
+  const bool withPanel = !screenshot && state_.panelVisible;
+  imgui_->beginFrame();
+  drawPanel(state_, model_->facts, figures_, *model_->runtime);
+  VkCommandBufferBeginInfo begin{};
+  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(sync_.cmd, &begin));
+  VkClearValue clears[2]{};
+  const glm::vec4& bg = options_.background;
+  clears[0].color = {{bg.r, bg.g, bg.b, bg.a}};
+  clears[1].depthStencil = {1.0f, 0};
+  VkRenderPassBeginInfo pass{};
+  pass.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+  pass.renderPass = swapchain_->renderPass();
+  pass.framebuffer = swapchain_->framebuffer(index);
+  pass.renderArea = {{0, 0}, extent};
+  pass.clearValueCount = 2;
+  pass.pClearValues = clears;
+  vkCmdBeginRenderPass(sync_.cmd, &pass, VK_SUBPASS_CONTENTS_INLINE);
+  scene_->record(sync_.cmd, extent);
+  if (withPanel || (!screenshot && state_.helpVisible)) {
+    imgui_->render(sync_.cmd);
+  } else {
+    imgui_->discardFrame();
+  }
+  vkCmdEndRenderPass(sync_.cmd);
+  const bool copy = screenshot && swapchain_->copyable();
+  if (copy) {
+    const VkDeviceSize bytes = VkDeviceSize{extent.width} * extent.height * 4;
+    if (readback_.size < bytes) {
+      readback_ = gpu::createBuffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::HostVisible);
+    }
+    const VkImage image = swapchain_->image(index);
+    imageBarrier(sync_.cmd, image, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                 VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+                 VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {extent.width, extent.height, 1};
+    vkCmdCopyImageToBuffer(sync_.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer, 1, &region);
+    imageBarrier(sync_.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                 VK_ACCESS_TRANSFER_READ_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                 VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+    VkBufferMemoryBarrier toHost{};
+    toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+    toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toHost.buffer = readback_.buffer;
+    toHost.size = VK_WHOLE_SIZE;
+    vkCmdPipelineBarrier(sync_.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1,
+                         &toHost, 0, nullptr);
+  }
+  VK_CHECK(vkEndCommandBuffer(sync_.cmd));
+
+  const VkFence frameFence = sync_.fence;
+  VK_CHECK(vkResetFences(device, 1, &frameFence));
+  const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  const VkSemaphore wait = sync_.imageAvailable;
+  const VkSemaphore signal = swapchain_->renderFinished(index);
+  VkSubmitInfo submit{};
+  submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+  submit.waitSemaphoreCount = 1;
+  submit.pWaitSemaphores = &wait;
+  submit.pWaitDstStageMask = &waitStage;
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &sync_.cmd;
+  submit.signalSemaphoreCount = 1;
+  submit.pSignalSemaphores = &signal;
+  VK_CHECK(vkQueueSubmit(device.graphicsQueue(), 1, &submit, sync_.fence));
+  sync_.submitted = true;
+  if (!swapchain_->present(index, signal) || acquired.suboptimal) resizePending_ = true;
+
+  if (screenshot) {
+    if (!copy) {
+      fmt::print(stderr, "skinview view: this surface's images cannot be copied: no screenshot\n");
+    } else if (auto written = writeScreenshot(screenshotPath, extent); !written) {
+      fmt::print(stderr, "skinview view: {}\n", written.error());
+      exitCode_ = app::kExitFailure;
+    } else {
+      fmt::print("screenshot {} ({}x{})\n", screenshotPath.string(), extent.width, extent.height);
+    }
+  }
+  return true;
+}
+
+Result<void> Viewer::writeScreenshot(const std::filesystem::path& path, VkExtent2D extent) {
+  const gpu::Device& device = gpu_->device;
+  const VkFence fence = sync_.fence;
+  VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+  image::Rgba8Image picture(extent.width, extent.height);
+  std::memcpy(picture.pixels.data(), readback_.mapped, picture.pixels.size());
+  if (swapchain_->format() == VK_FORMAT_B8G8R8A8_UNORM || swapchain_->format() == VK_FORMAT_B8G8R8A8_SRGB) {
+    for (size_t p = 0; p < picture.pixelCount(); ++p) std::swap(picture.pixels[p * 4], picture.pixels[p * 4 + 2]);
+  }
+  // Presentation ignores alpha (opaque compositing); so does the PNG.
+  for (size_t p = 0; p < picture.pixelCount(); ++p) picture.pixels[p * 4 + 3] = 255;
+  if (!path.parent_path().empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+  }
+  return image::writePng(path, picture, render::rendererMetadata(device));
+}
+
+int Viewer::run() {
+  if (auto opened = open(); !opened) {
+    fmt::print(stderr, "skinview view: {}\n", opened.error());
+    return gpu_ ? app::finish(gpu_->instance, app::kExitFailure) : app::kExitFailure;
+  }
+  std::optional<ScriptPlayer> player;
+  if (options_.script) player.emplace(*options_.script);
+  const auto start = Clock::now();
+  auto last = start;
+  uint64_t frame = 0, drawn = 0;
+  double frameSecondsSum = 0.0;
+  while (!state_.quitRequested) {
+    const auto now = Clock::now();
+    const double wall = std::chrono::duration<double>(now - last).count();
+    last = now;
+    handleWindowEvents(player.has_value());
+    if (player) {
+      if (frame > 0) advanceTime(state_, kScriptFrameSeconds, model_->facts);
+      for (const ScriptEvent& e : player->takeDue(ScriptPlayer::clockAtFrame(frame))) apply(e.action);
+    } else {
+      advanceTime(state_, wall, model_->facts);
+    }
+    if (auto applied = applyRequests(); !applied) {
+      fmt::print(stderr, "skinview view: {}\n", applied.error());
+      exitCode_ = app::kExitFailure;
+      break;
+    }
+    const bool screenshot = state_.screenshotRequested;
+    if (screenshot && !player) screenshotPath_ = nextScreenshotPath();
+    state_.screenshotRequested = false;
+    const auto frameStart = Clock::now();
+    if (drawFrame(screenshot, screenshotPath_)) {
+      ++drawn;
+      frameSecondsSum += std::chrono::duration<double>(Clock::now() - frameStart).count();
+    } else if (!player) {
+      glfwWaitEventsTimeout(0.05);  // minimised: do not spin
+    }
+    figures_.framesPerSecond = wall > 0.0 ? 0.9 * figures_.framesPerSecond + 0.1 / wall : figures_.framesPerSecond;
+    figures_.frameMilliseconds = drawn ? 1000.0 * frameSecondsSum / static_cast<double>(drawn) : 0.0;
+    ++frame;
+    if (player && player->finished() && !state_.screenshotRequested) state_.quitRequested = true;
+  }
+  VK_CHECK(vkDeviceWaitIdle(gpu_->device));
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  fmt::print("viewer: {} frames drawn in {:.2f} s ({:.1f} frames/s, {:.2f} ms of CPU per frame) at {}x{} on {}\n",
+             drawn, seconds, static_cast<double>(drawn) / std::max(seconds, 1e-9), figures_.frameMilliseconds,
+             swapchain_->extent().width, swapchain_->extent().height, gpu_->device.info().name);
+  return app::finish(*gpu_, exitCode_);
+}
+
+}  // namespace
+}  // namespace skinview::viewer
+
+namespace skinview::viewer {
+
+int runViewer(const ViewerOptions& options, const app::GlobalOptions& global) {
+  Viewer viewer(options, global);
+  return viewer.run();
+}
+
+}  // namespace skinview::viewer
