@@ -74,27 +74,6 @@ Result<render::FramePlan> chooseFrames(const CompareArgs& a, std::optional<float
   return render::planFrames(request);
 }
 
-struct PositionError {
-  double max = 0.0;
-  double rms = 0.0;
-};
-
-PositionError positionError(const std::vector<render::CaptureRecord>& gpu, const vsskin::PreparedMesh& mesh,
-                            const scene::PosedMesh& reference) {
-  PositionError e;
-  double sum = 0.0;
-  for (size_t v = 0; v < gpu.size(); ++v) {
-    const glm::dvec3 want(reference.positions[mesh.batched.sourceVertex[v]]);
-    const glm::dvec3 got(gpu[v][0].x, gpu[v][0].y, gpu[v][0].z);
-    double d = glm::length(got - want);
-    if (!std::isfinite(d)) d = INFINITY;
-    e.max = std::max(e.max, d);
-    sum += d * d;
-  }
-  e.rms = gpu.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(gpu.size()));
-  return e;
-}
-
 int run(const CompareArgs& a, const GlobalOptions& global) {
   // The options alone, before the model is loaded: usage errors come first.
   if (Result<render::FramePlan> options = chooseFrames(a, std::nullopt, ""); !options) {
@@ -226,7 +205,7 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
       fmt::print(stderr, "skinview compare: {}\n", captured.error());
       return finish(*context, kExitFailure);
     }
-    const PositionError e = positionError(*captured, *mesh, *reference);
+    const render::CapturedPositionError e = render::capturedPositionError(*captured, *mesh, reference->positions);
     bool ok = e.max <= kPositionTolerance * diagonal;
     std::string imageText;
     if (gpuRenderer) {

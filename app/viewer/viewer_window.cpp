@@ -25,6 +25,7 @@
 #include "engine/image/png_io.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "engine/render/scene_renderer.hpp"
+#include "engine/render/vs_skin_capture.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 
 namespace skinview::viewer {
@@ -40,6 +41,7 @@ struct LoadedModel {
   std::string label;
   std::unique_ptr<scene::SkinnedRuntime> runtime;  // stable address: SceneRenderer copies, PoseSampler points
   std::optional<vsskin::SkinningShader> shader;   // empty: no GPU skinning for this model
+  std::optional<vsskin::PreparedMesh> prepared;   // the shader's stream and batches, for the error figure
   std::string shaderProblem;                       // why, when empty
   SceneFacts facts;
 };
@@ -55,7 +57,13 @@ Result<LoadedModel> loadModel(const app::ModelArguments& arguments, const app::S
   m.runtime = std::make_unique<scene::SkinnedRuntime>(std::move(runtime).value());
   Result<vsskin::SkinningShader> shader = app::loadShaderArgument(shaderArguments, *m.runtime);
   if (shader) {
-    m.shader = std::move(shader).value();
+    Result<vsskin::PreparedMesh> prepared = vsskin::prepareMesh(*shader, *m.runtime);
+    if (prepared) {
+      m.shader = std::move(shader).value();
+      m.prepared = std::move(prepared).value();
+    } else {
+      m.shaderProblem = prepared.error();
+    }
   } else {
     m.shaderProblem = shader.error();
   }
@@ -107,6 +115,7 @@ class Viewer {
   void handleWindowEvents(bool scripted);
   void apply(const ScriptAction& action);
   Result<void> applyRequests();
+  void measureSkinningError();
   Result<void> updateFraming();
   bool drawFrame(bool screenshot, const std::filesystem::path& screenshotPath);
   Result<void> writeScreenshot(const std::filesystem::path& path, VkExtent2D extent);
@@ -136,6 +145,7 @@ class Viewer {
   DragTracker drag_;
   PanelFigures figures_;
   std::filesystem::path screenshotPath_;
+  std::optional<std::filesystem::path> scriptScreenshotPath_;
   int screenshotCounter_ = 0;
   bool resizePending_ = false;
   int exitCode_ = app::kExitOk;
@@ -158,7 +168,8 @@ Result<void> Viewer::open() {
   window_ = std::move(window).value();
 
   gpu::FeatureRequirements features;
-  features.fillModeNonSolid = true;  // the wireframe toggle
+  features.fillModeNonSolid = true;                // the wireframe toggle
+  features.vertexPipelineStoresAndAtomics = true;  // the GPU-vs-CPU error figure captures positions
   gpu_ = app::openGpu(global_, features, *extensions, {VK_KHR_SWAPCHAIN_EXTENSION_NAME});
   if (!gpu_) return makeError("cannot open the Vulkan device (see above)");
   const gpu::Device& device = gpu_->device;
@@ -262,7 +273,7 @@ void Viewer::apply(const ScriptAction& action) {
           resizePending_ = true;
         } else if constexpr (std::is_same_v<E, ScreenshotEvent>) {
           state_.screenshotRequested = true;
-          screenshotPath_ = e.path;
+          scriptScreenshotPath_ = e.path;
         } else if constexpr (std::is_same_v<E, QuitEvent>) {
           state_.quitRequested = true;
         }
@@ -454,6 +465,28 @@ Result<void> Viewer::writeScreenshot(const std::filesystem::path& path, VkExtent
   return image::writePng(path, picture, render::rendererMetadata(device));
 }
 
+// The panel's GPU-vs-CPU figure: the vs_1_1 shader's positions, captured on
+// the GPU, against the double-precision reference skinner, for the current
+// pose. A capture builds its own pipeline, so this runs about once a second.
+void Viewer::measureSkinningError() {
+  if (!state_.gpuSkinning || !model_->prepared) {
+    figures_.maxVertexError.reset();
+    return;
+  }
+  const std::optional<size_t> animation = animationFor(state_);
+  const float t = static_cast<float>(state_.seconds);
+  Result<std::vector<glm::mat4>> palette = scene::samplePalette(*model_->runtime, animation, t);
+  Result<scene::PosedMesh> reference = scene::poseReference(*model_->runtime, animation, t);
+  if (!palette || !reference) return;
+  Result<std::vector<render::CaptureRecord>> captured = render::captureSkinnedOutputs(
+      gpu_->device, *model_->shader, *model_->prepared, *palette, vsskin::SceneConstants{});
+  if (!captured) {
+    figures_.maxVertexError.reset();
+    return;
+  }
+  figures_.maxVertexError = render::capturedPositionError(*captured, *model_->prepared, reference->positions).max;
+}
+
 int Viewer::run() {
   if (auto opened = open(); !opened) {
     fmt::print(stderr, "skinview view: {}\n", opened.error());
@@ -482,7 +515,9 @@ int Viewer::run() {
       break;
     }
     const bool screenshot = state_.screenshotRequested;
-    if (screenshot && !player) screenshotPath_ = nextScreenshotPath();
+    // A script's screenshot names its file; F12 (or the panel) numbers them.
+    if (screenshot) screenshotPath_ = scriptScreenshotPath_ ? *scriptScreenshotPath_ : nextScreenshotPath();
+    scriptScreenshotPath_.reset();
     state_.screenshotRequested = false;
     const auto frameStart = Clock::now();
     if (drawFrame(screenshot, screenshotPath_)) {
@@ -492,15 +527,18 @@ int Viewer::run() {
       glfwWaitEventsTimeout(0.05);  // minimised: do not spin
     }
     figures_.framesPerSecond = wall > 0.0 ? 0.9 * figures_.framesPerSecond + 0.1 / wall : figures_.framesPerSecond;
+    if (frame % 60 == 0) measureSkinningError();
     figures_.frameMilliseconds = drawn ? 1000.0 * frameSecondsSum / static_cast<double>(drawn) : 0.0;
     ++frame;
     if (player && player->finished() && !state_.screenshotRequested) state_.quitRequested = true;
   }
   VK_CHECK(vkDeviceWaitIdle(gpu_->device));
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  fmt::print("viewer: {} frames drawn in {:.2f} s ({:.1f} frames/s, {:.2f} ms of CPU per frame) at {}x{} on {}\n",
+  fmt::print("viewer: {} frames drawn in {:.2f} s ({:.1f} frames/s, {:.2f} ms of CPU per frame) at {}x{} on {}{}\n",
              drawn, seconds, static_cast<double>(drawn) / std::max(seconds, 1e-9), figures_.frameMilliseconds,
-             swapchain_->extent().width, swapchain_->extent().height, gpu_->device.info().name);
+             swapchain_->extent().width, swapchain_->extent().height, gpu_->device.info().name,
+             figures_.maxVertexError ? fmt::format("; GPU vs CPU max vertex error {:.2e}", *figures_.maxVertexError)
+                                     : std::string());
   return app::finish(*gpu_, exitCode_);
 }
 

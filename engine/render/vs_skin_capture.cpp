@@ -1,5 +1,8 @@
 #include "engine/render/vs_skin_capture.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <cstring>
 
 #include "engine/gpu/commands.hpp"
@@ -90,6 +93,22 @@ Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& devi
   std::vector<CaptureRecord> records(buffers.vertexCount());
   std::memcpy(records.data(), capture.mapped, captureBytes);
   return records;
+}
+
+CapturedPositionError capturedPositionError(std::span<const CaptureRecord> captured, const vsskin::PreparedMesh& mesh,
+                                            std::span<const glm::vec3> reference) {
+  CapturedPositionError e;
+  double sum = 0.0;
+  for (size_t v = 0; v < captured.size(); ++v) {
+    const glm::dvec3 want(reference[mesh.batched.sourceVertex[v]]);
+    const glm::dvec3 got(captured[v][0].x, captured[v][0].y, captured[v][0].z);
+    double d = glm::length(got - want);
+    if (!std::isfinite(d)) d = INFINITY;
+    e.max = std::max(e.max, d);
+    sum += d * d;
+  }
+  e.rms = captured.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(captured.size()));
+  return e;
 }
 
 }  // namespace skinview::render

@@ -36,4 +36,15 @@ Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& devi
                                                          std::span<const glm::mat4> palette,
                                                          const vsskin::SceneConstants& scene);
 
+// How far GPU-captured positions (oPos of a capture made with identity view
+// and projection, vsskin::SceneConstants{}) are from reference positions of
+// the source vertices (mesh.batched.sourceVertex maps one to the other), in
+// model units. A non-finite position counts as an infinite error.
+struct CapturedPositionError {
+  double max = 0.0;
+  double rms = 0.0;
+};
+CapturedPositionError capturedPositionError(std::span<const CaptureRecord> captured, const vsskin::PreparedMesh& mesh,
+                                            std::span<const glm::vec3> reference);
+
 }  // namespace skinview::render

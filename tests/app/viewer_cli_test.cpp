@@ -1,0 +1,235 @@
+// `skinview view` under an Xvfb server the test starts itself, driven by
+// --script as a user's keys and mouse would drive it: screenshots equal
+// `skinview render` at the same state, the toggles and camera controls
+// change the picture as their goldens say, resizing and model drops work
+// with the validation layer silent, and the failures (no display, a bad
+// script, a bad drop) are reported clearly.
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/image/golden.hpp"
+#include "engine/image/png_io.hpp"
+#include "tests/app/xvfb_display.hpp"
+#include "tests/support/run_process.hpp"
+
+using skinview::testing::freshOutputDir;
+using skinview::testing::ProcessResult;
+using skinview::testing::runProcess;
+using skinview::testing::skinviewPath;
+using skinview::testing::XvfbDisplay;
+namespace fs = std::filesystem;
+
+namespace {
+
+#define EXPECT_CONTAINS(haystack, needle) \
+  EXPECT_NE((haystack).find(needle), std::string::npos) << "expected \"" << (needle) << "\" in:\n" << (haystack)
+
+std::string sharedModel(const std::string& relative) {
+  return std::string(SKINVIEW_SOURCE_DIR) + "/../shared/models/" + relative;
+}
+
+// One server for the whole suite: starting Xvfb costs a second.
+class ViewerCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { display_ = new XvfbDisplay(); }
+  static void TearDownTestSuite() {
+    delete display_;
+    display_ = nullptr;
+  }
+
+  // skinview --validation view ... --script DIR/script.txt, on the server.
+  ProcessResult view(const std::string& dir, const std::string& script, std::vector<std::string> extra = {}) {
+    EXPECT_TRUE(display_->running());
+    std::ofstream(dir + "/script.txt") << script;
+    std::vector<std::string> args = {skinviewPath(), "--validation", "view", "--script", dir + "/script.txt"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runProcess(args, {{"DISPLAY", display_->display()}});
+  }
+
+  static XvfbDisplay* display_;
+};
+XvfbDisplay* ViewerCli::display_ = nullptr;
+
+ProcessResult render(std::vector<std::string> args) {
+  args.insert(args.begin(), {skinviewPath(), "--validation", "render"});
+  return runProcess(args);
+}
+
+::testing::AssertionResult samePicture(const std::string& a, const std::string& b) {
+  skinview::Result<skinview::image::PngFile> x = skinview::image::readPng(a), y = skinview::image::readPng(b);
+  if (!x || !y) return ::testing::AssertionFailure() << "cannot read " << (x ? b : a);
+  if (x->image == y->image) return ::testing::AssertionSuccess();
+  size_t differing = 0;
+  if (x->image.width == y->image.width && x->image.height == y->image.height) {
+    for (size_t p = 0; p < x->image.pixelCount(); ++p) {
+      differing += std::memcmp(&x->image.pixels[p * 4], &y->image.pixels[p * 4], 3) != 0;
+    }
+  }
+  return ::testing::AssertionFailure() << a << " (" << x->image.width << "x" << x->image.height << ") and " << b
+                                       << " (" << y->image.width << "x" << y->image.height << ") differ in "
+                                       << differing << " pixels";
+}
+
+void expectMatchesGolden(const std::string& file, const std::string& name) {
+  skinview::Result<skinview::image::PngFile> png = skinview::image::readPng(file);
+  ASSERT_TRUE(png) << png.error();
+  skinview::image::GoldenOptions golden;
+  golden.baselinePath = fs::path(SKINVIEW_SOURCE_DIR) / ("tests/golden/" + name + ".png");
+  golden.outputDir = fs::path(SKINVIEW_TEST_OUTPUT_DIR) / "golden";
+  golden.name = name;
+  const skinview::image::GoldenOutcome outcome = skinview::image::checkGolden(png->image, png->text, golden);
+  EXPECT_TRUE(outcome.pass) << outcome.message;
+}
+
+}  // namespace
+
+// The untouched window and `render` share their frame code and framing: a
+// screenshot at t equals `render --time t` pixel for pixel, on the CPU and
+// the GPU path.
+TEST_F(ViewerCli, ScreenshotEqualsRenderAtTheSameState) {
+  const std::string dir = freshOutputDir("viewer-equals-render");
+  ProcessResult r = view(dir,
+                         "0 key space\n"      // pause at 0 s
+                         "0 screenshot t0.png\n"
+                         "0.1 key right\n0.1 key right\n0.1 key right\n0.1 key right\n0.1 key right\n0.1 key right\n"
+                         "0.2 screenshot t0.2.png\n"
+                         "0.3 key c\n"        // GPU skinning
+                         "0.4 screenshot gpu.png\n",
+                         {"--size", "320x240"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_CONTAINS(r.out, "frames drawn in");
+  ASSERT_EQ(render({"--size", "320x240", "--time", "0", "--out", dir + "/r0.png"}).exitCode, 0);
+  ASSERT_EQ(render({"--size", "320x240", "--time", "0.2", "--out", dir + "/r0.2.png"}).exitCode, 0);
+  ASSERT_EQ(render({"--size", "320x240", "--time", "0.2", "--skinning", "gpu", "--out", dir + "/rgpu.png"}).exitCode, 0);
+  EXPECT_TRUE(samePicture(dir + "/t0.png", dir + "/r0.png"));
+  EXPECT_TRUE(samePicture(dir + "/t0.2.png", dir + "/r0.2.png"));
+  EXPECT_TRUE(samePicture(dir + "/gpu.png", dir + "/rgpu.png"));
+  EXPECT_FALSE(samePicture(dir + "/t0.png", dir + "/t0.2.png"));
+}
+
+// Keys and the mouse, each checked against a golden of its own.
+TEST_F(ViewerCli, ControlsMatchTheirGoldens) {
+  const std::string dir = freshOutputDir("viewer-controls");
+  ProcessResult r = view(dir,
+                         "0 key space\n"
+                         "0.05 key right\n0.05 key right\n0.05 key right\n0.05 key right\n0.05 key right\n"
+                         "0.1 key b\n0.1 key g\n0.1 key w\n"
+                         "0.2 screenshot overlays.png\n"
+                         "0.3 key b\n0.3 key g\n0.3 key w\n0.3 key h\n0.3 key h\n"
+                         "0.4 screenshot weights.png\n"
+                         "0.5 key h shift\n0.5 key h shift\n0.5 key 3\n"
+                         "0.6 screenshot top.png\n"
+                         "0.7 key r\n"
+                         "0.7 mouse-down left 100 100\n0.75 mouse-move 180 120\n0.8 mouse-up left 180 120\n"
+                         "0.9 scroll 3\n"
+                         "1.0 screenshot orbit_zoom.png\n"
+                         "1.1 mouse-down middle 160 120\n1.15 mouse-move 120 100\n1.2 mouse-up middle 120 100\n"
+                         "1.3 screenshot pan.png\n"
+                         "1.4 key p\n"
+                         "1.5 screenshot bind_pose.png\n",
+                         {"--size", "320x240"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  for (const char* shot : {"overlays", "weights", "top", "orbit_zoom", "pan", "bind_pose"}) {
+    expectMatchesGolden(dir + "/" + shot + ".png", std::string("viewer_") + shot);
+  }
+  EXPECT_FALSE(samePicture(dir + "/orbit_zoom.png", dir + "/pan.png"));
+}
+
+// Playing advances the simulated clock 1/60 s a frame: a screenshot one
+// second in equals render at 1 s.
+TEST_F(ViewerCli, PlayingFollowsTheScriptClock) {
+  const std::string dir = freshOutputDir("viewer-playing");
+  ProcessResult r = view(dir, "1 screenshot t1.png\n", {"--size", "200x150"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  ASSERT_EQ(render({"--size", "200x150", "--time", "1", "--out", dir + "/r1.png"}).exitCode, 0);
+  EXPECT_TRUE(samePicture(dir + "/t1.png", dir + "/r1.png"));
+}
+
+// PageDown picks the next animation from 0 s; Up doubles the speed: half a
+// second of script clock later the pose is that animation's at 1 s.
+TEST_F(ViewerCli, NextAnimationAndSpeedFollowTheKeys) {
+  const std::string dir = freshOutputDir("viewer-animation-speed");
+  const std::string model = sharedModel("InterpolationTest/InterpolationTest.gltf");
+  std::ofstream(dir + "/script.txt") << "0 key pagedown\n0 key up\n0.5 screenshot fast.png\n";
+  ProcessResult r = runProcess({skinviewPath(), "--validation", "view", model, "--size", "240x180", "--script",
+                                dir + "/script.txt"},
+                               {{"DISPLAY", display_->display()}});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  ASSERT_EQ(render({model, "--size", "240x180", "--anim", "1", "--time", "1", "--out", dir + "/r.png"}).exitCode, 0);
+  ASSERT_EQ(render({model, "--size", "240x180", "--anim", "0", "--time", "1", "--out", dir + "/other.png"}).exitCode, 0);
+  EXPECT_TRUE(samePicture(dir + "/fast.png", dir + "/r.png"));
+  EXPECT_FALSE(samePicture(dir + "/fast.png", dir + "/other.png"));
+}
+
+TEST_F(ViewerCli, ResizesAndMinimumSizesKeepTheValidationLayerSilent) {
+  const std::string dir = freshOutputDir("viewer-resize");
+  ProcessResult r = view(dir,
+                         "0 key space\n"
+                         "0.1 resize 400 300\n0.3 screenshot a.png\n"
+                         "0.4 resize 1 1\n0.5 resize 173 97\n0.7 screenshot b.png\n"
+                         "0.8 resize 640 360\n1.0 screenshot c.png\n",
+                         {"--size", "320x240"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;  // 3 would mean validation messages
+  const auto size = [&](const char* name) {
+    skinview::Result<skinview::image::PngFile> png = skinview::image::readPng(dir + "/" + name);
+    EXPECT_TRUE(png) << name;
+    return png ? std::to_string(png->image.width) + "x" + std::to_string(png->image.height) : std::string("none");
+  };
+  EXPECT_EQ(size("a.png"), "400x300");
+  EXPECT_EQ(size("b.png"), "173x97");
+  EXPECT_EQ(size("c.png"), "640x360");
+}
+
+TEST_F(ViewerCli, DroppingAModelOpensItAndABadDropKeepsTheCurrentOne) {
+  const std::string dir = freshOutputDir("viewer-drop");
+  ProcessResult r = view(dir,
+                         "0 drop /nonexistent/model.gltf\n"
+                         "0.1 drop " + sharedModel("CesiumMan/CesiumMan.gltf") + "\n"
+                         "0.2 key space\n0.2 key home\n"
+                         "0.3 screenshot man.png\n",
+                         {"--size", "320x240"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_CONTAINS(r.err, "/nonexistent/model.gltf");
+  EXPECT_CONTAINS(r.out, "opened " + sharedModel("CesiumMan/CesiumMan.gltf"));
+  ASSERT_EQ(render({sharedModel("CesiumMan/CesiumMan.gltf"), "--size", "320x240", "--time", "0", "--out",
+                    dir + "/r.png"})
+                .exitCode,
+            0);
+  EXPECT_TRUE(samePicture(dir + "/man.png", dir + "/r.png"));
+}
+
+TEST_F(ViewerCli, F12WritesNumberedScreenshotsIntoTheFolder) {
+  const std::string dir = freshOutputDir("viewer-f12");
+  ProcessResult r = view(dir, "0 key f12\n0.1 key f12\n0.2 quit\n", {"--size", "160x120", "--screenshots", dir + "/shots"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_TRUE(fs::exists(dir + "/shots/skinview-001.png"));
+  EXPECT_TRUE(fs::exists(dir + "/shots/skinview-002.png"));
+}
+
+TEST_F(ViewerCli, ABadScriptIsRefusedWithItsLine) {
+  const std::string dir = freshOutputDir("viewer-bad-script");
+  ProcessResult r = view(dir, "0 key space\n0.5 klick left\n");
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_CONTAINS(r.err, "script.txt:2");
+  EXPECT_CONTAINS(r.err, "klick");
+}
+
+TEST(ViewerWithoutDisplay, SaysSoAndSuggestsRender) {
+  ProcessResult r = runProcess({skinviewPath(), "view"}, {{"DISPLAY", ""}, {"WAYLAND_DISPLAY", ""}});
+  EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+  EXPECT_CONTAINS(r.err, "no display");
+  EXPECT_CONTAINS(r.err, "skinview render");
+}
+
+TEST(ViewerWithoutDisplay, AnUnreachableServerIsNamed) {
+  ProcessResult r = runProcess({skinviewPath(), "view"}, {{"DISPLAY", ":87654"}});
+  EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+  EXPECT_CONTAINS(r.err, ":87654");
+  EXPECT_CONTAINS(r.err, "skinview render");
+}
