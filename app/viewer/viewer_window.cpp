@@ -81,14 +81,6 @@ struct FrameSync {
   bool submitted = false;
 };
 
-gpu::Semaphore createSemaphore(const gpu::Device& device) {
-  VkSemaphoreCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
-  VkSemaphore s = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateSemaphore(device, &info, nullptr, &s));
-  return gpu::Semaphore(device, s);
-}
-
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
                   VkAccessFlags dstAccess, VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
   VkImageMemoryBarrier b{};
@@ -195,7 +187,7 @@ Result<void> Viewer::open() {
   sync_.pool = gpu::createCommandPool(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
   sync_.cmd = gpu::allocateCommandBuffer(device, sync_.pool);
   sync_.fence = gpu::createFence(device);
-  sync_.imageAvailable = createSemaphore(device);
+  sync_.imageAvailable = gpu::createSemaphore(device);
 
   state_ = initialViewerState(model_->facts, !options_.paused);
   state_.gpuSkinning = options_.gpuSkinning && model_->shader.has_value();
@@ -334,7 +326,7 @@ bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotP
   const gpu::Device& device = gpu_->device;
   if (sync_.submitted) {
     const VkFence fence = sync_.fence;
-  VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+  VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, gpu::kSubmitTimeoutNs));
     sync_.submitted = false;
   }
   if (resizePending_ || !swapchain_->ready()) {
@@ -403,16 +395,7 @@ bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotP
     imageBarrier(sync_.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
                  VK_ACCESS_TRANSFER_READ_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT,
                  VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
-    VkBufferMemoryBarrier toHost{};
-    toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
-    toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.buffer = readback_.buffer;
-    toHost.size = VK_WHOLE_SIZE;
-    vkCmdPipelineBarrier(sync_.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1,
-                         &toHost, 0, nullptr);
+    gpu::recordHostReadBarrier(sync_.cmd, readback_.buffer);
   }
   VK_CHECK(vkEndCommandBuffer(sync_.cmd));
 
@@ -450,7 +433,7 @@ bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotP
 Result<void> Viewer::writeScreenshot(const std::filesystem::path& path, VkExtent2D extent) {
   const gpu::Device& device = gpu_->device;
   const VkFence fence = sync_.fence;
-  VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+  VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, gpu::kSubmitTimeoutNs));
   image::Rgba8Image picture(extent.width, extent.height);
   std::memcpy(picture.pixels.data(), readback_.mapped, picture.pixels.size());
   if (swapchain_->format() == VK_FORMAT_B8G8R8A8_UNORM || swapchain_->format() == VK_FORMAT_B8G8R8A8_SRGB) {

@@ -20,6 +20,11 @@ CommandPool createCommandPool(const Device& device, VkCommandPoolCreateFlags fla
 VkCommandBuffer allocateCommandBuffer(const Device& device, VkCommandPool pool);
 
 Fence createFence(const Device& device);
+Semaphore createSemaphore(const Device& device);
+
+// After a copy into `buffer` (transfer stage): its bytes are visible to host
+// reads once the submission's fence has signalled.
+void recordHostReadBarrier(VkCommandBuffer cmd, VkBuffer buffer);
 
 // Submits `cmd` to the graphics queue signalling `fence` (reset first) and
 // waits up to kSubmitTimeoutNs; a time-out throws VulkanError (VK_TIMEOUT).

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/gpu/check.hpp"
+#include "engine/gpu/commands.hpp"
 #include "engine/gpu/loader.hpp"
 #include "engine/gpu/render_pass.hpp"
 
@@ -85,17 +86,7 @@ void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
   region.imageExtent = {extent_.width, extent_.height, 1};
   vkCmdCopyImageToBuffer(cmd, color_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer, 1, &region);
 
-  VkBufferMemoryBarrier toHost{};
-  toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
-  toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-  toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  toHost.buffer = readback_.buffer;
-  toHost.offset = 0;
-  toHost.size = VK_WHOLE_SIZE;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &toHost, 0,
-                       nullptr);
+  recordHostReadBarrier(cmd, readback_.buffer);
 }
 
 image::Rgba8Image OffscreenTarget::readPixels() const {

@@ -15,6 +15,16 @@ ShaderModule createShaderModule(const Device& device, std::span<const uint32_t> 
   return ShaderModule(device, module);
 }
 
+GraphicsPipelineDesc wireframeOverlay(GraphicsPipelineDesc desc) {
+  desc.polygonMode = VK_POLYGON_MODE_LINE;
+  desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+  desc.depthWrite = false;
+  desc.depthBiasConstant = -1.0f;
+  desc.depthBiasSlope = -1.0f;
+  desc.alphaBlend = true;
+  return desc;
+}
+
 Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc) {
   ShaderModule vertex = createShaderModule(device, desc.vertexSpirv);
   ShaderModule fragment = createShaderModule(device, desc.fragmentSpirv);

@@ -42,6 +42,12 @@ struct GraphicsPipelineDesc {
   VkPipelineCache cache = VK_NULL_HANDLE;
 };
 
+// `surface` turned into the pipeline that draws the same triangles' edges over
+// what `surface` drew: polygon mode LINE (device feature fillModeNonSolid),
+// depth test LESS_OR_EQUAL without writes, biased toward the camera, alpha
+// blended (the lines of a dense mesh would hide its shading).
+GraphicsPipelineDesc wireframeOverlay(GraphicsPipelineDesc surface);
+
 // Viewport and scissor are dynamic state (set with setViewportYUp).
 Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc);
 

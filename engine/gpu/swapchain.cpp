@@ -4,18 +4,11 @@
 #include <string>
 
 #include "engine/gpu/check.hpp"
+#include "engine/gpu/commands.hpp"
 #include "engine/gpu/loader.hpp"
 
 namespace skinview::gpu {
 namespace {
-
-Semaphore createSemaphore(const Device& device) {
-  VkSemaphoreCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
-  VkSemaphore semaphore = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateSemaphore(device, &info, nullptr, &semaphore));
-  return Semaphore(device, semaphore);
-}
 
 VkPresentModeKHR choosePresentMode(const Device& device, VkSurfaceKHR surface, bool vsync) {
   if (vsync) return VK_PRESENT_MODE_FIFO_KHR;  // always supported

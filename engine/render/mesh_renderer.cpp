@@ -126,15 +126,7 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
   };
   desc.samples = samples;
   r.pipeline_ = gpu::createGraphicsPipeline(device, desc);
-  if (wireframe) {
-    desc.polygonMode = VK_POLYGON_MODE_LINE;
-    desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
-    desc.depthWrite = false;
-    desc.depthBiasConstant = -1.0f;
-    desc.depthBiasSlope = -1.0f;
-    desc.alphaBlend = true;  // lines of a dense mesh would hide its shading
-    r.wirePipeline_ = gpu::createGraphicsPipeline(device, desc);
-  }
+  if (wireframe) r.wirePipeline_ = gpu::createGraphicsPipeline(device, gpu::wireframeOverlay(desc));
   return r;
 }
 
@@ -150,14 +142,18 @@ void MeshRenderer::setUniforms(const shared::FrameUniforms& uniforms) {
   std::memcpy(uniforms_.mapped, &uniforms, sizeof(uniforms));
 }
 
-void MeshRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+void MeshRenderer::bind(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline) const {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
   gpu::setViewportYUp(cmd, extent);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frameSet_, 0, nullptr);
   const VkBuffer vertexBuffer = vertices_.buffer;
   const VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+}
+
+void MeshRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
+  bind(cmd, extent, pipeline_);
   for (const Draw& draw : draws_) {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(draw.constants), &draw.constants);
@@ -169,13 +165,7 @@ void MeshRenderer::recordWireframe(VkCommandBuffer cmd, VkExtent2D extent, const
   if (wirePipeline_.get() == VK_NULL_HANDLE) {
     throw std::logic_error("MeshRenderer::recordWireframe: the renderer was made without a wireframe pipeline");
   }
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, wirePipeline_);
-  gpu::setViewportYUp(cmd, extent);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frameSet_, 0, nullptr);
-  const VkBuffer vertexBuffer = vertices_.buffer;
-  const VkDeviceSize offset = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
-  vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+  bind(cmd, extent, wirePipeline_);
   shared::MaterialConstants unlit{};
   unlit.baseColorFactor = color;
   unlit.flags = shared::MATERIAL_UNLIT;

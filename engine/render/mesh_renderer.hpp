@@ -81,6 +81,8 @@ class MeshRenderer {
   };
 
   MeshRenderer() = default;
+  // Binds `pipeline`, the viewport, set 0 and the geometry.
+  void bind(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline) const;
   // Members in creation order: destroyed in reverse, the pipeline first.
   gpu::BufferResource vertices_;
   gpu::BufferResource indices_;

@@ -296,15 +296,7 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   desc.attributes = r.buffers_.vertexInput().attributes;
   desc.samples = samples;
   r.pipeline_ = gpu::createGraphicsPipeline(device, desc);
-  if (wireframe) {
-    desc.polygonMode = VK_POLYGON_MODE_LINE;
-    desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
-    desc.depthWrite = false;
-    desc.depthBiasConstant = -1.0f;
-    desc.depthBiasSlope = -1.0f;
-    desc.alphaBlend = true;  // lines of a dense mesh would hide its shading
-    r.wirePipeline_ = gpu::createGraphicsPipeline(device, desc);
-  }
+  if (wireframe) r.wirePipeline_ = gpu::createGraphicsPipeline(device, gpu::wireframeOverlay(desc));
   return r;
 }
 

@@ -12,9 +12,12 @@
 
 #include "engine/image/golden.hpp"
 #include "engine/image/png_io.hpp"
+#include "tests/app/png_checks.hpp"
 #include "tests/support/run_process.hpp"
 
+using skinview::testing::expectFileMatchesGolden;
 using skinview::testing::freshOutputDir;
+using skinview::testing::samePicture;
 using skinview::testing::ProcessResult;
 using skinview::testing::runProcess;
 using skinview::testing::skinviewPath;
@@ -35,17 +38,6 @@ std::string sharedModel(const std::string& relative) {
   return std::string(SKINVIEW_SOURCE_DIR) + "/../shared/models/" + relative;
 }
 
-// `file` (a PNG skinview wrote) against tests/golden/<name>.png.
-void expectFileMatchesGolden(const std::string& file, const std::string& name) {
-  skinview::Result<skinview::image::PngFile> png = skinview::image::readPng(file);
-  ASSERT_TRUE(png) << png.error();
-  skinview::image::GoldenOptions golden;
-  golden.baselinePath = fs::path(SKINVIEW_SOURCE_DIR) / ("tests/golden/" + name + ".png");
-  golden.outputDir = fs::path(SKINVIEW_TEST_OUTPUT_DIR) / "golden";
-  golden.name = name;
-  const skinview::image::GoldenOutcome outcome = skinview::image::checkGolden(png->image, png->text, golden);
-  EXPECT_TRUE(outcome.pass) << outcome.message;
-}
 
 std::set<std::string> filesIn(const std::string& dir) {
   std::set<std::string> names;
@@ -53,13 +45,6 @@ std::set<std::string> filesIn(const std::string& dir) {
   return names;
 }
 
-// Two PNG files hold the same pixels (a readable failure, not byte dumps).
-::testing::AssertionResult samePicture(const std::string& a, const std::string& b) {
-  skinview::Result<skinview::image::PngFile> x = skinview::image::readPng(a), y = skinview::image::readPng(b);
-  if (!x || !y) return ::testing::AssertionFailure() << "cannot read " << (x ? b : a);
-  if (x->image == y->image) return ::testing::AssertionSuccess() << a << " and " << b << " are the same picture";
-  return ::testing::AssertionFailure() << a << " and " << b << " differ";
-}
 
 struct OptionCase {
   const char* name;  // the golden: tests/golden/render_<name>.png

@@ -16,9 +16,12 @@
 #include "engine/image/golden.hpp"
 #include "engine/image/png_io.hpp"
 #include "tests/app/xvfb_display.hpp"
+#include "tests/app/png_checks.hpp"
 #include "tests/support/run_process.hpp"
 
+using skinview::testing::expectFileMatchesGolden;
 using skinview::testing::freshOutputDir;
+using skinview::testing::samePicture;
 using skinview::testing::ProcessResult;
 using skinview::testing::runProcess;
 using skinview::testing::skinviewPath;
@@ -61,31 +64,7 @@ ProcessResult render(std::vector<std::string> args) {
   return runProcess(args);
 }
 
-::testing::AssertionResult samePicture(const std::string& a, const std::string& b) {
-  skinview::Result<skinview::image::PngFile> x = skinview::image::readPng(a), y = skinview::image::readPng(b);
-  if (!x || !y) return ::testing::AssertionFailure() << "cannot read " << (x ? b : a);
-  if (x->image == y->image) return ::testing::AssertionSuccess();
-  size_t differing = 0;
-  if (x->image.width == y->image.width && x->image.height == y->image.height) {
-    for (size_t p = 0; p < x->image.pixelCount(); ++p) {
-      differing += std::memcmp(&x->image.pixels[p * 4], &y->image.pixels[p * 4], 3) != 0;
-    }
-  }
-  return ::testing::AssertionFailure() << a << " (" << x->image.width << "x" << x->image.height << ") and " << b
-                                       << " (" << y->image.width << "x" << y->image.height << ") differ in "
-                                       << differing << " pixels";
-}
 
-void expectMatchesGolden(const std::string& file, const std::string& name) {
-  skinview::Result<skinview::image::PngFile> png = skinview::image::readPng(file);
-  ASSERT_TRUE(png) << png.error();
-  skinview::image::GoldenOptions golden;
-  golden.baselinePath = fs::path(SKINVIEW_SOURCE_DIR) / ("tests/golden/" + name + ".png");
-  golden.outputDir = fs::path(SKINVIEW_TEST_OUTPUT_DIR) / "golden";
-  golden.name = name;
-  const skinview::image::GoldenOutcome outcome = skinview::image::checkGolden(png->image, png->text, golden);
-  EXPECT_TRUE(outcome.pass) << outcome.message;
-}
 
 }  // namespace
 
@@ -136,7 +115,7 @@ TEST_F(ViewerCli, ControlsMatchTheirGoldens) {
                          {"--size", "320x240"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   for (const char* shot : {"overlays", "weights", "top", "orbit_zoom", "pan", "bind_pose"}) {
-    expectMatchesGolden(dir + "/" + shot + ".png", std::string("viewer_") + shot);
+    expectFileMatchesGolden(dir + "/" + shot + ".png", std::string("viewer_") + shot);
   }
   EXPECT_FALSE(samePicture(dir + "/orbit_zoom.png", dir + "/pan.png"));
 }
