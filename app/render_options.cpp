@@ -77,7 +77,7 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("--frames", a.frames, "A sequence: frame numbers FIRST:LAST at --fps, both included")->group(timing);
   cmd.add_option("--duration", a.duration, "A sequence from 0 s: round(D * fps) frames, a loop of D seconds")
       ->group(timing);
-  cmd.add_option("--fps", a.fps, "Frames per second of a sequence (0 < fps <= 1000)")
+  cmd.add_option("--fps", a.fps, "Frames per second of a sequence (0.001 to 1000)")
       ->capture_default_str()
       ->group(timing);
   cmd.add_option("--shard", a.shard,
@@ -96,7 +96,7 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
       ->group(output);
   cmd.add_option("--contact-sheet", a.contactSheet,
                  "One PNG of COLSxROWS frames spread over the animation (or --frames/--duration/--turntable), each "
-                 "labelled with its time")
+                 "labelled with its time (a turntable's with its azimuth)")
       ->group(output);
 
   const std::string cameraGroup = "Camera";
