@@ -208,6 +208,7 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
   ProgressReport progress(static_cast<uint32_t>(plan->frames.size()),
                           sequence ? chooseProgressMode(static_cast<uint32_t>(plan->frames.size()))
                                    : ProgressMode::None);
+  image::Rgba8Image picture;  // reused by every frame of a sequence
   std::vector<image::Rgba8Image> cells;
   std::vector<std::string> labels;
   for (size_t i = 0; i < plan->frames.size(); ++i) {
@@ -219,10 +220,10 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
       fmt::print(stderr, "skinview render: frame {}: {}\n", frame.number, prepared.error());
       return finish(*gpuContext, kExitFailure);
     }
-    image::Rgba8Image picture = target->render(
-        [&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); }, look.background);
+    target->renderInto([&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); },
+                       look.background, picture);
     if (sheet) {
-      cells.push_back(std::move(picture));
+      cells.push_back(picture);
       labels.push_back(cellLabel(request, frame, base.azimuthDegrees));
       continue;
     }

@@ -153,6 +153,11 @@ Result<RenderSettings> parseRenderSettings(const RenderArgs& args, const CLI::Ap
     return makeError("--msaa " + std::to_string(args.msaa) + " is not a power of two from 1 to 64");
   }
   s.msaa = args.msaa;
+  for (const char* option : {"--anim", "--weights", "--time", "--frames", "--duration", "--camera", "--view"}) {
+    if (cmd.count(option) > 0 && cmd.get_option(option)->as<std::string>().empty()) {
+      return makeError(std::string(option) + " is empty: give a value or leave the option out");
+    }
+  }
   const bool shaderNamed = cmd.count("--shader") > 0 || cmd.count("--binding") > 0;
   if (shaderNamed && cmd.count("--skinning") > 0 && args.skinning == "cpu") {
     return makeError("--skinning cpu with --shader or --binding: a vs_1_1 shader skins on the GPU (drop one of them)");

@@ -108,7 +108,8 @@ class Viewer {
   void apply(const ScriptAction& action);
   Result<void> applyRequests();
   void measureSkinningError();
-  Result<void> updateFraming();
+  // Recomputes bounds_ for the current animation; true when they changed.
+  Result<bool> updateFraming();
   bool drawFrame(bool screenshot, const std::filesystem::path& screenshotPath);
   Result<void> writeScreenshot(const std::filesystem::path& path, VkExtent2D extent);
   std::filesystem::path nextScreenshotPath();
@@ -202,19 +203,19 @@ Result<void> Viewer::open() {
   return buildRenderer();
 }
 
-Result<void> Viewer::updateFraming() {
+Result<bool> Viewer::updateFraming() {
   const std::optional<size_t> animation = animationFor(state_);
-  if (boundsValid_ && animation == boundsAnimation_) return {};
+  if (boundsValid_ && animation == boundsAnimation_) return false;
   Result<scene::Bounds> bounds = scene::framingBounds(*model_->runtime, animation);
   if (!bounds) return makeError(bounds.error());
   bounds_ = *bounds;
   boundsAnimation_ = animation;
   boundsValid_ = true;
-  return {};
+  return true;
 }
 
 Result<void> Viewer::buildRenderer() {
-  if (auto framed = updateFraming(); !framed) return framed;
+  if (auto framed = updateFraming(); !framed) return makeError(framed.error());
   const gpu::Device& device = gpu_->device;
   VK_CHECK(vkDeviceWaitIdle(device));
   scene_.reset();
@@ -316,7 +317,11 @@ Result<void> Viewer::applyRequests() {
     }
   }
   if (state_.gpuSkinning && !model_->shader) state_.gpuSkinning = false;
-  if (auto framed = updateFraming(); !framed) return framed;
+  // A new framing (another animation, the bind pose) moves the grid too:
+  // SceneRenderer places it at creation.
+  Result<bool> framed = updateFraming();
+  if (!framed) return makeError(framed.error());
+  if (*framed) return buildRenderer();
   if (state_.weightsBone != built_.weightsBone || state_.gpuSkinning != built_.gpuSkinning) return buildRenderer();
   const bool wireframe = state_.wireframe && scene_->wireframeAvailable();
   return scene_->setOverlays(state_.skeleton, wireframe, state_.grid);

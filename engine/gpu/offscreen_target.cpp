@@ -89,6 +89,12 @@ void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
   recordHostReadBarrier(cmd, readback_.buffer);
 }
 
+void OffscreenTarget::readPixelsInto(image::Rgba8Image& out) const {
+  if (out.width != extent_.width || out.height != extent_.height) out = image::Rgba8Image(extent_.width, extent_.height);
+  // Host-coherent memory: no invalidate needed after the fence.
+  std::memcpy(out.pixels.data(), readback_.mapped, out.pixels.size());
+}
+
 image::Rgba8Image OffscreenTarget::readPixels() const {
   image::Rgba8Image image(extent_.width, extent_.height);
   // Host-coherent memory: no invalidate needed after the fence.

@@ -46,6 +46,9 @@ class OffscreenTarget {
   // The pixels of the last completed readback. Call after the submission that
   // recorded recordReadback has finished (its fence has signalled).
   image::Rgba8Image readPixels() const;
+  // The same into `out`, which is resized only when its size differs: a
+  // loop that renders many frames reuses one image.
+  void readPixelsInto(image::Rgba8Image& out) const;
 
  private:
   friend Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent,

@@ -25,7 +25,7 @@ image::Rgba8Image OffscreenRenderer::render(const MeshRenderer& mesh, const glm:
   return render([&mesh](VkCommandBuffer cmd, VkExtent2D extent) { mesh.record(cmd, extent); }, clearColor);
 }
 
-image::Rgba8Image OffscreenRenderer::render(const DrawRecorder& record, const glm::vec4& clearColor) {
+void OffscreenRenderer::renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out) {
   const gpu::Device& device = *device_;
   // vkBeginCommandBuffer resets the buffer (the pool allows it); the previous
   // frame's fence wait guarantees it is no longer executing.
@@ -51,7 +51,13 @@ image::Rgba8Image OffscreenRenderer::render(const DrawRecorder& record, const gl
   VK_CHECK(vkEndCommandBuffer(cmd_));
 
   gpu::submitAndWait(device, cmd_, fence_);
-  return target_.readPixels();
+  target_.readPixelsInto(out);
+}
+
+image::Rgba8Image OffscreenRenderer::render(const DrawRecorder& record, const glm::vec4& clearColor) {
+  image::Rgba8Image picture;
+  renderInto(record, clearColor, picture);
+  return picture;
 }
 
 Result<image::Rgba8Image> renderStill(const gpu::Device& device, const scene::Mesh& mesh, const StillOptions& options) {

@@ -35,6 +35,8 @@ class OffscreenRenderer {
   // VsSkinRenderer, say): `record` is called inside the render pass.
   using DrawRecorder = std::function<void(VkCommandBuffer, VkExtent2D)>;
   image::Rgba8Image render(const DrawRecorder& record, const glm::vec4& clearColor);
+  // The same into `out` (reused when its size matches: no allocation).
+  void renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out);
 
  private:
   OffscreenRenderer() = default;

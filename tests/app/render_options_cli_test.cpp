@@ -312,6 +312,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"WeightsBoneOutOfRange", {"--weights", "99"}, "bone 99 does not exist"},
         BadOption{"AnimUnknown", {"--anim", "dance"}, "bicep_flex"},
         BadOption{"TimeNegative", {"--time", "-1"}, "--time -1 is negative"},
+        BadOption{"WeightsEmpty", {"--weights", ""}, "--weights is empty"},
+        BadOption{"AnimEmpty", {"--anim", ""}, "--anim is empty"},
         BadOption{"TimeNotFinite", {"--time", "inf"}, "--time"},
         BadOption{"FpsTiny", {"--frames", "0:1", "--fps", "1e-40", "--out", "x{frame}.png"}, "--fps"},
         BadOption{"ContactSheetTooLarge", {"--contact-sheet", "64x64", "--size", "4096x4096"}, "would be"},
