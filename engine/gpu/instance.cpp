@@ -85,10 +85,28 @@ Result<Instance> createInstance(const InstanceOptions& options) {
     layers.push_back(kValidationLayerName);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
+  // Synchronization validation (hazards between commands: a missing barrier,
+  // a read racing a write) comes from the layer's VK_EXT_validation_features.
+  bool synchronizationValidation = false;
+  if (options.validation && options.synchronizationValidation) {
+    auto layerExtensions = enumerate<VkExtensionProperties>([](uint32_t* n, VkExtensionProperties* p) {
+      return vkEnumerateInstanceExtensionProperties(kValidationLayerName, n, p);
+    });
+    synchronizationValidation = std::any_of(layerExtensions.begin(), layerExtensions.end(), [](const auto& e) {
+      return std::strcmp(e.extensionName, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME) == 0;
+    });
+    if (synchronizationValidation) extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+  }
 
   auto availableExtensions = enumerate<VkExtensionProperties>([](uint32_t* n, VkExtensionProperties* p) {
     return vkEnumerateInstanceExtensionProperties(nullptr, n, p);
   });
+  if (options.validation) {  // and those the validation layer provides
+    auto fromLayer = enumerate<VkExtensionProperties>([](uint32_t* n, VkExtensionProperties* p) {
+      return vkEnumerateInstanceExtensionProperties(kValidationLayerName, n, p);
+    });
+    availableExtensions.insert(availableExtensions.end(), fromLayer.begin(), fromLayer.end());
+  }
   for (const char* wanted : extensions) {
     bool found = std::any_of(availableExtensions.begin(), availableExtensions.end(),
                              [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, wanted) == 0; });
@@ -112,9 +130,20 @@ Result<Instance> createInstance(const InstanceOptions& options) {
   // Chained so that vkCreateInstance and vkDestroyInstance are checked too.
   VkDebugUtilsMessengerCreateInfoEXT messengerInfo = messengerCreateInfo(result.state_.get());
 
+  const VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+  VkValidationFeaturesEXT features{};
+  features.sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT;
+  features.enabledValidationFeatureCount = 1;
+  features.pEnabledValidationFeatures = enables;
+  // The messenger info stays last in the chain: it is reused, without a
+  // chain, for vkCreateDebugUtilsMessengerEXT.
+  features.pNext = &messengerInfo;
+
   VkInstanceCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
-  info.pNext = options.validation ? &messengerInfo : nullptr;
+  info.pNext = !options.validation ? nullptr
+               : synchronizationValidation ? static_cast<const void*>(&features)
+                                           : static_cast<const void*>(&messengerInfo);
   info.pApplicationInfo = &app;
   info.enabledLayerCount = static_cast<uint32_t>(layers.size());
   info.ppEnabledLayerNames = layers.data();

@@ -28,6 +28,9 @@ using ValidationSink = std::function<void(const ValidationMessage&)>;
 
 struct InstanceOptions {
   bool validation = false;                   // enable VK_LAYER_KHRONOS_validation + messenger
+  // With validation: also the layer's synchronization validation (hazards
+  // between commands), when the layer offers VK_EXT_validation_features.
+  bool synchronizationValidation = true;
   std::vector<std::string> extensions;       // e.g. the window system's surface extensions
   ValidationSink onValidationMessage;        // default: print to stderr
 };
