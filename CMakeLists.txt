@@ -14,6 +14,11 @@ endif()
 option(SKINVIEW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SKINVIEW_BUILD_TESTS "Build the GoogleTest executables" ON)
 option(SKINVIEW_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+# The fuzzing tree (docs/fuzzing.md, scripts/fuzz): clang only; builds vs11,
+# engine_core, the libFuzzer targets in fuzz/ and, with SKINVIEW_BUILD_TESTS,
+# the unit tests that need neither Vulkan nor the skinview executable, all
+# under AddressSanitizer and UndefinedBehaviorSanitizer.
+option(SKINVIEW_FUZZ "Build only vs11, engine_core, the fuzz targets and the CPU tests (clang, ASan+UBSan)" OFF)
 
 # Warning flags for our own code only: link this INTERFACE target privately.
 # (-Wnull-dereference is left out: GCC 12 reports false positives from inlined
@@ -27,16 +32,41 @@ if(SKINVIEW_WERROR)
   target_compile_options(skinview_warnings INTERFACE -Werror)
 endif()
 
-if(SKINVIEW_SANITIZE)
+if(SKINVIEW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SKINVIEW_FUZZ needs clang (libFuzzer): configure with CC=clang-14 CXX=clang++-14, "
+                        "or run scripts/fuzz --build-only")
+  endif()
+  if(SKINVIEW_SANITIZE)
+    message(FATAL_ERROR "SKINVIEW_FUZZ already builds with ASan+UBSan: leave SKINVIEW_SANITIZE off")
+  endif()
+  # Every object is instrumented for coverage (fuzzer-no-link); only the fuzz
+  # executables link libFuzzer's main (-fsanitize=fuzzer, fuzz/CMakeLists.txt).
+  # -O1 comes after the build type's flags, so it wins over them.
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(SKINVIEW_SANITIZE_BUILD)
+  set(SKINVIEW_BUILD_BENCHMARKS OFF)
+  # clang's -Wdouble-promotion also fires where a float meets a double in
+  # arithmetic and comparisons, which gcc's does not; the gcc build (CI's first
+  # step) enforces the project's warning set, this tree looks for memory errors.
+  target_compile_options(skinview_warnings INTERFACE -Wno-double-promotion)
+elseif(SKINVIEW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(SKINVIEW_SANITIZE_BUILD)
 endif()
 
-# Every dependency is a Debian 12 package (see scripts/lib/packages.sh).
-find_package(Vulkan 1.3 REQUIRED)          # headers only: the loader is opened at run time
+# Every dependency is a Debian 12 package (see scripts/lib/common.sh).
+# Vulkan: headers only, the loader is opened at run time. The fuzzing tree
+# builds nothing that needs Vulkan, the window or the CLI library.
+if(NOT SKINVIEW_FUZZ)
+  find_package(Vulkan 1.3 REQUIRED)
+  find_package(glfw3 CONFIG REQUIRED)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
 find_package(glslang CONFIG REQUIRED)
-find_package(glfw3 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(PNG REQUIRED)
@@ -44,16 +74,21 @@ find_package(PNG REQUIRED)
 # library, which tinygltf's shared library already decodes images with.
 find_library(SKINVIEW_STB_LIBRARY stb REQUIRED)
 find_path(SKINVIEW_STB_INCLUDE stb/stb_image.h REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 add_subdirectory(vs11)
-add_subdirectory(shaders)
-add_subdirectory(engine)
-add_subdirectory(app)
+if(SKINVIEW_FUZZ)
+  # engine/CMakeLists.txt stops after engine_core in this tree.
+  add_subdirectory(engine)
+  add_subdirectory(fuzz)
+else()
+  add_subdirectory(shaders)
+  add_subdirectory(engine)
+  add_subdirectory(app)
+endif()
 
 if(SKINVIEW_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

@@ -10,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/model_source.hpp"
 #include "engine/util/cache_dir.hpp"
 
 namespace {
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
                "Enable the Khronos validation layer; messages make the exit status 3");
   app.add_flag("--no-cache", global.noCache,
                "Neither read nor write the on-disk caches (Vulkan pipeline cache, compiled SPIR-V)");
+  addGlobalModelOptions(app);
 
   std::map<std::string, CommandRunner> runners;
   runners["devices"] = addDevicesCommand(app, global);

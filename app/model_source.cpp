@@ -10,6 +10,16 @@
 #include "engine/scene/chain_rig.hpp"
 
 namespace skinview::app {
+namespace {
+
+// The global --allow-external-files, set once while the command line is parsed.
+bool globalAllowExternalFiles = false;
+
+}  // namespace
+
+void addGlobalModelOptions(CLI::App& app) {
+  app.add_flag("--allow-external-files", globalAllowExternalFiles, kAllowExternalFilesHelp);
+}
 
 void addModelArguments(CLI::App& cmd, ModelArguments& args) {
   cmd.add_option("model", args.path,
@@ -17,6 +27,7 @@ void addModelArguments(CLI::App& cmd, ModelArguments& args) {
                      "), or builtin:arm, builtin:chainN (a chain of N bones, 2..1024); default: the built-in arm");
   cmd.add_flag("--keep-weights", args.keepWeights,
                "glTF: keep skin weights that do not sum to 1 as they are (default: renormalise them)");
+  cmd.add_flag("--allow-external-files", args.allowExternalFiles, kAllowExternalFilesHelp);
 }
 
 Result<ModelSource> loadModelArgument(const ModelArguments& args) {
@@ -35,6 +46,7 @@ Result<ModelSource> loadModelArgument(const ModelArguments& args) {
   }
   model::ModelLoadOptions options;
   options.keepWeights = args.keepWeights;
+  options.allowExternalFiles = args.allowExternalFiles || globalAllowExternalFiles;
   Result<scene::SkinnedModel> model = model::loadModel(path, options);
   if (!model) return makeError(model.error());
   return ModelSource{std::move(model).value(), path, path};

@@ -22,14 +22,27 @@ struct ModelSource {
 struct ModelArguments {
   std::string path;  // empty: the built-in arm
   bool keepWeights = false;
+  bool allowExternalFiles = false;  // the command's --allow-external-files
 };
 
-// Adds MODEL and --keep-weights to `cmd`.
+// The help text of --allow-external-files, shared by the global option and
+// the commands' own.
+inline constexpr const char* kAllowExternalFilesHelp =
+    "glTF: let buffer and image URIs read files outside the model's folder (absolute paths, '..', symbolic "
+    "links that lead out); default: refuse them";
+
+// Adds MODEL, --keep-weights and --allow-external-files to `cmd`.
 void addModelArguments(CLI::App& cmd, ModelArguments& args);
 
+// Adds the global --allow-external-files (given before the command word) to
+// the top-level app. It applies to every model the process loads, as the
+// command's own flag does to that command's model.
+void addGlobalModelOptions(CLI::App& app);
+
 // `args.path` empty: the built-in arm. Otherwise the loader's message on
-// failure (it names the file). The importer's notes stay in
-// model.importNotes; printImportNotes shows them.
+// failure (it names the file). External files are allowed when the command's
+// or the global --allow-external-files was given. The importer's notes stay
+// in model.importNotes; printImportNotes shows them.
 Result<ModelSource> loadModelArgument(const ModelArguments& args);
 
 // The importer's notes, one "note: ..." line each, on stderr.

@@ -14,6 +14,7 @@
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "app/shader_common.hpp"
+#include "engine/util/text_file.hpp"
 #include "vs11/assemble.hpp"
 #include "vs11/glsl_emitter.hpp"
 #include "vs11/spirv_backend.hpp"
@@ -24,15 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 Result<std::string> readText(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return Error{fmt::format("{}: no such file", path)};
-  if (fs::is_directory(path, ec)) return Error{fmt::format("{}: is a folder, not a file", path)};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{fmt::format("{}: cannot open: {}", path, std::strerror(errno))};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return Error{fmt::format("{}: cannot read", path)};
-  return ss.str();
+  return readFileBounded(path, kMaxShaderFileBytes, "shader files");
 }
 
 // Writes `size` bytes to `out` (missing folders are created); the message names "-o PATH".

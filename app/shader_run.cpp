@@ -5,11 +5,10 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <span>
-#include <sstream>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -17,6 +16,7 @@
 #include "app/exit_codes.hpp"
 #include "app/shader_common.hpp"
 #include "engine/render/vertex_capture.hpp"
+#include "engine/util/text_file.hpp"
 #include "vs11/glsl_emitter.hpp"
 #include "vs11/interpreter.hpp"
 #include "vs11/spirv_backend.hpp"
@@ -127,9 +127,12 @@ Result<void> parseCaseRegisters(const nlohmann::json& j, const std::string& path
     for (unsigned i = 0; i < 4; ++i) {
       const nlohmann::json& x = value[i];
       if (!x.is_number()) return Error{fmt::format("{}/{}: expected a number", at, i)};
-      const float f = x.get<float>();
-      if (!std::isfinite(f)) return Error{fmt::format("{}/{}: the number does not fit a float", at, i)};
-      v[i] = f;
+      // Range-checked as a double first: a double -> float conversion out of
+      // float's range is undefined behaviour, not infinity.
+      const double d = x.get<double>();
+      if (!std::isfinite(d) || std::fabs(d) > double(std::numeric_limits<float>::max()))
+        return Error{fmt::format("{}/{}: the number does not fit a float", at, i)};
+      v[i] = static_cast<float>(d);
     }
     out[*reg] = v;
   }
@@ -139,14 +142,13 @@ Result<void> parseCaseRegisters(const nlohmann::json& j, const std::string& path
 // --cases FILE: [{"const": {...}, "input": {...}}, ...]; each case starts from the
 // --const / --input values. Messages start with the file name and the JSON pointer.
 Result<std::vector<Case>> loadCases(const std::string& file, const Case& base, uint32_t constantCount) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return Error{fmt::format("--cases {}: cannot open the file", file)};
-  std::stringstream ss;
-  ss << in.rdbuf();
+  Result<std::string> text = readFileBounded(file, kMaxShaderCasesFileBytes, "--cases files");
+  if (!text) return Error{fmt::format("--cases {}", text.error())};
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(ss.str());
-  } catch (const nlohmann::json::parse_error& e) {
+    doc = nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number no double holds ("1e400").
     return Error{fmt::format("--cases {}: not valid JSON: {}", file, e.what())};
   }
   if (!doc.is_array())

@@ -1,12 +1,61 @@
-# engine: scene, animation, skinning and Vulkan rendering. Depends on vs11 only
-# among our libraries. Includes are spelled from the repository root
+# The engine, in two static libraries. Both depend on vs11 only among our
+# libraries. Includes are spelled from the repository root
 # ("engine/gpu/context.hpp") so that they never collide with system headers.
-add_library(engine STATIC
+#
+# engine_core: everything that needs no Vulkan (images, animation, skinning,
+# scenes, model import and export, file utilities). The fuzz targets and the
+# sanitizer build of the CPU tests link this alone.
+add_library(engine_core STATIC
   image/png_io.cpp
   image/image_compare.cpp
   image/golden.cpp
   image/text_label.cpp
   image/contact_sheet.cpp
+  anim/transform.cpp
+  anim/skeleton.cpp
+  anim/pose.cpp
+  anim/animation.cpp
+  skin/skinning.cpp
+  skin/skinning_sse2.cpp
+  skin/skinning_avx2.cpp
+  skin/skinning_avx512.cpp
+  scene/mesh.cpp
+  scene/skinned_runtime.cpp
+  scene/arm.cpp
+  scene/chain_rig.cpp
+  scene/weight_heat_map.cpp
+  model/native_format.cpp
+  model/model_loader.cpp
+  model/gltf/gltf_loader.cpp
+  model/gltf/gltf_accessor.cpp
+  model/gltf/gltf_skeleton.cpp
+  model/gltf/gltf_material.cpp
+  model/gltf/gltf_mesh.cpp
+  model/gltf/gltf_animation.cpp
+  model/gltf/gltf_json_scan.cpp
+  model/gltf/gltf_uri.cpp
+  model/obj_writer.cpp
+  util/text_file.cpp
+  util/cache_dir.cpp
+  util/cache_file.cpp
+  util/sha256.cpp
+  scene/procedural_mesh.cpp
+)
+target_include_directories(engine_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(engine_core PUBLIC
+  GLM_FORCE_DEPTH_ZERO_TO_ONE      # Vulkan and D3D clip space: z in [0, w]
+  GLM_FORCE_RADIANS
+  SKINVIEW_VERSION="${PROJECT_VERSION}")
+target_link_libraries(engine_core
+  PUBLIC vs11 glm::glm
+  PRIVATE skinview_warnings TinyGLTF::TinyGLTF ${SKINVIEW_STB_LIBRARY} PNG::PNG fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+
+# engine: Vulkan rendering and GPU skinning on top of engine_core. The
+# fuzzing tree (SKINVIEW_FUZZ) has no Vulkan parts and leaves it out.
+if(SKINVIEW_FUZZ)
+  return()
+endif()
+add_library(engine STATIC
   gpu/loader.cpp
   gpu/check.cpp
   gpu/instance.cpp
@@ -21,39 +70,12 @@ add_library(engine STATIC
   gpu/render_pass.cpp
   gpu/texture.cpp
   gpu/swapchain.cpp
-  anim/transform.cpp
-  anim/skeleton.cpp
-  anim/pose.cpp
-  anim/animation.cpp
-  skin/skinning.cpp
-  skin/skinning_sse2.cpp
-  skin/skinning_avx2.cpp
-  skin/skinning_avx512.cpp
-  scene/mesh.cpp
-  scene/skinned_runtime.cpp
-  scene/arm.cpp
-  scene/chain_rig.cpp
-  scene/weight_heat_map.cpp
   vsskin/shader_interface.cpp
   vsskin/batching.cpp
   vsskin/constant_file.cpp
   vsskin/vertex_stream.cpp
   vsskin/skinning_shader.cpp
   vsskin/spirv_cache.cpp
-  model/native_format.cpp
-  model/model_loader.cpp
-  model/gltf/gltf_loader.cpp
-  model/gltf/gltf_accessor.cpp
-  model/gltf/gltf_skeleton.cpp
-  model/gltf/gltf_material.cpp
-  model/gltf/gltf_mesh.cpp
-  model/gltf/gltf_animation.cpp
-  model/obj_writer.cpp
-  util/text_file.cpp
-  util/cache_dir.cpp
-  util/cache_file.cpp
-  util/sha256.cpp
-  scene/procedural_mesh.cpp
   render/camera.cpp
   render/frame_sequence.cpp
   render/material_bindings.cpp
@@ -67,12 +89,8 @@ add_library(engine STATIC
   render/overlay_geometry.cpp
   render/scene_renderer.cpp
 )
-target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(engine PUBLIC
-  VK_NO_PROTOTYPES                 # every entry point comes from gpu/loader.hpp
-  GLM_FORCE_DEPTH_ZERO_TO_ONE      # Vulkan and D3D clip space: z in [0, w]
-  GLM_FORCE_RADIANS
-  SKINVIEW_VERSION="${PROJECT_VERSION}")
+  VK_NO_PROTOTYPES)                # every entry point comes from gpu/loader.hpp
 target_link_libraries(engine
-  PUBLIC vs11 Vulkan::Headers glm::glm skinview_shaders
-  PRIVATE skinview_warnings TinyGLTF::TinyGLTF ${SKINVIEW_STB_LIBRARY} PNG::PNG fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
+  PUBLIC engine_core Vulkan::Headers skinview_shaders
+  PRIVATE skinview_warnings fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)

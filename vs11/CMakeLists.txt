@@ -25,6 +25,6 @@ target_link_libraries(vs11 PRIVATE skinview_warnings
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 # Debian's glslang is built without RTTI: UBSan's vptr check would reference
 # typeinfo for glslang's classes that the library does not have.
-if(SKINVIEW_SANITIZE)
+if(SKINVIEW_SANITIZE OR SKINVIEW_FUZZ)
   set_source_files_properties(spirv_backend.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()

@@ -15,11 +15,11 @@ bool CompileResult::ok() const {
 CompileResult compile(std::string_view source, const CompileOptions& options) {
   SourceManager sources;
   DiagnosticEngine diags(sources, options.errorLimit);
-  FileSystemIncludeResolver fs;
-  IncludeResolver& resolver = options.resolver != nullptr ? *options.resolver : fs;
   PreprocessorOptions pp;
   pp.includePaths = options.includePaths;
   pp.defines = options.defines;
+  FileSystemIncludeResolver fs(pp.maxFileBytes);
+  IncludeResolver& resolver = options.resolver != nullptr ? *options.resolver : fs;
   CompileResult result;
   std::vector<Token> tokens = preprocess(options.fileName, source, pp, resolver, sources, diags);
   result.program = parseProgram(tokens, diags);

@@ -1,8 +1,9 @@
 #include "vs11/include_resolver.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace vs11 {
 
@@ -21,9 +22,14 @@ std::optional<std::string> FileSystemIncludeResolver::read(const std::string& pa
   if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  // Sized by the file (a regular file's size is known), never more than maxBytes + 1.
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) return std::nullopt;
+  std::string text(static_cast<std::size_t>(std::min<std::uintmax_t>(size, std::uintmax_t{maxBytes_} + 1)), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) return std::nullopt;
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
 }
 
 void MemoryIncludeResolver::add(const std::string& path, std::string text) {

@@ -2,6 +2,7 @@
 // File access for #include. The preprocessor composes candidate paths (directory of the
 // including file, then each -I path) and asks the resolver for their contents, so tests can
 // serve in-memory files and the tool can read the disk.
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <string>
@@ -16,10 +17,16 @@ class IncludeResolver {
   virtual std::optional<std::string> read(const std::string& path) = 0;
 };
 
-// Reads from the file system.
+// Reads regular files from the file system. A file larger than `maxBytes` is returned cut to
+// maxBytes + 1 bytes: never read whole, and still over the preprocessor's maxFileBytes limit
+// (pass the same value), which reports it with its size.
 class FileSystemIncludeResolver final : public IncludeResolver {
  public:
+  explicit FileSystemIncludeResolver(std::size_t maxBytes = std::size_t{1} << 20) : maxBytes_(maxBytes) {}
   std::optional<std::string> read(const std::string& path) override;
+
+ private:
+  std::size_t maxBytes_;
 };
 
 // Serves files registered with add(); names are normalised the same way as lookups.

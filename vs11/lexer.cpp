@@ -1,5 +1,6 @@
 #include "vs11/lexer.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 
@@ -9,13 +10,20 @@ namespace {
 bool isIdentStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_'; }
 bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
+// "\x7f": how a byte that cannot be printed is named in a message.
+std::string hexByte(unsigned char c) {
+  constexpr char kDigits[] = "0123456789abcdef";
+  return std::string("\\x") + kDigits[c >> 4] + kDigits[c & 0xf];
+}
 }  // namespace
 
 SourceLocation LineMap::locate(std::size_t offset) const {
   if (pieces_.empty()) return {};
-  const Piece* best = &pieces_.front();
-  for (const auto& p : pieces_)
-    if (p.offset <= offset) best = &p;
+  // The last piece starting at or before `offset` (pieces are added in offset order): a binary
+  // search, since a line of many '\' continuations has as many pieces as it has tokens.
+  auto after = std::upper_bound(pieces_.begin(), pieces_.end(), offset,
+                                [](std::size_t o, const Piece& p) { return o < p.offset; });
+  const Piece* best = after == pieces_.begin() ? &pieces_.front() : &*(after - 1);
   SourceLocation loc = best->start;
   loc.column += static_cast<uint32_t>(offset - best->offset);
   return loc;
@@ -80,7 +88,7 @@ void lexLine(std::string_view text, const LineMap& map, std::vector<Token>& out,
         t.text = std::string(1, c);
         ++i;
       } else {
-        std::string shown = std::isprint(static_cast<unsigned char>(c)) != 0 ? std::string(1, c) : "\\x" + std::to_string(static_cast<unsigned char>(c));
+        std::string shown = std::isprint(static_cast<unsigned char>(c)) != 0 ? std::string(1, c) : hexByte(static_cast<unsigned char>(c));
         diags.error(t.loc, "unexpected character '" + shown + "'");
         ++i;
         continue;

@@ -13,7 +13,8 @@ namespace vs11 {
 // Piecewise map from byte offsets in a logical line to file positions.
 class LineMap {
  public:
-  // A piece starting at text offset `offset` that begins at `start` in its file.
+  // A piece starting at text offset `offset` that begins at `start` in its file. Pieces are
+  // added in increasing (or equal) offset order.
   void addPiece(std::size_t offset, SourceLocation start) { pieces_.push_back({offset, start}); }
   SourceLocation locate(std::size_t offset) const;
 

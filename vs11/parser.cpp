@@ -11,6 +11,8 @@ namespace vs11 {
 
 namespace {
 
+constexpr unsigned kMaxIndexNesting = 32;  // parentheses in a register index, as in c[(2 + (3))]
+
 std::string lower(std::string_view s) {
   std::string r(s);
   for (auto& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -337,7 +339,13 @@ class Parser {
   bool parseIndexFactor(Line& line, IndexValue& out) {
     const Token& t = line.next();
     if (t.is("(")) {
-      if (!parseIndexSum(line, out)) return false;
+      // Parentheses nest by recursion: bounded so that "c[((((..." cannot exhaust the stack.
+      if (indexNesting_ >= kMaxIndexNesting)
+        return fail(t, "index expression nested too deeply (limit " + std::to_string(kMaxIndexNesting) + ")");
+      ++indexNesting_;
+      bool ok = parseIndexSum(line, out);
+      --indexNesting_;
+      if (!ok) return false;
       if (!line.accept(")")) return fail(line.peek(), "expected ')' in index");
       return true;
     }
@@ -509,6 +517,7 @@ class Parser {
   Program prog_;
   bool headerSeen_ = false;
   bool instructionSeen_ = false;
+  unsigned indexNesting_ = 0;  // open '(' of the index being parsed
 };
 
 }  // namespace

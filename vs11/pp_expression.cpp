@@ -25,6 +25,10 @@ std::optional<int64_t> parsePpInteger(std::string_view text) {
 
 namespace {
 
+// Parentheses, ?: branches and unary operators nest by recursion, one level each: bounded so
+// that a line of "((((..." or "!!!!..." fails with a message instead of exhausting the stack.
+constexpr unsigned kMaxNesting = 256;
+
 class ExprParser {
  public:
   ExprParser(std::span<const Token> toks, SourceLocation where, DiagnosticEngine& diags)
@@ -55,7 +59,24 @@ class ExprParser {
   static int64_t wrap(uint64_t v) { return static_cast<int64_t>(v); }
   static uint64_t u(int64_t v) { return static_cast<uint64_t>(v); }
 
+  // Counts one level of recursion; false (after reporting) beyond kMaxNesting.
+  class Nesting {
+   public:
+    explicit Nesting(ExprParser& p) : p_(p) {
+      if (++p_.depth_ > kMaxNesting) p_.fail("#if expression nested too deeply (limit " + std::to_string(kMaxNesting) + ")");
+    }
+    ~Nesting() { --p_.depth_; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+    bool ok() const { return p_.depth_ <= kMaxNesting; }
+
+   private:
+    ExprParser& p_;
+  };
+
   int64_t ternary() {
+    Nesting level(*this);
+    if (!level.ok()) return 0;
     int64_t c = logicalOr();
     if (accept("?")) {
       int64_t a = ternary();
@@ -156,6 +177,10 @@ class ExprParser {
     }
   }
   int64_t unary() {
+    const Token* t = peek();
+    if (t == nullptr || !(t->is("!") || t->is("-") || t->is("+") || t->is("~"))) return primary();
+    Nesting level(*this);
+    if (!level.ok()) return 0;
     if (accept("!")) return unary() == 0 ? 1 : 0;
     if (accept("-")) return wrap(0 - u(unary()));
     if (accept("+")) return unary();
@@ -195,6 +220,7 @@ class ExprParser {
   SourceLocation where_;
   DiagnosticEngine& diags_;
   std::size_t pos_ = 0;
+  unsigned depth_ = 0;
   bool failed_ = false;
 };
 

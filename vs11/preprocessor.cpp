@@ -51,12 +51,21 @@ std::string stripComments(std::string_view text, uint32_t fileId, DiagnosticEngi
 
 namespace {
 
-constexpr std::size_t kMaxMacroNesting = 256;
-
 struct Macro {
   std::vector<Token> body;
+  std::size_t bodyBytes = 0;  // sum of the body's spellings, for maxExpandedBytes
   SourceLocation loc;
 };
+
+std::size_t spelledBytes(const std::vector<Token>& tokens) {
+  std::size_t n = 0;
+  for (const Token& t : tokens) n += t.text.size();
+  return n;
+}
+
+std::string limitText(std::size_t value, const char* option) {
+  return std::to_string(value) + " (PreprocessorOptions::" + option + ")";
+}
 
 struct Conditional {
   bool parentActive = true;
@@ -116,8 +125,21 @@ class Preprocessor {
         vmap.addPiece(0, {fid, 1, static_cast<uint32_t>(eq + 2)});
         lexLine(std::string_view(text).substr(eq + 1), vmap, m.body, diags_);
       }
+      m.bodyBytes = spelledBytes(m.body);
       macros_[toks[0].text] = std::move(m);
     }
+  }
+
+  // The main file: checked against maxFileBytes here; included files in include().
+  void processMainFile(const std::string& name, std::string_view text) {
+    if (text.size() > opts_.maxFileBytes) {
+      uint32_t fid = sources_.addFile(name, "");
+      diags_.error({fid, 0, 0}, "file is " + std::to_string(text.size()) + " bytes, over the limit of " +
+                                    limitText(opts_.maxFileBytes, "maxFileBytes") + "; it is not read");
+      return;
+    }
+    totalBytes_ = text.size();
+    processFile(name, text);
   }
 
   void processFile(const std::string& name, std::string_view text) {
@@ -130,18 +152,28 @@ class Preprocessor {
     while (pos <= clean.size()) {
       LogicalLine ll;
       bool more = true;
+      std::size_t lineBytes = 0;  // of the whole logical line, also once it is over the limit
       while (more && pos <= clean.size()) {
         std::size_t nl = clean.find('\n', pos);
         std::size_t end = nl == std::string::npos ? clean.size() : nl;
-        std::string phys = clean.substr(pos, end - pos);
+        std::string_view phys = std::string_view(clean).substr(pos, end - pos);
         pos = nl == std::string::npos ? clean.size() + 1 : nl + 1;
         ++lineNo;
         if (ll.firstLine == 0) ll.firstLine = lineNo;
-        ll.map.addPiece(ll.text.size(), {fid, lineNo, 1});
         std::size_t last = phys.find_last_not_of(" \t\r");
         more = last != std::string::npos && phys[last] == '\\';
-        if (more) phys.erase(last);
+        if (more) phys = phys.substr(0, last);
+        lineBytes += phys.size();
+        if (lineBytes > opts_.maxLineBytes) continue;  // reported below; the text is not kept
+        ll.map.addPiece(ll.text.size(), {fid, lineNo, 1});
         ll.text += phys;
+      }
+      if (lineBytes > opts_.maxLineBytes) {
+        diags_.error({fid, ll.firstLine, 1}, "line is " + std::to_string(lineBytes) + " bytes long" +
+                                                 (lineNo > ll.firstLine ? " with its continuations" : "") +
+                                                 ", over the limit of " + limitText(opts_.maxLineBytes, "maxLineBytes") +
+                                                 "; it is skipped");
+        continue;
       }
       processLine(ll, fid, conds);
     }
@@ -167,11 +199,17 @@ class Preprocessor {
       directive(ll, fid, conds);
       return;
     }
-    if (!activeNow(conds)) return;
+    if (!activeNow(conds) || tokensCapped_) return;
     std::vector<Token> toks;
     lexLine(ll.text, ll.map, toks, diags_);
     if (toks.empty()) return;
     expandInto(toks, out_, nullptr, 0);
+    if (out_.size() > opts_.maxTokens) {
+      diags_.error(toks.front().loc, "the preprocessed program exceeds " + limitText(opts_.maxTokens, "maxTokens") +
+                                         " tokens; the rest of the input is ignored");
+      out_.resize(opts_.maxTokens);
+      tokensCapped_ = true;
+    }
     Token nl;
     nl.kind = TokenKind::Newline;
     nl.loc = ll.map.locate(ll.text.size());
@@ -287,6 +325,7 @@ class Preprocessor {
     Macro m;
     m.loc = toks[0].loc;
     m.body.assign(toks.begin() + 1, toks.end());
+    m.bodyBytes = spelledBytes(m.body);
     auto it = macros_.find(toks[0].text);
     if (it != macros_.end() && !sameTokens(it->second.body, m.body))
       diags_.warning(toks[0].loc, "macro '" + toks[0].text + "' redefined");
@@ -336,6 +375,14 @@ class Preprocessor {
       diags_.error(toks.size() >= 3 ? toks[2].loc : nameTok.loc, "#include expects \"file\" or <file>");
       return;
     }
+    // Each inclusion counts, repeats too: a file that includes another twice, which includes
+    // another twice, ... would otherwise open 2^maxIncludeDepth files. Checked before any
+    // lookup, so that the refusals past the limit cost nothing.
+    if (includeCount_ >= opts_.maxIncludes) {
+      diags_.error(toks[2].loc, "#include of '" + requested + "' refused: more than " +
+                                     limitText(opts_.maxIncludes, "maxIncludes") + " files included");
+      return;
+    }
     std::vector<std::string> candidates;
     if (!angled) candidates.push_back(siblingPath(sources_.fileName(fid), requested));
     for (const auto& dir : opts_.includePaths) candidates.push_back(normalizePath(dir + "/" + requested));
@@ -351,6 +398,20 @@ class Preprocessor {
                                        "): " + joinChain(includeStack_, cand));
         return;
       }
+      if (text->size() > opts_.maxFileBytes) {
+        diags_.error(toks[2].loc, "#include of '" + requested + "' refused: " + cand + " is " +
+                                       std::to_string(text->size()) + " bytes, over the limit of " +
+                                       limitText(opts_.maxFileBytes, "maxFileBytes"));
+        return;
+      }
+      if (text->size() > opts_.maxTotalBytes - std::min(totalBytes_, opts_.maxTotalBytes)) {
+        diags_.error(toks[2].loc, "#include of '" + requested + "' refused: the files read would total " +
+                                       std::to_string(totalBytes_ + text->size()) + " bytes, over the limit of " +
+                                       limitText(opts_.maxTotalBytes, "maxTotalBytes"));
+        return;
+      }
+      ++includeCount_;
+      totalBytes_ += text->size();
       processFile(cand, *text);
       return;
     }
@@ -370,8 +431,17 @@ class Preprocessor {
         if (it != macros_.end() && std::find(expanding_.begin(), expanding_.end(), t.text) == expanding_.end()) {
           SourceLocation loc = useLoc != nullptr ? *useLoc : t.loc;
           expandedCount_ += it->second.body.size();
-          if (expandedCount_ > opts_.maxExpandedTokens || depth >= kMaxMacroNesting) {
-            diags_.error(loc, "macro expansion of '" + t.text + "' exceeds the expansion limit");
+          expandedBytes_ += it->second.bodyBytes;
+          std::string refused;
+          if (expandedCount_ > opts_.maxExpandedTokens)
+            refused = "the expansion limit of " + limitText(opts_.maxExpandedTokens, "maxExpandedTokens") + " tokens";
+          else if (expandedBytes_ > opts_.maxExpandedBytes)
+            refused = "the expansion limit of " + limitText(opts_.maxExpandedBytes, "maxExpandedBytes") + " bytes";
+          else if (depth >= opts_.maxMacroNesting)
+            refused = "the expansion limit of " + limitText(opts_.maxMacroNesting, "maxMacroNesting") + " nested macros";
+          if (!refused.empty()) {
+            diags_.error(loc, "macro expansion of '" + t.text + "' exceeds " + refused +
+                                  "; the rest of the input is not expanded");
             capped_ = true;
             return;
           }
@@ -398,7 +468,11 @@ class Preprocessor {
   std::vector<std::string> includeStack_;
   std::vector<Token> out_;
   std::size_t expandedCount_ = 0;
-  bool capped_ = false;
+  std::size_t expandedBytes_ = 0;
+  bool capped_ = false;         // an expansion limit was hit: no more expansion output
+  bool tokensCapped_ = false;   // maxTokens was hit: no more lines are read
+  std::size_t totalBytes_ = 0;  // of all files read so far
+  unsigned includeCount_ = 0;
 };
 
 }  // namespace
@@ -409,7 +483,7 @@ std::vector<Token> preprocess(const std::string& fileName, std::string_view text
   Preprocessor pp(options, resolver, sources, diags);
   pp.defineFromOptions();
   uint32_t mainId = static_cast<uint32_t>(sources.fileCount());
-  pp.processFile(fileName, text);
+  pp.processMainFile(fileName, text);
   return pp.finish(mainId);
 }
 

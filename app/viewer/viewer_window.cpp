@@ -295,6 +295,9 @@ void Viewer::handleWindowEvents(bool scripted) {
 // skinning path (a new SceneRenderer), the overlays (switched in place).
 Result<void> Viewer::applyRequests() {
   if (state_.reloadModel) {
+    // The dropped file loads under the command line's options, so the same
+    // rule on external files holds: a glTF's URIs stay inside the dropped
+    // file's own folder unless --allow-external-files was given.
     app::ModelArguments arguments = options_.model;
     arguments.path = state_.reloadModel->string();
     state_.reloadModel.reset();

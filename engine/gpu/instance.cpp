@@ -41,16 +41,24 @@ VkDebugUtilsMessengerCreateInfoEXT messengerCreateInfo(Instance::MessengerState*
   return info;
 }
 
+// The loader's instance-level lists. These fail before any driver is chosen
+// only when the loader cannot read a driver or layer manifest (a file that is
+// not JSON gives VK_ERROR_OUT_OF_HOST_MEMORY from Debian's 1.3.239 loader), so
+// the message points at the variables that name the manifests.
 template <typename Props, typename Fn>
-std::vector<Props> enumerate(Fn&& fn) {
+Result<std::vector<Props>> enumerate(const char* call, Fn&& fn) {
+  const auto failed = [call](VkResult r) {
+    return makeError(std::string("Vulkan could not start: ") + call + " returned " + vkResultName(r) +
+                     "; a Vulkan driver or layer manifest may be broken (check VK_ICD_FILENAMES, VK_DRIVER_FILES "
+                     "and VK_LAYER_PATH, or reinstall mesa-vulkan-drivers)");
+  };
   uint32_t count = 0;
-  VK_CHECK(fn(&count, nullptr), VK_INCOMPLETE);
+  if (VkResult r = fn(&count, nullptr); r != VK_SUCCESS && r != VK_INCOMPLETE) return failed(r);
   std::vector<Props> items(count);
-  VK_CHECK(fn(&count, items.data()), VK_INCOMPLETE);
+  if (VkResult r = fn(&count, items.data()); r != VK_SUCCESS && r != VK_INCOMPLETE) return failed(r);
   items.resize(count);
   return items;
 }
-
 
 }  // namespace
 
@@ -75,8 +83,10 @@ Result<Instance> createInstance(const InstanceOptions& options) {
 
   if (options.validation) {
     auto available = enumerate<VkLayerProperties>(
+        "vkEnumerateInstanceLayerProperties",
         [](uint32_t* n, VkLayerProperties* p) { return vkEnumerateInstanceLayerProperties(n, p); });
-    bool found = std::any_of(available.begin(), available.end(),
+    if (!available) return makeError(available.error());
+    bool found = std::any_of(available->begin(), available->end(),
                              [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayerName) == 0; });
     if (!found) {
       return makeError(std::string("validation was requested but the layer ") + kValidationLayerName +
@@ -89,23 +99,29 @@ Result<Instance> createInstance(const InstanceOptions& options) {
   // a read racing a write) comes from the layer's VK_EXT_validation_features.
   bool synchronizationValidation = false;
   if (options.validation && options.synchronizationValidation) {
-    auto layerExtensions = enumerate<VkExtensionProperties>([](uint32_t* n, VkExtensionProperties* p) {
-      return vkEnumerateInstanceExtensionProperties(kValidationLayerName, n, p);
-    });
-    synchronizationValidation = std::any_of(layerExtensions.begin(), layerExtensions.end(), [](const auto& e) {
+    auto layerExtensions = enumerate<VkExtensionProperties>(
+        "vkEnumerateInstanceExtensionProperties", [](uint32_t* n, VkExtensionProperties* p) {
+          return vkEnumerateInstanceExtensionProperties(kValidationLayerName, n, p);
+        });
+    if (!layerExtensions) return makeError(layerExtensions.error());
+    synchronizationValidation = std::any_of(layerExtensions->begin(), layerExtensions->end(), [](const auto& e) {
       return std::strcmp(e.extensionName, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME) == 0;
     });
     if (synchronizationValidation) extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
   }
 
-  auto availableExtensions = enumerate<VkExtensionProperties>([](uint32_t* n, VkExtensionProperties* p) {
-    return vkEnumerateInstanceExtensionProperties(nullptr, n, p);
-  });
+  auto listed = enumerate<VkExtensionProperties>(
+      "vkEnumerateInstanceExtensionProperties",
+      [](uint32_t* n, VkExtensionProperties* p) { return vkEnumerateInstanceExtensionProperties(nullptr, n, p); });
+  if (!listed) return makeError(listed.error());
+  std::vector<VkExtensionProperties> availableExtensions = std::move(listed).value();
   if (options.validation) {  // and those the validation layer provides
-    auto fromLayer = enumerate<VkExtensionProperties>([](uint32_t* n, VkExtensionProperties* p) {
-      return vkEnumerateInstanceExtensionProperties(kValidationLayerName, n, p);
-    });
-    availableExtensions.insert(availableExtensions.end(), fromLayer.begin(), fromLayer.end());
+    auto fromLayer = enumerate<VkExtensionProperties>(
+        "vkEnumerateInstanceExtensionProperties", [](uint32_t* n, VkExtensionProperties* p) {
+          return vkEnumerateInstanceExtensionProperties(kValidationLayerName, n, p);
+        });
+    if (!fromLayer) return makeError(fromLayer.error());
+    availableExtensions.insert(availableExtensions.end(), fromLayer->begin(), fromLayer->end());
   }
   for (const char* wanted : extensions) {
     bool found = std::any_of(availableExtensions.begin(), availableExtensions.end(),

@@ -27,11 +27,20 @@
 //   file) with its sampler; an image that cannot be loaded leaves the factor
 //   alone and a note.
 //
+// Files: buffer and image URIs are RFC 3986 references (percent-escapes are
+// decoded) that resolve only inside the model's own folder (after resolving
+// "..", and symbolic links); anything else is refused unless
+// GltfLoadOptions::allowExternalFiles is set. Data URIs and external files are
+// size-capped before they are decoded or read (GltfLimits; docs/limits.md).
+//
 // Errors name the file and the glTF element ("CesiumMan.gltf: accessors[3]:
 // ..."), and never crash: every index, offset, stride and count is checked
-// before use.
+// before use, and every count a file claims is capped before it sizes an
+// allocation or a loop.
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string_view>
 
 #include "engine/scene/skinned_model.hpp"
@@ -42,12 +51,45 @@ namespace skinview::model {
 inline constexpr std::string_view kGltfExtension = ".gltf";
 inline constexpr std::string_view kGlbExtension = ".glb";
 
-struct GltfLoadOptions {
-  bool keepWeights = false;  // keep weights whose sum is not 1 as they are
+// Size bounds that keep a hostile file from making us allocate or loop without
+// limit (a sparse accessor, a strip or a reused accessor needs no buffer bytes
+// per element). Each is documented, with its message, in docs/limits.md.
+struct GltfLimits {
+  uint64_t maxFileBytes = 1ull << 30;             // the .gltf/.glb itself: 1 GiB
+  uint64_t maxExternalFileBytes = 1ull << 30;     // each external buffer or image file: 1 GiB
+  uint64_t maxDataUriBytes = 256ull << 20;        // each data: URI, as text (base64): 256 MiB
+  uint64_t maxResourceBytes = 2ull << 30;         // all external files and data URIs together: 2 GiB
+  uint32_t maxJsonDepth = 64;                     // nesting of JSON arrays and objects
+  uint64_t maxJsonValues = 1u << 24;              // values in the JSON: 16,777,216
+  uint64_t maxAccessorElements = 1u << 24;        // one accessor's count: 16,777,216
+  uint64_t maxAccessorComponents = 1u << 26;      // one accessor's count x components: 67,108,864
+  uint64_t maxDecodedComponents = 1ull << 30;     // all accessor reads of one import together
+  uint64_t maxVertices = 1u << 24;                // all primitives' POSITION counts together
+  uint64_t maxIndices = 1u << 26;                 // triangle-list indices of the model
+  uint64_t maxAnimations = 4096;
+  uint64_t maxAnimationKeys = 1u << 24;           // key times over all channels of all animations
+  uint32_t maxNameBytes = 1024;                   // node (bone), animation, material, image names
+  uint32_t maxTextureTexels = 1u << 26;           // one image: 8192 x 8192
+  uint64_t maxImageBytes = 1ull << 30;            // all decoded images' pixels together: 1 GiB
 };
 
-// Loads a .gltf or .glb file (chosen by content: a .glb starts with "glTF").
-// The result has passed scene::buildSkinnedRuntime.
+struct GltfLoadOptions {
+  bool keepWeights = false;         // keep weights whose sum is not 1 as they are
+  bool allowExternalFiles = false;  // let URIs reach files outside the model's folder
+  GltfLimits limits{};
+};
+
+// Parses a glTF already in memory: .gltf JSON text or .glb bytes (chosen by
+// content: a .glb starts with "glTF"). External buffer and image URIs resolve
+// against `baseDir` (the folder the model's file lies in) under the rules
+// above. Every error message starts with `name` (usually the file path), note
+// messages with its last path component. Never crashes or hangs, whatever the
+// bytes. The result has passed scene::buildSkinnedRuntime.
+Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, const std::filesystem::path& baseDir,
+                                           std::string_view name, const GltfLoadOptions& options = {});
+
+// Reads a .gltf or .glb file (at most options.limits.maxFileBytes) and parses
+// it with parseGltfModel, the folder of `path` as the base folder.
 Result<scene::SkinnedModel> loadGltfModel(const std::filesystem::path& path, const GltfLoadOptions& options = {});
 
 }  // namespace skinview::model

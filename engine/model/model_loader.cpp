@@ -17,6 +17,7 @@ Result<scene::SkinnedModel> loadNative(const std::filesystem::path& path, const 
 Result<scene::SkinnedModel> loadGltf(const std::filesystem::path& path, const ModelLoadOptions& options) {
   GltfLoadOptions gltfOptions;
   gltfOptions.keepWeights = options.keepWeights;
+  gltfOptions.allowExternalFiles = options.allowExternalFiles;
   return loadGltfModel(path, gltfOptions);
 }
 

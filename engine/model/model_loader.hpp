@@ -13,7 +13,8 @@ namespace skinview::model {
 
 // Options every loader receives; each uses what applies to its format.
 struct ModelLoadOptions {
-  bool keepWeights = false;  // glTF: keep weights whose sum is not 1 as they are
+  bool keepWeights = false;         // glTF: keep weights whose sum is not 1 as they are
+  bool allowExternalFiles = false;  // glTF: let buffer/image URIs reach outside the model's folder
 };
 
 struct ModelFormat {

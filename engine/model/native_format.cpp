@@ -416,6 +416,31 @@ void writeAnimations(Writer& w, const std::vector<anim::RawAnimation>& animation
   w.out += animations.empty() ? "]\n" : "\n  ]\n";
 }
 
+// The deepest nesting of arrays and objects in `text` exceeds `limit`: a byte
+// scan (strings skipped) before nlohmann builds a document, which takes
+// about 50 bytes per level of "[[[[...", 25 times the text.
+bool nestsDeeperThan(std::string_view text, uint32_t limit) {
+  uint32_t depth = 0;
+  bool inString = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        inString = false;
+      }
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit) return true;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 Result<scene::SkinnedModel> parseNativeModel(std::string_view text, std::string_view sourceName,
@@ -424,6 +449,9 @@ Result<scene::SkinnedModel> parseNativeModel(std::string_view text, std::string_
   if (text.size() > limits.maxFileBytes) {
     return makeError(
         fmt::format("{}: {} bytes, more than the limit of {} bytes", source, text.size(), limits.maxFileBytes));
+  }
+  if (nestsDeeperThan(text, limits.maxJsonDepth)) {
+    return makeError(fmt::format("{}: the JSON nests deeper than {} levels, the limit", source, limits.maxJsonDepth));
   }
   scene::SkinnedModel model;
   try {

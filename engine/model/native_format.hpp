@@ -39,6 +39,7 @@ struct NativeLimits {
   uint32_t maxTracksPerAnimation = anim::kMaxBones;     // at most one track per bone
   uint32_t maxKeysPerTrack = anim::kMaxKeysPerChannel;  // 1,048,576
   uint32_t maxNameBytes = 1024;                         // model, bone and animation names
+  uint32_t maxJsonDepth = 32;  // nesting of arrays and objects (the format needs 5): "[[[[..." costs ~50 bytes a level
 };
 
 // Parses native-format text. `sourceName` (usually the file path) starts every

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
+
+#include "engine/util/text_file.hpp"
 
 namespace skinview::vsskin {
 namespace {
@@ -277,11 +278,9 @@ Result<ShaderInterface> parseShaderInterface(std::string_view text, std::string_
 Result<ShaderInterface> loadShaderInterface(const std::filesystem::path& shader,
                                             const std::optional<std::filesystem::path>& sidecar) {
   const std::filesystem::path& path = sidecar ? *sidecar : shader;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return makeError(path.string() + ": cannot be read (no such file?)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseShaderInterface(ss.str(), path.string(), sidecar.has_value());
+  Result<std::string> text = readFileBounded(path, kMaxShaderFileBytes, "shader files");
+  if (!text) return makeError(text.error());
+  return parseShaderInterface(*text, path.string(), sidecar.has_value());
 }
 
 }  // namespace skinview::vsskin

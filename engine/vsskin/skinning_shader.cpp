@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
-#include <sstream>
 
+#include "engine/util/text_file.hpp"
 #include "vs11/assemble.hpp"
 
 namespace skinview::vsskin {
@@ -18,11 +17,9 @@ Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
   s.path = path;
   s.constantCount = constantCount;
   {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return makeError(path.string() + ": cannot be read (no such file?)");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    s.source = ss.str();
+    Result<std::string> text = readFileBounded(path, kMaxShaderFileBytes, "shader files");
+    if (!text) return makeError(text.error());
+    s.source = std::move(text).value();
   }
   Result<ShaderInterface> iface =
       sidecar ? loadShaderInterface(path, sidecar) : parseShaderInterface(s.source, path.string(), false);

@@ -15,6 +15,11 @@ SKINVIEW_PACKAGES=(
   xvfb xauth
 )
 
+# Extra packages of the fuzzing tree (scripts/fuzz): clang 14 and its runtime
+# libraries (libclang-rt-14-dev holds libFuzzer, ASan and UBSan), and
+# coreutils' base64 for the reproducers printed in CI logs.
+SKINVIEW_FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev coreutils)
+
 log() { printf '[skinview] %s\n' "$*" >&2; }
 die() { printf '[skinview] error: %s\n' "$*" >&2; exit 1; }
 

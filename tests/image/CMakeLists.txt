@@ -2,4 +2,4 @@
 # 16-bit files with libpng itself to test the reader's conversions.
 skinview_add_test(image_tests
   SOURCES png_io_test.cpp image_compare_test.cpp golden_test.cpp contact_sheet_test.cpp
-  LIBS engine PNG::PNG)
+  LIBS engine_core PNG::PNG)

@@ -450,3 +450,37 @@ inline glm::dvec3 transformPoint(const glm::dmat4& m, const glm::dvec3& p) {
 }
 
 }  // namespace skinview::testing::gltf
+
+namespace skinview::testing::gltf {
+
+// One triangle (three positions, no indices, no material) on one mesh node:
+// the smallest document the loader accepts. buffers[0] is not yet given a uri.
+inline Builder triangleDocument() {
+  Builder b;
+  const size_t positions = b.addPositions({{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}});
+  b.doc["meshes"] = Json::array({{{"primitives", Json::array({{{"attributes", {{"POSITION", positions}}}}})}}});
+  b.doc["nodes"] = Json::array({{{"name", "triangle"}, {"mesh", 0}}});
+  return b;
+}
+
+// The document as .gltf text whose buffers[0] is the file `uri` (the caller
+// writes b.bin there).
+inline std::string gltfTextWithBufferUri(Json doc, const std::vector<uint8_t>& bin, const std::string& uri) {
+  doc["buffers"][0]["byteLength"] = bin.size();
+  doc["buffers"][0]["uri"] = uri;
+  return doc.dump(1);
+}
+
+inline std::vector<std::byte> asBytes(std::string_view text) {
+  std::vector<std::byte> out(text.size());
+  if (!text.empty()) std::memcpy(out.data(), text.data(), text.size());  // memcpy from null is UB, even for 0 bytes
+  return out;
+}
+
+inline std::vector<std::byte> asBytes(const std::vector<uint8_t>& bytes) {
+  std::vector<std::byte> out(bytes.size());
+  std::memcpy(out.data(), bytes.data(), bytes.size());
+  return out;
+}
+
+}  // namespace skinview::testing::gltf

@@ -10,13 +10,13 @@
 
 #include "engine/model/native_format.hpp"
 #include "tests/model/test_models.hpp"
-#include "tests/support/run_process.hpp"
+#include "tests/model/test_output_dir.hpp"
 
 namespace skinview::model {
 namespace {
 
 using Json = nlohmann::json;
-using skinview::testing::freshOutputDir;
+using skinview::testing::freshModelTestDir;
 
 #define EXPECT_CONTAINS(haystack, needle) \
   EXPECT_NE((haystack).find(needle), std::string::npos) << "expected \"" << (needle) << "\" in:\n" << (haystack)
@@ -50,7 +50,7 @@ TEST_P(NativeLoadError, NamesTheFileAndTheField) {
   const BadDocument& c = GetParam();
   Json doc = smallDocument();
   c.change(doc);
-  const std::string dir = freshOutputDir("native-errors-" + c.name);
+  const std::string dir = freshModelTestDir("native-errors-" + c.name);
   const std::string path = writeFile(dir, c.name + ".skv.json", doc.dump(1));
   Result<scene::SkinnedModel> r = loadNativeModel(path, c.limits);
   ASSERT_FALSE(r) << c.name << " loaded";
@@ -164,7 +164,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadDocument>& p) { return p.param.name; });
 
 TEST(NativeLoadErrorFile, MissingFileFolderAndHugeFile) {
-  const std::string dir = freshOutputDir("native-errors-file");
+  const std::string dir = freshModelTestDir("native-errors-file");
   Result<scene::SkinnedModel> missing = loadNativeModel(dir + "/missing.skv.json");
   ASSERT_FALSE(missing);
   EXPECT_EQ(missing.error(), dir + "/missing.skv.json: file not found");
@@ -182,7 +182,7 @@ TEST(NativeLoadErrorFile, MissingFileFolderAndHugeFile) {
 }
 
 TEST(NativeLoadErrorFile, NotJsonGivesTheBytePosition) {
-  const std::string dir = freshOutputDir("native-errors-json");
+  const std::string dir = freshModelTestDir("native-errors-json");
   struct Case {
     const char* name;
     std::string text;
@@ -205,10 +205,18 @@ TEST(NativeLoadErrorFile, NotJsonGivesTheBytePosition) {
 }
 
 TEST(NativeLoadErrorFile, DeeplyNestedOrHostileInputDoesNotCrash) {
+  // Refused by the depth cap before a document is built (it would take
+  // about 50 bytes a level); a string of brackets is not nesting.
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   Result<scene::SkinnedModel> r = parseNativeModel(deep, "deep.skv.json");
   ASSERT_FALSE(r);
-  EXPECT_CONTAINS(r.error(), "deep.skv.json: expected a JSON object at the top");
+  EXPECT_CONTAINS(r.error(), "deep.skv.json: the JSON nests deeper than 32 levels, the limit");
+  const std::string atTheLimit = std::string(32, '[') + "\"[[[\\\"{{{\"" + std::string(32, ']');
+  Result<scene::SkinnedModel> limit = parseNativeModel(atTheLimit, "limit.skv.json");
+  ASSERT_FALSE(limit);
+  EXPECT_CONTAINS(limit.error(), "limit.skv.json: expected a JSON object at the top");
+  const std::string overTheLimit = std::string(33, '[') + std::string(33, ']');
+  EXPECT_CONTAINS(parseNativeModel(overTheLimit, "over.skv.json").error(), "over.skv.json: the JSON nests deeper than 32 levels");
   Json doc = smallDocument();
   doc["vertices"] = Json::object({{"0", 1}});
   Result<scene::SkinnedModel> obj = parseNativeModel(doc.dump(), "o.skv.json");

@@ -12,13 +12,13 @@
 #include "engine/scene/arm.hpp"
 #include "tests/model/model_compare.hpp"
 #include "tests/model/test_models.hpp"
-#include "tests/support/run_process.hpp"
+#include "tests/model/test_output_dir.hpp"
 
 namespace skinview::model {
 namespace {
 
 using skinview::testing::compareModels;
-using skinview::testing::freshOutputDir;
+using skinview::testing::freshModelTestDir;
 using skinview::testing::makeSmallModel;
 
 #define EXPECT_CONTAINS(haystack, needle) \
@@ -45,7 +45,7 @@ TEST(NativeFormat, SmallModelRoundTripsExactly) {
 }
 
 TEST(NativeFormat, SaveAndLoadThroughAFile) {
-  const std::string dir = freshOutputDir("native-save-load");
+  const std::string dir = freshModelTestDir("native-save-load");
   const std::string path = dir + "/small.skv.json";
   const scene::SkinnedModel model = makeSmallModel();
   ASSERT_TRUE(saveNativeModel(model, path));
@@ -170,7 +170,7 @@ TEST(NativeFormatSave, RefusesWhatTheFormatCannotHold) {
     ASSERT_FALSE(text) << c.name;
     EXPECT_CONTAINS(text.error(), c.message);
   }
-  const std::string dir = freshOutputDir("native-save-errors");
+  const std::string dir = freshModelTestDir("native-save-errors");
   Result<void> saved = saveNativeModel(makeSmallModel(), dir + "/no/such/folder/x.skv.json");
   ASSERT_FALSE(saved);
   EXPECT_CONTAINS(saved.error(), dir + "/no/such/folder/x.skv.json");
@@ -181,7 +181,7 @@ TEST(ModelLoader, DispatchesByExtensionAndNamesTheSupportedOnes) {
   ASSERT_FALSE(r);
   EXPECT_CONTAINS(r.error(), "models/thing.fbx");
   EXPECT_CONTAINS(r.error(), "supported: .skv.json");
-  const std::string dir = freshOutputDir("loader-dispatch");
+  const std::string dir = freshModelTestDir("loader-dispatch");
   ASSERT_TRUE(saveNativeModel(makeSmallModel(), dir + "/UPPER.SKV.JSON"));
   Result<scene::SkinnedModel> upper = loadModel(dir + "/UPPER.SKV.JSON");
   EXPECT_TRUE(upper) << upper.error();

@@ -11,7 +11,7 @@
 #include "engine/model/obj_writer.hpp"
 #include "tests/model/model_compare.hpp"
 #include "tests/model/obj_test_parser.hpp"
-#include "tests/support/run_process.hpp"
+#include "tests/model/test_output_dir.hpp"
 
 namespace skinview::model {
 namespace {
@@ -103,7 +103,7 @@ TEST(ObjWriter, RefusesInconsistentMeshes) {
 }
 
 TEST(ObjWriter, WritesAFileAndNamesThePathOnFailure) {
-  const std::string dir = skinview::testing::freshOutputDir("obj-writer");
+  const std::string dir = skinview::testing::freshModelTestDir("obj-writer");
   const TestMesh m;
   ASSERT_TRUE(writeObj(dir + "/mesh.obj", m.view(), "test"));
   std::ifstream in(dir + "/mesh.obj");

@@ -7,6 +7,7 @@ skinview_add_test(vs11_tests
     input_mapping_test.cpp
     interpreter_test.cpp
     lexer_test.cpp
+    limits_test.cpp
     lighting_test.cpp
     parser_test.cpp
     preprocessor_test.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 namespace skinview::model::gltf {
 namespace {
@@ -131,7 +132,7 @@ ByteWindow viewWindow(const ImportContext& ctx, int viewIndex, size_t byteOffset
 
 // Decodes accessor `index` into doubles, sparse substitution applied.
 // `integers`: the values are indices, never normalised.
-std::vector<double> decodeAccessor(const ImportContext& ctx, int index, const AccessorRequest& request,
+std::vector<double> decodeAccessor(ImportContext& ctx, int index, const AccessorRequest& request,
                                    uint32_t& components, bool integers) {
   const tinygltf::Model& g = ctx.gltf;
   if (index < 0 || static_cast<size_t>(index) >= g.accessors.size()) {
@@ -149,41 +150,67 @@ std::vector<double> decodeAccessor(const ImportContext& ctx, int index, const Ac
          listNames(request.componentTypes, componentTypeName));
   }
   if (a.count == 0) fail(where + ": count is 0");
+  // Every count is capped before it sizes anything: a claimed count costs no
+  // file bytes when the accessor is sparse without a bufferView, or when a
+  // count far past the buffer is refused only by viewWindow below.
   if (a.count > ctx.limits.maxAccessorElements) {
     fail(where + ": count " + std::to_string(a.count) + " is over the limit of " +
-         std::to_string(ctx.limits.maxAccessorElements));
+         std::to_string(ctx.limits.maxAccessorElements) + " elements");
   }
   components = componentCount(a.type);
+  const uint64_t total = uint64_t{a.count} * components;  // <= 2^24 * 16: no overflow
+  if (total > ctx.limits.maxAccessorComponents) {
+    fail(where + ": count " + std::to_string(a.count) + " of " + typeName(a.type) + " is " + std::to_string(total) +
+         " components, over the limit of " + std::to_string(ctx.limits.maxAccessorComponents));
+  }
+  ctx.decodedComponents += total;
+  if (ctx.decodedComponents > ctx.limits.maxDecodedComponents) {
+    fail(where + ": the accessor data this file makes us read comes to more than " +
+         std::to_string(ctx.limits.maxDecodedComponents) + " components, the limit (an accessor read again counts again)");
+  }
   const uint32_t bytes = componentBytes(a.componentType);
   const size_t elementBytes = size_t{components} * bytes;
-  std::vector<double> out(a.count * components, 0.0);  // no bufferView: zeros (then sparse)
-  if (a.bufferView >= 0) {
-    const ByteWindow w = viewWindow(ctx, a.bufferView, a.byteOffset, a.count, elementBytes, true, where);
+  // Every window is checked before `out` is allocated.
+  std::optional<ByteWindow> dense;
+  if (a.bufferView >= 0) dense = viewWindow(ctx, a.bufferView, a.byteOffset, a.count, elementBytes, true, where);
+  struct Sparse {
+    size_t count = 0;
+    int indexType = 0;
+    uint32_t indexBytes = 0;
+    ByteWindow indices, values;
+  };
+  std::optional<Sparse> sparse;
+  const std::string sw = where + " sparse";
+  if (a.sparse.isSparse) {
+    const auto& s = a.sparse;
+    if (s.count <= 0 || static_cast<size_t>(s.count) > a.count) {
+      fail(sw + ": count " + std::to_string(s.count) + " is outside 1.." + std::to_string(a.count));
+    }
+    Sparse sp;
+    sp.count = static_cast<size_t>(s.count);
+    sp.indexType = s.indices.componentType;
+    sp.indexBytes = componentBytes(sp.indexType);
+    if (sp.indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && sp.indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        sp.indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+      fail(sw + ".indices: componentType " + componentTypeName(sp.indexType) + "; expected an unsigned integer type");
+    }
+    sp.indices = viewWindow(ctx, s.indices.bufferView, static_cast<size_t>(s.indices.byteOffset), sp.count,
+                            sp.indexBytes, false, sw + ".indices");
+    sp.values = viewWindow(ctx, s.values.bufferView, static_cast<size_t>(s.values.byteOffset), sp.count, elementBytes,
+                           false, sw + ".values");
+    sparse = sp;
+  }
+  std::vector<double> out(static_cast<size_t>(total), 0.0);  // no bufferView: zeros (then sparse)
+  if (dense) {
     for (size_t e = 0; e < a.count; ++e) {
-      const unsigned char* p = w.base + e * w.stride;
+      const unsigned char* p = dense->base + e * dense->stride;
       for (uint32_t c = 0; c < components; ++c) out[e * components + c] = decode(p + c * bytes, a.componentType, a.normalized && !integers);
     }
   }
-  if (a.sparse.isSparse) {
-    const auto& sparse = a.sparse;
-    const std::string sw = where + " sparse";
-    if (sparse.count <= 0 || static_cast<size_t>(sparse.count) > a.count) {
-      fail(sw + ": count " + std::to_string(sparse.count) + " is outside 1.." + std::to_string(a.count));
-    }
-    const size_t n = static_cast<size_t>(sparse.count);
-    const int indexType = sparse.indices.componentType;
-    const uint32_t indexBytes = componentBytes(indexType);
-    if (indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-        indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
-      fail(sw + ".indices: componentType " + componentTypeName(indexType) + "; expected an unsigned integer type");
-    }
-    const ByteWindow wi = viewWindow(ctx, sparse.indices.bufferView, static_cast<size_t>(sparse.indices.byteOffset), n,
-                                     indexBytes, false, sw + ".indices");
-    const ByteWindow wv = viewWindow(ctx, sparse.values.bufferView, static_cast<size_t>(sparse.values.byteOffset), n,
-                                     elementBytes, false, sw + ".values");
+  if (sparse) {
     double previous = -1.0;
-    for (size_t k = 0; k < n; ++k) {
-      const double target = decode(wi.base + k * indexBytes, indexType, false);
+    for (size_t k = 0; k < sparse->count; ++k) {
+      const double target = decode(sparse->indices.base + k * sparse->indexBytes, sparse->indexType, false);
       if (target >= static_cast<double>(a.count) || target <= previous) {
         fail(sw + ".indices[" + std::to_string(k) + "] = " + std::to_string(static_cast<uint64_t>(target)) +
              ": indices must increase and stay below the accessor count " + std::to_string(a.count));
@@ -192,7 +219,7 @@ std::vector<double> decodeAccessor(const ImportContext& ctx, int index, const Ac
       const size_t e = static_cast<size_t>(target);
       for (uint32_t c = 0; c < components; ++c) {
         out[e * components + c] =
-            decode(wv.base + k * elementBytes + c * bytes, a.componentType, a.normalized && !integers);
+            decode(sparse->values.base + k * elementBytes + c * bytes, a.componentType, a.normalized && !integers);
       }
     }
   }
@@ -214,7 +241,7 @@ uint32_t componentCount(int type) {
   }
 }
 
-FloatArray readFloats(const ImportContext& ctx, int index, const AccessorRequest& request) {
+FloatArray readFloats(ImportContext& ctx, int index, const AccessorRequest& request) {
   FloatArray out;
   std::vector<double> values = decodeAccessor(ctx, index, request, out.components, false);
   out.count = values.size() / out.components;
@@ -229,7 +256,7 @@ FloatArray readFloats(const ImportContext& ctx, int index, const AccessorRequest
   return out;
 }
 
-std::vector<uint32_t> readUints(const ImportContext& ctx, int index, const AccessorRequest& request,
+std::vector<uint32_t> readUints(ImportContext& ctx, int index, const AccessorRequest& request,
                                 uint32_t* componentsOut) {
   uint32_t components = 0;
   std::vector<double> values = decodeAccessor(ctx, index, request, components, true);

@@ -27,13 +27,16 @@ struct FloatArray {
   float at(size_t element, uint32_t component) const { return values[element * components + component]; }
 };
 
+// Both readers check the accessor against GltfLimits (its count and
+// components) and charge it to ctx.decodedComponents before allocating.
+//
 // Reads accessor `index` as floats: float components as they are, normalised
 // integers mapped to [0, 1] or [-1, 1] as glTF specifies, other integers as
 // their values.
-FloatArray readFloats(const ImportContext& ctx, int index, const AccessorRequest& request);
+FloatArray readFloats(ImportContext& ctx, int index, const AccessorRequest& request);
 
 // Reads an integer accessor (indices, joints) as uint32 values.
-std::vector<uint32_t> readUints(const ImportContext& ctx, int index, const AccessorRequest& request,
+std::vector<uint32_t> readUints(ImportContext& ctx, int index, const AccessorRequest& request,
                                 uint32_t* componentsOut = nullptr);
 
 // The component count of a glTF type (SCALAR 1 ... MAT4 16).

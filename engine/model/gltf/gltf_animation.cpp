@@ -45,9 +45,14 @@ void importAnimations(ImportContext& ctx) {
   constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT, kByte = TINYGLTF_COMPONENT_TYPE_BYTE,
                 kUByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, kShort = TINYGLTF_COMPONENT_TYPE_SHORT,
                 kUShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  if (g.animations.size() > ctx.limits.maxAnimations) {
+    fail("animations: " + std::to_string(g.animations.size()) + " animations is over the limit of " +
+         std::to_string(ctx.limits.maxAnimations));
+  }
   for (size_t a = 0; a < g.animations.size(); ++a) {
     const tinygltf::Animation& ga = g.animations[a];
     const std::string aw = element("animations", a);
+    checkName(ctx, ga.name, aw);
     anim::RawAnimation out;
     out.name = ga.name.empty() ? "animation " + std::to_string(a) : ga.name;
     std::map<uint32_t, size_t> trackOfBone;
@@ -73,6 +78,15 @@ void importAnimations(ImportContext& ctx) {
       const tinygltf::AnimationSampler& s = ga.samplers[static_cast<size_t>(ch.sampler)];
       const std::string sw = aw + ".samplers[" + std::to_string(ch.sampler) + "]";
       const anim::Interpolation interpolation = interpolationOf(s.interpolation, sw);
+      // Keys are capped over the whole file, by the count the input accessor
+      // claims, before it is read: many channels may share one sampler.
+      if (s.input >= 0 && static_cast<size_t>(s.input) < g.accessors.size()) {
+        ctx.animationKeys += g.accessors[static_cast<size_t>(s.input)].count;
+        if (ctx.animationKeys > ctx.limits.maxAnimationKeys) {
+          fail(sw + ".input: the animations would have more than " + std::to_string(ctx.limits.maxAnimationKeys) +
+               " keys in all, the limit");
+        }
+      }
       FloatArray input = readFloats(ctx, s.input, {sw + ".input", {TINYGLTF_TYPE_SCALAR}, {kFloat}});
       auto [it, added] = trackOfBone.try_emplace(bone, out.tracks.size());
       if (added) {

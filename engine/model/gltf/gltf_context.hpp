@@ -1,7 +1,7 @@
 #pragma once
 // Internal to the glTF importer: the state one import shares between its
 // steps (scene, meshes, materials, animations) and the one error type they
-// throw. Nothing here escapes loadGltfModel: GltfError becomes a Result error
+// throw. Nothing here escapes parseGltfModel: GltfError becomes a Result error
 // there, prefixed with the file name.
 #include <cstdint>
 #include <map>
@@ -18,31 +18,27 @@
 namespace skinview::model::gltf {
 
 // A fault in the file; the message names the glTF element ("accessors[3]:
-// ...") but not the file (loadGltfModel adds it).
+// ...") but not the file (parseGltfModel adds it).
 struct GltfError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
 [[noreturn]] inline void fail(const std::string& message) { throw GltfError(message); }
 
-// Size bounds that keep a hostile file from making us allocate without limit:
-// a sparse accessor or a strip needs no buffer bytes per element.
-struct GltfLimits {
-  uint64_t maxAccessorElements = 1u << 24;
-  uint64_t maxVertices = 1u << 24;
-  uint64_t maxIndices = 1u << 26;
-  uint32_t maxTextureTexels = 1u << 26;  // 8192 x 8192
-};
-
 struct ImportContext {
   const tinygltf::Model& gltf;
   GltfLoadOptions options;
-  GltfLimits limits;
+  const GltfLimits& limits;  // options.limits, for short
   scene::SkinnedModel& out;
   // glTF node index -> bone index, for nodes in the imported scene.
   std::vector<int32_t> boneOfNode;
   // Once-per-file notes (a set so each message appears once).
   std::set<std::string> noted;
+  // Budgets over the whole import: components decoded by all accessor reads
+  // (GltfLimits::maxDecodedComponents; an accessor may be read many times),
+  // and animation keys (maxAnimationKeys).
+  uint64_t decodedComponents = 0;
+  uint64_t animationKeys = 0;
 
   void note(const std::string& message) {
     if (noted.insert(message).second) out.importNotes.push_back(message);
@@ -54,6 +50,22 @@ struct ImportContext {
 // "nodes[3]", "accessors[12]" and the like.
 inline std::string element(const char* array, size_t index) {
   return std::string(array) + "[" + std::to_string(index) + "]";
+}
+
+// "268435456 bytes (256 MiB)": a size for limit messages.
+inline std::string bytesText(uint64_t bytes) {
+  std::string s = std::to_string(bytes) + " bytes";
+  if (bytes >= (1u << 20) && bytes % (1u << 20) == 0) s += " (" + std::to_string(bytes >> 20) + " MiB)";
+  return s;
+}
+
+// Refuses a name longer than GltfLimits::maxNameBytes; `where` is the element
+// ("nodes[3]").
+inline void checkName(const ImportContext& ctx, const std::string& name, const std::string& where) {
+  if (name.size() > ctx.limits.maxNameBytes) {
+    fail(where + ".name: " + std::to_string(name.size()) + " bytes is over the limit of " +
+         std::to_string(ctx.limits.maxNameBytes) + " bytes for names");
+  }
 }
 
 // Steps of the import, in the order loadGltfModel runs them.

@@ -1,24 +1,31 @@
-// loadGltfModel: reads the file with tinygltf, then runs the import steps
-// (gltf_skeleton, gltf_material, gltf_mesh, gltf_animation) and validates the
-// result once more with buildSkinnedRuntime.
+// parseGltfModel: pre-scans the JSON (gltf_json_scan), checks every URI
+// (gltf_uri), parses with tinygltf through callbacks that open only the checked
+// files, then runs the import steps (gltf_skeleton, gltf_material, gltf_mesh,
+// gltf_animation) and validates the result once more with buildSkinnedRuntime.
+// loadGltfModel reads a file and hands it to parseGltfModel.
 #include "engine/model/gltf_loader.hpp"
 
 #include <algorithm>
 #include <array>
+#include <climits>
+#include <cstring>
 #include <fstream>
+#include <new>
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <stb/stb_image.h>
 
 #include "engine/model/gltf/gltf_context.hpp"
+#include "engine/model/gltf/gltf_json_scan.hpp"
+#include "engine/model/gltf/gltf_uri.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 
 namespace skinview::model {
 namespace {
 
-constexpr uint64_t kMaxFileBytes = 1ull << 30;  // 1 GiB
 constexpr std::array<std::string_view, 1> kSupportedRequiredExtensions = {"KHR_mesh_quantization"};
 
 // tinygltf's messages end in newlines and may hold several lines.
@@ -31,66 +38,115 @@ std::string oneLine(std::string text) {
 struct ImageLoadState {
   std::vector<std::string> failures;
   uint32_t maxTexels = 0;
+  uint64_t maxBytes = 0;   // decoded pixels of all images
+  uint64_t usedBytes = 0;  // decoded so far
 };
 
 // Decodes with tinygltf's stb_image loader, but an image that cannot be
 // decoded (or is too large) leaves the image empty and a note instead of
-// failing the whole file: the material then keeps its factor.
+// failing the whole file: the material then keeps its factor. The size is
+// read from the image header (stbi_info) before anything is decoded.
 bool loadImageTolerantly(tinygltf::Image* image, int index, std::string* err, std::string* warn, int width, int height,
                          const unsigned char* bytes, int size, void* user) {
   auto* state = static_cast<ImageLoadState*>(user);
+  const std::string name = "images[" + std::to_string(index) + "]";
   int w = 0, h = 0, comp = 0;
-  if (stbi_info_from_memory(bytes, size, &w, &h, &comp) &&
-      uint64_t(w > 0 ? w : 0) * uint64_t(h > 0 ? h : 0) > state->maxTexels) {
-    state->failures.push_back("images[" + std::to_string(index) + "] is " + std::to_string(w) + "x" +
-                              std::to_string(h) + ", over the texel limit; it is not loaded");
-    return true;
+  if (stbi_info_from_memory(bytes, size, &w, &h, &comp)) {
+    const uint64_t texels = uint64_t(w > 0 ? w : 0) * uint64_t(h > 0 ? h : 0);
+    if (texels > state->maxTexels) {
+      state->failures.push_back(name + " is " + std::to_string(w) + "x" + std::to_string(h) +
+                                ", over the limit of " + std::to_string(state->maxTexels) + " texels; it is not loaded");
+      return true;
+    }
+    // tinygltf decodes to 4 channels, of 2 bytes for 16-bit images.
+    const uint64_t decoded = texels * 4 * (stbi_is_16_bit_from_memory(bytes, size) ? 2 : 1);
+    if (state->usedBytes + decoded > state->maxBytes) {
+      state->failures.push_back(name + " (" + std::to_string(w) + "x" + std::to_string(h) +
+                                ") would take the decoded images past " + gltf::bytesText(state->maxBytes) +
+                                ", the limit; it is not loaded");
+      return true;
+    }
   }
   std::string error;
   if (!tinygltf::LoadImageData(image, index, &error, warn, width, height, bytes, size, nullptr)) {
-    state->failures.push_back("images[" + std::to_string(index) + "] could not be decoded (" + oneLine(error) + ")");
+    state->failures.push_back(name + " could not be decoded (" + oneLine(error) + ")");
     image->image.clear();
   }
+  state->usedBytes += image->image.size();
   (void)err;
   return true;
 }
 
+// The JSON chunk of a .glb, checked as tinygltf 2.7.0's LoadBinaryFromMemory
+// checks it (so the pre-scan reads exactly the text tinygltf then parses).
+// The rest of the container is left to tinygltf.
+Result<std::string_view> glbJsonChunk(std::span<const std::byte> bytes) {
+  const auto u32 = [&](size_t at) {
+    uint32_t v = 0;
+    std::memcpy(&v, bytes.data() + at, 4);  // little-endian, as the hosts we build for
+    return v;
+  };
+  if (bytes.size() < 20) return makeError("not a valid .glb file (" + std::to_string(bytes.size()) + " bytes, shorter than its header)");
+  const uint32_t length = u32(8), jsonLength = u32(12), jsonType = u32(16);
+  const uint64_t jsonEnd = 20ull + jsonLength;
+  if (jsonType != 0x4E4F534Au || jsonLength < 1 || length > bytes.size() || jsonEnd > bytes.size() || jsonEnd > length) {
+    return makeError("not a valid .glb file (its header or JSON chunk is cut short or malformed)");
+  }
+  return std::string_view(reinterpret_cast<const char*>(bytes.data()) + 20, jsonLength);
+}
+
 }  // namespace
 
-Result<scene::SkinnedModel> loadGltfModel(const std::filesystem::path& path, const GltfLoadOptions& options) {
-  const std::string file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return makeError(file + ": no such file");
-  if (!std::filesystem::is_regular_file(path, ec)) return makeError(file + ": not a regular file");
-  const uint64_t bytes = std::filesystem::file_size(path, ec);
-  if (ec) return makeError(file + ": cannot read its size (" + ec.message() + ")");
-  if (bytes > kMaxFileBytes) {
-    return makeError(file + ": " + std::to_string(bytes) + " bytes is over the 1 GiB limit for model files");
+Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, const std::filesystem::path& baseDir,
+                                           std::string_view name, const GltfLoadOptions& options) {
+  const std::string file(name);
+  const GltfLimits& limits = options.limits;
+  if (bytes.size() > limits.maxFileBytes || bytes.size() > UINT_MAX) {  // tinygltf takes an unsigned int length
+    return makeError(file + ": " + std::to_string(bytes.size()) + " bytes is over the limit of " +
+                     gltf::bytesText(std::min<uint64_t>(limits.maxFileBytes, UINT_MAX)) + " for model files");
   }
-  std::array<char, 4> magic{};
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return makeError(file + ": cannot be opened");
-    in.read(magic.data(), magic.size());
+  if (bytes.empty()) return makeError(file + ": is empty");
+  const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  std::string_view json(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (binary) {
+    Result<std::string_view> chunk = glbJsonChunk(bytes);
+    if (!chunk) return makeError(file + ": " + chunk.error());
+    json = *chunk;
   }
-  const bool binary = std::string_view(magic.data(), magic.size()) == "glTF";
+  Result<gltf::JsonScan> scan = gltf::scanGltfJson(json, limits);
+  if (!scan) return makeError(file + ": " + scan.error());
+  std::vector<std::string> uriNotes;
+  Result<std::unique_ptr<gltf::ExternalFiles>> files = gltf::ExternalFiles::check(*scan, baseDir, options, uriNotes);
+  if (!files) return makeError(file + ": " + files.error());
 
-  gltf::GltfLimits limits;
   tinygltf::Model gltfModel;
   tinygltf::TinyGLTF reader;
+  reader.SetFsCallbacks((*files)->callbacks());
   ImageLoadState images;
   images.maxTexels = limits.maxTextureTexels;
+  images.maxBytes = limits.maxImageBytes;
   reader.SetImageLoader(&loadImageTolerantly, &images);
   std::string err, warn;
-  const bool loaded = binary ? reader.LoadBinaryFromFile(&gltfModel, &err, &warn, file)
-                             : reader.LoadASCIIFromFile(&gltfModel, &err, &warn, file);
+  bool loaded = false;
+  try {
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+    const auto size = static_cast<unsigned int>(bytes.size());
+    loaded = binary ? reader.LoadBinaryFromMemory(&gltfModel, &err, &warn, data, size, (*files)->tinygltfBaseDir())
+                    : reader.LoadASCIIFromString(&gltfModel, &err, &warn, reinterpret_cast<const char*>(data), size,
+                                                 (*files)->tinygltfBaseDir());
+  } catch (const std::bad_alloc&) {
+    return makeError(file + ": ran out of memory while parsing");
+  } catch (const std::exception& e) {  // tinygltf 2.7.0 lets some (std::out_of_range) escape
+    return makeError(file + ": not a valid glTF file (" + oneLine(e.what()) + ")");
+  }
   if (!loaded) {
     if (err.empty()) err = binary ? "not a valid .glb file" : "not a valid glTF file";
+    for (const std::string& refusal : (*files)->refusals()) err += "; " + refusal;
     return makeError(file + ": " + oneLine(err));
   }
 
   scene::SkinnedModel model;
-  model.name = path.stem().string();
+  model.name = std::filesystem::path(file).stem().string();
   gltf::ImportContext ctx{gltfModel, options, limits, model, {}, {}};
   try {
     for (const std::string& required : gltfModel.extensionsRequired) {
@@ -99,6 +155,7 @@ Result<scene::SkinnedModel> loadGltfModel(const std::filesystem::path& path, con
         gltf::fail("requires the extension " + required + ", which skinview does not support");
       }
     }
+    for (const std::string& note : uriNotes) ctx.note(note);
     // tinygltf's own warnings, but for images: those are reported below, once.
     std::string line;
     std::istringstream warnings(warn);
@@ -113,12 +170,37 @@ Result<scene::SkinnedModel> loadGltfModel(const std::filesystem::path& path, con
     gltf::importAnimations(ctx);
   } catch (const gltf::GltfError& e) {
     return makeError(file + ": " + e.what());
+  } catch (const std::bad_alloc&) {
+    return makeError(file + ": ran out of memory while importing");
   }
-  for (std::string& note : model.importNotes) note = path.filename().string() + ": " + note;
+  const std::string noteName = std::filesystem::path(file).filename().string();
+  for (std::string& note : model.importNotes) note = noteName + ": " + note;
   if (Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(model); !runtime) {
     return makeError(file + ": " + runtime.error());
   }
   return model;
+}
+
+Result<scene::SkinnedModel> loadGltfModel(const std::filesystem::path& path, const GltfLoadOptions& options) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return makeError(file + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec)) return makeError(file + ": not a regular file");
+  const uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec) return makeError(file + ": cannot read its size (" + ec.message() + ")");
+  if (size > options.limits.maxFileBytes) {
+    return makeError(file + ": " + std::to_string(size) + " bytes is over the limit of " +
+                     gltf::bytesText(options.limits.maxFileBytes) + " for model files");
+  }
+  std::vector<std::byte> bytes(static_cast<size_t>(size));
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return makeError(file + ": cannot be opened");
+    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    bytes.resize(static_cast<size_t>(in.gcount()));  // a file that shrank meanwhile
+  }
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  return parseGltfModel(bytes, folder, file, options);
 }
 
 }  // namespace skinview::model

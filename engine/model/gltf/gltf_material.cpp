@@ -57,6 +57,7 @@ std::optional<scene::Texture> imageOf(ImportContext& ctx, int index, const std::
     fail(where + ": image " + std::to_string(index) + " does not exist (the file has " + std::to_string(g.images.size()) + ")");
   }
   const tinygltf::Image& image = g.images[static_cast<size_t>(index)];
+  checkName(ctx, image.name, element("images", static_cast<size_t>(index)));
   scene::Texture t;
   t.name = !image.uri.empty() && image.uri.rfind("data:", 0) != 0 ? image.uri
            : !image.name.empty()                                  ? image.name
@@ -105,6 +106,7 @@ void importMaterials(ImportContext& ctx) {
   for (size_t m = 0; m < g.materials.size(); ++m) {
     const tinygltf::Material& gm = g.materials[m];
     const std::string where = element("materials", m);
+    checkName(ctx, gm.name, where);
     scene::Material material;
     material.name = gm.name.empty() ? where : gm.name;
     const auto& f = gm.pbrMetallicRoughness.baseColorFactor;

@@ -47,10 +47,15 @@ struct SkinJoints {
   std::vector<glm::mat4> inverseBind;
 };
 
-SkinJoints readSkin(const ImportContext& ctx, size_t s) {
+SkinJoints readSkin(ImportContext& ctx, size_t s) {
   const tinygltf::Skin& skin = ctx.gltf.skins[s];
   const std::string where = element("skins", s);
   if (skin.joints.empty()) fail(where + ": has no joints");
+  // glTF requires distinct joints, each a node of the scene (a bone).
+  if (skin.joints.size() > anim::kMaxBones) {
+    fail(where + ".joints: " + std::to_string(skin.joints.size()) + " joints is over the limit of " +
+         std::to_string(anim::kMaxBones) + " (the bone limit)");
+  }
   SkinJoints out;
   for (size_t j = 0; j < skin.joints.size(); ++j) {
     out.bones.push_back(ctx.boneFor(skin.joints[j], where + ".joints[" + std::to_string(j) + "]"));
@@ -89,11 +94,17 @@ std::vector<uint32_t> triangleList(ImportContext& ctx, const tinygltf::Primitive
     for (size_t i = 0; i < vertexCount; ++i) source[i] = static_cast<uint32_t>(i);
   }
   const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+  // The list's size, checked against the model's index limit before it is built.
+  const size_t listSize = mode == TINYGLTF_MODE_TRIANGLES ? source.size() : source.size() < 3 ? 0 : 3 * (source.size() - 2);
+  if (ctx.out.mesh.indices.size() + listSize > ctx.limits.maxIndices) {
+    fail(where + ": the model would have more than " + std::to_string(ctx.limits.maxIndices) + " indices, the limit");
+  }
   std::vector<uint32_t> list;
   if (mode == TINYGLTF_MODE_TRIANGLES) {
     if (source.size() % 3 != 0) fail(where + ": " + std::to_string(source.size()) + " indices is not a whole number of triangles");
     list = std::move(source);
   } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+    list.reserve(listSize);
     for (size_t i = 0; i + 2 < source.size(); ++i) {
       if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {  // glTF 2.0, 3.7.2.1: alternate winding
         list.insert(list.end(), {source[i], source[i + 1 + i % 2], source[i + 2 - i % 2]});
@@ -184,8 +195,12 @@ class MeshImporter {
     const FloatArray position =
         readFloats(ctx_, positionAccessor, {where + " POSITION", {TINYGLTF_TYPE_VEC3}, {kFloat, kByte, kUByte, kShort, kUShort}});
     const size_t count = position.count;
-    if (ctx_.out.mesh.vertices.size() + count > ctx_.limits.maxVertices) {
-      fail(where + ": the model would have more than " + std::to_string(ctx_.limits.maxVertices) + " vertices");
+    // Counted for every primitive read, kept or not, so that primitives that
+    // reuse one large accessor cannot make us read it without end.
+    readVertices_ += count;
+    if (readVertices_ > ctx_.limits.maxVertices) {
+      fail(where + ": the model would have more than " + std::to_string(ctx_.limits.maxVertices) +
+           " vertices, the limit (counting every triangle primitive's POSITION)");
     }
     auto optional = [&](const char* name, std::initializer_list<int> types, std::initializer_list<int> components) {
       const int a = attribute(name);
@@ -204,9 +219,6 @@ class MeshImporter {
     if (triangles.empty()) {
       ctx_.note(where + ": has no triangles and is skipped");
       return;
-    }
-    if (ctx_.out.mesh.indices.size() + triangles.size() > ctx_.limits.maxIndices) {
-      fail(where + ": the model would have more than " + std::to_string(ctx_.limits.maxIndices) + " indices");
     }
 
     std::vector<glm::vec3> positions(count);
@@ -352,6 +364,7 @@ class MeshImporter {
   PaletteBuilder palette_;
   std::vector<SkinJoints> skins_;
   InfluenceCounts counts_;
+  size_t readVertices_ = 0;  // POSITION elements of every primitive read so far
 };
 
 }  // namespace

@@ -136,6 +136,7 @@ void importSkeleton(ImportContext& ctx) {
     queue.pop_front();
     if (ctx.boneOfNode[static_cast<size_t>(n)] != -1) continue;
     const tinygltf::Node& node = g.nodes[static_cast<size_t>(n)];
+    checkName(ctx, node.name, element("nodes", static_cast<size_t>(n)));
     anim::RawBone bone;
     bone.name = node.name.empty() ? "node " + std::to_string(n) : node.name;
     if (nameUses[bone.name] > 1) bone.name += " #" + std::to_string(n);

@@ -1,0 +1,2 @@
+#include "f1.h"
+#include "f1.h"

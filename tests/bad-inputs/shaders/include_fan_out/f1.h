@@ -1,0 +1,2 @@
+#include "f2.h"
+#include "f2.h"

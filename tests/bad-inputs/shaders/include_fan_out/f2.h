@@ -1,0 +1,2 @@
+#include "f3.h"
+#include "f3.h"

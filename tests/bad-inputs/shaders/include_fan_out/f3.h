@@ -1,0 +1,2 @@
+#include "f4.h"
+#include "f4.h"

@@ -1,0 +1,2 @@
+#include "f5.h"
+#include "f5.h"

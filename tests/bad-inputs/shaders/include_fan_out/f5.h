@@ -1,0 +1,2 @@
+#include "f6.h"
+#include "f6.h"

@@ -1,0 +1,2 @@
+#include "f7.h"
+#include "f7.h"

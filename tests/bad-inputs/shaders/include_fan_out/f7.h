@@ -1,0 +1,2 @@
+#include "f8.h"
+#include "f8.h"

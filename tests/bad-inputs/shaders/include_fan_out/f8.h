@@ -1,0 +1,2 @@
+#include "f9.h"
+#include "f9.h"

@@ -1,0 +1,4 @@
+vs_1_1
+dcl_position v0
+mov v1, v0
+mov oPos, v0
