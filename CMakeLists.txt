@@ -42,9 +42,11 @@ if(SKINVIEW_FUZZ)
   endif()
   # Every object is instrumented for coverage (fuzzer-no-link); only the fuzz
   # executables link libFuzzer's main (-fsanitize=fuzzer, fuzz/CMakeLists.txt).
-  # -O1 comes after the build type's flags, so it wins over them.
+  # -O1 and -gline-tables-only come after the build type's flags, so they win
+  # over them; line tables are all a symbolized sanitizer report needs, and
+  # build in a fraction of the time of full debug information.
   add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer -O1 -g)
+    -fno-omit-frame-pointer -O1 -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(SKINVIEW_SANITIZE_BUILD)
   set(SKINVIEW_BUILD_BENCHMARKS OFF)

@@ -1,7 +1,13 @@
 // libFuzzer target "gltf_model": engine/model/gltf_loader.hpp's parseGltfModel
-// on arbitrary bytes (.gltf JSON text or .glb), with the default options: no
-// URI may leave the base folder, which is an empty temporary directory made
-// for this process, so external buffers and images never read real files.
+// on arbitrary bytes (.gltf JSON text or .glb), with the default rules: no URI
+// may leave the base folder, which is an empty temporary directory made for
+// this process, so external buffers and images never read real files.
+//
+// The size caps are lowered (fuzzLimits): at the defaults a few hundred bytes
+// may legally ask for 2^24 vertices from a sparse accessor, about 2 GB under
+// ASan, which would stop the run as an out-of-memory "crash" that is no bug.
+// The lowered caps are reached by small inputs, so the refusal paths are
+// fuzzed as well as the import.
 //
 // tinygltf and stb_image are Debian's shared libraries, not instrumented:
 // libFuzzer's coverage guidance and ASan's checks of their inner accesses
@@ -59,9 +65,34 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   return 0;
 }
 
+namespace {
+
+// Caps that keep the worst legal input to tens of megabytes (x 4 or so under
+// ASan): 64 Ki vertices and accessor elements, 256 Ki indices and keys.
+skinview::model::GltfLoadOptions fuzzOptions() {
+  skinview::model::GltfLoadOptions options;
+  skinview::model::GltfLimits& l = options.limits;
+  l.maxAccessorElements = 1u << 16;
+  l.maxAccessorComponents = 1u << 18;
+  l.maxDecodedComponents = 1u << 22;
+  l.maxVertices = 1u << 16;
+  l.maxIndices = 1u << 18;
+  l.maxAnimationKeys = 1u << 18;
+  l.maxJsonValues = 1u << 20;
+  l.maxTextureTexels = 1u << 20;
+  l.maxImageBytes = 16u << 20;
+  l.maxDataUriBytes = 1u << 20;
+  l.maxResourceBytes = 4u << 20;
+  return options;
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const skinview::model::GltfLoadOptions options = fuzzOptions();
   const std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(data), size);
-  skinview::Result<skinview::scene::SkinnedModel> model = skinview::model::parseGltfModel(bytes, baseDir(), kModelName);
+  skinview::Result<skinview::scene::SkinnedModel> model =
+      skinview::model::parseGltfModel(bytes, baseDir(), kModelName, options);
   if (!model && model.error().rfind(kModelName, 0) != 0)
     contractViolated("an error message does not start with the model name", model.error());
   return 0;

@@ -46,10 +46,18 @@ ensure_packages() {
 # the options change), then builds it. Extra targets: SKINVIEW_TARGETS.
 configure_build() {
   local dir="$1"; shift
-  local stamp="$dir/.skinview-options" options="$*"
+  # The stamp holds the options and the revision of the flags below, so a
+  # change of either configures again.
+  local stamp="$dir/.skinview-options" options="flags-2 $*"
   if [ ! -f "$dir/build.ninja" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$options" ]; then
     log "configuring $dir"
-    cmake -S "$SKINVIEW_ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null \
+    # RelWithDebInfo with line tables only (-g1): backtraces and gdb's line
+    # stepping work, and the build takes about a third less time than with
+    # full -g (what keeps CI's whole run inside its 20 minutes). A build
+    # directory of your own with -DCMAKE_BUILD_TYPE=Debug has everything.
+    cmake -S "$SKINVIEW_ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+      "$@" >/dev/null \
       || die "cmake configure failed (run: cmake -S $SKINVIEW_ROOT -B $dir -G Ninja)"
     printf '%s' "$options" > "$stamp"
   fi
