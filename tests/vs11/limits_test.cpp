@@ -8,30 +8,11 @@
 #include <map>
 
 #include "test_util.hpp"
+#include "tests/vs11/preprocessor_run.hpp"
 #include "vs11/preprocessor.hpp"
 
 namespace vs11 {
 namespace {
-
-// Runs the preprocessor alone, with limits set per test.
-struct PpRun {
-  SourceManager sources;
-  DiagnosticEngine diags{sources};
-  MemoryIncludeResolver files;
-  PreprocessorOptions opts;
-  std::vector<Token> tokens;
-
-  void run(std::string_view text, IncludeResolver* resolver = nullptr) {
-    tokens = preprocess("main.vsh", text, opts, resolver != nullptr ? *resolver : files, sources, diags);
-  }
-  // The first error containing `fragment`, or nullptr.
-  const Diagnostic* error(std::string_view fragment) const {
-    for (const auto& d : diags.diagnostics())
-      if (d.severity == Severity::Error && d.message.find(fragment) != std::string::npos) return &d;
-    return nullptr;
-  }
-  std::string all() const { return formatDiagnostics(diags.diagnostics()); }
-};
 
 // Serves every path by its last component, like a directory that contains itself (a symlink
 // loop): "main.vsh", "sub/main.vsh", "sub/sub/main.vsh" are new paths to the same text.

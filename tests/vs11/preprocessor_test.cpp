@@ -1,36 +1,11 @@
 #include <gtest/gtest.h>
 
 #include "test_util.hpp"
+#include "tests/vs11/preprocessor_run.hpp"
 #include "vs11/preprocessor.hpp"
 
 namespace vs11 {
 namespace {
-
-struct PpRun {
-  SourceManager sources;
-  DiagnosticEngine diags{sources};
-  MemoryIncludeResolver files;
-  PreprocessorOptions opts;
-  std::vector<Token> tokens;
-
-  // Space-separated spellings, "|" per end of line.
-  std::string run(std::string_view text, const std::string& name = "main.vsh") {
-    tokens = preprocess(name, text, opts, files, sources, diags);
-    std::string s;
-    for (const auto& t : tokens) {
-      if (t.kind == TokenKind::Newline) s += "|";
-      else if (t.kind == TokenKind::End) break;
-      else s += (s.empty() || s.back() == '|' ? "" : " ") + t.text;
-    }
-    return s;
-  }
-  bool hasError(std::string_view fragment) const {
-    for (const auto& d : diags.diagnostics())
-      if (d.severity == Severity::Error && d.message.find(fragment) != std::string::npos) return true;
-    return false;
-  }
-  std::string all() const { return formatDiagnostics(diags.diagnostics()); }
-};
 
 TEST(Preprocessor, StripsAllCommentKindsKeepingPositions) {
   PpRun p;

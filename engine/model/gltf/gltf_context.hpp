@@ -14,6 +14,7 @@
 
 #include "engine/model/gltf_loader.hpp"
 #include "engine/scene/skinned_model.hpp"
+#include "engine/util/text_file.hpp"
 
 namespace skinview::model::gltf {
 
@@ -52,10 +53,11 @@ inline std::string element(const char* array, size_t index) {
   return std::string(array) + "[" + std::to_string(index) + "]";
 }
 
-// "268435456 bytes (256 MiB)": a size for limit messages.
+// "268435456 bytes (256 MiB)", "1073741824 bytes (1 GiB)": a size for limit
+// messages, the unit spelled by formatByteCount as every other cap's is.
 inline std::string bytesText(uint64_t bytes) {
   std::string s = std::to_string(bytes) + " bytes";
-  if (bytes >= (1u << 20) && bytes % (1u << 20) == 0) s += " (" + std::to_string(bytes >> 20) + " MiB)";
+  if (bytes >= (1u << 20) && bytes % (1u << 20) == 0) s += " (" + formatByteCount(bytes) + ")";
   return s;
 }
 
