@@ -30,6 +30,7 @@ add_executable(skinview
   shader_run.cpp
   shader_source.cpp
   compare_command.cpp
+  compare_report.cpp
   progress_report.cpp
   view_command.cpp
   viewer/glfw_window.cpp

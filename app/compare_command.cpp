@@ -1,15 +1,11 @@
 // skinview compare [MODEL]: the GPU skinning (a translated vs_1_1 shader)
-// against the CPU reference skinner, frame by frame. For each frame:
-//   positions: the shader's outputs captured on the GPU with an identity
-//     view-projection (oPos = the skinned model-space position), against
-//     scene::poseReference; maximum and RMS error in model units and relative
-//     to the diagonal of the animation's bounding box;
-//   image: a render of the GPU-skinned frame against a render of the
-//     CPU-skinned frame drawn through the same shader with an identity
-//     palette (same lighting and rasterisation, so only skinning can differ),
-//     compared with the golden-image metric (engine/image/image_compare.hpp).
-// Exit 1 when any frame exceeds the tolerances (positions: 1e-5 of the
-// diagonal; images: the golden metric's pass).
+// against the CPU reference skinner, frame by frame. The verdict is the
+// engine's render::SkinningCheck (positions, screen positions and every other
+// output the shader writes, per vertex; the batched triangles once; with
+// pictures, the GPU render against the CPU-skinned render off the triangle
+// edges): docs/gpu-skinning.md. This file turns the options into that check,
+// prints its figures (app/compare_report.hpp) and writes the pictures of
+// failing frames. Exit 1 when any frame or the triangles fail.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,24 +18,20 @@
 #include <fmt/core.h>
 
 #include "app/commands.hpp"
+#include "app/compare_report.hpp"
 #include "app/exit_codes.hpp"
 #include "app/model_source.hpp"
 #include "app/option_parsing.hpp"
 #include "app/output_path.hpp"
 #include "app/shader_source.hpp"
 #include "engine/gpu/offscreen_target.hpp"
-#include "engine/image/image_compare.hpp"
 #include "engine/image/png_io.hpp"
-#include "engine/render/camera.hpp"
 #include "engine/render/frame_sequence.hpp"
-#include "engine/render/vs_skin_capture.hpp"
-#include "engine/render/vs_skin_still.hpp"
+#include "engine/render/skinning_check.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 
 namespace skinview::app {
 namespace {
-
-constexpr double kPositionTolerance = 1e-5;  // of the bounding-box diagonal
 
 struct CompareArgs {
   ModelArguments model;
@@ -121,17 +113,11 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
     fmt::print(stderr, "skinview compare: {}\n", shader.error());
     return kExitFailure;
   }
-  Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(*shader, *runtime);
-  if (!mesh) {
-    fmt::print(stderr, "skinview compare: {}\n", mesh.error());
-    return kExitFailure;
-  }
   Result<scene::Bounds> bounds = scene::animationBounds(*runtime, animation);
   if (!bounds) {
     fmt::print(stderr, "skinview compare: {}\n", bounds.error());
     return kExitFailure;
   }
-  const double diagonal = std::max(1e-30, static_cast<double>(glm::length(bounds->max - bounds->min)));
   if (!a.outDir.empty()) {
     if (auto ready = prepareOutput(std::filesystem::path(a.outDir) / "x.png"); !ready) {
       fmt::print(stderr, "skinview compare: {}\n", ready.error());
@@ -145,110 +131,89 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
   if (!context) return kExitFailure;
   const gpu::Device& device = context->device;
 
-  // The image side: the GPU-skinned renderer, and the CPU-skinned mesh drawn
-  // through the same shader (preskinnedRuntime), both made once.
-  std::optional<render::VsSkinStillRenderer> gpuRenderer, cpuRenderer;
-  std::optional<vsskin::PreparedMesh> cpuMesh;
-  std::optional<scene::SkinnedRuntime> cpuRuntime;
-  const VkExtent2D extent{size->width, size->height};
-  const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
-  const render::OrbitCamera camera = render::frameBounds(*bounds, aspect, 20.0f, 15.0f);
-  const vsskin::SceneConstants lit = render::vsSkinSceneConstants(camera, aspect);
-  const glm::vec4 background(0.11f, 0.12f, 0.14f, 1.0f);
-  if (!a.noImages) {
-    Result<scene::PosedMesh> bind = scene::poseReference(*runtime, std::nullopt, 0.0f);
-    if (!bind) {
-      fmt::print(stderr, "skinview compare: {}\n", bind.error());
-      return finish(*context, kExitFailure);
-    }
-    cpuRuntime = render::preskinnedRuntime(*runtime, *bind);
-    Result<vsskin::PreparedMesh> prepared = vsskin::prepareMesh(*shader, *cpuRuntime);
-    Result<render::VsSkinStillRenderer> g = render::VsSkinStillRenderer::create(device, extent, *shader, *mesh, *runtime->materials);
-    if (!prepared || !g) {
-      fmt::print(stderr, "skinview compare: {}\n", !prepared ? prepared.error() : g.error());
-      return finish(*context, kExitFailure);
-    }
-    cpuMesh = std::move(prepared).value();
-    Result<render::VsSkinStillRenderer> c = render::VsSkinStillRenderer::create(device, extent, *shader, *cpuMesh, *runtime->materials);
-    if (!c) {
-      fmt::print(stderr, "skinview compare: {}\n", c.error());
-      return finish(*context, kExitFailure);
-    }
-    gpuRenderer.emplace(std::move(g).value());
-    cpuRenderer.emplace(std::move(c).value());
+  render::SkinningCheckOptions options;
+  options.size = VkExtent2D{size->width, size->height};
+  options.pictures = !a.noImages;
+  Result<render::SkinningCheck> created = render::SkinningCheck::create(device, *shader, *runtime, *bounds, options);
+  if (!created) {
+    fmt::print(stderr, "skinview compare: {}\n", created.error());
+    return finish(*context, kExitFailure);
   }
+  render::SkinningCheck& check = *created;
+  const double diagonal = check.diagonal();
 
-  fmt::print("compare {} ({}): {} on {}, {} influences, {} batches, {} frames\n", source->label,
+  fmt::print("compare {} ({}): {} on {}, {} influences, {} batch{}, {} frames\n", source->label,
              animation ? "'" + runtime->animations[*animation].name + "'" : std::string("bind pose"),
-             shader->path.filename().string(), device.info().name, shader->interface.influences,
-             mesh->batched.batches.size(), frames->frames.size());
-  fmt::print("tolerances: positions {:g} of the diagonal ({:.4g} model units); images: the golden metric\n",
-             kPositionTolerance, kPositionTolerance * diagonal);
+             shader->path.filename().string(), device.info().name, shader->interface.influences, check.batchCount(),
+             check.batchCount() == 1 ? "" : "es", frames->frames.size());
+  fmt::print("checks, each with its tolerance:\n");
+  for (const std::string& line : describeChecks(check)) fmt::print("{}\n", line);
 
   const auto start = std::chrono::steady_clock::now();
-  double worstMax = 0.0, worstRms = 0.0;
-  uint64_t worstPixels = 0;
-  int worstChannel = 0;
+  double worstMax = 0.0, worstRms = 0.0, worstScreen = 0.0, worstOutput = 0.0;
+  uint64_t worstPixels = 0, worstForgiven = 0;
   size_t failures = 0;
-  const std::vector<glm::mat4> identity{glm::mat4(1.0f)};
+  std::vector<std::pair<std::string, size_t>> failedIn;  // check -> frames it failed in, in order of first failure
   for (const render::PlannedFrame& frame : frames->frames) {
     const float t = frame.seconds;  // clamped to the animation's end
     Result<std::vector<glm::mat4>> palette = scene::samplePalette(*runtime, animation, t);
-    Result<scene::PosedMesh> reference = scene::poseReference(*runtime, animation, t);
+    Result<scene::PosedMesh> reference = scene::poseShaderReference(*runtime, animation, t);
     if (!palette || !reference) {
       fmt::print(stderr, "skinview compare: {}\n", !palette ? palette.error() : reference.error());
       return finish(*context, kExitFailure);
     }
-    Result<std::vector<render::CaptureRecord>> captured =
-        render::captureSkinnedOutputs(device, *shader, *mesh, *palette, vsskin::SceneConstants{});
-    if (!captured) {
-      fmt::print(stderr, "skinview compare: {}\n", captured.error());
+    Result<render::FrameVerdict> verdict = check.check(*palette, *reference);
+    if (!verdict) {
+      fmt::print(stderr, "skinview compare: {}\n", verdict.error());
       return finish(*context, kExitFailure);
     }
-    const render::CapturedPositionError e = render::capturedPositionError(*captured, *mesh, reference->positions);
-    bool ok = e.max <= kPositionTolerance * diagonal;
-    std::string imageText;
-    if (gpuRenderer) {
-      const image::Rgba8Image gpuImage = gpuRenderer->render(*palette, lit, background);
-      // The pass-through model keeps its palette and influences; only the
-      // CPU-skinned vertices change from frame to frame.
-      cpuRuntime->positions = reference->positions;
-      if (reference->normals.size() == cpuRuntime->normals.size()) cpuRuntime->normals = reference->normals;
-      Result<vsskin::VertexStream> stream =
-          vsskin::buildVertexStream(shader->interface, shader->bindings, *cpuRuntime, cpuMesh->batched);
-      if (!stream) {
-        fmt::print(stderr, "skinview compare: {}\n", stream.error());
-        return finish(*context, kExitFailure);
-      }
-      cpuRenderer->setVertices(stream->bytes);
-      const image::Rgba8Image cpuImage = cpuRenderer->render(identity, lit, background);
-      const image::CompareResult diff = image::compareImages(gpuImage, cpuImage);
-      worstPixels = std::max(worstPixels, diff.differingPixels);
-      worstChannel = std::max(worstChannel, diff.maxChannelDifference);
-      imageText = diff.exact ? "image identical" : "image " + diff.summary();
-      ok = ok && diff.pass;
-      if (!ok && !a.outDir.empty()) {
-        const std::filesystem::path dir(a.outDir);
-        const std::string stem = fmt::format("frame{:05}", frame.number);
-        (void)image::writePng(dir / (stem + "-gpu.png"), gpuImage, {});
-        (void)image::writePng(dir / (stem + "-cpu.png"), cpuImage, {});
-        (void)image::writePng(dir / (stem + "-diff.png"), image::makeDiffImage(gpuImage, cpuImage), {});
+    const bool ok = verdict->pass();
+    worstMax = std::max(worstMax, verdict->positions.max);
+    worstRms = std::max(worstRms, verdict->positions.rms);
+    worstScreen = std::max(worstScreen, verdict->screen.max);
+    for (const vsskin::Finding& f : verdict->outputs) worstOutput = std::max(worstOutput, f.max);
+    if (verdict->picture) {
+      worstPixels = std::max(worstPixels, verdict->picture->differingOffMask);
+      worstForgiven = std::max(worstForgiven, verdict->picture->forgivenPixels);
+    }
+    fmt::print("frame {:4} t={:7.3f} s: {}{}\n", frame.number, static_cast<double>(frame.requestedSeconds),
+               frameFigures(*verdict, diagonal), ok ? "" : "  FAIL");
+    if (ok) continue;
+    ++failures;
+    for (const std::string& name : failedChecks(*verdict)) {
+      auto it = std::find_if(failedIn.begin(), failedIn.end(), [&](const auto& e) { return e.first == name; });
+      if (it == failedIn.end()) {
+        failedIn.emplace_back(name, 1);
+      } else {
+        ++it->second;
       }
     }
-    worstMax = std::max(worstMax, e.max);
-    worstRms = std::max(worstRms, e.rms);
-    failures += ok ? 0u : 1u;
-    fmt::print("frame {:4} t={:7.3f} s: max {:.3e} ({:.2e} of diagonal), rms {:.3e}{}{}{}\n", frame.number,
-               static_cast<double>(frame.requestedSeconds), e.max, e.max / diagonal, e.rms, imageText.empty() ? "" : "; ", imageText,
-               ok ? "" : "  FAIL");
+    for (const std::string& line : frameFailures(*verdict, check)) fmt::print("  frame {} FAIL {}\n", frame.number, line);
+    if (!a.outDir.empty() && verdict->picture) {
+      const std::filesystem::path dir(a.outDir);
+      const std::string stem = fmt::format("frame{:05}", frame.number);
+      (void)image::writePng(dir / (stem + "-gpu.png"), check.gpuPicture(), {});
+      (void)image::writePng(dir / (stem + "-cpu.png"), check.cpuPicture(), {});
+      (void)image::writePng(dir / (stem + "-diff.png"), check.diffPicture(), {});
+    }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print("{}: {} of {} frames within tolerance; worst position error {:.3e} ({:.2e} of diagonal), worst rms {:.3e}",
-             failures ? "FAIL" : "PASS", frames->frames.size() - failures, frames->frames.size(), worstMax,
-             worstMax / diagonal, worstRms);
-  if (gpuRenderer) fmt::print("; worst image: {} differing pixels, max channel difference {}", worstPixels, worstChannel);
+  const bool trianglesOk = check.triangles().pass();
+  std::string failedText;
+  for (const auto& [name, count] : failedIn) {
+    failedText += fmt::format("{}{} in {} frame{}", failedText.empty() ? "" : ", ", name, count, count == 1 ? "" : "s");
+  }
+  if (!trianglesOk) failedText += std::string(failedText.empty() ? "" : ", ") + "the batched triangles";
+  fmt::print("{}: {} of {} frames within tolerance{}; worst position error {:.3e} ({:.2e} of diagonal), worst rms {:.3e}, "
+             "worst screen error {:.2e} px, worst output difference {:.2e}",
+             failures || !trianglesOk ? "FAIL" : "PASS", frames->frames.size() - failures, frames->frames.size(),
+             failedText.empty() ? "" : " (failed: " + failedText + ")", worstMax, worstMax / diagonal, worstRms,
+             worstScreen, worstOutput);
+  if (options.pictures) {
+    fmt::print("; worst picture: {} differing pixels off the triangle edges, {} on them", worstPixels, worstForgiven);
+  }
   fmt::print("; {:.2f} s ({:.1f} frames/s)\n", seconds, static_cast<double>(frames->frames.size()) / std::max(seconds, 1e-9));
-  return finish(*context, failures ? kExitFailure : kExitOk);
+  return finish(*context, failures || !trianglesOk ? kExitFailure : kExitOk);
 }
 
 }  // namespace
@@ -265,7 +230,9 @@ CommandRunner addCompareCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--fps", args->fps, "Frames per second for --frames and the default range")->capture_default_str();
   cmd->add_option("--size", args->size, "Size of the compared renders, WIDTHxHEIGHT")->capture_default_str();
   cmd->add_flag("--no-images", args->noImages, "Compare positions only (no renders)");
-  cmd->add_option("--out-dir", args->outDir, "Write -gpu, -cpu and -diff PNGs of failing frames here");
+  cmd->add_option("--out-dir", args->outDir,
+                  "Write -gpu, -cpu and -diff PNGs of failing frames here (diff: red fails, yellow differs but "
+                  "matches nearby, blue on a triangle edge, forgiven)");
   return [args, &global]() -> int { return run(*args, global); };
 }
 

@@ -11,6 +11,7 @@ add_library(engine_core STATIC
   image/golden.cpp
   image/text_label.cpp
   image/contact_sheet.cpp
+  image/edge_mask.cpp
   anim/transform.cpp
   anim/skeleton.cpp
   anim/pose.cpp
@@ -76,6 +77,7 @@ add_library(engine STATIC
   vsskin/vertex_stream.cpp
   vsskin/skinning_shader.cpp
   vsskin/spirv_cache.cpp
+  vsskin/output_check.cpp
   render/camera.cpp
   render/frame_sequence.cpp
   render/material_bindings.cpp
@@ -85,6 +87,7 @@ add_library(engine STATIC
   render/vs_skin_still.cpp
   render/vs_skin_renderer.cpp
   render/vs_skin_capture.cpp
+  render/skinning_check.cpp
   render/overlay_renderer.cpp
   render/overlay_geometry.cpp
   render/scene_renderer.cpp

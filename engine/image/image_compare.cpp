@@ -154,15 +154,15 @@ CompareResult compareImages(const Rgba8Image& actual, const Rgba8Image& expected
   return result;
 }
 
-Rgba8Image makeDiffImage(const Rgba8Image& actual, const Rgba8Image& expected, const CompareThresholds& t) {
+namespace {
+
+// The background of a diff picture: the expected image as dim gray where both
+// images have pixels, red where only one (or neither) has.
+Rgba8Image diffBackground(const Rgba8Image& actual, const Rgba8Image& expected) {
   constexpr uint8_t kRed[4] = {255, 0, 0, 255};
-  constexpr uint8_t kYellow[4] = {255, 255, 0, 255};
   const bool sameSize = actual.width == expected.width && actual.height == expected.height;
   Rgba8Image diff(sameSize ? expected.width : std::max(actual.width, expected.width),
                   sameSize ? expected.height : std::max(actual.height, expected.height));
-
-  // Background: the expected picture as dim gray where both images have
-  // pixels, red where only one (or neither) has.
   const uint32_t w = std::min(usableWidth(actual), usableWidth(expected));
   const uint32_t h = std::min(usableHeight(actual), usableHeight(expected));
   for (uint32_t y = 0; y < diff.height; ++y) {
@@ -182,10 +182,75 @@ Rgba8Image makeDiffImage(const Rgba8Image& actual, const Rgba8Image& expected, c
       out[3] = 255;
     }
   }
+  return diff;
+}
 
+bool maskFits(const Rgba8Image& actual, std::span<const uint8_t> forgiven) {
+  return forgiven.size() == actual.pixelCount();
+}
+
+}  // namespace
+
+Rgba8Image makeDiffImage(const Rgba8Image& actual, const Rgba8Image& expected, const CompareThresholds& t) {
+  constexpr uint8_t kRed[4] = {255, 0, 0, 255};
+  constexpr uint8_t kYellow[4] = {255, 255, 0, 255};
+  Rgba8Image diff = diffBackground(actual, expected);
   CompareResult ignored;
   analyse(actual, expected, clampThresholds(t), ignored, [&](uint32_t x, uint32_t y, bool unmatched) {
     std::memcpy(diff.at(x, y), unmatched ? kRed : kYellow, 4);
+  });
+  return diff;
+}
+
+MaskedCompareResult compareImagesOffMask(const Rgba8Image& actual, const Rgba8Image& expected,
+                                         std::span<const uint8_t> forgiven, const CompareThresholds& t) {
+  MaskedCompareResult r;
+  r.whole.width = actual.width;
+  r.whole.height = actual.height;
+  r.whole.expectedWidth = expected.width;
+  r.whole.expectedHeight = expected.height;
+  r.whole.sizeMismatch = actual.width != expected.width || actual.height != expected.height ||
+                         !validBuffer(actual) || !validBuffer(expected);
+  if (!r.whole.sizeMismatch && actual.pixels == expected.pixels) {
+    r.whole.exact = true;
+    r.whole.pass = true;
+    r.pass = true;
+    return r;
+  }
+  const bool useMask = maskFits(actual, forgiven);
+  analyse(actual, expected, clampThresholds(t), r.whole, [&](uint32_t x, uint32_t y, bool unmatched) {
+    if (useMask && forgiven[size_t{y} * actual.width + x] != 0) {
+      ++r.forgivenPixels;
+      return;
+    }
+    ++r.differingOffMask;
+    if (unmatched) {
+      if (r.unmatchedOffMask == 0) {
+        r.firstFailureX = static_cast<int>(x);
+        r.firstFailureY = static_cast<int>(y);
+      }
+      ++r.unmatchedOffMask;
+    }
+  });
+  r.whole.pass = !r.whole.sizeMismatch && r.whole.unmatchedPixels == 0 &&
+                 r.whole.differingFraction <= t.maxDifferingFraction;
+  const uint64_t pixels = uint64_t{actual.width} * actual.height;
+  r.differingOffMaskFraction = pixels == 0 ? 0.0 : static_cast<double>(r.differingOffMask) / static_cast<double>(pixels);
+  r.pass = !r.whole.sizeMismatch && r.unmatchedOffMask == 0 && r.differingOffMaskFraction <= t.maxDifferingFraction;
+  return r;
+}
+
+Rgba8Image makeMaskedDiffImage(const Rgba8Image& actual, const Rgba8Image& expected, std::span<const uint8_t> forgiven,
+                               const CompareThresholds& t) {
+  constexpr uint8_t kRed[4] = {255, 0, 0, 255};
+  constexpr uint8_t kYellow[4] = {255, 255, 0, 255};
+  constexpr uint8_t kBlue[4] = {64, 128, 255, 255};
+  Rgba8Image diff = diffBackground(actual, expected);
+  const bool useMask = maskFits(actual, forgiven);
+  CompareResult ignored;
+  analyse(actual, expected, clampThresholds(t), ignored, [&](uint32_t x, uint32_t y, bool unmatched) {
+    const bool onMask = useMask && forgiven[size_t{y} * actual.width + x] != 0;
+    std::memcpy(diff.at(x, y), onMask ? kBlue : unmatched ? kRed : kYellow, 4);
   });
   return diff;
 }

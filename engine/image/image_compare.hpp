@@ -24,6 +24,7 @@
 // All four channels, alpha included, take part. Images are compared as stored
 // (no gamma, no premultiplication).
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "engine/image/image.hpp"
@@ -78,5 +79,32 @@ CompareResult compareImages(const Rgba8Image& actual, const Rgba8Image& expected
 // marks stand out. Positions outside the overlap of both images are red.
 // Alpha is 255 everywhere.
 Rgba8Image makeDiffImage(const Rgba8Image& actual, const Rgba8Image& expected, const CompareThresholds& t = {});
+
+// The golden metric with some pixels forgiven: `forgiven` holds one byte per
+// pixel of `actual` (row-major, non-zero: forgiven), for instance the pixels
+// that triangle edges pass through (edge_mask.hpp), where coverage flips
+// with the last bit of a vertex position. Rules A and B apply to the pixels
+// off the mask only; the figures of the whole picture are kept as a report.
+struct MaskedCompareResult {
+  CompareResult whole;            // compareImages over every pixel, mask ignored
+  uint64_t forgivenPixels = 0;    // differing pixels (rule B) on the mask
+  uint64_t differingOffMask = 0;  // differing pixels (rule B) off the mask
+  uint64_t unmatchedOffMask = 0;  // rule A failures off the mask
+  double differingOffMaskFraction = 0.0;  // differingOffMask / all pixels
+  int firstFailureX = -1;         // first (row-major) unmatched pixel off the mask, or -1
+  int firstFailureY = -1;
+  bool pass = false;              // sizes match, no unmatched pixel off the mask, rule B off it
+};
+
+// Compares as above; a mask of the wrong size forgives nothing.
+MaskedCompareResult compareImagesOffMask(const Rgba8Image& actual, const Rgba8Image& expected,
+                                         std::span<const uint8_t> forgiven, const CompareThresholds& t = {});
+
+// makeDiffImage with the mask shown: pixels that fail (unmatched off the
+// mask) bright red, differing off the mask but matched nearby yellow,
+// differing on the mask (forgiven) blue, everything else the expected image
+// in dim gray.
+Rgba8Image makeMaskedDiffImage(const Rgba8Image& actual, const Rgba8Image& expected, std::span<const uint8_t> forgiven,
+                               const CompareThresholds& t = {});
 
 }  // namespace skinview::image

@@ -99,7 +99,8 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
     vkCmdBindVertexBuffers(cmd, 0, static_cast<uint32_t>(vertexBuffers.size()), vertexBuffers.data(), offsets.data());
   }
   vkCmdDraw(cmd, drawCount, 1, 0, 0);
-  finishCapture(device, cmd);
+  gpu::Fence fence = gpu::createFence(device);
+  finishCapture(device, cmd, fence);
 
   std::vector<glm::vec4> result(size_t{job.vertexCount} * job.vec4sPerVertex);
   std::memcpy(result.data(), capture.mapped, result.size() * sizeof(glm::vec4));
@@ -152,10 +153,9 @@ void beginCapture(VkCommandBuffer cmd, VkRenderPass renderPass, VkFramebuffer fr
   vkCmdBeginRenderPass(cmd, &passBegin, VK_SUBPASS_CONTENTS_INLINE);
 }
 
-void finishCapture(const gpu::Device& device, VkCommandBuffer cmd) {
+void finishCapture(const gpu::Device& device, VkCommandBuffer cmd, VkFence fence) {
   vkCmdEndRenderPass(cmd);  // its dependency makes the stores visible to the host
   VK_CHECK(vkEndCommandBuffer(cmd));
-  gpu::Fence fence = gpu::createFence(device);
   gpu::submitAndWait(device, cmd, fence);
 }
 

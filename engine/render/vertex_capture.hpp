@@ -57,10 +57,13 @@ gpu::Pipeline createCapturePipeline(const gpu::Device& device, VkPipelineLayout 
                                     std::span<const VkVertexInputAttributeDescription> attributes);
 // ... and the recording around the caller's binds and draws: beginCapture
 // begins `cmd` (a fresh primary buffer, one-time submit) and `renderPass` over
-// the 1x1 `framebuffer`; finishCapture ends both, submits `cmd` and waits, after
-// which the pass's dependency has made the vertex-stage stores visible to host
-// reads. Throws gpu::VulkanError on a failed call or a time-out.
+// the 1x1 `framebuffer` (`cmd` may be one recorded before, from a pool made
+// with VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT, once its last
+// submission has finished); finishCapture ends both, submits `cmd` signalling
+// `fence` and waits, after which the pass's dependency has made the
+// vertex-stage stores visible to host reads. Throws gpu::VulkanError on a
+// failed call or a time-out.
 void beginCapture(VkCommandBuffer cmd, VkRenderPass renderPass, VkFramebuffer framebuffer);
-void finishCapture(const gpu::Device& device, VkCommandBuffer cmd);
+void finishCapture(const gpu::Device& device, VkCommandBuffer cmd, VkFence fence);
 
 }  // namespace skinview::render

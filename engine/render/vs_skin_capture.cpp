@@ -2,16 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <cstring>
 
 #include "engine/gpu/commands.hpp"
 #include "engine/gpu/descriptors.hpp"
-#include "engine/gpu/handles.hpp"
 #include "engine/gpu/loader.hpp"
-#include "engine/gpu/memory.hpp"
 #include "engine/render/vertex_capture.hpp"
-#include "engine/render/vs_skin_renderer.hpp"
 #include "engine/vsskin/spirv_cache.hpp"
 #include "vs11/spirv_backend.hpp"
 
@@ -23,10 +19,8 @@ constexpr uint32_t kCaptureBinding = 1;
 
 }  // namespace
 
-Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& device, const vsskin::SkinningShader& shader,
-                                                         const vsskin::PreparedMesh& mesh,
-                                                         std::span<const glm::mat4> palette,
-                                                         const vsskin::SceneConstants& scene) {
+Result<VsSkinCapture> VsSkinCapture::create(const gpu::Device& device, const vsskin::SkinningShader& shader,
+                                            const vsskin::PreparedMesh& mesh) {
   const std::string where = shader.path.filename().string() + ": ";
   // Enabled, not merely supported: a store from the vertex stage of a device
   // created without it is a validation error.
@@ -45,54 +39,71 @@ Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& devi
 
   Result<SkinBatchBuffers> created = SkinBatchBuffers::create(device, shader, mesh);
   if (!created) return makeError(created.error());
-  SkinBatchBuffers& buffers = *created;
-  buffers.writeConstants(palette, scene);
 
+  VsSkinCapture c;
+  c.device_ = &device;
+  c.buffers_ = std::move(created).value();
   // Rows of vertices no batch names (none, for a mesh from prepareMesh) stay 0.
-  const VkDeviceSize captureBytes = VkDeviceSize{buffers.vertexCount()} * sizeof(CaptureRecord);
+  const VkDeviceSize captureBytes = VkDeviceSize{c.buffers_.vertexCount()} * sizeof(CaptureRecord);
   static_assert(sizeof(CaptureRecord) == vs11::kCaptureVec4sPerVertex * 16, "the capture layout is tightly packed");
-  gpu::BufferResource capture =
-      gpu::createBuffer(device, captureBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::HostVisible);
-  std::memset(capture.mapped, 0, captureBytes);
+  c.capture_ = gpu::createBuffer(device, std::max<VkDeviceSize>(captureBytes, 16), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                 gpu::MemoryUse::HostVisible);
+  std::memset(c.capture_.mapped, 0, captureBytes);
 
   const VkDescriptorSetLayoutBinding bindings[2] = {
       {kConstantBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
       {kCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
-  gpu::DescriptorSetLayout setLayout = gpu::createDescriptorSetLayout(device, bindings);
+  c.setLayout_ = gpu::createDescriptorSetLayout(device, bindings);
   const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
                                          {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
-  gpu::DescriptorPool pool = gpu::createDescriptorPool(device, sizes, 1);
-  const VkDescriptorSet set = gpu::allocateDescriptorSet(device, pool, setLayout);  // freed with the pool
-  gpu::writeBufferDescriptor(device, set, kConstantBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
-                             buffers.constantBuffer(), buffers.constantRange());
-  gpu::writeBufferDescriptor(device, set, kCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, capture.buffer,
-                             captureBytes);
-  gpu::PipelineLayout layout = gpu::createPipelineLayout(device, setLayout);
+  c.pool_ = gpu::createDescriptorPool(device, sizes, 1);
+  c.set_ = gpu::allocateDescriptorSet(device, c.pool_, c.setLayout_);
+  gpu::writeBufferDescriptor(device, c.set_, kConstantBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                             c.buffers_.constantBuffer(), c.buffers_.constantRange());
+  gpu::writeBufferDescriptor(device, c.set_, kCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, c.capture_.buffer,
+                             std::max<VkDeviceSize>(captureBytes, 16));
+  c.layout_ = gpu::createPipelineLayout(device, c.setLayout_);
+  c.renderPass_ = createCaptureRenderPass(device);
+  c.framebuffer_ = createCaptureFramebuffer(device, c.renderPass_);
+  c.pipeline_ = createCapturePipeline(device, c.layout_, c.renderPass_, spirv.words, c.buffers_.vertexInput().bindings,
+                                      c.buffers_.vertexInput().attributes);
+  c.commandPool_ = gpu::createCommandPool(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
+  c.cmd_ = gpu::allocateCommandBuffer(device, c.commandPool_);
+  c.fence_ = gpu::createFence(device);
+  c.records_.resize(c.buffers_.vertexCount());
+  return c;
+}
 
-  gpu::RenderPass renderPass = createCaptureRenderPass(device);
-  gpu::Framebuffer framebuffer = createCaptureFramebuffer(device, renderPass);
-  gpu::Pipeline pipeline = createCapturePipeline(device, layout, renderPass, spirv.words,
-                                                 buffers.vertexInput().bindings, buffers.vertexInput().attributes);
-
-  gpu::CommandPool cmdPool = gpu::createCommandPool(device);
-  const VkCommandBuffer cmd = gpu::allocateCommandBuffer(device, cmdPool);  // freed with the pool
-  beginCapture(cmd, renderPass, framebuffer);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-  buffers.bindGeometry(cmd);
+std::span<const CaptureRecord> VsSkinCapture::run(std::span<const glm::mat4> palette,
+                                                  const vsskin::SceneConstants& scene) {
+  // The previous run was waited for: nothing reads the constants or writes
+  // the capture buffer now.
+  buffers_.writeConstants(palette, scene);
+  beginCapture(cmd_, renderPass_, framebuffer_);
+  vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  buffers_.bindGeometry(cmd_);
   // One draw per batch, as VsSkinRenderer::record: gl_VertexIndex is the index
   // value, and batches own disjoint vertices, so the draws write disjoint rows.
-  const std::vector<vsskin::SkinBatch>& batches = buffers.batches();
+  const std::vector<vsskin::SkinBatch>& batches = buffers_.batches();
   for (size_t i = 0; i < batches.size(); ++i) {
     if (batches[i].indexCount == 0) continue;
-    const uint32_t offset = buffers.constantOffset(i);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 1, &offset);
-    vkCmdDrawIndexed(cmd, batches[i].indexCount, 1, batches[i].firstIndex, 0, 0);
+    const uint32_t offset = buffers_.constantOffset(i);
+    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 1, &offset);
+    vkCmdDrawIndexed(cmd_, batches[i].indexCount, 1, batches[i].firstIndex, 0, 0);
   }
-  finishCapture(device, cmd);  // the stores are visible to the host after it
+  finishCapture(*device_, cmd_, fence_);  // the stores are visible to the host after it
+  std::memcpy(records_.data(), capture_.mapped, records_.size() * sizeof(CaptureRecord));
+  return records_;
+}
 
-  std::vector<CaptureRecord> records(buffers.vertexCount());
-  std::memcpy(records.data(), capture.mapped, captureBytes);
-  return records;
+Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& device, const vsskin::SkinningShader& shader,
+                                                         const vsskin::PreparedMesh& mesh,
+                                                         std::span<const glm::mat4> palette,
+                                                         const vsskin::SceneConstants& scene) {
+  Result<VsSkinCapture> capture = VsSkinCapture::create(device, shader, mesh);
+  if (!capture) return makeError(capture.error());
+  const std::span<const CaptureRecord> records = capture->run(palette, scene);
+  return std::vector<CaptureRecord>(records.begin(), records.end());
 }
 
 CapturedPositionError capturedPositionError(std::span<const CaptureRecord> captured, const vsskin::PreparedMesh& mesh,

@@ -13,6 +13,9 @@
 #include <glm/glm.hpp>
 
 #include "engine/gpu/device.hpp"
+#include "engine/gpu/handles.hpp"
+#include "engine/gpu/memory.hpp"
+#include "engine/render/vs_skin_renderer.hpp"
 #include "engine/util/result.hpp"
 #include "engine/vsskin/skinning_shader.hpp"
 #include "vs11/glsl_emitter.hpp"
@@ -24,6 +27,51 @@ namespace skinview::render {
 // oD1, oT0..oT7, (oFog, oPts, 0, 0); raw, unclamped.
 using CaptureRecord = std::array<vs11::Vec4, vs11::kCaptureVec4sPerVertex>;
 
+// The capture of one shader over one prepared mesh, made once and run once
+// per frame: pipeline, buffers, descriptor set, command buffer and fence live
+// as long as the object, so a sequence of frames allocates nothing per frame
+// (what `skinview compare` runs for every frame). One capture in flight: each
+// run() is submitted and waited for before it returns.
+class VsSkinCapture {
+ public:
+  // Fails, with the reason, when the device lacks vertexPipelineStoresAndAtomics,
+  // the mesh was not prepared for the shader (see SkinBatchBuffers::create) or
+  // the translation fails; gpu::VulkanError on a failed Vulkan call.
+  static Result<VsSkinCapture> create(const gpu::Device& device, const vsskin::SkinningShader& shader,
+                                      const vsskin::PreparedMesh& mesh);
+
+  // Replaces the vertex stream's bytes (see SkinBatchBuffers::writeVertices).
+  void setVertices(std::span<const uint8_t> bytes) { buffers_.writeVertices(bytes); }
+
+  // Runs the shader with this frame's `palette` and `scene` constants and
+  // returns record v of batched vertex v (every batched vertex is named by its
+  // own batch's indices, so every record is written). The span stays valid
+  // until the next run() and is overwritten by it. gpu::VulkanError on a
+  // failed Vulkan call or a time-out.
+  std::span<const CaptureRecord> run(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene);
+
+  uint32_t vertexCount() const { return buffers_.vertexCount(); }
+
+ private:
+  VsSkinCapture() = default;
+  // Members in creation order: destroyed in reverse.
+  const gpu::Device* device_ = nullptr;
+  SkinBatchBuffers buffers_;
+  gpu::BufferResource capture_;
+  gpu::DescriptorSetLayout setLayout_;
+  gpu::DescriptorPool pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with pool_
+  gpu::PipelineLayout layout_;
+  gpu::RenderPass renderPass_;
+  gpu::Framebuffer framebuffer_;
+  gpu::Pipeline pipeline_;
+  gpu::CommandPool commandPool_;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with commandPool_
+  gpu::Fence fence_;
+  std::vector<CaptureRecord> records_;
+};
+
+// One capture, made and run once (VsSkinCapture::create then run()):
 // Runs `shader` over `mesh` (prepared for it) on the GPU with this frame's
 // `palette` and `scene` constants, one submission waited for; record v belongs
 // to batched vertex v (every batched vertex is named by its own batch's

@@ -205,6 +205,23 @@ Result<PosedMesh> poseReference(const SkinnedRuntime& runtime, std::optional<siz
   return posed;
 }
 
+Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time) {
+  Result<std::vector<glm::mat4>> palette = samplePalette(runtime, animation, time);
+  if (!palette) return makeError(palette.error());
+  PosedMesh posed;
+  posed.positions.resize(runtime.vertexCount());
+  posed.normals.resize(runtime.normals.size());
+  const skin::SkinningInput input = runtime.skinningInput();
+  // Positions only from the reference skinner (its normals are the renderer's).
+  skin::SkinningInput positionsOnly = input;
+  positionsOnly.normals = {};
+  if (auto ok = skin::skinReference(positionsOnly, *palette, false, {posed.positions, {}}); !ok) {
+    return makeError(ok.error());
+  }
+  if (auto ok = skin::blendNormalsReference(input, *palette, posed.normals); !ok) return makeError(ok.error());
+  return posed;
+}
+
 Mesh toStaticMesh(const SkinnedRuntime& runtime, const PosedMesh& posed) {
   Mesh mesh;
   mesh.vertices.resize(posed.positions.size());

@@ -57,6 +57,12 @@ struct PosedMesh {
 // when `animation` is empty.
 Result<PosedMesh> poseReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time);
 
+// What a vs_1_1 skinning shader should compute, as `skinview compare` judges
+// it: positions from the reference skinner (as poseReference), normals
+// blended as the shaders blend them (skin::blendNormalsReference: not
+// inverse-transposed, not renormalised).
+Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time);
+
 // The palette (model-space pose * inverse bind, one matrix per palette entry)
 // at `time` of `animation`, or of the bind pose.
 Result<std::vector<glm::mat4>> samplePalette(const SkinnedRuntime& runtime, std::optional<size_t> animation,

@@ -102,6 +102,29 @@ Result<void> skinReference(const SkinningInput& in, std::span<const glm::mat4> p
   return {};
 }
 
+Result<void> blendNormalsReference(const SkinningInput& in, std::span<const glm::mat4> palette,
+                                   std::span<glm::vec3> normals) {
+  if (normals.size() != in.normals.size()) {
+    return makeError("skinning: " + std::to_string(normals.size()) + " output normals for " +
+                     std::to_string(in.normals.size()) + " input normals");
+  }
+  if (in.joints.size() < in.normals.size() * in.influences || in.weights.size() < in.normals.size() * in.influences) {
+    return makeError("skinning: fewer joints or weights than normals need");
+  }
+  for (size_t v = 0; v < in.normals.size(); ++v) {
+    const glm::dvec3 n(in.normals[v]);
+    glm::dvec3 sum(0.0);
+    for (uint32_t i = 0; i < in.influences; ++i) {
+      const size_t k = v * in.influences + i;
+      const uint16_t b = in.joints[k];
+      if (b >= palette.size()) return makeError("skinning: vertex " + std::to_string(v) + " names bone " + std::to_string(b) + " outside the palette");
+      sum += static_cast<double>(in.weights[k]) * (glm::dmat3(glm::dmat4(palette[b])) * n);
+    }
+    normals[v] = glm::vec3(sum);
+  }
+  return {};
+}
+
 namespace detail {
 
 // Any influence count, scalar: the fallback without SSE2, and the yardstick

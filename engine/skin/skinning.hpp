@@ -54,6 +54,14 @@ bool paletteHasScale(std::span<const glm::mat4> palette);
 Result<void> skinReference(const SkinningInput& input, std::span<const glm::mat4> palette, bool paletteHasScale,
                            const SkinningOutput& output);
 
+// Normals as a vs_1_1 matrix-palette shader blends them: n' = sum_i w[i] *
+// mat3(S[b[i]]) * n, in double precision, neither inverse-transposed nor
+// renormalised (a shader renormalises if it wants to, and the check of
+// `skinview compare` feeds it n' so that it does the same either way).
+// `normals` is sized like input.normals; the message names the vertex.
+Result<void> blendNormalsReference(const SkinningInput& input, std::span<const glm::mat4> palette,
+                                   std::span<glm::vec3> normals);
+
 // Joints must be < palette.size(), as validateInfluences checks at load:
 // skinFast reads the matrices without checking them again. The outputs may be
 // the inputs (skinning in place).

@@ -10,27 +10,18 @@
 #include <gtest/gtest.h>
 
 #include "engine/image/png_io.hpp"
+#include "tests/app/cli_checks.hpp"
 #include "tests/support/run_process.hpp"
 
 using skinview::testing::freshOutputDir;
 using skinview::testing::ProcessResult;
 using skinview::testing::runProcess;
+using skinview::testing::runSkinview;
+using skinview::testing::sharedModel;
 using skinview::testing::skinviewPath;
 
 namespace {
 
-ProcessResult runSkinview(std::vector<std::string> args) {
-  // Validation on: a message turns exit status 0 into 3, which the tests see.
-  args.insert(args.begin(), {skinviewPath(), "--validation"});
-  return runProcess(args);
-}
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "expected \"" << (needle) << "\" in:\n" << (haystack)
-
-std::string sharedModel(const std::string& relative) {
-  return std::string(SKINVIEW_SOURCE_DIR) + "/../shared/models/" + relative;
-}
 
 struct ModelCase {
   const char* file;

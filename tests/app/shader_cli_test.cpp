@@ -11,22 +11,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/app/cli_checks.hpp"
 #include "tests/support/run_process.hpp"
 
 using skinview::testing::freshOutputDir;
 using skinview::testing::ProcessResult;
 using skinview::testing::runProcess;
+using skinview::testing::runSkinview;
 using skinview::testing::skinviewPath;
 
 namespace {
-
-ProcessResult runSkinview(std::vector<std::string> args) {
-  args.insert(args.begin(), {skinviewPath(), "--validation"});
-  return runProcess(args);
-}
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "expected \"" << (needle) << "\" in:\n" << (haystack)
 
 const std::string kSkin = std::string(SKINVIEW_SOURCE_DIR) + "/tests/vs11/data/skin2_dx9.vsh";
 

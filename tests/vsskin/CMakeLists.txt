@@ -3,5 +3,5 @@
 # interpreter against the C++ reference skinner. No Vulkan here.
 skinview_add_test(vsskin_tests
   SOURCES shader_interface_test.cpp batching_test.cpp interpreter_skinning_test.cpp spirv_cache_test.cpp
-    bounded_read_test.cpp
+    bounded_read_test.cpp output_check_test.cpp
   LIBS engine)

@@ -1,0 +1,130 @@
+#include "engine/render/skinning_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/render/offscreen_render.hpp"
+
+namespace skinview::render {
+namespace {
+
+const std::vector<glm::mat4> kIdentityPalette{glm::mat4(1.0f)};
+
+}  // namespace
+
+bool FrameVerdict::pass() const {
+  if (!positions.pass() || !screen.pass() || !depth.pass()) return false;
+  for (const vsskin::Finding& f : outputs) {
+    if (!f.pass()) return false;
+  }
+  return !picture || picture->pass;
+}
+
+Result<SkinningCheck> SkinningCheck::create(const gpu::Device& device, const vsskin::SkinningShader& shader,
+                                            const scene::SkinnedRuntime& runtime, const scene::Bounds& bounds,
+                                            const SkinningCheckOptions& options) {
+  if (options.size.width == 0 || options.size.height == 0) return makeError("the check's picture size is empty");
+  SkinningCheck c;
+  c.options_ = options;
+  c.shader_ = shader;
+  c.vertexCount_ = runtime.vertexCount();
+  c.diagonal_ = std::max(1e-30, static_cast<double>(glm::length(bounds.max - bounds.min)));
+  c.modelIndices_ = runtime.indices;
+  c.written_ = vsskin::writtenOutputs(shader.program);
+
+  Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(shader, runtime);
+  if (!mesh) return makeError(mesh.error());
+  c.mesh_ = std::move(mesh).value();
+  c.triangles_ = vsskin::checkTriangles(c.mesh_.batched, runtime.indices);
+
+  // The CPU-skinned side: the bind pose to begin with, replaced every frame.
+  Result<scene::PosedMesh> bind = scene::poseShaderReference(runtime, std::nullopt, 0.0f);
+  if (!bind) return makeError(bind.error());
+  c.passRuntime_ = preskinnedRuntime(runtime, *bind);
+  Result<vsskin::PreparedMesh> passMesh = vsskin::prepareMesh(shader, c.passRuntime_);
+  if (!passMesh) return makeError(passMesh.error());
+  c.passMesh_ = std::move(passMesh).value();
+
+  // The frame's camera and light, as `skinview render --skinning gpu` frames a still.
+  const float aspect = static_cast<float>(options.size.width) / static_cast<float>(options.size.height);
+  const StillOptions still;
+  const OrbitCamera camera = frameBounds(bounds, aspect, still.azimuthDegrees, still.elevationDegrees);
+  c.lit_ = vsSkinSceneConstants(camera, aspect);
+  c.viewProjection_ = glm::dmat4(c.lit_.projection) * glm::dmat4(c.lit_.view);
+
+  Result<VsSkinCapture> gpuCapture = VsSkinCapture::create(device, shader, c.mesh_);
+  if (!gpuCapture) return makeError(gpuCapture.error());
+  c.gpuCapture_.emplace(std::move(gpuCapture).value());
+  Result<VsSkinCapture> passCapture = VsSkinCapture::create(device, shader, c.passMesh_);
+  if (!passCapture) return makeError(passCapture.error());
+  c.passCapture_.emplace(std::move(passCapture).value());
+  if (options.pictures) {
+    Result<VsSkinStillRenderer> g = VsSkinStillRenderer::create(device, options.size, shader, c.mesh_, *runtime.materials);
+    if (!g) return makeError(g.error());
+    c.gpuRenderer_.emplace(std::move(g).value());
+    Result<VsSkinStillRenderer> p =
+        VsSkinStillRenderer::create(device, options.size, shader, c.passMesh_, *runtime.materials);
+    if (!p) return makeError(p.error());
+    c.passRenderer_.emplace(std::move(p).value());
+  }
+  return c;
+}
+
+double SkinningCheck::screenTolerance() const {
+  const double w = options_.size.width, h = options_.size.height;
+  return options_.tolerances.screen * std::sqrt(w * w + h * h);
+}
+
+Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, const scene::PosedMesh& reference) {
+  if (reference.positions.size() != vertexCount_ ||
+      (!reference.normals.empty() && reference.normals.size() != passRuntime_.normals.size())) {
+    return makeError("the reference has " + std::to_string(reference.positions.size()) + " positions and " +
+                     std::to_string(reference.normals.size()) + " normals for a model of " +
+                     std::to_string(vertexCount_) + " vertices");
+  }
+  const vsskin::OutputTolerances& tol = options_.tolerances;
+  const std::vector<uint32_t>& source = mesh_.batched.sourceVertex;
+  FrameVerdict v;
+
+  // Model-space positions: identity view and projection.
+  v.positions = vsskin::checkPositions(gpuCapture_->run(palette, vsskin::SceneConstants{}), source,
+                                       reference.positions, positionTolerance());
+
+  // Through the frame's camera: the screen, then every other output against
+  // the CPU-skinned mesh through the same shader.
+  const std::span<const CaptureRecord> lit = gpuCapture_->run(palette, lit_);
+  const std::vector<glm::dvec3> screen =
+      vsskin::projectToScreen(reference.positions, viewProjection_, options_.size.width, options_.size.height);
+  vertexOk_.assign(vertexCount_, 1);
+  vsskin::ScreenFindings s = vsskin::checkScreen(lit, source, screen, options_.size.width, options_.size.height,
+                                                 screenTolerance(), tol.depth, vertexOk_);
+  v.screen = std::move(s.screen);
+  v.depth = std::move(s.depth);
+
+  passRuntime_.positions = reference.positions;
+  if (!reference.normals.empty()) passRuntime_.normals = reference.normals;
+  Result<vsskin::VertexStream> stream =
+      vsskin::buildVertexStream(shader_.interface, shader_.bindings, passRuntime_, passMesh_.batched);
+  if (!stream) return makeError(stream.error());
+  passCapture_->setVertices(stream->bytes);
+  const std::span<const CaptureRecord> want = passCapture_->run(kIdentityPalette, lit_);
+  v.outputs = vsskin::checkOutputs(lit, source, want, passMesh_.batched.sourceVertex, vertexCount_, written_, tol);
+
+  if (gpuRenderer_) {
+    gpuPicture_ = gpuRenderer_->render(palette, lit_, StillOptions{}.background);
+    passRenderer_->setVertices(stream->bytes);
+    cpuPicture_ = passRenderer_->render(kIdentityPalette, lit_, StillOptions{}.background);
+    // Only edges whose vertices agree on the screen are forgiven.
+    mask_ = image::triangleEdgeMask(options_.size.width, options_.size.height, screen, vertexOk_, modelIndices_,
+                                    options_.edgeRadius);
+    v.picture = image::compareImagesOffMask(gpuPicture_, cpuPicture_, mask_.bits, options_.pictureThresholds);
+  }
+  return v;
+}
+
+image::Rgba8Image SkinningCheck::diffPicture() const {
+  return image::makeMaskedDiffImage(gpuPicture_, cpuPicture_, mask_.bits, options_.pictureThresholds);
+}
+
+}  // namespace skinview::render

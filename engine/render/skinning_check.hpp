@@ -1,0 +1,111 @@
+#pragma once
+// SkinningCheck: the verdict of `skinview compare` for one model and one
+// vs_1_1 skinning shader, frame after frame (docs/gpu-skinning.md explains
+// the design). Per frame it captures the shader's outputs on the GPU twice
+// (identity transform: model-space positions; the frame's camera: screen
+// positions and every other output), runs the same shader over the
+// CPU-skinned mesh with an identity palette (the reference for the lighting
+// and texture outputs), and judges each per vertex (vsskin/output_check.hpp).
+// With pictures on, it also renders both meshes and compares them with the
+// golden metric, forgiving the pixels that triangle edges pass through
+// (image/edge_mask.hpp): coverage there flips with the last bit of a vertex
+// position, so a picture check that counted it would fail correct skinning.
+//
+// Everything (captures, renderers, pipelines, buffers) is made once in
+// create() and reused for every frame: a frame allocates only the vertex
+// stream of the CPU-skinned side and the pictures.
+#include <array>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/gpu/device.hpp"
+#include "engine/image/edge_mask.hpp"
+#include "engine/image/image.hpp"
+#include "engine/image/image_compare.hpp"
+#include "engine/render/vs_skin_capture.hpp"
+#include "engine/render/vs_skin_still.hpp"
+#include "engine/scene/mesh.hpp"
+#include "engine/scene/skinned_runtime.hpp"
+#include "engine/util/result.hpp"
+#include "engine/vsskin/output_check.hpp"
+#include "engine/vsskin/skinning_shader.hpp"
+
+namespace skinview::render {
+
+struct SkinningCheckOptions {
+  VkExtent2D size{320, 240};  // of the pictures, and of the screen the screen check projects to
+  bool pictures = true;       // false: the per-vertex checks only
+  vsskin::OutputTolerances tolerances;
+  image::CompareThresholds pictureThresholds;
+  uint32_t edgeRadius = 1;    // pixels the edge mask grows by
+};
+
+struct FrameVerdict {
+  vsskin::Finding positions;             // model units
+  vsskin::Finding screen;                // pixels
+  vsskin::Finding depth;                 // z / w
+  std::vector<vsskin::Finding> outputs;  // each output the shader writes besides oPos
+  std::optional<image::MaskedCompareResult> picture;  // with pictures on
+
+  bool pass() const;
+};
+
+class SkinningCheck {
+ public:
+  // `runtime` is the model as the GPU gets it (its influences feed the
+  // shader); `bounds` frame the camera and give the diagonal the position
+  // tolerance is relative to. The device needs vertexPipelineStoresAndAtomics.
+  // Fails with the reason when the shader cannot take the mesh or the
+  // translation fails; gpu::VulkanError on a failed Vulkan call.
+  static Result<SkinningCheck> create(const gpu::Device& device, const vsskin::SkinningShader& shader,
+                                      const scene::SkinnedRuntime& runtime, const scene::Bounds& bounds,
+                                      const SkinningCheckOptions& options = {});
+
+  // One frame: `palette` is the runtime's palette at this time (what the
+  // GPU skins with); `reference` what the shader should compute at the same
+  // time (scene::poseShaderReference of the model), one position and normal
+  // per vertex of the runtime. Fails on sizes that do not fit.
+  Result<FrameVerdict> check(std::span<const glm::mat4> palette, const scene::PosedMesh& reference);
+
+  const SkinningCheckOptions& options() const { return options_; }
+  double diagonal() const { return diagonal_; }  // of the bounds, model units
+  double positionTolerance() const { return options_.tolerances.position * diagonal_; }  // model units
+  double screenTolerance() const;  // pixels
+  // Once per model: the batched triangles are the model's (output_check.hpp).
+  const vsskin::Finding& triangles() const { return triangles_; }
+  // The outputs the shader writes, per capture record slot (writtenOutputs).
+  const std::array<uint8_t, vs11::kCaptureVec4sPerVertex>& written() const { return written_; }
+  size_t batchCount() const { return mesh_.batched.batches.size(); }
+
+  // The pictures of the last check() (empty without pictures): the
+  // GPU-skinned render, the CPU-skinned one, and where they differ with the
+  // forgiven edge pixels in blue (image::makeMaskedDiffImage).
+  const image::Rgba8Image& gpuPicture() const { return gpuPicture_; }
+  const image::Rgba8Image& cpuPicture() const { return cpuPicture_; }
+  image::Rgba8Image diffPicture() const;
+
+ private:
+  SkinningCheck() = default;
+  SkinningCheckOptions options_;
+  vsskin::SkinningShader shader_;
+  vsskin::PreparedMesh mesh_;           // the GPU side
+  scene::SkinnedRuntime passRuntime_;   // the CPU-skinned side: identity palette
+  vsskin::PreparedMesh passMesh_;
+  std::vector<uint32_t> modelIndices_;  // the runtime's triangles, for the edge mask
+  size_t vertexCount_ = 0;
+  double diagonal_ = 1.0;
+  vsskin::SceneConstants lit_;          // the frame's camera and light
+  glm::dmat4 viewProjection_{1.0};
+  std::array<uint8_t, vs11::kCaptureVec4sPerVertex> written_{};
+  vsskin::Finding triangles_;
+  std::optional<VsSkinCapture> gpuCapture_, passCapture_;
+  std::optional<VsSkinStillRenderer> gpuRenderer_, passRenderer_;
+  image::Rgba8Image gpuPicture_, cpuPicture_;
+  image::PixelMask mask_;
+  std::vector<uint8_t> vertexOk_;
+};
+
+}  // namespace skinview::render
