@@ -17,6 +17,7 @@
 #include "engine/scene/arm.hpp"
 #include "engine/scene/chain_rig.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "tests/render/test_models.hpp"
 #include "tests/support/gpu_test_context.hpp"
 
 using namespace skinview;
@@ -41,11 +42,7 @@ const GpuGoldenCase kCases[] = {
     {"RiggedSimple/RiggedSimple.gltf", "skin2_dx9.vsh", "gpu_rigged_simple_t1.5", 1.5f},
 };
 
-Result<scene::SkinnedModel> loadCase(const std::string& name) {
-  if (name == "arm") return scene::makeArmModel();
-  if (name == "chain64") return scene::makeChainRig(64);
-  return model::loadGltfModel(std::filesystem::path(SKINVIEW_SOURCE_DIR) / "../shared/models" / name);
-}
+Result<scene::SkinnedModel> loadCase(const std::string& name) { return skinview::testing::loadTestModel(name); }
 
 class GpuSkinGolden : public ::testing::TestWithParam<GpuGoldenCase> {};
 

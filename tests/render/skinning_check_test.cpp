@@ -21,17 +21,14 @@
 #include "engine/scene/arm.hpp"
 #include "engine/scene/chain_rig.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "tests/render/test_models.hpp"
 #include "tests/support/gpu_test_context.hpp"
 
 using namespace skinview;
 
 namespace {
 
-Result<scene::SkinnedModel> loadCase(const std::string& name) {
-  if (name == "arm") return scene::makeArmModel();
-  if (name == "chain64") return scene::makeChainRig(64);
-  return model::loadGltfModel(std::filesystem::path(SKINVIEW_SOURCE_DIR) / "../shared/models" / name);
-}
+Result<scene::SkinnedModel> loadCase(const std::string& name) { return skinview::testing::loadTestModel(name); }
 
 Result<vsskin::SkinningShader> loadShader(const std::string& name) {
   return vsskin::loadSkinningShader(std::filesystem::path(SKINVIEW_SOURCE_DIR) / "shaders/skin" / name);
