@@ -27,6 +27,7 @@ add_executable(skinview
   output_path.cpp
   option_parsing.cpp
   shader_command.cpp
+  shader_bytecode_command.cpp
   shader_run.cpp
   shader_source.cpp
   compare_command.cpp

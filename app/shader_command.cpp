@@ -1,5 +1,7 @@
 // skinview shader: the vs11 translator on the command line. check (diagnostics),
-// glsl and spirv (the translation), run (one vertex on the CPU interpreter or the GPU).
+// glsl and spirv (the translation), run (one vertex on the CPU interpreter or the GPU);
+// assemble and disasm (bytecode) are shader_bytecode_command.cpp's. Every command
+// reads text, bytecode or a C DWORD array (vs11/shader_input.hpp).
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -24,29 +26,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Result<std::string> readText(const std::string& path) {
-  return readFileBounded(path, kMaxShaderFileBytes, "shader files");
-}
-
-// Writes `size` bytes to `out` (missing folders are created); the message names "-o PATH".
-Result<void> writeBytes(const std::string& out, const char* data, size_t size) {
-  std::error_code ec;
-  const fs::path path = out;
-  if (fs::is_directory(path, ec)) return Error{fmt::format("-o {}: is a folder", out)};
-  if (path.has_parent_path() && !fs::exists(path.parent_path(), ec)) {
-    fs::create_directories(path.parent_path(), ec);
-    if (ec) return Error{fmt::format("-o {}: cannot create the folder: {}", out, ec.message())};
-  }
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) return Error{fmt::format("-o {}: cannot write: {}", out, std::strerror(errno))};
-  file.write(data, static_cast<std::streamsize>(size));
-  file.close();
-  if (!file) return Error{fmt::format("-o {}: write failed", out)};
-  return Result<void>{};
-}
-
 void addCommonOptions(CLI::App* cmd, ShaderArgs& a) {
-  cmd->add_option("file", a.file, "vs_1_1 (DX9) or vs.1.1 (DX8) shader source")->required();
+  cmd->add_option("file", a.file, "vs_1_1 (DX9) or vs.1.1 (DX8) shader: text, bytecode or a C DWORD array")->required();
+  addFormatOption(cmd, a.format);
   cmd->add_option("-D", a.defines, "Preprocessor define NAME or NAME=VALUE (repeatable)")->allow_extra_args(false);
   cmd->add_option("-I", a.includes, "Folder searched by #include (repeatable)")->allow_extra_args(false);
   cmd->add_option("--decl", a.decl, "Input overrides, e.g. v2=blendindices,v3=normal,v7=texcoord0");
@@ -58,14 +40,14 @@ void addCommonOptions(CLI::App* cmd, ShaderArgs& a) {
 int runCheck(const ShaderArgs& a) {
   std::vector<vs11::InputOverride> overrides;
   if (int code = parseDecl(a, "check", overrides); code != kExitOk) return code;
-  Result<std::string> source = readText(a.file);
+  Result<std::string> source = readShaderFile(a.file);
   if (!source) {
     fmt::print(stderr, "skinview shader check: {}\n", source.error());
     return kExitFailure;
   }
-  vs11::CompileResult compiled = vs11::compile(*source, compileOptions(a));
-  fmt::print("{}", compiled.formatted());
-  return compiled.ok() ? kExitOk : kExitFailure;
+  const vs11::ShaderInput input = vs11::compileShaderInput(*source, compileOptions(a), a.format);
+  fmt::print("{}", input.compiled.formatted());
+  return input.ok() ? kExitOk : kExitFailure;
 }
 
 int runGlsl(const ShaderArgs& a) {
@@ -84,7 +66,7 @@ int runGlsl(const ShaderArgs& a) {
     fmt::print("{}", glsl.source);
     return kExitOk;
   }
-  if (auto written = writeBytes(a.out, glsl.source.data(), glsl.source.size()); !written) {
+  if (auto written = writeShaderOutput(a.out, glsl.source.data(), glsl.source.size()); !written) {
     fmt::print(stderr, "skinview shader glsl: {}\n", written.error());
     return kExitFailure;
   }
@@ -104,7 +86,7 @@ int runSpirv(const ShaderArgs& a) {
     return kExitFailure;
   }
   // The words as they are in memory: little-endian on every machine skinview runs on.
-  if (auto written = writeBytes(a.out, reinterpret_cast<const char*>(spirv.words.data()),
+  if (auto written = writeShaderOutput(a.out, reinterpret_cast<const char*>(spirv.words.data()),
                                 spirv.words.size() * sizeof(uint32_t));
       !written) {
     fmt::print(stderr, "skinview shader spirv: {}\n", written.error());
@@ -138,13 +120,14 @@ int parseDecl(const ShaderArgs& a, const char* command, std::vector<vs11::InputO
 
 std::optional<CompiledShader> compileShader(const ShaderArgs& a, const char* command,
                                             const std::vector<vs11::InputOverride>& overrides) {
-  Result<std::string> source = readText(a.file);
+  Result<std::string> source = readShaderFile(a.file);
   if (!source) {
     fmt::print(stderr, "skinview shader {}: {}\n", command, source.error());
     return std::nullopt;
   }
   CompiledShader shader;
-  shader.result = vs11::compile(*source, compileOptions(a));
+  shader.input = vs11::compileShaderInput(*source, compileOptions(a), a.format);
+  shader.result = shader.input.compiled;
   fmt::print(stderr, "{}", shader.result.formatted());  // warnings too
   if (!shader.result.ok()) {
     fmt::print(stderr, "skinview shader {}: {} has errors\n", command, a.file);
@@ -152,6 +135,39 @@ std::optional<CompiledShader> compileShader(const ShaderArgs& a, const char* com
   }
   shader.bindings = vs11::resolveInputBindings(shader.result.program, overrides);
   return shader;
+}
+
+Result<std::string> readShaderFile(const std::string& path) {
+  return readFileBounded(path, kMaxShaderFileBytes, "shader files");
+}
+
+void addFormatOption(CLI::App* cmd, vs11::ShaderFormat& format) {
+  cmd->add_option_function<std::string>(
+         "--format",
+         [&format](const std::string& name) {
+           const std::optional<vs11::ShaderFormat> f = vs11::parseShaderFormat(name);
+           if (!f) throw CLI::ValidationError("--format", "'" + name + "' is not text, bytecode, c-array or auto");
+           format = *f;
+         },
+         "Form of the shader file: text, bytecode, c-array or auto (default: told by its content)")
+      ->type_name("FORM");
+}
+
+// Writes `size` bytes to `out` (missing folders are created); the message names "-o PATH".
+Result<void> writeShaderOutput(const std::string& out, const char* data, size_t size) {
+  std::error_code ec;
+  const fs::path path = out;
+  if (fs::is_directory(path, ec)) return Error{fmt::format("-o {}: is a folder", out)};
+  if (path.has_parent_path() && !fs::exists(path.parent_path(), ec)) {
+    fs::create_directories(path.parent_path(), ec);
+    if (ec) return Error{fmt::format("-o {}: cannot create the folder: {}", out, ec.message())};
+  }
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  if (!file) return Error{fmt::format("-o {}: cannot write: {}", out, std::strerror(errno))};
+  file.write(data, static_cast<std::streamsize>(size));
+  file.close();
+  if (!file) return Error{fmt::format("-o {}: write failed", out)};
+  return Result<void>{};
 }
 
 CommandRunner addShaderCommand(CLI::App& app, const GlobalOptions& global) {
@@ -174,7 +190,13 @@ CommandRunner addShaderCommand(CLI::App& app, const GlobalOptions& global) {
   addCommonOptions(run, *args);
   addRunOptions(run, *args);
 
-  return [args, check, glsl, spirv, run, &global]() -> int {
+  CLI::App* assemble = nullptr;
+  CLI::App* disasm = nullptr;
+  addBytecodeCommands(shader, *args, assemble, disasm);
+
+  return [args, check, glsl, spirv, run, assemble, disasm, &global]() -> int {
+    if (assemble->parsed()) return runAssemble(*args);
+    if (disasm->parsed()) return runDisasm(*args);
     if (check->parsed()) return runCheck(*args);
     if (glsl->parsed()) return runGlsl(*args);
     if (spirv->parsed()) return runSpirv(*args);

@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "vs11/assemble.hpp"
 #include "vs11/input_mapping.hpp"
+#include "vs11/shader_input.hpp"
 
 namespace skinview::app {
 
@@ -24,10 +25,16 @@ struct ShaderArgs {
   std::vector<std::string> consts;    // run --const
   std::vector<std::string> inputs;    // run --input
   std::string cases;                  // run --cases
+  vs11::ShaderFormat format = vs11::ShaderFormat::Auto;  // --format
+  bool raw = false;                   // run --raw
+  bool offsets = false;               // disasm --offsets
+  bool noAnnotations = false;         // assemble --no-annotations
+  std::string arrayName = "g_vs11";   // assemble --name
 };
 
 struct CompiledShader {
   vs11::CompileResult result;
+  vs11::ShaderInput input;  // the form read, its tokens and offsets (result is input.compiled)
   std::array<vs11::InputBinding, vs11::kInputRegisters> bindings;
 };
 
@@ -41,7 +48,21 @@ int parseDecl(const ShaderArgs& a, const char* command, std::vector<vs11::InputO
 std::optional<CompiledShader> compileShader(const ShaderArgs& a, const char* command,
                                             const std::vector<vs11::InputOverride>& overrides);
 
+// The file's bytes (bounded by kMaxShaderFileBytes); the message names the file.
+Result<std::string> readShaderFile(const std::string& path);
+
+// Writes `size` bytes to the -o file `out` (missing folders are created); the
+// message names "-o PATH".
+Result<void> writeShaderOutput(const std::string& out, const char* data, size_t size);
+
+// --format text|bytecode|c-array|auto, for every command that reads a shader file.
+void addFormatOption(CLI::App* cmd, vs11::ShaderFormat& format);
+
 void addRunOptions(CLI::App* run, ShaderArgs& a);
+// `shader assemble` and `shader disasm` (shader_bytecode_command.cpp).
+void addBytecodeCommands(CLI::App* shader, ShaderArgs& a, CLI::App*& assemble, CLI::App*& disasm);
+int runAssemble(const ShaderArgs& a);
+int runDisasm(const ShaderArgs& a);
 int runShader(const ShaderArgs& a, const GlobalOptions& global);
 
 }  // namespace skinview::app

@@ -1,6 +1,7 @@
 // skinview shader run: evaluates a vs_1_1 program for one vertex (or one per --cases entry)
 // on the CPU interpreter or on the GPU (the SPIR-V translation through VertexCapture) and
 // prints the outputs as JSON.
+#include <algorithm>
 #include <bit>
 #include <cctype>
 #include <cmath>
@@ -305,14 +306,22 @@ std::string vec(const vs11::Vec4& v) {
   return fmt::format("[{},{},{},{}]", number(v.x), number(v.y), number(v.z), number(v.w));
 }
 
-std::string toJson(const Layout& l, uint32_t written) {
+// oD0 and oD1 as the rasterizer receives them: each component clamped to
+// [0, 1] (a NaN stays NaN, printed as null).
+vs11::Vec4 saturated(const vs11::Vec4& v) {
+  auto s = [](float x) { return std::isnan(x) ? x : std::clamp(x, 0.0f, 1.0f); };
+  return {s(v.x), s(v.y), s(v.z), s(v.w)};
+}
+
+std::string toJson(const Layout& l, uint32_t written, bool raw) {
   std::string s = "{";
   auto add = [&s](const std::string& name, const std::string& value) {
     s += (s.size() > 1 ? ",\"" : "\"") + name + "\":" + value;
   };
+  add("colors", raw ? "\"raw\"" : "\"saturated\"");
   if (written & vs11::kWrotePos) add("oPos", vec(l[0]));
-  add("oD0", vec(l[1]));
-  add("oD1", vec(l[2]));
+  add("oD0", vec(raw ? l[1] : saturated(l[1])));
+  add("oD1", vec(raw ? l[2] : saturated(l[2])));
   for (uint32_t n = 0; n < vs11::kTexcoordOutputs; ++n)
     if (written & (vs11::kWroteT0 << n)) add(fmt::format("oT{}", n), vec(l[3 + n]));
   if (written & vs11::kWroteFog) add("oFog", number(l[11].x));
@@ -330,12 +339,14 @@ void addRunOptions(CLI::App* run, ShaderArgs& a) {
       ->allow_extra_args(false);
   run->add_option("--input", a.inputs, "Input vN=x,y,z,w (repeatable; unset inputs are 0,0,0,1)")
       ->allow_extra_args(false);
+  run->add_flag("--raw", a.raw, "Print oD0 and oD1 as the registers hold them, not saturated");
   run->add_option("--cases", a.cases,
                   "JSON file [{\"const\":{\"c4\":[1,2,3,4]},\"input\":{\"v0\":[0,0,0,1]}}, ...]: prints an array, "
                   "one object per case; each case starts from the --const/--input values");
   run->footer(
       "Prints one JSON object with every output register the program writes, plus oD0 and oD1 always\n"
-      "(unwritten ones at their defaults); oFog and oPts as numbers. Numbers are %.9g (they read back as\n"
+      "(unwritten ones at their defaults), saturated to [0, 1] as the rasterizer receives them (\"colors\":\n"
+      "\"saturated\"; --raw: the register values, \"colors\": \"raw\"); oFog and oPts as numbers. Numbers are %.9g (they read back as\n"
       "the same float); a non-finite result prints as null.\n"
       "gpu with --cases: the cases are grouped by identical constants (compared bit for bit); each group\n"
       "is one GPU submission with one vertex per case, so cases sharing their constants run in one\n"
@@ -386,10 +397,10 @@ int runShader(const ShaderArgs& a, const GlobalOptions& global) {
 
   const uint32_t written = writtenOutputs(program);
   if (a.cases.empty()) {
-    fmt::print("{}\n", toJson(results.front(), written));
+    fmt::print("{}\n", toJson(results.front(), written, a.raw));
   } else {
     std::string out = "[";
-    for (size_t i = 0; i < results.size(); ++i) out += (i ? ",\n " : "\n ") + toJson(results[i], written);
+    for (size_t i = 0; i < results.size(); ++i) out += (i ? ",\n " : "\n ") + toJson(results[i], written, a.raw);
     fmt::print("{}\n", out + (results.empty() ? "]" : "\n]"));
   }
   return context ? finish(*context, kExitOk) : kExitOk;

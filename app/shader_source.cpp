@@ -8,7 +8,17 @@ namespace skinview::app {
 
 void addShaderArguments(CLI::App& cmd, ShaderArguments& args) {
   cmd.add_option("--shader", args.shader,
-                 "vs_1_1 skinning shader (.vsh) to skin with; default: ours for the model's influence count");
+                 "vs_1_1 skinning shader to skin with (text, bytecode or a C DWORD array); default: ours for the "
+                 "model's influence count");
+  cmd.add_option_function<std::string>(
+         "--shader-format",
+         [&args](const std::string& name) {
+           const std::optional<vs11::ShaderFormat> f = vs11::parseShaderFormat(name);
+           if (!f) throw CLI::ValidationError("--shader-format", "'" + name + "' is not text, bytecode, c-array or auto");
+           args.format = *f;
+         },
+         "Form of the --shader file: text, bytecode, c-array or auto (default: told by its content)")
+      ->type_name("FORM");
   cmd.add_option("--binding", args.binding,
                  "Interface file for --shader (docs/gpu-skinning.md); default: the shader's own annotations");
   cmd.add_option("--constants", args.constants, "Size of the vs_1_1 constant file: 96 (DX8 era) up to 256")
@@ -29,7 +39,7 @@ Result<vsskin::SkinningShader> loadShaderArgument(const ShaderArguments& args, c
   }
   std::optional<std::filesystem::path> sidecar;
   if (!args.binding.empty()) sidecar = args.binding;
-  return vsskin::loadSkinningShader(path, sidecar, args.constants);
+  return vsskin::loadSkinningShader(path, sidecar, args.constants, args.format);
 }
 
 }  // namespace skinview::app

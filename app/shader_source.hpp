@@ -17,6 +17,7 @@ struct ShaderArguments {
   std::string shader;   // empty: ours for the model's influence count
   std::string binding;  // sidecar interface file; empty: the shader's annotations
   uint32_t constants = vsskin::kDefaultConstantCount;
+  vs11::ShaderFormat format = vs11::ShaderFormat::Auto;  // --shader-format
 };
 
 void addShaderArguments(CLI::App& cmd, ShaderArguments& args);

@@ -3,6 +3,7 @@
 # spirv_backend.cpp only) for the in-process GLSL -> SPIR-V back end.
 add_library(vs11 STATIC
   assemble.cpp
+  bytecode.cpp
   diagnostics.cpp
   disassembler.cpp
   glsl_emitter.cpp
@@ -15,6 +16,7 @@ add_library(vs11 STATIC
   pp_expression.cpp
   preprocessor.cpp
   program.cpp
+  shader_input.cpp
   source.cpp
   spirv_backend.cpp
   validator.cpp

@@ -5,11 +5,13 @@
 
 #include "engine/util/text_file.hpp"
 #include "vs11/assemble.hpp"
+#include "vs11/shader_input.hpp"
 
 namespace skinview::vsskin {
 
 Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
-                                          const std::optional<std::filesystem::path>& sidecar, uint32_t constantCount) {
+                                          const std::optional<std::filesystem::path>& sidecar, uint32_t constantCount,
+                                          vs11::ShaderFormat format) {
   if (constantCount < 1 || constantCount > 256) {
     return makeError("--constants " + std::to_string(constantCount) + ": the constant file holds 1 to 256 registers");
   }
@@ -21,16 +23,20 @@ Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
     if (!text) return makeError(text.error());
     s.source = std::move(text).value();
   }
-  Result<ShaderInterface> iface =
-      sidecar ? loadShaderInterface(path, sidecar) : parseShaderInterface(s.source, path.string(), false);
-  if (!iface) return makeError(iface.error());
-  s.interface = std::move(iface).value();
   vs11::CompileOptions options;
   options.fileName = path.string();
   options.constantCount = constantCount;
-  vs11::CompileResult compiled = vs11::compile(s.source, options);
-  if (!compiled.ok()) return makeError(compiled.formatted());
-  s.program = std::move(compiled.program);
+  // Text, bytecode or a C DWORD array; the annotations of bytecode ride in its
+  // SKVW comment (vs11/bytecode.hpp).
+  vs11::ShaderInput input = vs11::compileShaderInput(s.source, options, format);
+  // Bytecode that does not decode has no annotations either: its own error first.
+  if (!input.ok() && input.format != vs11::ShaderFormat::Text) return makeError(input.compiled.formatted());
+  Result<ShaderInterface> iface =
+      sidecar ? loadShaderInterface(path, sidecar) : parseShaderInterface(input.annotations, path.string(), false);
+  if (!iface) return makeError(iface.error());
+  s.interface = std::move(iface).value();
+  if (!input.ok()) return makeError(input.compiled.formatted());
+  s.program = std::move(input.compiled.program);
   s.bindings = vs11::resolveInputBindings(s.program);
   for (const Literal& l : s.interface.literals) {
     if (l.reg >= constantCount) {

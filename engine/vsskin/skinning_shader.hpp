@@ -18,6 +18,7 @@
 #include "engine/vsskin/vertex_stream.hpp"
 #include "vs11/interpreter.hpp"
 #include "vs11/program.hpp"
+#include "vs11/shader_input.hpp"
 
 namespace skinview::vsskin {
 
@@ -35,11 +36,15 @@ struct SkinningShader {
 };
 
 // Reads, compiles (vs11, with `constantCount` registers) and describes the
-// shader at `path`; the interface from `sidecar` or the shader's annotations.
-// Diagnostics are formatted with file and line.
+// shader at `path`: text, bytecode or a C DWORD array (`format`, told by the
+// content when Auto; vs11/shader_input.hpp). The interface comes from
+// `sidecar` or the shader's annotations (for bytecode, those `skinview
+// shader assemble` carried in its comment). Diagnostics name the file and
+// the line, or the DWORD offset.
 Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
                                           const std::optional<std::filesystem::path>& sidecar = std::nullopt,
-                                          uint32_t constantCount = kDefaultConstantCount);
+                                          uint32_t constantCount = kDefaultConstantCount,
+                                          vs11::ShaderFormat format = vs11::ShaderFormat::Auto);
 
 struct PreparedMesh {
   BatchedMesh batched;

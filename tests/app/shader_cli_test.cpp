@@ -164,12 +164,22 @@ TEST(ShaderCli, RunOnCpuAndGpuAgree) {
   ASSERT_EQ(gpu.exitCode, 0) << gpu.err;
   const nlohmann::json c = parse(cpu), g = parse(gpu);
   ASSERT_TRUE(c.is_object());
-  // oPos = v0 * c4 + c5; oD0 unwritten (default); oT0.xy from v7, .zw default; oFog scalar.
-  nlohmann::json expected = {{"oPos", {3.1, -3.8, 1.8, 4.4}}, {"oD0", {1, 1, 1, 1}},  {"oD1", {6, -4, 1, 2}},
-                             {"oT0", {0.25, 0.5, 0, 1}},      {"oFog", 1.0 / 3.0}};
+  // oPos = v0 * c4 + c5; oD0 unwritten (default); oD1 = v0 * 2 = (6, -4, 1, 2) saturated as the
+  // rasterizer receives it; oT0.xy from v7, .zw default; oFog scalar.
+  nlohmann::json expected = {{"colors", "saturated"}, {"oPos", {3.1, -3.8, 1.8, 4.4}}, {"oD0", {1, 1, 1, 1}},
+                             {"oD1", {1, 0, 1, 1}},   {"oT0", {0.25, 0.5, 0, 1}},      {"oFog", 1.0 / 3.0}};
   expectSameJson(c, expected);
   expectSameJson(g, c);
   EXPECT_TRUE(c["oFog"].is_number());
+  // --raw: the register values, and the JSON says so.
+  for (std::vector<std::string> args : {cpuArgs, gpuArgs}) {
+    args.push_back("--raw");
+    ProcessResult raw = runSkinview(args);
+    ASSERT_EQ(raw.exitCode, 0) << raw.err;
+    expected["colors"] = "raw";
+    expected["oD1"] = {6, -4, 1, 2};
+    expectSameJson(parse(raw), expected);
+  }
 }
 
 TEST(ShaderCli, RunDefaultsUnsetInputsAndConstants) {
@@ -177,8 +187,8 @@ TEST(ShaderCli, RunDefaultsUnsetInputsAndConstants) {
   ProcessResult r = runSkinview({"shader", "run", src});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   // v0 = (0,0,0,1), c4 = c5 = 0: oPos 0; rcp(0) = FLT_MAX.
-  expectSameJson(parse(r), {{"oPos", {0, 0, 0, 0}}, {"oD0", {1, 1, 1, 1}}, {"oD1", {0, 0, 0, 2}},
-                            {"oT0", {0, 0, 0, 1}}, {"oFog", 3.40282347e38}});
+  expectSameJson(parse(r), {{"colors", "saturated"}, {"oPos", {0, 0, 0, 0}}, {"oD0", {1, 1, 1, 1}},
+                            {"oD1", {0, 0, 0, 1}}, {"oT0", {0, 0, 0, 1}}, {"oFog", 3.40282347e38}});
 }
 
 TEST(ShaderCli, RunSkinningShaderOnCpuAndGpu) {
