@@ -21,11 +21,13 @@ Diagnostic errorAt(const std::string& file, uint32_t line, uint32_t column, std:
 // line and column.
 class CText {
  public:
-  CText(std::string_view text, const std::string& file) : s_(text), file_(file) {}
+  explicit CText(std::string_view text) : s_(text) {}
 
   // Skips white space and comments; false (with `error` set) on an
   // unterminated block comment.
   bool skip(std::string& error) {
+    errorLine_ = line_;
+    errorColumn_ = column_;
     while (i_ < s_.size()) {
       const char c = s_[i_];
       if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
@@ -40,6 +42,8 @@ class CText {
         advance();
         while (i_ + 1 < s_.size() && !(s_[i_] == '*' && s_[i_ + 1] == '/')) advance();
         if (i_ + 1 >= s_.size()) {
+          errorLine_ = line;
+          errorColumn_ = column;
           error = "the comment opened at line " + std::to_string(line) + ", column " + std::to_string(column) +
                   " is never closed";
           i_ = s_.size();
@@ -55,6 +59,9 @@ class CText {
   }
 
   bool atEnd() const { return i_ >= s_.size(); }
+  // Where the error of the last skip() is.
+  uint32_t errorLine() const { return errorLine_; }
+  uint32_t errorColumn() const { return errorColumn_; }
   char peek() const { return i_ < s_.size() ? s_[i_] : '\0'; }
   uint32_t line() const { return line_; }
   uint32_t column() const { return column_; }
@@ -93,9 +100,9 @@ class CText {
 
  private:
   std::string_view s_;
-  const std::string& file_;
   size_t i_ = 0;
   uint32_t line_ = 1, column_ = 1;
+  uint32_t errorLine_ = 1, errorColumn_ = 1;
 };
 
 // A C integer literal (hex or decimal, suffixes u/l): its value, or nullopt
@@ -160,7 +167,7 @@ ShaderFormat detectShaderFormat(std::string_view bytes) {
     }
   }
   // The first word after comments and a declaration.
-  CText c(bytes, "");
+  CText c(bytes);
   std::string ignored;
   while (c.skip(ignored) && !c.atEnd()) {
     const char ch = c.peek();
@@ -187,7 +194,7 @@ ShaderFormat detectShaderFormat(std::string_view bytes) {
 
 DwordArray parseDwordArray(std::string_view text, const std::string& fileName) {
   DwordArray a;
-  CText c(text, fileName);
+  CText c(text);
   auto fail = [&](uint32_t line, uint32_t column, std::string message) {
     a.diagnostics.push_back(errorAt(fileName, line, column, std::move(message), c.lineText(line)));
     a.words.clear();
@@ -200,7 +207,7 @@ DwordArray parseDwordArray(std::string_view text, const std::string& fileName) {
   bool braced = false;
   uint32_t braceLine = 0, braceColumn = 0;
   while (true) {
-    if (!c.skip(commentError)) return fail(c.line(), c.column(), commentError);
+    if (!c.skip(commentError)) return fail(c.errorLine(), c.errorColumn(), commentError);
     if (c.atEnd()) break;
     const uint32_t line = c.line(), column = c.column();
     const char ch = c.peek();

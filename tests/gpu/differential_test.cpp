@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -51,6 +52,7 @@
 #include "tests/support/gpu_test_context.hpp"
 #include "tests/vs11/random_program.hpp"
 #include "vs11/assemble.hpp"
+#include "vs11/bytecode.hpp"
 #include "vs11/glsl_emitter.hpp"
 #include "vs11/input_mapping.hpp"
 #include "vs11/interpreter.hpp"
@@ -187,6 +189,7 @@ Case makeCase(uint64_t seed, uint64_t index) {
 
 struct Prepared {
   Case k;
+  vs11::Program fromBytecode;  // k.program through encodeBytecode and decodeBytecode
   vs11::SpirvResult spirv;
   std::string error;  // empty when compile and emitSpirv succeeded
   double seconds = 0.0;  // spent generating, compiling and in glslang
@@ -208,6 +211,19 @@ Prepared prepare(uint64_t seed, uint64_t index) {
   glsl.captureBinding = 1;
   p.spirv = vs11::emitSpirv(p.k.program, glsl);
   if (!p.spirv.ok()) p.error = where + p.k.generated.source + p.spirv.error;
+  // The same program from its bytecode: it must translate to the very same
+  // SPIR-V words, so lavapipe runs one module for both paths (bit-identical
+  // results by construction), and the interpreter is compared in the loop.
+  const vs11::DecodeResult decoded = vs11::decodeBytecode(vs11::encodeBytecode(p.k.program));
+  if (!decoded.ok()) {
+    p.error = where + p.k.generated.source + "from bytecode: " + decoded.compiled.formatted();
+    return p;
+  }
+  p.fromBytecode = decoded.compiled.program;
+  const vs11::SpirvResult fromBytecode = vs11::emitSpirv(p.fromBytecode, glsl);
+  if (p.error.empty() && fromBytecode.words != p.spirv.words) {
+    p.error = where + p.k.generated.source + "the program from its bytecode translates to other SPIR-V";
+  }
   p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return p;
 }
@@ -277,8 +293,14 @@ TEST(Differential, RandomProgramsInterpreterVsLavapipe) {
     gpuSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - gpuStart).count();
     ASSERT_TRUE(gpu) << gpu.error();
 
-    std::vector<vs11::VertexOutputs> cpu(kVertices);
+    std::vector<vs11::VertexOutputs> cpu(kVertices), cpuFromBytecode(kVertices);
     vs11::runVertices(k.program, k.registers, k.constants, cpu);
+    vs11::runVertices(prepared.fromBytecode, k.registers, k.constants, cpuFromBytecode);
+    for (uint32_t v = 0; v < kVertices; ++v) {
+      const auto a = vs11::captureLayout(cpu[v]), b = vs11::captureLayout(cpuFromBytecode[v]);
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof(a)), 0) << "program " << index << " vertex " << v
+                                                   << ": the interpreter differs on the program from bytecode";
+    }
 
     const auto cls = static_cast<size_t>(k.generated.opClass);
     const double tolerance = kTolerance[cls];

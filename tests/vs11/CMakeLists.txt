@@ -1,5 +1,6 @@
 skinview_add_test(vs11_tests
   SOURCES
+    bytecode_test.cpp
     diagnostics_test.cpp
     disassembler_test.cpp
     glsl_emitter_test.cpp
