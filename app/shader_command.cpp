@@ -29,12 +29,33 @@ namespace fs = std::filesystem;
 void addCommonOptions(CLI::App* cmd, ShaderArgs& a) {
   cmd->add_option("file", a.file, "vs_1_1 (DX9) or vs.1.1 (DX8) shader: text, bytecode or a C DWORD array")->required();
   addFormatOption(cmd, a.format);
+  cmd->add_option("--declaration", a.declaration,
+                  "DirectX 8 vertex declaration (D3DVSD tokens, binary or a C DWORD array): every input the shader "
+                  "reads must be declared; its constants are preloaded (run); the stream may hold no dcl");
   cmd->add_option("-D", a.defines, "Preprocessor define NAME or NAME=VALUE (repeatable)")->allow_extra_args(false);
   cmd->add_option("-I", a.includes, "Folder searched by #include (repeatable)")->allow_extra_args(false);
   cmd->add_option("--decl", a.decl, "Input overrides, e.g. v2=blendindices,v3=normal,v7=texcoord0");
   cmd->add_option("--constants", a.constantCount, "Size of the constant file, 1..256")
       ->check(CLI::Range(1u, vs11::kMaxConstants))
       ->capture_default_str();
+}
+
+// The --declaration of `a` read and checked against `program` (every input
+// register it reads declared); nullopt when there is none. The message names
+// the declaration file.
+Result<std::optional<vs11::VertexDeclaration>> loadDeclaration(const ShaderArgs& a, const vs11::Program& program) {
+  if (a.declaration.empty()) return std::optional<vs11::VertexDeclaration>{};
+  Result<std::string> bytes = readFileBounded(a.declaration, kMaxShaderFileBytes, "declaration files");
+  if (!bytes) return makeError(bytes.error());
+  vs11::DeclarationResult d = vs11::readDeclaration(*bytes, a.declaration, a.constantCount);
+  if (!d.ok()) return makeError(vs11::formatDiagnostics(d.diagnostics));
+  const auto bindings = vs11::resolveInputBindings(program);
+  for (uint32_t r = 0; r < vs11::kInputRegisters; ++r) {
+    if (bindings[r].used && !d.declaration.input(r)) {
+      return makeError(fmt::format("{}: error: the shader reads v{}, which the declaration does not declare\n", a.declaration, r));
+    }
+  }
+  return std::optional<vs11::VertexDeclaration>(std::move(d.declaration));
 }
 
 int runCheck(const ShaderArgs& a) {
@@ -45,9 +66,16 @@ int runCheck(const ShaderArgs& a) {
     fmt::print(stderr, "skinview shader check: {}\n", source.error());
     return kExitFailure;
   }
-  const vs11::ShaderInput input = vs11::compileShaderInput(*source, compileOptions(a), a.format);
+  const vs11::ShaderInput input =
+      vs11::compileShaderInput(*source, compileOptions(a), a.format, !a.declaration.empty());
   fmt::print("{}", input.compiled.formatted());
-  return input.ok() ? kExitOk : kExitFailure;
+  if (!input.ok()) return kExitFailure;
+  Result<std::optional<vs11::VertexDeclaration>> decl = loadDeclaration(a, input.compiled.program);
+  if (!decl) {
+    fmt::print("{}", decl.error());
+    return kExitFailure;
+  }
+  return kExitOk;
 }
 
 int runGlsl(const ShaderArgs& a) {
@@ -126,13 +154,20 @@ std::optional<CompiledShader> compileShader(const ShaderArgs& a, const char* com
     return std::nullopt;
   }
   CompiledShader shader;
-  shader.input = vs11::compileShaderInput(*source, compileOptions(a), a.format);
+  shader.input = vs11::compileShaderInput(*source, compileOptions(a), a.format, !a.declaration.empty());
   shader.result = shader.input.compiled;
   fmt::print(stderr, "{}", shader.result.formatted());  // warnings too
   if (!shader.result.ok()) {
     fmt::print(stderr, "skinview shader {}: {} has errors\n", command, a.file);
     return std::nullopt;
   }
+  Result<std::optional<vs11::VertexDeclaration>> decl = loadDeclaration(a, shader.result.program);
+  if (!decl) {
+    fmt::print(stderr, "{}", decl.error());
+    fmt::print(stderr, "skinview shader {}: {} does not fit its declaration\n", command, a.file);
+    return std::nullopt;
+  }
+  if (*decl) shader.declaredConstants = (*decl)->constants;
   shader.bindings = vs11::resolveInputBindings(shader.result.program, overrides);
   return shader;
 }

@@ -11,6 +11,7 @@
 #include "vs11/assemble.hpp"
 #include "vs11/input_mapping.hpp"
 #include "vs11/shader_input.hpp"
+#include "vs11/vs_declaration.hpp"
 
 namespace skinview::app {
 
@@ -30,11 +31,13 @@ struct ShaderArgs {
   bool offsets = false;               // disasm --offsets
   bool noAnnotations = false;         // assemble --no-annotations
   std::string arrayName = "g_vs11";   // assemble --name
+  std::string declaration;            // --declaration: a DX8 D3DVSD token file
 };
 
 struct CompiledShader {
   vs11::CompileResult result;
   vs11::ShaderInput input;  // the form read, its tokens and offsets (result is input.compiled)
+  std::vector<vs11::DeclaredConstant> declaredConstants;  // CONST tokens of --declaration
   std::array<vs11::InputBinding, vs11::kInputRegisters> bindings;
 };
 

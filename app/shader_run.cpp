@@ -369,6 +369,10 @@ int runShader(const ShaderArgs& a, const GlobalOptions& global) {
   std::optional<CompiledShader> shader = compileShader(a, "run", overrides);
   if (!shader) return kExitFailure;
   const vs11::Program& program = shader->result.program;
+  // The declaration's constants first; --const values win over them.
+  for (const vs11::DeclaredConstant& c : shader->declaredConstants) {
+    base.constants.emplace(c.reg, vs11::Vec4{c.value[0], c.value[1], c.value[2], c.value[3]});
+  }
 
   std::vector<Case> cases{base};
   if (!a.cases.empty()) {

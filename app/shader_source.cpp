@@ -21,6 +21,9 @@ void addShaderArguments(CLI::App& cmd, ShaderArguments& args) {
       ->type_name("FORM");
   cmd.add_option("--binding", args.binding,
                  "Interface file for --shader (docs/gpu-skinning.md); default: the shader's own annotations");
+  cmd.add_option("--declaration", args.declaration,
+                 "DirectX 8 vertex declaration for --shader (D3DVSD tokens, binary or a C DWORD array): the blend "
+                 "indices' format and constants to preload");
   cmd.add_option("--constants", args.constants, "Size of the vs_1_1 constant file: 96 (DX8 era) up to 256")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
@@ -39,7 +42,9 @@ Result<vsskin::SkinningShader> loadShaderArgument(const ShaderArguments& args, c
   }
   std::optional<std::filesystem::path> sidecar;
   if (!args.binding.empty()) sidecar = args.binding;
-  return vsskin::loadSkinningShader(path, sidecar, args.constants, args.format);
+  std::optional<std::filesystem::path> declaration;
+  if (!args.declaration.empty()) declaration = args.declaration;
+  return vsskin::loadSkinningShader(path, sidecar, args.constants, args.format, declaration);
 }
 
 }  // namespace skinview::app

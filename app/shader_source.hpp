@@ -18,6 +18,7 @@ struct ShaderArguments {
   std::string binding;  // sidecar interface file; empty: the shader's annotations
   uint32_t constants = vsskin::kDefaultConstantCount;
   vs11::ShaderFormat format = vs11::ShaderFormat::Auto;  // --shader-format
+  std::string declaration;  // --declaration: a DX8 D3DVSD token file
 };
 
 void addShaderArguments(CLI::App& cmd, ShaderArguments& args);

@@ -21,6 +21,7 @@ add_library(vs11 STATIC
   spirv_backend.cpp
   validator.cpp
   version.cpp
+  vs_declaration.cpp
 )
 target_include_directories(vs11 PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vs11 PRIVATE skinview_warnings

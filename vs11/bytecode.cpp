@@ -480,8 +480,12 @@ std::vector<uint32_t> encodeBytecode(const Program& p, const EncodeOptions& opti
     t.push_back(d3dOpcode(ins.opcode));
     if (info.hasDest) {
       const DestOperand& d = ins.dst;
-      t.push_back(kParamBit | registerTypeBits(typeOf(d.file)) | (static_cast<uint32_t>(d.mask & 0xFu) << 16) |
-                  numberOf(d.file, d.index));
+      // The scalar oFog and oPts are written with a full mask whatever the
+      // text said (DX8 `oFog.x`), as Microsoft's tools and MojoShader write
+      // them: only x is used.
+      const bool scalar = d.file == RegisterFile::OutFog || d.file == RegisterFile::OutPointSize;
+      const uint32_t m = scalar ? 0xFu : d.mask & 0xFu;
+      t.push_back(kParamBit | registerTypeBits(typeOf(d.file)) | (m << 16) | numberOf(d.file, d.index));
     }
     for (uint8_t i = 0; i < ins.sourceCount; ++i) {
       const SourceOperand& s = ins.src[i];

@@ -165,10 +165,17 @@ ShaderFormat detectShaderFormat(std::string_view bytes) {
     for (uint32_t v : {le, be}) {
       if ((v & 0xFFFE0000u) == 0xFFFE0000u) return ShaderFormat::Bytecode;  // vs (0xFFFE) or ps (0xFFFF) version
     }
+    // A control character (other than white space) among the first four
+    // bytes: no text, so bytecode whose version the decoder will judge.
+    for (size_t i = 0; i < 4; ++i) {
+      const auto c = static_cast<unsigned char>(bytes[i]);
+      if (c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v') return ShaderFormat::Bytecode;
+    }
   }
   // The first word after comments and a declaration.
   CText c(bytes);
   std::string ignored;
+  bool arraySyntax = false;  // '[', '=' or '{' seen: a declaration
   while (c.skip(ignored) && !c.atEnd()) {
     const char ch = c.peek();
     if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_') {
@@ -184,12 +191,14 @@ ShaderFormat detectShaderFormat(std::string_view bytes) {
       continue;  // a declaration word: const, DWORD, a name
     }
     if (ch == '[' || ch == ']' || ch == '=' || ch == '{' || ch == '*') {
+      arraySyntax = arraySyntax || ch != '*';
       c.advance();
       continue;
     }
-    return ShaderFormat::Text;
+    // An array with no value at all ("= { };") is still an array: its reader says so.
+    return arraySyntax && ch == '}' ? ShaderFormat::CArray : ShaderFormat::Text;
   }
-  return ShaderFormat::Text;
+  return arraySyntax ? ShaderFormat::CArray : ShaderFormat::Text;
 }
 
 DwordArray parseDwordArray(std::string_view text, const std::string& fileName) {
@@ -293,6 +302,11 @@ BinaryWords wordsOfBytes(std::string_view bytes) {
 
 ShaderInput compileShaderInput(std::string_view bytes, const CompileOptions& options, ShaderFormat format, bool dx8Only) {
   ShaderInput in;
+  if (format == ShaderFormat::Auto && bytes.empty()) {
+    in.compiled.diagnostics.push_back(
+        errorAt(options.fileName, 0, 0, "the file is empty: neither shader text nor bytecode (0 bytes)"));
+    return in;
+  }
   in.format = format == ShaderFormat::Auto ? detectShaderFormat(bytes) : format;
   if (in.format == ShaderFormat::Text) {
     in.compiled = compile(bytes, options);

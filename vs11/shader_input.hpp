@@ -26,9 +26,11 @@ std::optional<ShaderFormat> parseShaderFormat(std::string_view name);
 std::string_view shaderFormatName(ShaderFormat format);
 
 // Bytecode when the first four bytes are a shader version token in either
-// byte order (a wrong order is then refused by the decoder with its reason);
-// c-array when the first value after comments and a declaration is a hex
-// literal 0xfffe01xx; text otherwise (an empty input included).
+// byte order (a wrong order is then refused by the decoder with its reason)
+// or hold a control character no text has; c-array when the first value
+// after comments and a declaration is a hex literal 0xfffe01xx, or when array
+// syntax ("[] =", "{") comes with no value at all; text otherwise (an empty
+// input included: compileShaderInput refuses it as empty).
 ShaderFormat detectShaderFormat(std::string_view bytes);
 
 // The DWORDs of a C array's text, with the line and column of each; errors

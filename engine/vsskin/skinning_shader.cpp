@@ -6,12 +6,66 @@
 #include "engine/util/text_file.hpp"
 #include "vs11/assemble.hpp"
 #include "vs11/shader_input.hpp"
+#include "vs11/vs_declaration.hpp"
 
 namespace skinview::vsskin {
 
+namespace {
+
+// What a DX8 declaration (D3DVSD tokens) adds to the interface: every input
+// the interface names must be declared; the blend indices' format comes from
+// their REG type; CONST tokens become literals (agreeing with any the
+// interface already has).
+Result<void> applyDeclaration(ShaderInterface& iface, const vs11::VertexDeclaration& decl, const std::string& where) {
+  struct Role {
+    const char* name;
+    std::optional<uint32_t> reg;
+  };
+  const Role roles[] = {{"position", iface.positionInput},
+                        {"weights", iface.weightsInput},
+                        {"indices", iface.indicesInput},
+                        {"normal", iface.normalInput},
+                        {"texcoord", iface.texcoordInput}};
+  for (const Role& r : roles) {
+    if (!r.reg) continue;
+    const vs11::DeclaredInput* in = decl.input(*r.reg);
+    if (!in) return makeError(where + ": the shader's " + r.name + " input v" + std::to_string(*r.reg) + " is not declared");
+    const bool isFloat = in->type <= vs11::VertexDataType::Float4;
+    if (std::string(r.name) == "indices") {
+      if (in->type == vs11::VertexDataType::D3dColor) {
+        iface.indexFormat = IndexFormat::D3DColor;
+      } else if (in->type == vs11::VertexDataType::UByte4) {
+        iface.indexFormat = IndexFormat::UByte4;
+      } else if (isFloat) {
+        iface.indexFormat = IndexFormat::Float;
+      } else {
+        return makeError(where + ": the blend indices v" + std::to_string(*r.reg) + " are " +
+                         std::string(vs11::vertexDataTypeName(in->type)) + "; skinview feeds D3DCOLOR, UBYTE4 or FLOATn");
+      }
+    } else if (!isFloat) {
+      return makeError(where + ": the " + r.name + " input v" + std::to_string(*r.reg) + " is " +
+                       std::string(vs11::vertexDataTypeName(in->type)) + "; skinview feeds it as FLOATn");
+    }
+  }
+  for (const vs11::DeclaredConstant& c : decl.constants) {
+    const glm::vec4 value(c.value[0], c.value[1], c.value[2], c.value[3]);
+    auto same = std::find_if(iface.literals.begin(), iface.literals.end(), [&](const Literal& l) { return l.reg == c.reg; });
+    if (same == iface.literals.end()) {
+      iface.literals.push_back({c.reg, value});
+    } else if (same->value != value) {
+      return makeError(where + ": c" + std::to_string(c.reg) + " is loaded by the declaration with another value than the "
+                       "interface's literal");
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
                                           const std::optional<std::filesystem::path>& sidecar, uint32_t constantCount,
-                                          vs11::ShaderFormat format) {
+                                          vs11::ShaderFormat format,
+                                          const std::optional<std::filesystem::path>& declaration) {
   if (constantCount < 1 || constantCount > 256) {
     return makeError("--constants " + std::to_string(constantCount) + ": the constant file holds 1 to 256 registers");
   }
@@ -28,7 +82,16 @@ Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
   options.constantCount = constantCount;
   // Text, bytecode or a C DWORD array; the annotations of bytecode ride in its
   // SKVW comment (vs11/bytecode.hpp).
-  vs11::ShaderInput input = vs11::compileShaderInput(s.source, options, format);
+  std::optional<vs11::VertexDeclaration> decl;
+  if (declaration) {
+    Result<std::string> bytes = readFileBounded(*declaration, kMaxShaderFileBytes, "declaration files");
+    if (!bytes) return makeError(bytes.error());
+    vs11::DeclarationResult d = vs11::readDeclaration(*bytes, declaration->string(), constantCount);
+    if (!d.ok()) return makeError(vs11::formatDiagnostics(d.diagnostics));
+    decl = std::move(d.declaration);
+  }
+  // A DX8 declaration drives a DX8 stream: dcl tokens are refused.
+  vs11::ShaderInput input = vs11::compileShaderInput(s.source, options, format, declaration.has_value());
   // Bytecode that does not decode has no annotations either: its own error first.
   if (!input.ok() && input.format != vs11::ShaderFormat::Text) return makeError(input.compiled.formatted());
   Result<ShaderInterface> iface =
@@ -36,6 +99,9 @@ Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
   if (!iface) return makeError(iface.error());
   s.interface = std::move(iface).value();
   if (!input.ok()) return makeError(input.compiled.formatted());
+  if (decl) {
+    if (auto applied = applyDeclaration(s.interface, *decl, declaration->string()); !applied) return makeError(applied.error());
+  }
   s.program = std::move(input.compiled.program);
   s.bindings = vs11::resolveInputBindings(s.program);
   for (const Literal& l : s.interface.literals) {

@@ -39,12 +39,15 @@ struct SkinningShader {
 // shader at `path`: text, bytecode or a C DWORD array (`format`, told by the
 // content when Auto; vs11/shader_input.hpp). The interface comes from
 // `sidecar` or the shader's annotations (for bytecode, those `skinview
-// shader assemble` carried in its comment). Diagnostics name the file and
-// the line, or the DWORD offset.
+// shader assemble` carried in its comment). A DirectX 8 `declaration` file
+// (D3DVSD tokens, vs11/vs_declaration.hpp) gives the blend indices' format
+// and constants to preload, and makes the stream DX8 (no dcl). Diagnostics
+// name the file and the line, or the DWORD offset.
 Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
                                           const std::optional<std::filesystem::path>& sidecar = std::nullopt,
                                           uint32_t constantCount = kDefaultConstantCount,
-                                          vs11::ShaderFormat format = vs11::ShaderFormat::Auto);
+                                          vs11::ShaderFormat format = vs11::ShaderFormat::Auto,
+                                          const std::optional<std::filesystem::path>& declaration = std::nullopt);
 
 struct PreparedMesh {
   BatchedMesh batched;

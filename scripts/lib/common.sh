@@ -12,6 +12,7 @@ SKINVIEW_PACKAGES=(
   libpng-dev libcli11-dev libfmt-dev
   libimgui-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libmojoshader-dev
   xvfb xauth
 )
 

@@ -1,5 +1,5 @@
 // vs11 front end and back end costs: parse + validate (+ GLSL emission) of a full 128-slot
-// shader, SPIR-V compilation (GLSL -> SPIR-V with glslang, plus SPIRV-Tools validation) of
+// shader, decode + validate of the same shader as bytecode, SPIR-V compilation (GLSL -> SPIR-V with glslang, plus SPIRV-Tools validation) of
 // the SDK-style two-bone skinning shader, and CPU interpreter throughput (vertices per
 // second) on that shader.
 #include <benchmark/benchmark.h>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "vs11/assemble.hpp"
+#include "vs11/bytecode.hpp"
 #include "vs11/glsl_emitter.hpp"
 #include "vs11/interpreter.hpp"
 #include "vs11/spirv_backend.hpp"
@@ -92,6 +93,25 @@ void BM_Vs11ParseValidateEmitGlsl128Slots(benchmark::State& state) {
   state.counters["glsl_bytes"] = static_cast<double>(bytes);
 }
 BENCHMARK(BM_Vs11ParseValidateEmitGlsl128Slots);
+
+// Bytecode: decode + validate the same 128-slot shader from its token stream
+// (target < 0.05 ms, issue 16), beside the text front end above as the baseline.
+void BM_Vs11DecodeValidateBytecode128Slots(benchmark::State& state) {
+  const vs11::CompileResult text = vs11::compile(shader128());
+  if (!text.ok() || text.program.slotCount != 128) {
+    state.SkipWithError(("the 128-slot shader does not compile to 128 slots: " + text.formatted()).c_str());
+    return;
+  }
+  const std::vector<uint32_t> tokens = vs11::encodeBytecode(text.program);
+  for (auto _ : state) {
+    vs11::DecodeResult r = vs11::decodeBytecode(tokens);
+    if (!r.ok()) state.SkipWithError(r.compiled.formatted().c_str());
+    benchmark::DoNotOptimize(r.compiled.program.instructions.data());
+  }
+  state.counters["dwords"] = static_cast<double>(tokens.size());
+  state.counters["slots"] = 128;
+}
+BENCHMARK(BM_Vs11DecodeValidateBytecode128Slots)->Unit(benchmark::kMicrosecond);
 
 void BM_Vs11EmitSpirvSkinning(benchmark::State& state) {
   vs11::CompileResult compiled = vs11::compile(readSkinShader());

@@ -187,9 +187,14 @@ std::string readFile(const std::filesystem::path& p) {
 }
 
 // The Program as bytecode can hold it: a full mask is written as the
-// default either way (only frc keeps its explicit mask).
+// default either way (only frc keeps its explicit mask), and the scalar oFog
+// and oPts always with the full mask.
 Program normalised(Program p) {
   for (Instruction& i : p.instructions) {
+    if (i.dst.file == RegisterFile::OutFog || i.dst.file == RegisterFile::OutPointSize) {
+      i.dst.mask = kMaskAll;
+      i.dst.explicitMask = false;
+    }
     if (i.dst.explicitMask && i.dst.mask == defaultMask(i.opcode) && i.opcode != Opcode::Frc) i.dst.explicitMask = false;
   }
   if (p.declarations.empty()) p.dialect = Dialect::Dx8;

@@ -1,0 +1,1 @@
+const DWORD g_vs[] = { };

@@ -1,0 +1,3 @@
+const DWORD g_vs[] = {
+    0xfffe0101, 0x00000001, 0xc00f0000,
+    0x90e40000, 0x0000ffff,
