@@ -17,6 +17,7 @@
 #include "vs11/bytecode.hpp"
 #include "vs11/disassembler.hpp"
 #include "vs11/shader_input.hpp"
+#include "vs11/vs_declaration.hpp"
 
 namespace vs11 {
 namespace {
@@ -363,6 +364,71 @@ TEST(DwordArray, ErrorsNameTheLineAndColumn) {
   EXPECT_NE(in.compiled.formatted().find("a.h: error: at DWORD 1 (line 2, column 3): unknown opcode 66"),
             std::string::npos)
       << in.compiled.formatted();
+}
+
+}  // namespace
+}  // namespace vs11
+
+namespace vs11 {
+namespace {
+
+// --- DirectX 8 declarations (D3DVSD tokens, d3d8types.h) ------------------
+
+constexpr uint32_t stream(uint32_t n) { return (1u << 29) | n; }
+constexpr uint32_t reg(uint32_t v, uint32_t type) { return (2u << 29) | (type << 16) | v; }
+constexpr uint32_t skip(uint32_t dwords) { return (2u << 29) | (1u << 28) | (dwords << 16); }
+constexpr uint32_t constant(uint32_t first, uint32_t count) { return (4u << 29) | (count << 25) | first; }
+
+TEST(VertexDeclaration, StreamsRegistersSkipsConstantsAndExtensions) {
+  const std::vector<uint32_t> t = {stream(0),       reg(0, 2),  // v0 FLOAT3
+                                   skip(2),         reg(2, 4),  // skip 8 bytes, v2 D3DCOLOR
+                                   reg(3, 2),       stream(1),  reg(7, 1),  // stream 1: v7 FLOAT2
+                                   0x00000000,                  // NOP
+                                   constant(9, 2),  std::bit_cast<uint32_t>(1.0f), 0, 0, 0, 0, std::bit_cast<uint32_t>(2.0f), 0, 0,
+                                   (5u << 29) | (2u << 24), 0xAAAA, 0xBBBB,  // EXT with two DWORDs
+                                   0xFFFFFFFF};
+  const DeclarationResult r = decodeDeclaration(t, "d.decl");
+  ASSERT_TRUE(r.ok()) << formatDiagnostics(r.diagnostics);
+  const VertexDeclaration& d = r.declaration;
+  ASSERT_EQ(d.inputs.size(), 4u);
+  EXPECT_EQ(d.input(2)->type, VertexDataType::D3dColor);
+  EXPECT_EQ(d.input(2)->offset, 20u);  // 12 (FLOAT3) + 8 skipped
+  EXPECT_EQ(d.input(3)->offset, 24u);
+  EXPECT_EQ(d.input(7)->stream, 1u);
+  EXPECT_EQ(d.input(7)->offset, 0u);
+  EXPECT_EQ(d.streamStrides, (std::vector<std::pair<uint32_t, uint32_t>>{{0, 36}, {1, 8}}));
+  ASSERT_EQ(d.constants.size(), 2u);
+  EXPECT_EQ(d.constants[0].reg, 9u);
+  EXPECT_EQ(d.constants[0].value[0], 1.0f);
+  EXPECT_EQ(d.constants[1].value[1], 2.0f);
+  // The same as a C array, from a header.
+  const DeclarationResult text = readDeclaration("DWORD decl[] = { 0x20000000, 0x40020000, 0xffffffff };", "d.h");
+  ASSERT_TRUE(text.ok()) << formatDiagnostics(text.diagnostics);
+  EXPECT_EQ(text.declaration.input(0)->type, VertexDataType::Float3);
+}
+
+TEST(VertexDeclaration, ErrorsNameTheDword) {
+  const std::pair<std::vector<uint32_t>, const char*> cases[] = {
+      {{}, "declaration DWORD 0 (byte 0): the declaration is empty"},
+      {{stream(0), reg(0, 2)}, "declaration DWORD 2 (byte 8): the declaration ends without D3DVSD_END()"},
+      {{reg(0, 2), 0xFFFFFFFF}, "declaration DWORD 0 (byte 0): a REG or SKIP token before any D3DVSD_STREAM"},
+      {{stream(0), reg(0, 8), 0xFFFFFFFF}, "data type 8 is not a D3DVSDT type"},
+      {{stream(0), reg(16, 2), 0xFFFFFFFF}, "v16 is not v0..v15"},
+      {{stream(0), reg(1, 2), reg(1, 3), 0xFFFFFFFF}, "declaration DWORD 2 (byte 8): v1 is declared twice"},
+      {{stream(0), stream(0), 0xFFFFFFFF}, "stream 0 is declared twice"},
+      {{stream(0) | (1u << 28), 0xFFFFFFFF}, "tessellator streams are not supported"},
+      {{stream(0), (3u << 29), 0xFFFFFFFF}, "a TESSELLATOR token"},
+      {{constant(94, 3), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0xFFFFFFFF}, "loads c94..c96, past the 96-register constant file"},
+      {{constant(0, 2), 0, 0, 0, 0, 0xFFFFFFFF}, "the CONST token's 8 values run past the end"},
+      {{(6u << 29), 0xFFFFFFFF}, "is of no D3DVSD type (6)"},
+      {{stream(0), 0xFFFFFFFF, 0}, "declaration DWORD 2 (byte 8): 1 DWORDs follow D3DVSD_END()"},
+  };
+  for (const auto& [tokens, message] : cases) {
+    const DeclarationResult r = decodeDeclaration(tokens, "d.decl");
+    ASSERT_FALSE(r.ok()) << message;
+    EXPECT_NE(formatDiagnostics(r.diagnostics).find(message), std::string::npos) << formatDiagnostics(r.diagnostics);
+    EXPECT_NE(formatDiagnostics(r.diagnostics).find("d.decl: error: "), std::string::npos);
+  }
 }
 
 }  // namespace
