@@ -72,6 +72,7 @@ find_package(glslang CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 # libstb-dev: stb_image's declarations (<stb/stb_image.h>) and its compiled
 # library, which tinygltf's shared library already decodes images with.
 find_library(SKINVIEW_STB_LIBRARY stb REQUIRED)

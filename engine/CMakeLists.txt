@@ -35,6 +35,8 @@ add_library(engine_core STATIC
   model/gltf/gltf_animation.cpp
   model/gltf/gltf_json_scan.cpp
   model/gltf/gltf_uri.cpp
+  model/x/x_document.cpp
+  model/x/x_model.cpp
   model/obj_writer.cpp
   util/text_file.cpp
   util/cache_dir.cpp
@@ -49,7 +51,7 @@ target_compile_definitions(engine_core PUBLIC
   SKINVIEW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(engine_core
   PUBLIC vs11 glm::glm
-  PRIVATE skinview_warnings TinyGLTF::TinyGLTF ${SKINVIEW_STB_LIBRARY} PNG::PNG fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE skinview_warnings TinyGLTF::TinyGLTF ${SKINVIEW_STB_LIBRARY} PNG::PNG ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 
 # engine: Vulkan rendering and GPU skinning on top of engine_core. The
 # fuzzing tree (SKINVIEW_FUZZ) has no Vulkan parts and leaves it out.

@@ -2,6 +2,9 @@
 // Local bone transforms and the quaternion operations the animation runtime
 // relies on, each with an explicit contract (GLM's own slerp and mix differ in
 // details such as the shortest-arc rule between versions).
+#include <optional>
+#include <string>
+
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -17,6 +20,12 @@ struct Transform {
   glm::mat4 matrix() const;
   bool hasScale() const;  // any scale component differs from 1 by more than 1e-6
 };
+
+// `m` (an affine matrix: last row 0, 0, 0, 1) as translation, rotation and
+// scale. A mirror becomes a negative x scale. Returns the reason when it
+// cannot be one: a non-finite number, a projective last row, a singular
+// matrix, or shear (which a TRS bone cannot hold).
+std::optional<std::string> decomposeMatrix(const glm::mat4& m, Transform& out);
 
 // Spherical linear interpolation along the shortest arc: q and -q are the same
 // rotation, so b is negated when dot(a, b) < 0. Returns a unit quaternion;

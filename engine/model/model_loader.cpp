@@ -6,6 +6,7 @@
 
 #include "engine/model/gltf_loader.hpp"
 #include "engine/model/native_format.hpp"
+#include "engine/model/x_loader.hpp"
 
 namespace skinview::model {
 namespace {
@@ -21,13 +22,21 @@ Result<scene::SkinnedModel> loadGltf(const std::filesystem::path& path, const Mo
   return loadGltfModel(path, gltfOptions);
 }
 
+Result<scene::SkinnedModel> loadX(const std::filesystem::path& path, const ModelLoadOptions& options) {
+  XLoadOptions xOptions;
+  xOptions.keepWeights = options.keepWeights;
+  xOptions.allowExternalFiles = options.allowExternalFiles;
+  return loadXModel(path, xOptions);
+}
+
 }  // namespace
 
 std::span<const ModelFormat> modelFormats() {
-  static constexpr std::array<ModelFormat, 3> formats{{
+  static constexpr std::array<ModelFormat, 4> formats{{
       {kNativeExtension, "skinview native model (JSON)", &loadNative},
       {kGltfExtension, "glTF 2.0 (JSON, embedded or external buffers)", &loadGltf},
       {kGlbExtension, "glTF 2.0 binary", &loadGltf},
+      {kXExtension, "DirectX .x (text, binary, compressed)", &loadX},
   }};
   return formats;
 }

@@ -26,23 +26,8 @@ anim::Transform decompose(const std::vector<double>& m, const std::string& where
   if (m.size() != 16) fail(where + ".matrix: has " + std::to_string(m.size()) + " numbers; expected 16");
   glm::mat4 mat;
   for (int i = 0; i < 16; ++i) glm::value_ptr(mat)[i] = static_cast<float>(m[static_cast<size_t>(i)]);  // column-major, as glTF
-  for (int c = 0; c < 4; ++c) {
-    if (!finite(glm::vec3(mat[c])) || !std::isfinite(mat[c][3])) fail(where + ".matrix: has a non-finite number");
-  }
-  if (std::abs(mat[0][3]) > 1e-6f || std::abs(mat[1][3]) > 1e-6f || std::abs(mat[2][3]) > 1e-6f ||
-      std::abs(mat[3][3] - 1.0f) > 1e-6f) {
-    fail(where + ".matrix: its last row is not (0, 0, 0, 1)");
-  }
   anim::Transform t;
-  t.translation = glm::vec3(mat[3]);
-  glm::vec3 cols[3] = {glm::vec3(mat[0]), glm::vec3(mat[1]), glm::vec3(mat[2])};
-  t.scale = {glm::length(cols[0]), glm::length(cols[1]), glm::length(cols[2])};
-  if (t.scale.x == 0.0f || t.scale.y == 0.0f || t.scale.z == 0.0f) fail(where + ".matrix: is singular");
-  if (glm::dot(glm::cross(cols[0], cols[1]), cols[2]) < 0.0f) t.scale.x = -t.scale.x;  // a mirror
-  glm::mat3 r(cols[0] / t.scale.x, cols[1] / t.scale.y, cols[2] / t.scale.z);
-  const float shear = std::max({std::abs(glm::dot(r[0], r[1])), std::abs(glm::dot(r[0], r[2])), std::abs(glm::dot(r[1], r[2]))});
-  if (shear > 1e-4f) fail(where + ".matrix: has shear, which a TRS bone cannot hold");
-  t.rotation = glm::normalize(glm::quat_cast(r));
+  if (std::optional<std::string> why = anim::decomposeMatrix(mat, t)) fail(where + ".matrix: " + *why);
   return t;
 }
 
