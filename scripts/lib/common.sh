@@ -12,7 +12,7 @@ SKINVIEW_PACKAGES=(
   libpng-dev zlib1g-dev libcli11-dev libfmt-dev
   libimgui-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libmojoshader-dev
+  libmojoshader-dev assimp-testmodels assimp-utils
   xvfb xauth
 )
 

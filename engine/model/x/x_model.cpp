@@ -481,9 +481,12 @@ class Importer {
       }
       const Face& face = faces[f];
       const std::vector<uint32_t>* nf = normalFaces.empty() ? nullptr : &normalFaces[f].corners;
+      // Vertices are made in the face's own corner order (so an unsplit mesh
+      // keeps the file's vertex order); the indices run the other way round.
+      std::vector<uint32_t> made(face.corners.size());
+      for (size_t c = 0; c < face.corners.size(); ++c) made[c] = vertex(face.corners[c], nf ? (*nf)[c] : 0);
       for (size_t k = 1; k + 1 < face.corners.size(); ++k) {
-        const size_t corner[3] = {0, k + 1, k};
-        for (size_t c : corner) out.indices.push_back(vertex(face.corners[c], nf ? (*nf)[c] : 0));
+        out.indices.insert(out.indices.end(), {made[0], made[k + 1], made[k]});
         out.submeshes.back().indexCount += 3;
       }
     }
