@@ -4,6 +4,7 @@
 #   fuzz_vs11           vs11 front end: source text -> GLSL text (+ interpreter, round trip)
 #   fuzz_native_model   engine/model/native_format.hpp parseNativeModel
 #   fuzz_gltf_model     engine/model/gltf_loader.hpp parseGltfModel
+#   fuzz_x_model        engine/model/x_loader.hpp parseXModel
 #   fuzz_bytecode       vs11 bytecode, C DWORD arrays and DX8 declarations (+ the writer's round trip)
 # fuzz_seed_models and fuzz_bytecode_seeds write seeds at run time.
 add_custom_target(fuzzers)
@@ -20,6 +21,7 @@ skinview_add_fuzzer(fuzz_vs11 SOURCES vs11_frontend_fuzz.cpp LIBS vs11)
 skinview_add_fuzzer(fuzz_native_model SOURCES native_model_fuzz.cpp LIBS engine_core)
 skinview_add_fuzzer(fuzz_gltf_model SOURCES gltf_model_fuzz.cpp LIBS engine_core)
 skinview_add_fuzzer(fuzz_bytecode SOURCES bytecode_fuzz.cpp LIBS vs11)
+skinview_add_fuzzer(fuzz_x_model SOURCES x_model_fuzz.cpp LIBS engine_core)
 
 add_executable(fuzz_bytecode_seeds bytecode_seeds.cpp)
 target_link_libraries(fuzz_bytecode_seeds PRIVATE vs11 skinview_warnings)

@@ -258,7 +258,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadModelInvocation{"UnknownModelType",
                            {"pose", "arm.fbx", "--time", "1", "--out", "never-written.obj"},
                            1,
-                           "arm.fbx: unknown model file type (supported: .skv.json, .gltf, .glb)"},
+                           "arm.fbx: unknown model file type (supported: .skv.json, .gltf, .glb, .x)"},
         BadModelInvocation{"InfoMissingModel", {"info", "nope.skv.json"}, 1, "nope.skv.json: file not found"},
         BadModelInvocation{"InfoTwoModels", {"info", "a.skv.json", "b.skv.json"}, 2, "b.skv.json"}),
     [](const ::testing::TestParamInfo<BadModelInvocation>& p) { return p.param.name; });

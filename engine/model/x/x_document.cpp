@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <optional>
@@ -131,7 +132,13 @@ Result<std::vector<Token>> tokenizeText(std::string_view s, const std::string& f
       }
       const char f = word[0];
       char* end = nullptr;
-      const bool numeric = std::isdigit(static_cast<unsigned char>(f)) || f == '-' || f == '+' || f == '.';
+      std::string lower = word;
+      for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      // "nan" and "inf" as some exporters print them: numbers, which the
+      // model layer then refuses as not finite, naming the member.
+      const bool special = lower == "nan" || lower == "-nan" || lower == "inf" || lower == "-inf" || lower == "+inf" ||
+                           lower == "infinity" || lower == "-infinity";
+      const bool numeric = special || std::isdigit(static_cast<unsigned char>(f)) || f == '-' || f == '+' || f == '.';
       const double v = numeric ? std::strtod(word.c_str(), &end) : 0.0;
       if (numeric && end == word.c_str() + word.size()) {
         out.push_back({Kind::Number, {}, v, at()});
@@ -407,7 +414,9 @@ Result<uint32_t> XReader::count(std::string_view member, uint64_t max) {
   Result<double> v = number(member);
   if (!v) return makeError(v.error());
   if (*v < 0 || *v != std::floor(*v) || *v > static_cast<double>(max)) {
-    return makeError(w + std::string(member) + " " + std::to_string(*v) + " is not a whole number in 0.." + std::to_string(max));
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", *v);
+    return makeError(w + std::string(member) + " " + text + " is not a whole number in 0.." + std::to_string(max));
   }
   return static_cast<uint32_t>(*v);
 }

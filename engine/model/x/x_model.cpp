@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -552,7 +553,11 @@ class Importer {
     for (uint32_t k = 0; k < keys; ++k) {
       const std::string here = r.where();
       const double tick = check(r.number("a key time"));
-      if (tick < previous) fail(here + "key " + std::to_string(k) + " at tick " + std::to_string(tick) + " comes before the one before it");
+      if (tick < previous) {
+        char text[160];
+        std::snprintf(text, sizeof text, "key %u at tick %.10g comes before the one before it (tick %.10g)", k, tick, previous);
+        fail(here + text);
+      }
       previous = tick;
       const uint32_t n = check(r.count("a key's nValues", 16));
       if (n != want) fail(here + "key " + std::to_string(k) + " has " + std::to_string(n) + " values; keyType " + std::to_string(type) + " takes " + std::to_string(want));

@@ -1,0 +1,1 @@
+hello, not an x file at all
