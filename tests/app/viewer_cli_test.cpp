@@ -146,6 +146,26 @@ TEST_F(ViewerCli, NextAnimationAndSpeedFollowTheKeys) {
   EXPECT_FALSE(samePicture(dir + "/fast.png", dir + "/other.png"));
 }
 
+// A DirectX .x character (Debian's assimp-testmodels): PageDown steps through
+// its three AnimationSets, and each screenshot equals `render --anim N`.
+TEST_F(ViewerCli, SwitchesTheAnimationSetsOfAnXCharacter) {
+  const std::string dir = freshOutputDir("viewer-x-animation-sets");
+  const std::string model = "/usr/share/assimp/models/X/Testwuson.X";
+  std::ofstream(dir + "/script.txt") << "0 key space\n0 screenshot run.png\n0.1 key pagedown\n0.2 screenshot walk.png\n"
+                                        "0.3 key pagedown\n0.4 screenshot bind.png\n";
+  ProcessResult r = runProcess({skinviewPath(), "--validation", "view", model, "--size", "240x180", "--script",
+                                dir + "/script.txt"},
+                               {{"DISPLAY", display_->display()}});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const char* names[] = {"run", "walk", "bind"};
+  for (int a = 0; a < 3; ++a) {
+    const std::string want = dir + "/" + names[a] + "-render.png";
+    ASSERT_EQ(render({model, "--size", "240x180", "--anim", std::to_string(a), "--time", "0", "--out", want}).exitCode, 0);
+    EXPECT_TRUE(samePicture(dir + "/" + names[a] + ".png", want)) << names[a];
+  }
+  EXPECT_FALSE(samePicture(dir + "/run.png", dir + "/walk.png"));
+}
+
 TEST_F(ViewerCli, ResizesAndMinimumSizesKeepTheValidationLayerSilent) {
   const std::string dir = freshOutputDir("viewer-resize");
   ProcessResult r = view(dir,

@@ -82,6 +82,23 @@ TEST(XImport, FramesAndARigidMeshAwayFromItsFrameOrigin) {
   EXPECT_EQ(rt.indices, (std::vector<uint32_t>{0, 2, 1}));
 }
 
+// A mirrored frame (x scaled by -1): the mirror between D3D and the engine is
+// applied on both sides of every matrix, so the frame's determinant stays -1
+// and its vertex (1, 2, 3) goes to D3D's (-1, 2, 3), mirrored (-1, 2, -3).
+TEST(XImport, AMirroredRigKeepsItsDeterminant) {
+  const scene::SkinnedRuntime rt = runtimeOf(R"(xof 0303txt 0032
+Frame Mirror {
+  FrameTransformMatrix { -1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1;; }
+  Mesh M { 3; 1;2;3;, 2;2;3;, 1;3;3;; 1; 3;0,1,2;; }
+}
+)");
+  ASSERT_EQ(rt.skeleton.boneCount(), 1u);
+  EXPECT_LT(glm::determinant(rt.skeleton.bindPose[0].matrix()), 0.0f);
+  Result<scene::PosedMesh> bind = scene::poseReference(rt, std::nullopt, 0.0f);
+  ASSERT_TRUE(bind) << bind.error();
+  expectNear(bind->positions[0], {-1, 2, -3}, "mirrored vertex");
+}
+
 // A skinned triangle and two animation sets. The vertex (1,1,2) is (1,0,2) in
 // the bone's space (offset: translation (0,-1,0)). The rotation keys are
 // stored w first, as the conjugate of the rotation D3DX makes the matrix
