@@ -131,11 +131,17 @@ AnimationSet Lift {
     AnimationKey { 4; 1; 0;16;1,0,0,0, 0,1,0,0, 0,0,1,0, 0,3,0,1;;; }
   }
 }
+AnimationSet Grow {
+  Animation { {Bone}
+    AnimationKey { 1; 1; 0;3;2,2,2;;; }
+    AnimationOptions { 1; 0; }
+  }
+}
 )";
 
 TEST(XImport, SkinWeightsRotationKeysWFirstAndAMatrixKey) {
   const scene::SkinnedRuntime rt = runtimeOf(kSkin);
-  ASSERT_EQ(rt.animations.size(), 2u);
+  ASSERT_EQ(rt.animations.size(), 3u);
   EXPECT_EQ(rt.animations[0].name, "Turn");
   EXPECT_FLOAT_EQ(rt.animations[0].duration, 1.0f);
   auto at = [&](std::optional<size_t> anim, float t) {
@@ -148,6 +154,8 @@ TEST(XImport, SkinWeightsRotationKeysWFirstAndAMatrixKey) {
   expectNear(at(size_t{0}, 0.5f), {0.70710678f, 1.0f - 0.70710678f, -2}, "Turn halfway: -45 degrees");
   expectNear(at(size_t{0}, 1.0f), {1, 1, -2}, "Turn at its last key: identity");
   expectNear(at(size_t{1}, 0.0f), {1, 3, -2}, "Lift: the matrix key");
+  // Grow: a scale key (2,2,2): (1,0,2) * 2 + (0,1,0) = (2,1,4), mirrored (2,1,-4).
+  expectNear(at(size_t{2}, 0.0f), {2, 1, -4}, "Grow: the scale key");
   // The normal (0,0,-1) mirrored.
   expectNear(rt.normals[0], {0, 0, 1}, "normal");
 }
@@ -219,6 +227,19 @@ bool sameModel(const scene::SkinnedModel& a, const scene::SkinnedModel& b) {
     }
   }
   return a.palette.size() == b.palette.size();
+}
+
+TEST(XImportReal, MalformedFilesFailCleanlyAndTheFormIsToldByContent) {
+  // OV_GetNextToken: the compressed cube with one byte of its deflate data
+  // corrupted, which inflates without a zlib error to 3 bytes short.
+  Result<scene::SkinnedModel> corrupt = model::parseXModel(readFile(kAssimpX / "OV_GetNextToken"), "OV_GetNextToken", {});
+  ASSERT_FALSE(corrupt);
+  EXPECT_NE(corrupt.error().find("OV_GetNextToken: byte "), std::string::npos) << corrupt.error();
+  Result<scene::SkinnedModel> empty = model::loadXModel(kAssimpX / "../invalid/empty.x");
+  ASSERT_FALSE(empty);
+  EXPECT_NE(empty.error().find("empty.x: not a DirectX .x file"), std::string::npos) << empty.error();
+  // TestFormatDetection: test.x without its extension.
+  EXPECT_TRUE(model::parseXModel(readFile(kAssimpX / "TestFormatDetection"), "TestFormatDetection", kAssimpX));
 }
 
 TEST(XImportReal, TheThreeEncodingsOfTheCubeAreOneModel) {
