@@ -242,6 +242,57 @@ TEST(XImportReal, MalformedFilesFailCleanlyAndTheFormIsToldByContent) {
   EXPECT_TRUE(model::parseXModel(readFile(kAssimpX / "TestFormatDetection"), "TestFormatDetection", kAssimpX));
 }
 
+// The binary cube rewritten with 64-bit floats ("0064"): every float list's
+// values widened to doubles, every other token copied.
+std::string widenFloats(const std::string& file) {
+  std::string out = file.substr(0, 12) + "0064";
+  size_t p = 16;
+  auto u16 = [&](size_t at) {
+    uint16_t v = 0;
+    std::memcpy(&v, file.data() + at, 2);
+    return v;
+  };
+  auto u32 = [&](size_t at) {
+    uint32_t v = 0;
+    std::memcpy(&v, file.data() + at, 4);
+    return v;
+  };
+  while (p + 2 <= file.size()) {
+    const uint16_t id = u16(p);
+    size_t length = 2;
+    if (id == 1 || id == 2) length = 6 + u32(p + 2);
+    if (id == 3) length = 6;
+    if (id == 5) length = 18;
+    if (id == 6) length = 6 + 4 * size_t{u32(p + 2)};
+    if (id == 7) {
+      const uint32_t n = u32(p + 2);
+      out.append(file, p, 6);
+      for (uint32_t k = 0; k < n; ++k) {
+        float f = 0.0f;
+        std::memcpy(&f, file.data() + p + 6 + 4 * k, 4);
+        const double d = f;
+        out.append(reinterpret_cast<const char*>(&d), 8);
+      }
+      p += 6 + 4 * size_t{n};
+      continue;
+    }
+    out.append(file, p, length);
+    p += length;
+  }
+  return out;
+}
+
+TEST(XImportReal, SixtyFourBitFloatsReadLikeThirtyTwo) {
+  const std::string narrow = readFile(kAssimpX / "test_cube_binary.x");
+  const std::string wide = widenFloats(narrow);
+  EXPECT_EQ(wide.substr(12, 4), "0064");
+  EXPECT_GT(wide.size(), narrow.size());
+  Result<scene::SkinnedModel> a = model::parseXModel(narrow, "cube32.x", {});
+  Result<scene::SkinnedModel> b = model::parseXModel(wide, "cube64.x", {});
+  ASSERT_TRUE(a && b) << (a ? "" : a.error()) << (b ? "" : b.error());
+  EXPECT_TRUE(sameModel(*a, *b));
+}
+
 TEST(XImportReal, TheThreeEncodingsOfTheCubeAreOneModel) {
   const scene::SkinnedModel text = loadReal("test_cube_text.x");
   const scene::SkinnedModel binary = loadReal("test_cube_binary.x");
