@@ -93,6 +93,10 @@ else()
   add_subdirectory(app)
 endif()
 
+if(NOT SKINVIEW_FUZZ)
+  include(cmake/install.cmake)
+endif()
+
 if(SKINVIEW_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
   enable_testing()

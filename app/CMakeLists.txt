@@ -42,5 +42,4 @@ add_executable(skinview
 )
 target_link_libraries(skinview PRIVATE skinview_viewer_logic engine skinview_imgui_vulkan glfw CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json skinview_warnings)
-target_compile_definitions(skinview PRIVATE SKINVIEW_VERSION="${PROJECT_VERSION}"
-  SKINVIEW_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders/skin")
+target_compile_definitions(skinview PRIVATE SKINVIEW_VERSION="${PROJECT_VERSION}")

@@ -4,12 +4,14 @@
 #include <cstdlib>
 #include <optional>
 
+#include "engine/vsskin/builtin_shaders.hpp"
+
 namespace skinview::app {
 
 void addShaderArguments(CLI::App& cmd, ShaderArguments& args) {
   cmd.add_option("--shader", args.shader,
-                 "vs_1_1 skinning shader to skin with (text, bytecode or a C DWORD array); default: ours for the "
-                 "model's influence count");
+                 "vs_1_1 skinning shader to skin with (text, bytecode or a C DWORD array), or builtin:NAME for one "
+                 "of ours (builtin:skin4_dx8.vsh); default: ours for the model's influence count");
   cmd.add_option_function<std::string>(
          "--shader-format",
          [&args](const std::string& name) {
@@ -29,16 +31,11 @@ void addShaderArguments(CLI::App& cmd, ShaderArguments& args) {
       ->capture_default_str();
 }
 
-std::string ourShaderFolder() {
-  if (const char* env = std::getenv("SKINVIEW_SHADER_DIR"); env && *env) return env;
-  return SKINVIEW_SHADER_DIR;
-}
-
 Result<vsskin::SkinningShader> loadShaderArgument(const ShaderArguments& args, const scene::SkinnedRuntime& runtime) {
   std::string path = args.shader;
   if (path.empty()) {
     const uint32_t influences = std::max(1u, vsskin::maxInfluences(runtime));
-    path = ourShaderFolder() + "/skin" + std::to_string(influences) + "_dx9.vsh";
+    path = std::string(vsskin::kBuiltinPrefix) + "skin" + std::to_string(influences) + "_dx9.vsh";
   }
   std::optional<std::filesystem::path> sidecar;
   if (!args.binding.empty()) sidecar = args.binding;

@@ -23,11 +23,8 @@ struct ShaderArguments {
 
 void addShaderArguments(CLI::App& cmd, ShaderArguments& args);
 
-// The folder of our vs_1_1 shaders: $SKINVIEW_SHADER_DIR, else the source
-// tree's shaders/skin (the build records it).
-std::string ourShaderFolder();
-
-// Loads the named shader, or our DX9 shader for `runtime`'s influence count.
+// Loads the named shader, or our DX9 shader for `runtime`'s influence count
+// (built in: vsskin/builtin_shaders.hpp).
 Result<vsskin::SkinningShader> loadShaderArgument(const ShaderArguments& args, const scene::SkinnedRuntime& runtime);
 
 }  // namespace skinview::app

@@ -44,14 +44,14 @@ add_library(engine_core STATIC
   util/sha256.cpp
   scene/procedural_mesh.cpp
 )
-target_include_directories(engine_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(engine_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/skinview>)
 target_compile_definitions(engine_core PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE      # Vulkan and D3D clip space: z in [0, w]
   GLM_FORCE_RADIANS
   SKINVIEW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(engine_core
   PUBLIC vs11 glm::glm
-  PRIVATE skinview_warnings TinyGLTF::TinyGLTF ${SKINVIEW_STB_LIBRARY} PNG::PNG ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE $<BUILD_INTERFACE:skinview_warnings> TinyGLTF::TinyGLTF ${SKINVIEW_STB_LIBRARY} PNG::PNG ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 
 # engine: Vulkan rendering and GPU skinning on top of engine_core. The
 # fuzzing tree (SKINVIEW_FUZZ) has no Vulkan parts and leaves it out.
@@ -93,9 +93,11 @@ add_library(engine STATIC
   render/overlay_renderer.cpp
   render/overlay_geometry.cpp
   render/scene_renderer.cpp
+  ${SKINVIEW_BUILTIN_SHADERS_CPP}   # shaders/skin/*.vsh as text (vsskin/builtin_shaders.hpp)
 )
+add_dependencies(engine skinview_builtin_shaders)
 target_compile_definitions(engine PUBLIC
   VK_NO_PROTOTYPES)                # every entry point comes from gpu/loader.hpp
 target_link_libraries(engine
-  PUBLIC engine_core Vulkan::Headers skinview_shaders
-  PRIVATE skinview_warnings fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
+  PUBLIC engine_core Vulkan::Headers $<BUILD_INTERFACE:skinview_shaders>
+  PRIVATE $<BUILD_INTERFACE:skinview_warnings> fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)

@@ -40,3 +40,19 @@ add_custom_target(skinview_shaders_spirv DEPENDS ${generated_headers})
 add_library(skinview_shaders INTERFACE)
 target_include_directories(skinview_shaders INTERFACE ${SKINVIEW_SHADER_OUT} ${PROJECT_SOURCE_DIR})
 add_dependencies(skinview_shaders skinview_shaders_spirv)
+
+# Our vs_1_1 skinning shaders (shaders/skin/*.vsh), embedded in the engine as
+# text (engine/vsskin/builtin_shaders.hpp): `builtin:skin4_dx9.vsh` names one,
+# and skinview picks one by a model's influences without a file on disk.
+file(GLOB skin_shaders CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/skin/*.vsh)
+list(SORT skin_shaders)
+set(SKINVIEW_BUILTIN_SHADERS_CPP ${SKINVIEW_SHADER_OUT}/builtin_shaders.cpp PARENT_SCOPE)
+add_custom_command(
+  OUTPUT ${SKINVIEW_SHADER_OUT}/builtin_shaders.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${SKINVIEW_SHADER_OUT}/builtin_shaders.cpp "-DINPUTS=${skin_shaders}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  DEPENDS ${skin_shaders} ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  COMMENT "embedding shaders/skin/*.vsh"
+  VERBATIM)
+# The engine compiles the file; this target makes it (engine/CMakeLists.txt depends on it).
+add_custom_target(skinview_builtin_shaders DEPENDS ${SKINVIEW_SHADER_OUT}/builtin_shaders.cpp)

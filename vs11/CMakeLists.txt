@@ -23,8 +23,8 @@ add_library(vs11 STATIC
   version.cpp
   vs_declaration.cpp
 )
-target_include_directories(vs11 PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vs11 PRIVATE skinview_warnings
+target_include_directories(vs11 PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/skinview>)
+target_link_libraries(vs11 PRIVATE $<BUILD_INTERFACE:skinview_warnings>
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 # Debian's glslang is built without RTTI: UBSan's vptr check would reference
 # typeinfo for glslang's classes that the library does not have.

@@ -4,11 +4,20 @@
 #include <cstdint>
 
 #include "engine/util/text_file.hpp"
+#include "engine/vsskin/builtin_shaders.hpp"
 #include "vs11/assemble.hpp"
 #include "vs11/shader_input.hpp"
 #include "vs11/vs_declaration.hpp"
 
 namespace skinview::vsskin {
+
+std::optional<std::string_view> builtinShader(std::string_view name) {
+  if (name.rfind(kBuiltinPrefix, 0) == 0) name.remove_prefix(kBuiltinPrefix.size());
+  for (const BuiltinShader& b : builtinShaders()) {
+    if (b.name == name) return b.source;
+  }
+  return std::nullopt;
+}
 
 namespace {
 
@@ -72,7 +81,15 @@ Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
   SkinningShader s;
   s.path = path;
   s.constantCount = constantCount;
-  {
+  if (path.string().rfind(kBuiltinPrefix, 0) == 0) {
+    const std::optional<std::string_view> text = builtinShader(path.string());
+    if (!text) {
+      std::string names;
+      for (const BuiltinShader& b : builtinShaders()) names += (names.empty() ? "" : ", ") + std::string(b.name);
+      return makeError(path.string() + ": no such built-in shader (there are " + names + ")");
+    }
+    s.source = std::string(*text);
+  } else {
     Result<std::string> text = readFileBounded(path, kMaxShaderFileBytes, "shader files");
     if (!text) return makeError(text.error());
     s.source = std::move(text).value();

@@ -14,6 +14,7 @@ SKINVIEW_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libmojoshader-dev assimp-testmodels assimp-utils
   xvfb xauth
+  help2man dpkg-dev
 )
 
 # Extra packages of the fuzzing tree (scripts/fuzz): clang 14 and its runtime
