@@ -433,7 +433,6 @@ class Importer {
     }
     // One engine vertex per (position, normal) pair.
     std::map<std::pair<uint32_t, uint32_t>, uint32_t> vertexOf;
-    const uint32_t base = static_cast<uint32_t>(out.vertices.size());
     auto vertex = [&](uint32_t p, uint32_t n) {
       const auto key = std::make_pair(p, normals.empty() ? p : n);
       if (auto it = vertexOf.find(key); it != vertexOf.end()) return it->second;
@@ -465,7 +464,6 @@ class Importer {
       vertexOf.emplace(key, index);
       return index;
     };
-    (void)base;
     // Triangles, grouped by material; winding reversed (the z mirror).
     std::vector<uint32_t> order(faces.size());
     for (uint32_t f = 0; f < order.size(); ++f) order[f] = f;
