@@ -482,9 +482,11 @@ std::vector<uint32_t> encodeBytecode(const Program& p, const EncodeOptions& opti
       const DestOperand& d = ins.dst;
       // The scalar oFog and oPts are written with a full mask whatever the
       // text said (DX8 `oFog.x`), as Microsoft's tools and MojoShader write
-      // them: only x is used.
+      // them: only x is used. Not for the matrix macros, whose mask is fixed
+      // (`m4x3 oPts` keeps .xyz, which is what it reads back as).
       const bool scalar = d.file == RegisterFile::OutFog || d.file == RegisterFile::OutPointSize;
-      const uint32_t m = scalar ? 0xFu : d.mask & 0xFu;
+      const bool anyMask = opcodeInfo(ins.opcode).maskRule == MaskRule::Any;
+      const uint32_t m = scalar && anyMask ? 0xFu : d.mask & 0xFu;
       t.push_back(kParamBit | registerTypeBits(typeOf(d.file)) | (m << 16) | numberOf(d.file, d.index));
     }
     for (uint8_t i = 0; i < ins.sourceCount; ++i) {

@@ -192,7 +192,8 @@ std::string readFile(const std::filesystem::path& p) {
 // and oPts always with the full mask.
 Program normalised(Program p) {
   for (Instruction& i : p.instructions) {
-    if (i.dst.file == RegisterFile::OutFog || i.dst.file == RegisterFile::OutPointSize) {
+    if ((i.dst.file == RegisterFile::OutFog || i.dst.file == RegisterFile::OutPointSize) &&
+        opcodeInfo(i.opcode).maskRule == MaskRule::Any) {
       i.dst.mask = kMaskAll;
       i.dst.explicitMask = false;
     }
@@ -241,6 +242,19 @@ TEST(BytecodeRoundTrip, EveryShaderOfOursTextToBytecodeToTextToBytecode) {
     EXPECT_EQ(annotationLines(annotated.annotations), withAnnotations.annotations) << file;
   }
   EXPECT_GE(checked, 10u);
+}
+
+// Found by the bytecode fuzzer: a matrix macro writing the scalar oPts keeps
+// its fixed mask (.xyz for m4x3), where mov's gets the full one.
+TEST(BytecodeRoundTrip, ScalarOutputsOfMatrixMacrosKeepTheirMask) {
+  const CompileResult text = compile("vs.1.1\nmov a0.x, v1.x\nm4x3 oPts, v0, c[a0.x + 9]\nmov oFog.x, v0.x\nmov oPos, v0\n");
+  ASSERT_TRUE(text.ok()) << text.formatted();
+  const std::vector<uint32_t> tokens = encodeBytecode(text.program);
+  const DecodeResult decoded = decodeBytecode(tokens);
+  ASSERT_TRUE(decoded.ok()) << decoded.compiled.formatted();
+  EXPECT_EQ(encodeBytecode(decoded.compiled.program), tokens);
+  EXPECT_EQ(instructionText(decoded.compiled.program.instructions[1]), "m4x3 oPts, v0, c[a0.x + 9]");
+  EXPECT_EQ(instructionText(decoded.compiled.program.instructions[2]), "mov oFog, v0.x");
 }
 
 // --- Malformed streams: each refused, naming the DWORD offset ---------------
