@@ -157,9 +157,13 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
   for (const render::PlannedFrame& frame : frames->frames) {
     const float t = frame.seconds;  // clamped to the animation's end
     Result<std::vector<glm::mat4>> palette = scene::samplePalette(*runtime, animation, t);
-    Result<scene::PosedMesh> reference = scene::poseShaderReference(*runtime, animation, t);
-    if (!palette || !reference) {
-      fmt::print(stderr, "skinview compare: {}\n", !palette ? palette.error() : reference.error());
+    if (!palette) {
+      fmt::print(stderr, "skinview compare: {}\n", palette.error());
+      return finish(*context, kExitFailure);
+    }
+    Result<scene::PosedMesh> reference = scene::poseShaderReference(*runtime, *palette);
+    if (!reference) {
+      fmt::print(stderr, "skinview compare: {}\n", reference.error());
       return finish(*context, kExitFailure);
     }
     Result<render::FrameVerdict> verdict = check.check(*palette, *reference);

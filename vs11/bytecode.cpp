@@ -51,13 +51,6 @@ std::optional<Opcode> opcodeOf(uint32_t number) {
   return std::nullopt;
 }
 
-std::string hex(uint32_t v) {
-  static constexpr char kDigits[] = "0123456789abcdef";
-  std::string s = "0x";
-  for (int shift = 28; shift >= 0; shift -= 4) s += kDigits[(v >> shift) & 0xF];
-  return s;
-}
-
 // The register files of the D3D register types, for sources and destinations.
 std::optional<RegisterFile> fileOf(uint32_t type, uint32_t number, bool destination) {
   switch (type) {
@@ -159,16 +152,16 @@ class Decoder {
     const uint32_t version = t_[0];
     result_.version = version;
     if (version != kVersionVs10 && version != kVersionVs11) {
-      const uint32_t swapped = (version >> 24) | ((version >> 8) & 0xFF00u) | ((version << 8) & 0xFF0000u) | (version << 24);
+      const uint32_t swapped = byteSwapped(version);
       if (swapped == kVersionVs10 || swapped == kVersionVs11) {
-        fail(0, "version token " + hex(version) + " is byte-swapped (big-endian): bytecode is little-endian DWORDs");
+        fail(0, "version token " + dwordHex(version) + " is byte-swapped (big-endian): bytecode is little-endian DWORDs");
       } else if ((version & 0xFFFF0000u) == 0xFFFE0000u) {
-        fail(0, "version token " + hex(version) + " is vs_" + std::to_string((version >> 8) & 0xFF) + "_" +
+        fail(0, "version token " + dwordHex(version) + " is vs_" + std::to_string((version >> 8) & 0xFF) + "_" +
                     std::to_string(version & 0xFF) + ": only vs_1_0 and vs_1_1 (0xfffe0100, 0xfffe0101) are read");
       } else if ((version & 0xFFFF0000u) == 0xFFFF0000u) {
-        fail(0, "version token " + hex(version) + " is a pixel shader: only vertex shaders vs_1_0 and vs_1_1 are read");
+        fail(0, "version token " + dwordHex(version) + " is a pixel shader: only vertex shaders vs_1_0 and vs_1_1 are read");
       } else {
-        fail(0, "version token " + hex(version) + " is not a vertex shader version (0xfffe0100 or 0xfffe0101)");
+        fail(0, "version token " + dwordHex(version) + " is not a vertex shader version (0xfffe0100 or 0xfffe0101)");
       }
       return;
     }
@@ -188,7 +181,7 @@ class Decoder {
         return;
       }
       if (token & kParamBit) {
-        fail(at, "a parameter token (" + hex(token) + ") where an instruction token must be");
+        fail(at, "a parameter token (" + dwordHex(token) + ") where an instruction token must be");
         return;
       }
       const uint32_t opcode = token & 0xFFFFu;
@@ -215,7 +208,7 @@ class Decoder {
 
   bool comment(size_t& at) {
     const uint32_t token = t_[at];
-    if (token & 0x80000000u) return fail(at, "comment token " + hex(token) + " has bit 31 set");
+    if (token & 0x80000000u) return fail(at, "comment token " + dwordHex(token) + " has bit 31 set");
     const uint32_t length = (token >> 16) & 0x7FFFu;
     if (at + 1 + length > t_.size()) {
       return fail(at, "a comment of " + std::to_string(length) + " DWORDs runs past the end of the stream (" +
@@ -270,18 +263,18 @@ class Decoder {
 
   bool dcl(size_t& at) {
     if (!need(at, 3, "a dcl instruction")) return false;
-    if (t_[at] != kOpDcl) return fail(at, "dcl token " + hex(t_[at]) + " has reserved bits set");
+    if (t_[at] != kOpDcl) return fail(at, "dcl token " + dwordHex(t_[at]) + " has reserved bits set");
     if (o_.dx8Only) return fail(at, "a dcl token in a DX8 stream (one given with a D3DVSD declaration)");
     const uint32_t usage = t_[at + 1];
     if (!(usage & kParamBit) || (usage & 0x7FF0FFE0u) != 0) {
-      return fail(at + 1, "dcl usage token " + hex(usage) + " has reserved bits set (or bit 31 clear)");
+      return fail(at + 1, "dcl usage token " + dwordHex(usage) + " has reserved bits set (or bit 31 clear)");
     }
     if ((usage & 0x1Fu) > static_cast<uint32_t>(InputUsage::Sample)) {
       return fail(at + 1, "dcl usage " + std::to_string(usage & 0x1Fu) + " is not a D3DDECLUSAGE (0..13)");
     }
     const uint32_t reg = t_[at + 2];
     if (!(reg & kParamBit) || registerType(reg) != kTypeInput || (reg & 0x0000E000u) != 0 || (reg & 0x0FF00000u) != 0) {
-      return fail(at + 2, "dcl register token " + hex(reg) + " is not an input register v0..v15");
+      return fail(at + 2, "dcl register token " + dwordHex(reg) + " is not an input register v0..v15");
     }
     Program& p = result_.compiled.program;
     p.dialect = Dialect::Dx9;
@@ -298,11 +291,11 @@ class Decoder {
 
   bool def(size_t& at) {
     if (!need(at, 6, "a def instruction")) return false;
-    if (t_[at] != kOpDef) return fail(at, "def token " + hex(t_[at]) + " has reserved bits set");
+    if (t_[at] != kOpDef) return fail(at, "def token " + dwordHex(t_[at]) + " has reserved bits set");
     const uint32_t reg = t_[at + 1];
     if (!(reg & kParamBit) || registerType(reg) != kTypeConst || (reg & 0x0FF0E000u) != 0 ||
         ((reg >> 16) & 0xFu) != 0xFu) {
-      return fail(at + 1, "def register token " + hex(reg) + " is not a constant register with mask .xyzw");
+      return fail(at + 1, "def register token " + dwordHex(reg) + " is not a constant register with mask .xyzw");
     }
     DefConstant d;
     d.reg = static_cast<int32_t>(reg & 0x7FFu);
@@ -317,12 +310,12 @@ class Decoder {
   bool instruction(size_t& at) {
     const uint32_t token = t_[at];
     const std::optional<Opcode> op = opcodeOf(token & 0xFFFFu);
-    if (!op) return fail(at, "unknown opcode " + std::to_string(token & 0xFFFFu) + " (token " + hex(token) + ") for vs_1_1");
+    if (!op) return fail(at, "unknown opcode " + std::to_string(token & 0xFFFFu) + " (token " + dwordHex(token) + ") for vs_1_1");
     const OpcodeInfo& info = opcodeInfo(*op);
     const uint32_t operands = (info.hasDest ? 1u : 0u) + info.sourceCount;
     const uint32_t length = (token >> 24) & 0xFu;
     if ((token & 0x00FF0000u) != 0 || (token & 0x70000000u) != 0 || (length != 0 && length != operands)) {
-      return fail(at, std::string(info.name) + " token " + hex(token) + " has reserved bits set");
+      return fail(at, std::string(info.name) + " token " + dwordHex(token) + " has reserved bits set");
     }
     if (!need(at, 1 + operands, (std::string("'") + std::string(info.name) + "'").c_str())) return false;
     Instruction ins;
@@ -348,10 +341,10 @@ class Decoder {
 
   bool dest(size_t at, Opcode op, Instruction& ins) {
     const uint32_t token = t_[at];
-    if (!(token & kParamBit)) return fail(at, "an instruction token (" + hex(token) + ") where a destination parameter must be");
-    if (token & kRelativeBit) return fail(at, "relative addressing on a destination (" + hex(token) + ") needs vs_3_0");
+    if (!(token & kParamBit)) return fail(at, "an instruction token (" + dwordHex(token) + ") where a destination parameter must be");
+    if (token & kRelativeBit) return fail(at, "relative addressing on a destination (" + dwordHex(token) + ") needs vs_3_0");
     if ((token & 0x0000C000u) != 0 || (token & 0x0FF00000u) != 0) {
-      return fail(at, "destination token " + hex(token) + " has reserved bits set (result modifiers and shifts are not vs_1_1)");
+      return fail(at, "destination token " + dwordHex(token) + " has reserved bits set (result modifiers and shifts are not vs_1_1)");
     }
     const uint32_t type = registerType(token), number = token & 0x7FFu;
     const std::optional<RegisterFile> file = fileOf(type, number, true);
@@ -365,7 +358,7 @@ class Decoder {
                   ? 0
                   : static_cast<int32_t>(number);
     d.mask = static_cast<uint8_t>((token >> 16) & 0xFu);
-    if (d.mask == 0) return fail(at, "destination token " + hex(token) + " writes no component (mask 0)");
+    if (d.mask == 0) return fail(at, "destination token " + dwordHex(token) + " writes no component (mask 0)");
     d.explicitMask = d.mask != defaultMask(op) || opcodeInfo(op).maskRule == MaskRule::FrcYorXy;
     d.location = ins.location;
     d.maskLocation = ins.location;
@@ -374,10 +367,10 @@ class Decoder {
 
   bool source(size_t at, SourceLocation where, SourceOperand& s) {
     const uint32_t token = t_[at];
-    if (!(token & kParamBit)) return fail(at, "an instruction token (" + hex(token) + ") where a source parameter must be");
-    if ((token & 0x0000C000u) != 0) return fail(at, "source token " + hex(token) + " has reserved bits set");
+    if (!(token & kParamBit)) return fail(at, "an instruction token (" + dwordHex(token) + ") where a source parameter must be");
+    if ((token & 0x0000C000u) != 0) return fail(at, "source token " + dwordHex(token) + " has reserved bits set");
     const uint32_t modifier = (token >> 24) & 0xFu;
-    if (modifier > 1) return fail(at, "source modifier " + std::to_string(modifier) + " (token " + hex(token) + ") is not vs_1_1: only negation is");
+    if (modifier > 1) return fail(at, "source modifier " + std::to_string(modifier) + " (token " + dwordHex(token) + ") is not vs_1_1: only negation is");
     const uint32_t type = registerType(token), number = token & 0x7FFu;
     const std::optional<RegisterFile> file = fileOf(type, number, false);
     if (!file) {
@@ -439,6 +432,13 @@ class Decoder {
 };
 
 }  // namespace
+
+std::string dwordHex(uint32_t v) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string s = "0x";
+  for (int shift = 28; shift >= 0; shift -= 4) s += kDigits[(v >> shift) & 0xF];
+  return s;
+}
 
 uint32_t d3dOpcode(Opcode op) {
   for (const OpcodeNumber& o : kOpcodes) {

@@ -94,4 +94,12 @@ std::vector<std::string> annotationLines(std::string_view text);
 // The D3D opcode number of an instruction (D3DSIO_*).
 uint32_t d3dOpcode(Opcode op);
 
+// A DWORD as messages spell it: "0x0000ffff".
+std::string dwordHex(uint32_t v);
+
+// `v` with its four bytes reversed (a big-endian DWORD read as little-endian).
+constexpr uint32_t byteSwapped(uint32_t v) {
+  return (v >> 24) | ((v >> 8) & 0xFF00u) | ((v << 8) & 0xFF0000u) | (v << 24);
+}
+
 }  // namespace vs11

@@ -161,7 +161,7 @@ ShaderFormat detectShaderFormat(std::string_view bytes) {
   if (bytes.size() >= 4) {
     uint32_t le = 0;
     std::memcpy(&le, bytes.data(), 4);
-    const uint32_t be = (le >> 24) | ((le >> 8) & 0xFF00u) | ((le << 8) & 0xFF0000u) | (le << 24);
+    const uint32_t be = byteSwapped(le);
     for (uint32_t v : {le, be}) {
       if ((v & 0xFFFE0000u) == 0xFFFE0000u) return ShaderFormat::Bytecode;  // vs (0xFFFE) or ps (0xFFFF) version
     }

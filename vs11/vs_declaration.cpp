@@ -8,13 +8,6 @@ namespace {
 
 constexpr uint32_t kEnd = 0xFFFFFFFFu;
 
-std::string hex(uint32_t v) {
-  static constexpr char kDigits[] = "0123456789abcdef";
-  std::string s = "0x";
-  for (int shift = 28; shift >= 0; shift -= 4) s += kDigits[(v >> shift) & 0xF];
-  return s;
-}
-
 }  // namespace
 
 std::string_view vertexDataTypeName(VertexDataType t) {
@@ -70,12 +63,12 @@ DeclarationResult decodeDeclaration(std::span<const uint32_t> t, const std::stri
     const uint32_t type = token >> 29;
     switch (type) {
       case 0:  // NOP
-        if (token != 0) return fail(at, "NOP token " + hex(token) + " has bits set");
+        if (token != 0) return fail(at, "NOP token " + dwordHex(token) + " has bits set");
         ++at;
         break;
       case 1: {  // STREAM
         if (token & (1u << 28)) return fail(at, "D3DVSD_STREAM_TESS: tessellator streams are not supported");
-        if ((token & 0x0FFFFFF0u) != 0) return fail(at, "STREAM token " + hex(token) + " has reserved bits set");
+        if ((token & 0x0FFFFFF0u) != 0) return fail(at, "STREAM token " + dwordHex(token) + " has reserved bits set");
         const uint32_t number = token & 0xFu;
         for (const auto& [s, stride] : r.declaration.streamStrides) {
           if (s == number) return fail(at, "stream " + std::to_string(number) + " is declared twice");
@@ -90,17 +83,17 @@ DeclarationResult decodeDeclaration(std::span<const uint32_t> t, const std::stri
       case 2: {  // STREAMDATA: REG or SKIP
         if (!stream) return fail(at, "a REG or SKIP token before any D3DVSD_STREAM");
         if (token & (1u << 28)) {  // SKIP
-          if ((token & 0x0FF0FFFFu) != 0) return fail(at, "SKIP token " + hex(token) + " has reserved bits set");
+          if ((token & 0x0FF0FFFFu) != 0) return fail(at, "SKIP token " + dwordHex(token) + " has reserved bits set");
           offset += 4 * ((token >> 16) & 0xFu);
         } else {
-          if ((token & 0x0FF0FFE0u) != 0) return fail(at, "REG token " + hex(token) + " has reserved bits set");
+          if ((token & 0x0FF0FFE0u) != 0) return fail(at, "REG token " + dwordHex(token) + " has reserved bits set");
           const uint32_t dataType = (token >> 16) & 0xFu;
           const uint32_t reg = token & 0x1Fu;
           if (dataType > static_cast<uint32_t>(VertexDataType::Short4)) {
-            return fail(at, "REG token " + hex(token) + ": data type " + std::to_string(dataType) +
+            return fail(at, "REG token " + dwordHex(token) + ": data type " + std::to_string(dataType) +
                                 " is not a D3DVSDT type (0 FLOAT1 .. 7 SHORT4)");
           }
-          if (reg >= kInputRegisters) return fail(at, "REG token " + hex(token) + ": v" + std::to_string(reg) + " is not v0..v15");
+          if (reg >= kInputRegisters) return fail(at, "REG token " + dwordHex(token) + ": v" + std::to_string(reg) + " is not v0..v15");
           if (r.declaration.input(reg)) return fail(at, "v" + std::to_string(reg) + " is declared twice");
           const auto vt = static_cast<VertexDataType>(dataType);
           r.declaration.inputs.push_back({reg, vt, *stream, offset});
@@ -109,12 +102,12 @@ DeclarationResult decodeDeclaration(std::span<const uint32_t> t, const std::stri
         ++at;
         break;
       }
-      case 3: return fail(at, "a TESSELLATOR token (" + hex(token) + "): tessellated normals and UVs are not supported");
+      case 3: return fail(at, "a TESSELLATOR token (" + dwordHex(token) + "): tessellated normals and UVs are not supported");
       case 4: {  // CONSTMEM
-        if ((token & 0x01FFFF80u) != 0) return fail(at, "CONST token " + hex(token) + " has reserved bits set");
+        if ((token & 0x01FFFF80u) != 0) return fail(at, "CONST token " + dwordHex(token) + " has reserved bits set");
         const uint32_t count = (token >> 25) & 0xFu;
         const uint32_t first = token & 0x7Fu;
-        if (count == 0) return fail(at, "CONST token " + hex(token) + " loads no register");
+        if (count == 0) return fail(at, "CONST token " + dwordHex(token) + " loads no register");
         if (first + count > constantCount) {
           return fail(at, "CONST token loads c" + std::to_string(first) + "..c" + std::to_string(first + count - 1) +
                               ", past the " + std::to_string(constantCount) + "-register constant file");
@@ -137,7 +130,7 @@ DeclarationResult decodeDeclaration(std::span<const uint32_t> t, const std::stri
         at += 1 + count;
         break;
       }
-      default: return fail(at, "token " + hex(token) + " is of no D3DVSD type (" + std::to_string(type) + ")");
+      default: return fail(at, "token " + dwordHex(token) + " is of no D3DVSD type (" + std::to_string(type) + ")");
     }
   }
   closeStream();

@@ -1,6 +1,7 @@
 #include "app/viewer/viewer_window.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cstring>
 #include <memory>
@@ -26,6 +27,7 @@
 #include "engine/render/offscreen_render.hpp"
 #include "engine/render/scene_renderer.hpp"
 #include "engine/render/vs_skin_capture.hpp"
+#include "engine/vsskin/output_check.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 
 namespace skinview::viewer {
@@ -475,7 +477,9 @@ void Viewer::measureSkinningError() {
     figures_.maxVertexError.reset();
     return;
   }
-  figures_.maxVertexError = render::capturedPositionError(*captured, *model_->prepared, reference->positions).max;
+  figures_.maxVertexError = vsskin::checkPositions(*captured, model_->prepared->batched.sourceVertex, reference->positions,
+                                                   std::numeric_limits<double>::infinity())
+                               .max;
 }
 
 int Viewer::run() {

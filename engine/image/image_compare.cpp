@@ -135,7 +135,11 @@ std::string CompareResult::summary() const {
   return line;
 }
 
-CompareResult compareImages(const Rgba8Image& actual, const Rgba8Image& expected, const CompareThresholds& t) {
+namespace {
+
+// The sizes of a comparison, and whether it is over at once: byte-identical
+// images of one size pass (exact).
+CompareResult startComparison(const Rgba8Image& actual, const Rgba8Image& expected) {
   CompareResult result;
   result.width = actual.width;
   result.height = actual.height;
@@ -143,11 +147,16 @@ CompareResult compareImages(const Rgba8Image& actual, const Rgba8Image& expected
   result.expectedHeight = expected.height;
   result.sizeMismatch = actual.width != expected.width || actual.height != expected.height ||
                         !validBuffer(actual) || !validBuffer(expected);
-  if (!result.sizeMismatch && actual.pixels == expected.pixels) {
-    result.exact = true;
-    result.pass = true;
-    return result;
-  }
+  result.exact = !result.sizeMismatch && actual.pixels == expected.pixels;
+  result.pass = result.exact;
+  return result;
+}
+
+}  // namespace
+
+CompareResult compareImages(const Rgba8Image& actual, const Rgba8Image& expected, const CompareThresholds& t) {
+  CompareResult result = startComparison(actual, expected);
+  if (result.exact) return result;
   analyse(actual, expected, clampThresholds(t), result, [](uint32_t, uint32_t, bool) {});
   result.pass = !result.sizeMismatch && result.unmatchedPixels == 0 &&
                 result.differingFraction <= t.maxDifferingFraction;
@@ -205,18 +214,9 @@ Rgba8Image makeDiffImage(const Rgba8Image& actual, const Rgba8Image& expected, c
 MaskedCompareResult compareImagesOffMask(const Rgba8Image& actual, const Rgba8Image& expected,
                                          std::span<const uint8_t> forgiven, const CompareThresholds& t) {
   MaskedCompareResult r;
-  r.whole.width = actual.width;
-  r.whole.height = actual.height;
-  r.whole.expectedWidth = expected.width;
-  r.whole.expectedHeight = expected.height;
-  r.whole.sizeMismatch = actual.width != expected.width || actual.height != expected.height ||
-                         !validBuffer(actual) || !validBuffer(expected);
-  if (!r.whole.sizeMismatch && actual.pixels == expected.pixels) {
-    r.whole.exact = true;
-    r.whole.pass = true;
-    r.pass = true;
-    return r;
-  }
+  r.whole = startComparison(actual, expected);
+  r.pass = r.whole.exact;
+  if (r.whole.exact) return r;
   const bool useMask = maskFits(actual, forgiven);
   analyse(actual, expected, clampThresholds(t), r.whole, [&](uint32_t x, uint32_t y, bool unmatched) {
     if (useMask && forgiven[size_t{y} * actual.width + x] != 0) {

@@ -106,20 +106,4 @@ Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& devi
   return std::vector<CaptureRecord>(records.begin(), records.end());
 }
 
-CapturedPositionError capturedPositionError(std::span<const CaptureRecord> captured, const vsskin::PreparedMesh& mesh,
-                                            std::span<const glm::vec3> reference) {
-  CapturedPositionError e;
-  double sum = 0.0;
-  for (size_t v = 0; v < captured.size(); ++v) {
-    const glm::dvec3 want(reference[mesh.batched.sourceVertex[v]]);
-    const glm::dvec3 got(captured[v][0].x, captured[v][0].y, captured[v][0].z);
-    double d = glm::length(got - want);
-    if (!std::isfinite(d)) d = INFINITY;
-    e.max = std::max(e.max, d);
-    sum += d * d;
-  }
-  e.rms = captured.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(captured.size()));
-  return e;
-}
-
 }  // namespace skinview::render

@@ -17,6 +17,7 @@
 #include "engine/gpu/memory.hpp"
 #include "engine/render/vs_skin_renderer.hpp"
 #include "engine/util/result.hpp"
+#include "engine/vsskin/output_check.hpp"
 #include "engine/vsskin/skinning_shader.hpp"
 #include "vs11/glsl_emitter.hpp"
 #include "vs11/vec4.hpp"
@@ -24,8 +25,9 @@
 namespace skinview::render {
 
 // One vertex's outputs in vs11's capture layout (glsl_emitter.hpp): oPos, oD0,
-// oD1, oT0..oT7, (oFog, oPts, 0, 0); raw, unclamped.
-using CaptureRecord = std::array<vs11::Vec4, vs11::kCaptureVec4sPerVertex>;
+// oD1, oT0..oT7, (oFog, oPts, 0, 0); raw, unclamped. vsskin/output_check.hpp
+// judges them (positions, screen, colours...).
+using CaptureRecord = vsskin::OutputRecord;
 
 // The capture of one shader over one prepared mesh, made once and run once
 // per frame: pipeline, buffers, descriptor set, command buffer and fence live
@@ -83,16 +85,5 @@ Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& devi
                                                          const vsskin::PreparedMesh& mesh,
                                                          std::span<const glm::mat4> palette,
                                                          const vsskin::SceneConstants& scene);
-
-// How far GPU-captured positions (oPos of a capture made with identity view
-// and projection, vsskin::SceneConstants{}) are from reference positions of
-// the source vertices (mesh.batched.sourceVertex maps one to the other), in
-// model units. A non-finite position counts as an infinite error.
-struct CapturedPositionError {
-  double max = 0.0;
-  double rms = 0.0;
-};
-CapturedPositionError capturedPositionError(std::span<const CaptureRecord> captured, const vsskin::PreparedMesh& mesh,
-                                            std::span<const glm::vec3> reference);
 
 }  // namespace skinview::render

@@ -208,6 +208,10 @@ Result<PosedMesh> poseReference(const SkinnedRuntime& runtime, std::optional<siz
 Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time) {
   Result<std::vector<glm::mat4>> palette = samplePalette(runtime, animation, time);
   if (!palette) return makeError(palette.error());
+  return poseShaderReference(runtime, *palette);
+}
+
+Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::span<const glm::mat4> palette) {
   PosedMesh posed;
   posed.positions.resize(runtime.vertexCount());
   posed.normals.resize(runtime.normals.size());
@@ -215,10 +219,10 @@ Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::option
   // Positions only from the reference skinner (its normals are the renderer's).
   skin::SkinningInput positionsOnly = input;
   positionsOnly.normals = {};
-  if (auto ok = skin::skinReference(positionsOnly, *palette, false, {posed.positions, {}}); !ok) {
+  if (auto ok = skin::skinReference(positionsOnly, palette, false, {posed.positions, {}}); !ok) {
     return makeError(ok.error());
   }
-  if (auto ok = skin::blendNormalsReference(input, *palette, posed.normals); !ok) return makeError(ok.error());
+  if (auto ok = skin::blendNormalsReference(input, palette, posed.normals); !ok) return makeError(ok.error());
   return posed;
 }
 

@@ -62,6 +62,9 @@ Result<PosedMesh> poseReference(const SkinnedRuntime& runtime, std::optional<siz
 // blended as the shaders blend them (skin::blendNormalsReference: not
 // inverse-transposed, not renormalised).
 Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time);
+// The same for a palette already sampled (samplePalette), so that a caller
+// that needs the palette too samples it once.
+Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::span<const glm::mat4> palette);
 
 // The palette (model-space pose * inverse bind, one matrix per palette entry)
 // at `time` of `animation`, or of the bind pose.

@@ -6,6 +6,7 @@
 // executable's SKINVIEW_SOURCE_DIR.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,9 +17,9 @@
 
 namespace skinview::testing {
 
-inline ProcessResult runSkinview(std::vector<std::string> args) {
+inline ProcessResult runSkinview(std::vector<std::string> args, const std::map<std::string, std::string>& env = {}) {
   args.insert(args.begin(), {skinviewPath(), "--validation"});
-  return runProcess(args);
+  return runProcess(args, env);
 }
 
 // shaders/skin/NAME

@@ -8,24 +8,18 @@
 #include <vector>
 
 #include "engine/image/png_io.hpp"
+#include "tests/app/cli_checks.hpp"
 #include "tests/support/run_process.hpp"
 
 using skinview::testing::freshOutputDir;
 using skinview::testing::ProcessResult;
 using skinview::testing::runProcess;
+using skinview::testing::runSkinview;
 using skinview::testing::skinviewPath;
 
 namespace {
 
 // Every run has validation on: a message would turn exit 0 into exit 3.
-ProcessResult runSkinview(std::vector<std::string> args, std::map<std::string, std::string> env = {}) {
-  args.insert(args.begin(), {skinviewPath(), "--validation"});
-  return runProcess(args, env);
-}
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "expected \"" << (needle) << "\" in:\n" << (haystack)
-
 }  // namespace
 
 TEST(Cli, HelpDocumentsEveryCommandAndTheExitStatus) {

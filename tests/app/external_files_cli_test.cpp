@@ -12,26 +12,19 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/app/cli_checks.hpp"
 #include "tests/support/run_process.hpp"
 
 using skinview::testing::freshOutputDir;
 using skinview::testing::ProcessResult;
 using skinview::testing::runProcess;
+using skinview::testing::runSkinview;
 using skinview::testing::skinviewPath;
 
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "expected \"" << (needle) << "\" in:\n" << (haystack)
-
-ProcessResult runSkinview(std::vector<std::string> args) {
-  // Validation on: a message turns exit status 0 into 3, which the tests see.
-  args.insert(args.begin(), {skinviewPath(), "--validation"});
-  return runProcess(args);
-}
 
 constexpr const char* kRefusal =
     "doc.gltf: buffers[0].uri \"../outside/buf.bin\" is outside the model's folder; pass --allow-external-files to allow it";

@@ -17,6 +17,7 @@
 #include "tests/model/model_compare.hpp"
 #include "tests/model/obj_test_parser.hpp"
 #include "tests/model/test_models.hpp"
+#include "tests/app/cli_checks.hpp"
 #include "tests/support/run_process.hpp"
 
 using skinview::testing::freshOutputDir;
@@ -31,9 +32,6 @@ ProcessResult runSkinview(std::vector<std::string> args) {
   args.insert(args.begin(), skinviewPath());
   return runProcess(args);
 }
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "expected \"" << (needle) << "\" in:\n" << (haystack)
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -13,6 +13,7 @@
 #include "engine/image/golden.hpp"
 #include "engine/image/png_io.hpp"
 #include "tests/app/png_checks.hpp"
+#include "tests/app/cli_checks.hpp"
 #include "tests/support/run_process.hpp"
 
 using skinview::testing::expectFileMatchesGolden;
@@ -20,23 +21,12 @@ using skinview::testing::freshOutputDir;
 using skinview::testing::samePicture;
 using skinview::testing::ProcessResult;
 using skinview::testing::runProcess;
+using skinview::testing::runSkinview;
+using skinview::testing::sharedModel;
 using skinview::testing::skinviewPath;
 namespace fs = std::filesystem;
 
 namespace {
-
-ProcessResult runSkinview(std::vector<std::string> args, const std::map<std::string, std::string>& env = {}) {
-  // Validation on: a message turns exit status 0 into 3, which the tests see.
-  args.insert(args.begin(), {skinviewPath(), "--validation"});
-  return runProcess(args, env);
-}
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "expected \"" << (needle) << "\" in:\n" << (haystack)
-
-std::string sharedModel(const std::string& relative) {
-  return std::string(SKINVIEW_SOURCE_DIR) + "/../shared/models/" + relative;
-}
 
 
 std::set<std::string> filesIn(const std::string& dir) {

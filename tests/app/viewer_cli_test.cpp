@@ -17,6 +17,7 @@
 #include "engine/image/png_io.hpp"
 #include "tests/app/xvfb_display.hpp"
 #include "tests/app/png_checks.hpp"
+#include "tests/app/cli_checks.hpp"
 #include "tests/support/run_process.hpp"
 
 using skinview::testing::expectFileMatchesGolden;
@@ -24,18 +25,12 @@ using skinview::testing::freshOutputDir;
 using skinview::testing::samePicture;
 using skinview::testing::ProcessResult;
 using skinview::testing::runProcess;
+using skinview::testing::sharedModel;
 using skinview::testing::skinviewPath;
 using skinview::testing::XvfbDisplay;
 namespace fs = std::filesystem;
 
 namespace {
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "expected \"" << (needle) << "\" in:\n" << (haystack)
-
-std::string sharedModel(const std::string& relative) {
-  return std::string(SKINVIEW_SOURCE_DIR) + "/../shared/models/" + relative;
-}
 
 // One server for the whole suite: starting Xvfb costs a second.
 class ViewerCli : public ::testing::Test {

@@ -244,8 +244,6 @@ Result<std::vector<Token>> tokenizeBinary(std::string_view s, uint32_t floatBits
   return out;
 }
 
-std::string label(const XObject& o) { return o.type + (o.name.empty() ? "" : " '" + o.name + "'"); }
-
 class ObjectParser {
  public:
   ObjectParser(const std::vector<Token>& t, const std::string& file, const XLimits& limits)
@@ -301,14 +299,14 @@ class ObjectParser {
       o.name = t_[i_].text;
       ++i_;
     }
-    if (t_[i_].kind != Kind::OpenBrace) return fail(t_[i_].where, o.type + (o.name.empty() ? "" : " '" + o.name + "'") + ": expected '{'");
+    if (t_[i_].kind != Kind::OpenBrace) return fail(t_[i_].where, label(o) + ": expected '{'");
     ++i_;
     if (t_[i_].kind == Kind::Guid) ++i_;
     while (true) {
       const Token& k = t_[i_];
       switch (k.kind) {
         case Kind::End:
-          return fail(o.where, o.type + (o.name.empty() ? "" : " '" + o.name + "'") + " is never closed (unbalanced braces)");
+          return fail(o.where, label(o) + " is never closed (unbalanced braces)");
         case Kind::CloseBrace: ++i_; return o;
         case Kind::Number:
         case Kind::String:
@@ -352,6 +350,8 @@ class ObjectParser {
 };
 
 }  // namespace
+
+std::string label(const XObject& o) { return o.type + (o.name.empty() ? "" : " '" + o.name + "'"); }
 
 std::string XWhere::text() const { return (binary ? "byte " : "line ") + std::to_string(at); }
 
@@ -397,7 +397,7 @@ Result<XDocument> readXDocument(std::string_view bytes, const std::string& file,
 
 std::string XReader::where() const {
   const XWhere& w = next_ < o_.values.size() ? o_.values[next_].where : o_.where;
-  return file_ + ": " + w.text() + ": " + o_.type + (o_.name.empty() ? "" : " '" + o_.name + "'") + ": ";
+  return file_ + ": " + w.text() + ": " + label(o_) + ": ";
 }
 
 Result<double> XReader::number(std::string_view member) {

@@ -72,6 +72,9 @@ struct XDocument {
   std::vector<std::string> templates;      // declared templates (skipped), by name
 };
 
+// "Mesh 'body'", or "Mesh" for an unnamed object: how messages name an object.
+std::string label(const XObject& object);
+
 // Reads `bytes`; errors start with `fileName` and name the line or byte.
 Result<XDocument> readXDocument(std::string_view bytes, const std::string& fileName, const XLimits& limits = {});
 

@@ -22,6 +22,7 @@ namespace {
 
 using x::XObject;
 using x::XReader;
+using x::label;
 
 // D3DX's ticks per second when a file has no AnimTicksPerSecond
 // (docs/x-import.md: what D3DXLoadMeshHierarchyFromX assumes).
@@ -37,8 +38,6 @@ bool typeIs(const XObject& o, std::string_view type) {
   }
   return true;
 }
-
-std::string label(const XObject& o) { return o.type + (o.name.empty() ? "" : " '" + o.name + "'"); }
 
 // A vertex's influences before the four largest are kept.
 using Influences = std::vector<std::pair<float, uint16_t>>;  // (weight, palette entry)
@@ -489,7 +488,6 @@ class Importer {
         out.submeshes.back().indexCount += 3;
       }
     }
-    ++meshes_;
   }
 
   // --- Animations -----------------------------------------------------------
@@ -613,7 +611,7 @@ class Importer {
   std::optional<uint32_t> root_;
   std::set<std::string> unknown_, openAnimations_;
   std::vector<std::string> notes_;
-  size_t truncated_ = 0, renormalised_ = 0, unnormalised_ = 0, maxInfluences_ = 0, meshes_ = 0;
+  size_t truncated_ = 0, renormalised_ = 0, unnormalised_ = 0, maxInfluences_ = 0;
 };
 
 }  // namespace
