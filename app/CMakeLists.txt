@@ -14,6 +14,16 @@ target_include_directories(skinview_imgui_vulkan SYSTEM PUBLIC ${SKINVIEW_IMGUI_
 target_compile_definitions(skinview_imgui_vulkan PUBLIC IMGUI_IMPL_VULKAN_NO_PROTOTYPES VK_NO_PROTOTYPES)
 target_link_libraries(skinview_imgui_vulkan PUBLIC Vulkan::Headers ${SKINVIEW_IMGUI_LIBRARY})
 
+# The command line's own logic that needs no Vulkan and no window (frame
+# planning, option values), unit tested by tests/app. The app's include root
+# (app/...) is the repository's top folder, seen by the app and its tests only.
+add_library(skinview_app_logic STATIC
+  frame_plan.cpp
+  option_parsing.cpp
+)
+target_include_directories(skinview_app_logic PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(skinview_app_logic PUBLIC engine_core PRIVATE fmt::fmt skinview_warnings)
+
 add_executable(skinview
   main.cpp
   gpu_session.cpp
@@ -25,7 +35,6 @@ add_executable(skinview
   export_command.cpp
   model_source.cpp
   output_path.cpp
-  option_parsing.cpp
   shader_command.cpp
   shader_bytecode_command.cpp
   shader_run.cpp
@@ -40,6 +49,6 @@ add_executable(skinview
   viewer/viewer_panel.cpp
   viewer/viewer_window.cpp
 )
-target_link_libraries(skinview PRIVATE skinview_viewer_logic engine skinview_imgui_vulkan glfw CLI11::CLI11 fmt::fmt
+target_link_libraries(skinview PRIVATE skinview_app_logic skinview_viewer_logic engine skinview_imgui_vulkan glfw CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json skinview_warnings)
 target_compile_definitions(skinview PRIVATE SKINVIEW_VERSION="${PROJECT_VERSION}")

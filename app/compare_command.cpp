@@ -26,7 +26,7 @@
 #include "app/shader_source.hpp"
 #include "engine/gpu/offscreen_target.hpp"
 #include "engine/image/png_io.hpp"
-#include "engine/render/frame_sequence.hpp"
+#include "app/frame_plan.hpp"
 #include "engine/render/skinning_check.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 
@@ -45,10 +45,10 @@ struct CompareArgs {
   std::string outDir;  // where to write the images of failing frames
 };
 
-// --time, --frames and --fps as a frame plan (engine/render/frame_sequence.hpp);
+// --time, --frames and --fps as a frame plan (app/frame_plan.hpp);
 // without --time or --frames, every frame of the animation at --fps.
-Result<render::FramePlan> chooseFrames(const CompareArgs& a, std::optional<float> duration, const std::string& name) {
-  render::FrameRequest request;
+Result<FramePlan> chooseFrames(const CompareArgs& a, std::optional<float> duration, const std::string& name) {
+  FrameRequest request;
   request.fps = a.fps;
   request.wholeAnimationByDefault = true;
   request.animationDuration = duration;
@@ -59,16 +59,16 @@ Result<render::FramePlan> chooseFrames(const CompareArgs& a, std::optional<float
     request.time = *t;
   }
   if (!a.frames.empty()) {
-    Result<std::pair<uint32_t, uint32_t>> range = render::parseFrameRange(a.frames);
+    Result<std::pair<uint32_t, uint32_t>> range = parseFrameRange(a.frames);
     if (!range) return makeError(range.error());
     request.frames = *range;
   }
-  return render::planFrames(request);
+  return planFrames(request);
 }
 
 int run(const CompareArgs& a, const GlobalOptions& global) {
   // The options alone, before the model is loaded: usage errors come first.
-  if (Result<render::FramePlan> options = chooseFrames(a, std::nullopt, ""); !options) {
+  if (Result<FramePlan> options = chooseFrames(a, std::nullopt, ""); !options) {
     fmt::print(stderr, "skinview compare: {}\n", options.error());
     return kExitUsage;
   }
@@ -100,7 +100,7 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
     fmt::print(stderr, "skinview compare: {} has no animations\n", source->label);
     return kExitUsage;
   }
-  Result<render::FramePlan> frames =
+  Result<FramePlan> frames =
       animation ? chooseFrames(a, runtime->animations[*animation].duration, runtime->animations[*animation].name)
                 : chooseFrames(a, std::nullopt, "");
   if (!frames) {
@@ -154,7 +154,7 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
   uint64_t worstPixels = 0, worstForgiven = 0;
   size_t failures = 0;
   std::vector<std::pair<std::string, size_t>> failedIn;  // check -> frames it failed in, in order of first failure
-  for (const render::PlannedFrame& frame : frames->frames) {
+  for (const PlannedFrame& frame : frames->frames) {
     const float t = frame.seconds;  // clamped to the animation's end
     Result<std::vector<glm::mat4>> palette = scene::samplePalette(*runtime, animation, t);
     if (!palette) {

@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <vector>
 
 namespace skinview::app {
@@ -48,9 +47,11 @@ Result<glm::vec4> parseColor(const std::string& text) {
   while (start <= text.size()) {
     size_t comma = text.find(',', start);
     std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    char* end = nullptr;
-    float value = std::strtof(part.c_str(), &end);
-    if (part.empty() || end != part.c_str() + part.size() || !(value >= 0.0f && value <= 1.0f)) {
+    // std::from_chars reads the C locale's form whatever the process locale
+    // is (strtof would take "0,5" under a German LC_NUMERIC).
+    float value = 0.0f;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (part.empty() || ec != std::errc() || end != part.data() + part.size() || !(value >= 0.0f && value <= 1.0f)) {
       return makeError("--background '" + text + "': " + form);
     }
     parts.push_back(value);

@@ -65,7 +65,7 @@ std::string formatProgressBar(uint32_t done, uint32_t total, double elapsedSecon
   return bar + fmt::format("  {} frames/s  eta {}", shownRate, formatDuration((total - done) / rate));
 }
 
-std::string formatFrameLine(const render::PlannedFrame& frame, const std::string& path) {
+std::string formatFrameLine(const PlannedFrame& frame, const std::string& path) {
   std::string time = fmt::format("t={:.3f} s", static_cast<double>(frame.requestedSeconds));
   if (frame.seconds != frame.requestedSeconds) time += fmt::format(", shown at {:.3f} s", static_cast<double>(frame.seconds));
   return fmt::format("frame {} ({}) -> {}", frame.number, time, path);
@@ -95,7 +95,7 @@ void ProgressReport::drawBar() {
   lastDraw_ = std::chrono::steady_clock::now();
 }
 
-void ProgressReport::frameDone(const render::PlannedFrame& frame, const std::string& path) {
+void ProgressReport::frameDone(const PlannedFrame& frame, const std::string& path) {
   ++done_;
   switch (mode_) {
     case ProgressMode::Lines:

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "engine/render/frame_sequence.hpp"
+#include "app/frame_plan.hpp"
 
 namespace skinview::app {
 
@@ -26,7 +26,7 @@ ProgressMode chooseProgressMode(uint32_t totalFrames);
 std::string formatProgressBar(uint32_t done, uint32_t total, double elapsedSeconds, uint32_t barWidth = 20);
 // "frame 12 (t=0.400 s) -> out/f0012.png"; the requested time when it was
 // clamped: "frame 90 (t=3.000 s, shown at 2.000 s) -> ...".
-std::string formatFrameLine(const render::PlannedFrame& frame, const std::string& path);
+std::string formatFrameLine(const PlannedFrame& frame, const std::string& path);
 // "rendered 48 frames in 15.2 s (3.16 frames/s)"; "1 frame" for one.
 std::string formatSummary(uint32_t frames, double seconds);
 // "11 s", "2 min 05 s", "1 h 02 min".
@@ -42,7 +42,7 @@ class ProgressReport {
   ~ProgressReport();  // finish() if not done yet, so the bar never stays on the terminal
 
   // After frame `frame` was written to `path`.
-  void frameDone(const render::PlannedFrame& frame, const std::string& path);
+  void frameDone(const PlannedFrame& frame, const std::string& path);
   // Clears the bar (Bar mode); idempotent. Call before printing anything else.
   void finish();
   // formatSummary of the frames done so far and the time since construction.

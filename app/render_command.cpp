@@ -51,7 +51,7 @@ render::OrbitCamera baseCamera(const CameraRequest& request, const scene::Bounds
   return render::frameBounds(bounds, aspect, request.azimuthDegrees, request.elevationDegrees, request.fovYDegrees);
 }
 
-std::string cellLabel(const render::FrameRequest& request, const render::PlannedFrame& frame, float baseAzimuth) {
+std::string cellLabel(const FrameRequest& request, const PlannedFrame& frame, float baseAzimuth) {
   // A turntable around one pose: the camera's azimuth is what changes.
   if (request.turntable && !request.frames && !request.duration) {
     float azimuth = std::fmod(baseAzimuth + frame.azimuthOffsetDegrees, 360.0f);
@@ -82,7 +82,7 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
   }
 
   std::optional<size_t> animation;
-  render::FrameRequest request = settings->frames;
+  FrameRequest request = settings->frames;
   if (!args.bindPose && !runtime->animations.empty()) {
     Result<size_t> found = args.anim.empty() ? Result<size_t>(size_t{0}) : findAnimation(*runtime, args.anim);
     if (!found) {
@@ -97,14 +97,14 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
     return kExitUsage;
   }
 
-  Result<render::FramePlan> plan = render::planFrames(request);
+  Result<FramePlan> plan = planFrames(request);
   if (!plan) {
     fmt::print(stderr, "skinview render: {}\n", plan.error());
     return kExitUsage;
   }
   for (const std::string& warning : plan->warnings) fmt::print(stderr, "skinview render: warning: {}\n", warning);
-  const bool sheet = plan->kind == render::PlanKind::ContactSheet;
-  const bool sequence = plan->kind == render::PlanKind::Sequence;
+  const bool sheet = plan->kind == PlanKind::ContactSheet;
+  const bool sequence = plan->kind == PlanKind::Sequence;
   if (sheet) {
     if (auto size = image::checkContactSheetSize(plan->sheetColumns, plan->sheetRows, settings->size.width,
                                                  settings->size.height);
@@ -113,23 +113,23 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
       return kExitUsage;
     }
   }
-  if (sheet && render::hasFramePlaceholder(args.out)) {
+  if (sheet && hasFramePlaceholder(args.out)) {
     fmt::print(stderr, "skinview render: --out {}: a contact sheet is one file; drop {{frame}}\n", args.out);
     return kExitUsage;
   }
-  if (auto pattern = render::checkFramePattern(args.out, sequence); !pattern) {
+  if (auto pattern = checkFramePattern(args.out, sequence); !pattern) {
     fmt::print(stderr, "skinview render: {}\n", pattern.error());
     return kExitUsage;
   }
-  const uint32_t digits = render::frameNumberDigits(*plan);
+  const uint32_t digits = frameNumberDigits(*plan);
   if (plan->emptyShard()) {
     fmt::print("shard {} of a {}-frame sequence is empty: nothing to render\n", args.shard, plan->totalFrames);
     return kExitOk;
   }
   // Every output name is formed before any work.
   std::vector<std::string> outputs;
-  for (const render::PlannedFrame& frame : plan->frames) {
-    Result<std::string> path = render::frameFileName(args.out, frame.number, digits);
+  for (const PlannedFrame& frame : plan->frames) {
+    Result<std::string> path = frameFileName(args.out, frame.number, digits);
     if (!path) {
       fmt::print(stderr, "skinview render: {}\n", path.error());
       return kExitUsage;
@@ -212,7 +212,7 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
   std::vector<image::Rgba8Image> cells;
   std::vector<std::string> labels;
   for (size_t i = 0; i < plan->frames.size(); ++i) {
-    const render::PlannedFrame& frame = plan->frames[i];
+    const PlannedFrame& frame = plan->frames[i];
     render::OrbitCamera camera = base;
     camera.azimuthDegrees = base.azimuthDegrees + frame.azimuthOffsetDegrees;
     if (auto prepared = scene->prepareFrame(animation, frame.seconds, camera, aspect); !prepared) {
@@ -250,7 +250,7 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
 
   const std::string what =
       animation ? fmt::format("'{}'", runtime->animations[*animation].name) : std::string("bind pose");
-  if (plan->kind == render::PlanKind::Still) {
+  if (plan->kind == PlanKind::Still) {
     fmt::print("wrote {} ({}x{}, {}, {} at {:g} s) on {}: set-up {:.0f} ms, render {:.0f} ms, total {:.0f} ms\n",
                outputs[0], extent.width, extent.height, source->label, what,
                static_cast<double>(plan->frames[0].seconds), device.info().name, millisecondsBetween(start, renderStart),

@@ -110,7 +110,7 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("--turntable", a.turntable,
                  "Orbit the camera once every N frames (N frames at --time, or with --frames/--duration while the "
                  "animation plays)")
-      ->check(CLI::Range(1u, render::kMaxSequenceFrames))
+      ->check(CLI::Range(1u, kMaxSequenceFrames))
       ->group(cameraGroup);
 
   const std::string look = "Look";
@@ -164,14 +164,14 @@ Result<RenderSettings> parseRenderSettings(const RenderArgs& args, const CLI::Ap
   }
   s.gpuSkinning = args.skinning == "gpu" || shaderNamed;
 
-  render::FrameRequest& f = s.frames;
+  FrameRequest& f = s.frames;
   if (!args.time.empty()) {
     Result<float> t = parseSeconds("--time", args.time);
     if (!t) return makeError(t.error());
     f.time = *t;
   }
   if (!args.frames.empty()) {
-    auto range = render::parseFrameRange(args.frames);
+    auto range = parseFrameRange(args.frames);
     if (!range) return makeError(range.error());
     f.frames = *range;
   }
@@ -183,16 +183,16 @@ Result<RenderSettings> parseRenderSettings(const RenderArgs& args, const CLI::Ap
   f.fps = args.fps;
   if (args.turntable > 0) f.turntable = args.turntable;
   if (!args.contactSheet.empty()) {
-    auto sheet = render::parseContactSheet(args.contactSheet);
+    auto sheet = parseContactSheet(args.contactSheet);
     if (!sheet) return makeError(sheet.error());
     f.contactSheet = *sheet;
   }
   if (!args.shard.empty()) {
-    auto shard = render::parseShard(args.shard);
+    auto shard = parseShard(args.shard);
     if (!shard) return makeError(shard.error());
     f.shard = *shard;
   }
-  f.wholeAnimationByDefault = render::hasFramePlaceholder(args.out);
+  f.wholeAnimationByDefault = hasFramePlaceholder(args.out);
   return s;
 }
 

@@ -13,7 +13,7 @@
 #include "app/model_source.hpp"
 #include "app/option_parsing.hpp"
 #include "app/shader_source.hpp"
-#include "engine/render/frame_sequence.hpp"
+#include "app/frame_plan.hpp"
 #include "engine/util/result.hpp"
 
 namespace skinview::app {
@@ -63,7 +63,7 @@ struct RenderSettings {
   CameraRequest camera;
   uint32_t msaa = 1;
   bool gpuSkinning = false;
-  render::FrameRequest frames;  // without the animation's duration and name
+  FrameRequest frames;  // without the animation's duration and name
 };
 
 // Checks every option that needs no model and no device. The message names

@@ -81,7 +81,6 @@ add_library(engine STATIC
   vsskin/spirv_cache.cpp
   vsskin/output_check.cpp
   render/camera.cpp
-  render/frame_sequence.cpp
   render/material_bindings.cpp
   render/mesh_renderer.cpp
   render/offscreen_render.cpp

@@ -2,8 +2,8 @@
 # info_pose_cli_test compares the model commands' output with the engine's own
 # results (the OBJ reader and test models come from tests/model).
 skinview_add_test(app_tests
-  SOURCES cli_test.cpp info_pose_cli_test.cpp shader_cli_test.cpp gltf_cli_test.cpp gpu_skinning_cli_test.cpp compare_cli_test.cpp bytecode_cli_test.cpp x_cli_test.cpp
+  SOURCES frame_plan_test.cpp cli_test.cpp info_pose_cli_test.cpp shader_cli_test.cpp gltf_cli_test.cpp gpu_skinning_cli_test.cpp compare_cli_test.cpp bytecode_cli_test.cpp x_cli_test.cpp
     render_options_cli_test.cpp viewer_cli_test.cpp xvfb_display.cpp
     external_files_cli_test.cpp
-  LIBS engine skinview_test_support fmt::fmt nlohmann_json::nlohmann_json)
+  LIBS skinview_app_logic engine skinview_test_support fmt::fmt nlohmann_json::nlohmann_json)
 add_dependencies(app_tests skinview)

@@ -1,4 +1,4 @@
-#include "engine/render/frame_sequence.hpp"
+#include "app/frame_plan.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-namespace skinview::render {
+namespace skinview::app {
 namespace {
 
 // Frame numbers stay below this so that {frame} has at most 9 digits and
@@ -374,4 +374,4 @@ Result<std::pair<uint32_t, uint32_t>> parseShard(const std::string& text) {
   return shard;
 }
 
-}  // namespace skinview::render
+}  // namespace skinview::app

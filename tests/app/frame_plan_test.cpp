@@ -1,4 +1,4 @@
-#include "engine/render/frame_sequence.hpp"
+#include "app/frame_plan.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace skinview::render {
+namespace skinview::app {
 namespace {
 
 #define EXPECT_CONTAINS(haystack, needle) \
@@ -445,4 +445,4 @@ TEST(FrameOptionParsing, Shards) {
 }
 
 }  // namespace
-}  // namespace skinview::render
+}  // namespace skinview::app

@@ -1,6 +1,6 @@
 #pragma once
 // Which frames a render writes: stills, sequences, turntables, contact sheets
-// and shards of a sequence, planned from the command-line request before any
+// and shards of a sequence, planned from the command line's request (app/) before any
 // Vulkan work. Pure: no GPU, no files. Every error and warning names the
 // option it is about ("--frames", "--duration", "--shard", ...).
 //
@@ -18,7 +18,7 @@
 
 #include "engine/util/result.hpp"
 
-namespace skinview::render {
+namespace skinview::app {
 
 // The default still: this fraction of the animation's duration (1.2 s of the
 // arm's 4 s flex and relax, on its way up), or 0 s for the bind pose or an
@@ -115,4 +115,4 @@ Result<std::pair<uint32_t, uint32_t>> parseFrameRange(const std::string& text); 
 Result<std::pair<uint32_t, uint32_t>> parseContactSheet(const std::string& text);  // "COLSxROWS", 1..64 each
 Result<std::pair<uint32_t, uint32_t>> parseShard(const std::string& text);         // "K/N", 1 <= K <= N
 
-}  // namespace skinview::render
+}  // namespace skinview::app
