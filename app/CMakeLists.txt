@@ -26,6 +26,7 @@ target_link_libraries(skinview_app_logic PUBLIC engine_core PRIVATE fmt::fmt ski
 
 add_executable(skinview
   main.cpp
+  messages.cpp
   gpu_session.cpp
   devices_command.cpp
   render_command.cpp
