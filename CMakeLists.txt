@@ -1,5 +1,6 @@
 # Skinview: skinned mesh animation on a software Vulkan stack.
-# Targets: vs11 (static, no Vulkan) <- engine (static) <- skinview (executable).
+# Targets, one layer each (docs/architecture.md): vs11 (static, no Vulkan) <-
+# engine_core (static, no Vulkan) <- engine (static, Vulkan) <- skinview (executable).
 cmake_minimum_required(VERSION 3.25)
 project(skinview VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -82,13 +83,21 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
+# Every library exposes its own folders as its include directory, never the
+# repository root (cmake/skinview_headers.cmake); tests/layering proves it.
+include(cmake/skinview_headers.cmake)
+# tests/ as "tests/...": the test code's own headers, for the tests, the
+# benchmarks and the fuzz seed writers (which reuse tests/model's models).
+add_library(skinview_test_headers INTERFACE)
+skinview_header_tree(skinview_test_headers DIRECTORIES tests)
+
 add_subdirectory(vs11)
+add_subdirectory(shaders)
 if(SKINVIEW_FUZZ)
   # engine/CMakeLists.txt stops after engine_core in this tree.
   add_subdirectory(engine)
   add_subdirectory(fuzz)
 else()
-  add_subdirectory(shaders)
   add_subdirectory(engine)
   add_subdirectory(app)
 endif()

@@ -15,13 +15,13 @@ target_compile_definitions(skinview_imgui_vulkan PUBLIC IMGUI_IMPL_VULKAN_NO_PRO
 target_link_libraries(skinview_imgui_vulkan PUBLIC Vulkan::Headers ${SKINVIEW_IMGUI_LIBRARY})
 
 # The command line's own logic that needs no Vulkan and no window (frame
-# planning, option values), unit tested by tests/app. The app's include root
-# (app/...) is the repository's top folder, seen by the app and its tests only.
+# planning, option values), unit tested by tests/app. Its header tree is the
+# app/ folder ("app/..."), seen by the app and its tests only.
 add_library(skinview_app_logic STATIC
   frame_plan.cpp
   option_parsing.cpp
 )
-target_include_directories(skinview_app_logic PUBLIC ${PROJECT_SOURCE_DIR})
+skinview_header_tree(skinview_app_logic DIRECTORIES app)
 target_link_libraries(skinview_app_logic PUBLIC engine_core PRIVATE fmt::fmt skinview_warnings)
 
 add_executable(skinview

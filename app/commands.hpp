@@ -1,6 +1,7 @@
 #pragma once
 // The skinview subcommands. Each registers its options on a CLI11 app and
-// runs after parsing, returning an ExitCode.
+// runs after parsing, returning an Outcome (app/messages.hpp) that main
+// prints and turns into the exit status.
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -8,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "app/messages.hpp"
 #include "engine/gpu/device.hpp"
+#include "engine/util/result.hpp"
 
 namespace skinview::app {
 
@@ -21,26 +24,30 @@ struct GlobalOptions {
   bool noCache = false;
 };
 
-// Creates the instance and device for a command; prints the reason on failure.
+// Creates the instance and device for a command; the error is the reason.
 // `features`: device features the command needs beyond the defaults. Unless
 // caching is off, merges the device's pipeline cache file (engine/gpu/
 // pipeline_cache.hpp) into the device's cache; a file it cannot use is noted
 // on stderr and ignored.
-std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features = {});
+Result<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features = {});
+// An engine error about the device, with --device named when it was about the
+// device the option asked for.
+Error deviceError(const GlobalOptions& global, const Error& error);
 // The same with extensions: the window's instance extensions for its surface
 // and VK_KHR_swapchain on the device.
-std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features,
-                                       const std::vector<std::string>& instanceExtensions,
-                                       const std::vector<std::string>& deviceExtensions);
+Result<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features,
+                                const std::vector<std::string>& instanceExtensions,
+                                const std::vector<std::string>& deviceExtensions);
 
-// Exit code after the work: kExitValidation when validation reported messages.
-// The context form, when the result is kExitOk, also saves the device's
-// pipeline cache file (a failure to save is a note, not an error); the
-// instance form is for commands that made no device.
-int finish(const gpu::GpuContext& context, int code);
-int finish(const gpu::Instance& instance, int code);
+// The outcome after the work, with one more error line and kExitValidation
+// when the validation layer reported messages. The context form, when the
+// outcome is a success, also saves the device's pipeline cache file (a failure
+// to save is a note, not an error); the instance form is for commands that
+// made no device.
+Outcome finish(const gpu::GpuContext& context, Outcome outcome);
+Outcome finish(const gpu::Instance& instance, Outcome outcome);
 
-using CommandRunner = std::function<int()>;
+using CommandRunner = std::function<Outcome()>;
 
 CommandRunner addDevicesCommand(CLI::App& app, const GlobalOptions& global);
 CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global);

@@ -37,10 +37,10 @@ struct CompareArgs {
   ModelArguments model;
   ShaderArguments shader;
   std::string anim;
-  std::string time;    // one frame at this time
-  std::string frames;  // "A:B": frames A..B at --fps
+  std::optional<float> time;                            // one frame at this time (seconds)
+  std::optional<std::pair<uint32_t, uint32_t>> frames;  // frames FIRST..LAST at --fps
   float fps = 30.0f;
-  std::string size = "320x240";
+  ImageSize size{320, 240};
   bool noImages = false;
   std::string outDir;  // where to write the images of failing frames
 };
@@ -53,91 +53,68 @@ Result<FramePlan> chooseFrames(const CompareArgs& a, std::optional<float> durati
   request.wholeAnimationByDefault = true;
   request.animationDuration = duration;
   request.animationName = name;
-  if (!a.time.empty()) {
-    Result<float> t = parseSeconds("--time", a.time);
-    if (!t) return makeError(t.error());
-    request.time = *t;
-  }
-  if (!a.frames.empty()) {
-    Result<std::pair<uint32_t, uint32_t>> range = parseFrameRange(a.frames);
-    if (!range) return makeError(range.error());
-    request.frames = *range;
-  }
+  request.time = a.time;
+  request.frames = a.frames;
   return planFrames(request);
 }
 
-int run(const CompareArgs& a, const GlobalOptions& global) {
+Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   // The options alone, before the model is loaded: usage errors come first.
   if (Result<FramePlan> options = chooseFrames(a, std::nullopt, ""); !options) {
-    fmt::print(stderr, "skinview compare: {}\n", options.error());
-    return kExitUsage;
-  }
-  Result<ImageSize> size = parseImageSize(a.size, gpu::kMaxOffscreenDimension);
-  if (!size) {
-    fmt::print(stderr, "skinview compare: {}\n", size.error());
-    return kExitUsage;
+    return Outcome::usage(options.error());
   }
   Result<ModelSource> source = loadModelArgument(a.model);
   if (!source) {
-    fmt::print(stderr, "skinview compare: {}\n", source.error());
-    return kExitFailure;
+    return Outcome::failure(source.error());
   }
   printImportNotes(*source);
   Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
   if (!runtime) {
-    fmt::print(stderr, "skinview compare: {}: {}\n", source->label, runtime.error());
-    return kExitFailure;
+    return Outcome::failure(fmt::format("{}: {}", source->label, runtime.error()));
   }
   std::optional<size_t> animation;
   if (!runtime->animations.empty()) {
     Result<size_t> found = a.anim.empty() ? Result<size_t>(size_t{0}) : findAnimation(*runtime, a.anim);
     if (!found) {
-      fmt::print(stderr, "skinview compare: {}\n", found.error());
-      return kExitUsage;
+      return Outcome::usage(found.error());
     }
     animation = *found;
   } else if (!a.anim.empty()) {
-    fmt::print(stderr, "skinview compare: {} has no animations\n", source->label);
-    return kExitUsage;
+    return Outcome::usage(fmt::format("{} has no animations", source->label));
   }
   Result<FramePlan> frames =
       animation ? chooseFrames(a, runtime->animations[*animation].duration, runtime->animations[*animation].name)
                 : chooseFrames(a, std::nullopt, "");
   if (!frames) {
-    fmt::print(stderr, "skinview compare: {}\n", frames.error());
-    return kExitUsage;
+    return Outcome::usage(frames.error());
   }
-  for (const std::string& warning : frames->warnings) fmt::print(stderr, "skinview compare: warning: {}\n", warning);
+  for (const std::string& warning : frames->warnings) printWarning(warning);
   Result<vsskin::SkinningShader> shader = loadShaderArgument(a.shader, *runtime);
   if (!shader) {
-    fmt::print(stderr, "skinview compare: {}\n", shader.error());
-    return kExitFailure;
+    return Outcome::failure(shader.error());
   }
   Result<scene::Bounds> bounds = scene::animationBounds(*runtime, animation);
   if (!bounds) {
-    fmt::print(stderr, "skinview compare: {}\n", bounds.error());
-    return kExitFailure;
+    return Outcome::failure(bounds.error());
   }
   if (!a.outDir.empty()) {
     if (auto ready = prepareOutput(std::filesystem::path(a.outDir) / "x.png"); !ready) {
-      fmt::print(stderr, "skinview compare: {}\n", ready.error());
-      return kExitFailure;
+      return Outcome::failure(ready.error());
     }
   }
 
   gpu::FeatureRequirements features;
   features.vertexPipelineStoresAndAtomics = true;  // the capture of the shader's outputs
-  std::optional<gpu::GpuContext> context = openGpu(global, features);
-  if (!context) return kExitFailure;
+  Result<gpu::GpuContext> context = openGpu(global, features);
+  if (!context) return Outcome::failure(context.error());
   const gpu::Device& device = context->device;
 
   render::SkinningCheckOptions options;
-  options.size = VkExtent2D{size->width, size->height};
+  options.size = VkExtent2D{a.size.width, a.size.height};
   options.pictures = !a.noImages;
   Result<render::SkinningCheck> created = render::SkinningCheck::create(device, *shader, *runtime, *bounds, options);
   if (!created) {
-    fmt::print(stderr, "skinview compare: {}\n", created.error());
-    return finish(*context, kExitFailure);
+    return finish(*context, Outcome::failure(created.error()));
   }
   render::SkinningCheck& check = *created;
   const double diagonal = check.diagonal();
@@ -158,18 +135,15 @@ int run(const CompareArgs& a, const GlobalOptions& global) {
     const float t = frame.seconds;  // clamped to the animation's end
     Result<std::vector<glm::mat4>> palette = scene::samplePalette(*runtime, animation, t);
     if (!palette) {
-      fmt::print(stderr, "skinview compare: {}\n", palette.error());
-      return finish(*context, kExitFailure);
+      return finish(*context, Outcome::failure(palette.error()));
     }
     Result<scene::PosedMesh> reference = scene::poseShaderReference(*runtime, *palette);
     if (!reference) {
-      fmt::print(stderr, "skinview compare: {}\n", reference.error());
-      return finish(*context, kExitFailure);
+      return finish(*context, Outcome::failure(reference.error()));
     }
     Result<render::FrameVerdict> verdict = check.check(*palette, *reference);
     if (!verdict) {
-      fmt::print(stderr, "skinview compare: {}\n", verdict.error());
-      return finish(*context, kExitFailure);
+      return finish(*context, Outcome::failure(verdict.error()));
     }
     const bool ok = verdict->pass();
     worstMax = std::max(worstMax, verdict->positions.max);
@@ -229,15 +203,23 @@ CommandRunner addCompareCommand(CLI::App& app, const GlobalOptions& global) {
   addModelArguments(*cmd, args->model);
   addShaderArguments(*cmd, args->shader);
   cmd->add_option("--anim", args->anim, "Animation by name or index (default: the first)");
-  cmd->add_option("--time", args->time, "Compare one frame at this time (seconds)");
-  cmd->add_option("--frames", args->frames, "Frames FIRST:LAST at --fps (default: the whole animation)");
+  addParsedOption(*cmd, "--time", args->time, [](const std::string& t) { return parseSeconds("--time", t); },
+                  "Compare one frame at this time (seconds)")
+      ->type_name("SECONDS");
+  addParsedOption(*cmd, "--frames", args->frames, parseFrameRange,
+                  "Frames FIRST:LAST at --fps (default: the whole animation)")
+      ->type_name("FIRST:LAST");
   cmd->add_option("--fps", args->fps, "Frames per second for --frames and the default range")->capture_default_str();
-  cmd->add_option("--size", args->size, "Size of the compared renders, WIDTHxHEIGHT")->capture_default_str();
+  addParsedOption(*cmd, "--size", args->size,
+                  [](const std::string& t) { return parseImageSize(t, gpu::kMaxOffscreenDimension); },
+                  "Size of the compared renders, WIDTHxHEIGHT")
+      ->type_name("WxH")
+      ->default_str(formatImageSize(args->size));
   cmd->add_flag("--no-images", args->noImages, "Compare positions only (no renders)");
   cmd->add_option("--out-dir", args->outDir,
                   "Write -gpu, -cpu and -diff PNGs of failing frames here (diff: red fails, yellow differs but "
                   "matches nearby, blue on a triangle edge, forgiven)");
-  return [args, &global]() -> int { return run(*args, global); };
+  return [args, &global]() -> Outcome { return run(*args, global); };
 }
 
 }  // namespace skinview::app

@@ -10,19 +10,17 @@ namespace skinview::app {
 CommandRunner addDevicesCommand(CLI::App& app, const GlobalOptions& global) {
   CLI::App* cmd = app.add_subcommand("devices", "List the Vulkan devices and mark the one skinview would use");
   (void)cmd;
-  return [&global]() -> int {
+  return [&global]() -> Outcome {
     gpu::InstanceOptions options;
     options.validation = global.validation;
     Result<gpu::Instance> instance = gpu::createInstance(options);
     if (!instance) {
-      fmt::print(stderr, "skinview: {}\n", instance.error());
-      return kExitFailure;
+      return Outcome::failure(instance.error());
     }
     std::vector<gpu::PhysicalDeviceInfo> devices = gpu::describePhysicalDevices(instance->get());
     Result<uint32_t> chosen = gpu::chooseDevice(devices, global.device);
     if (devices.empty()) {
-      fmt::print(stderr, "skinview: {}\n", chosen.error());
-      return finish(*instance, kExitFailure);
+      return finish(*instance, Outcome::failure(deviceError(global, chosen.failure()).message));
     }
     fmt::print("   {:<3} {:<36} {:<15} {:<10} {:<28} {}\n", "#", "device", "type", "driver", "driver version",
                "Vulkan");
@@ -33,8 +31,7 @@ CommandRunner addDevicesCommand(CLI::App& app, const GlobalOptions& global) {
                  gpu::apiVersionString(d.apiVersion));
     }
     if (!chosen) {
-      fmt::print(stderr, "skinview: {}\n", chosen.error());
-      return finish(*instance, kExitFailure);
+      return finish(*instance, Outcome::failure(deviceError(global, chosen.failure()).message));
     }
     fmt::print("* = the device skinview uses{}\n",
                global.device ? " (--device " + *global.device + ")" : " (lavapipe preferred; --device to choose)");

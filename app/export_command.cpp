@@ -31,21 +31,18 @@ CommandRunner addExportNativeCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "Output path, conventionally NAME.skv.json (missing folders are created)")
       ->required();
 
-  return [args]() -> int {
+  return [args]() -> Outcome {
     Result<ModelSource> source = loadModelArgument(args->model);
     if (source) printImportNotes(*source);
     if (!source) {
-      fmt::print(stderr, "skinview export-native: {}\n", source.error());
-      return kExitFailure;
+      return Outcome::failure(source.error());
     }
     const std::filesystem::path out = args->out;
     if (auto ready = prepareOutput(out); !ready) {
-      fmt::print(stderr, "skinview export-native: {}\n", ready.error());
-      return kExitFailure;
+      return Outcome::failure(ready.error());
     }
     if (auto saved = model::saveNativeModel(source->model, out); !saved) {
-      fmt::print(stderr, "skinview export-native: {}\n", saved.error());
-      return kExitFailure;
+      return Outcome::failure(saved.error());
     }
     const scene::SkinnedModel& m = source->model;
     fmt::print("wrote {}: {} bones, {} vertices, {} triangles, {} animations ({})\n", out.string(),

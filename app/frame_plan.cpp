@@ -131,7 +131,7 @@ Result<Range> chooseRange(const FrameRequest& r) {
   if (r.frames) {
     range.option = fmt::format("--frames {}:{}", r.frames->first, r.frames->second);
     const uint64_t count = uint64_t{r.frames->second} - r.frames->first + 1;
-    if (Result<void> ok = checkCount(count, range.option); !ok) return makeError(ok.error());
+    if (Result<void> ok = checkCount(count, range.option); !ok) return ok.failure();
     range.firstNumber = r.frames->first;
     range.count = static_cast<uint32_t>(count);
   } else if (r.duration) {
@@ -144,7 +144,7 @@ Result<Range> chooseRange(const FrameRequest& r) {
     if (Result<void> ok = checkCount(static_cast<uint64_t>(std::min(count, 1e12)),
                                      fmt::format("{} at {} frames/s", range.option, r.fps));
         !ok) {
-      return makeError(ok.error());
+      return ok.failure();
     }
     range.count = static_cast<uint32_t>(count);
   } else if (r.turntable) {
@@ -265,10 +265,10 @@ float defaultStillSeconds(std::optional<float> animationDuration) {
 }
 
 Result<FramePlan> planFrames(const FrameRequest& r) {
-  if (Result<void> ok = checkExclusions(r); !ok) return makeError(ok.error());
-  if (Result<void> ok = checkValues(r); !ok) return makeError(ok.error());
+  if (Result<void> ok = checkExclusions(r); !ok) return ok.failure();
+  if (Result<void> ok = checkValues(r); !ok) return ok.failure();
   Result<Range> chosen = chooseRange(r);
-  if (!chosen) return makeError(chosen.error());
+  if (!chosen) return chosen.failure();
   const Range& range = *chosen;
 
   Result<FramePlan> planned = r.contactSheet ? planContactSheet(range, r) : Result<FramePlan>(FramePlan{});
@@ -333,7 +333,7 @@ Result<std::string> frameFileName(const std::string& pattern, uint32_t number, u
 }
 
 Result<void> checkFramePattern(const std::string& pattern, bool sequence) {
-  if (Result<std::string> name = frameFileName(pattern, 0, 4); !name) return makeError(name.error());
+  if (Result<std::string> name = frameFileName(pattern, 0, 4); !name) return name.failure();
   if (sequence && !hasFramePlaceholder(pattern)) {
     return makeError(fmt::format(
         "--out '{}' has no {{frame}}: a sequence writes one file per frame, and {{frame}} in the name becomes the "

@@ -5,6 +5,7 @@
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/messages.hpp"
 #include "engine/gpu/pipeline_cache.hpp"
 #include "engine/util/cache_dir.hpp"
 
@@ -20,24 +21,32 @@ std::optional<std::filesystem::path> pipelineCacheFile(const gpu::Device& device
   return gpu::pipelineCacheFilePath(device, *folder.path);
 }
 
-int reportValidation(const gpu::Instance& instance, int code) {
+Outcome reportValidation(const gpu::Instance& instance, Outcome outcome) {
   const uint64_t messages = instance.validationMessageCount();
   if (messages > 0) {
-    fmt::print(stderr, "skinview: the Vulkan validation layer reported {} message(s) (see above)\n", messages);
-    if (code == kExitOk) return kExitValidation;
+    outcome.add(fmt::format("the Vulkan validation layer reported {} message(s) (see above)", messages), kExitValidation);
   }
-  return code;
+  return outcome;
 }
 
 }  // namespace
 
-std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features) {
+Error deviceError(const GlobalOptions& global, const Error& error) {
+  // The engine's reason names the device it could not use; the option that
+  // asked for it is ours to name.
+  if (error.kind == ErrorKind::InvalidArgument && global.device) {
+    return makeError("--device " + *global.device + ": " + error.message, error.kind);
+  }
+  return error;
+}
+
+Result<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features) {
   return openGpu(global, features, {}, {});
 }
 
-std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features,
-                                       const std::vector<std::string>& instanceExtensions,
-                                       const std::vector<std::string>& deviceExtensions) {
+Result<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features,
+                                const std::vector<std::string>& instanceExtensions,
+                                const std::vector<std::string>& deviceExtensions) {
   gpu::GpuContextOptions options;
   options.instance.validation = global.validation;
   options.instance.extensions = instanceExtensions;
@@ -45,27 +54,24 @@ std::optional<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::F
   options.device.features = features;
   options.device.extensions = deviceExtensions;
   Result<gpu::GpuContext> context = gpu::createGpuContext(options);
-  if (!context) {
-    fmt::print(stderr, "skinview: {}\n", context.error());
-    return std::nullopt;
-  }
+  if (!context) return deviceError(global, context.failure());
   if (const std::optional<std::filesystem::path> file = pipelineCacheFile(context->device)) {
     if (Result<void> loaded = gpu::loadPipelineCacheFile(context->device, *file); !loaded) {
-      fmt::print(stderr, "skinview: note: ignoring the pipeline cache: {}\n", loaded.error());
+      printNote(fmt::format("ignoring the pipeline cache: {}", loaded.error()));
     }
   }
-  return std::move(context).value();
+  return context;
 }
 
-int finish(const gpu::Instance& instance, int code) { return reportValidation(instance, code); }
+Outcome finish(const gpu::Instance& instance, Outcome outcome) { return reportValidation(instance, std::move(outcome)); }
 
-int finish(const gpu::GpuContext& context, int code) {
-  code = reportValidation(context.instance, code);
+Outcome finish(const gpu::GpuContext& context, Outcome outcome) {
+  Outcome code = reportValidation(context.instance, std::move(outcome));
   // Only after success: a failed or complaining run may have stopped half-way.
-  if (code != kExitOk) return code;
+  if (!code.ok()) return code;
   if (const std::optional<std::filesystem::path> file = pipelineCacheFile(context.device)) {
     if (Result<void> saved = gpu::savePipelineCacheFile(context.device, *file); !saved) {
-      fmt::print(stderr, "skinview: note: the pipeline cache was not saved: {}\n", saved.error());
+      printNote(fmt::format("the pipeline cache was not saved: {}", saved.error()));
     }
   }
   return code;

@@ -106,11 +106,10 @@ void printDrawData(const scene::SkinnedModel& model, const scene::SkinnedRuntime
 }
 
 // How the model fits a vs_1_1 shader's constant budget.
-int printShaderFit(const ShaderArguments& args, const scene::SkinnedRuntime& runtime) {
+Outcome printShaderFit(const ShaderArguments& args, const scene::SkinnedRuntime& runtime) {
   Result<vsskin::SkinningShader> shader = loadShaderArgument(args, runtime);
   if (!shader) {
-    fmt::print(stderr, "skinview info: {}\n", shader.error());
-    return kExitFailure;
+    return Outcome::failure(shader.error());
   }
   const vsskin::ShaderInterface& i = shader->interface;
   fmt::print("shader: {} ({} influences, {} indices, palette from c{}, {} registers per bone, {} space)\n",
@@ -119,8 +118,7 @@ int printShaderFit(const ShaderArguments& args, const scene::SkinnedRuntime& run
   fmt::print("constants: {} registers, {} bones per batch\n", shader->constantCount, shader->bonesPerBatch());
   Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(*shader, runtime);
   if (!mesh) {
-    fmt::print(stderr, "skinview info: {}\n", mesh.error());
-    return kExitFailure;
+    return Outcome::failure(mesh.error());
   }
   fmt::print("batches: {} ({} vertices after duplication at batch seams, {} in the model)\n",
              mesh->batched.batches.size(), mesh->batched.vertexCount(), runtime.vertexCount());
@@ -136,18 +134,16 @@ CommandRunner addInfoCommand(CLI::App& app) {
   addShaderArguments(*cmd, args->shader);
   const CLI::App* command = cmd;
 
-  return [args, command]() -> int {
+  return [args, command]() -> Outcome {
     Result<ModelSource> source = loadModelArgument(args->model);
-        if (!source) {
-      fmt::print(stderr, "skinview info: {}\n", source.error());
-      return kExitFailure;
+    if (!source) {
+      return Outcome::failure(source.error());
     }
     // Loaders validate already; the built-in arm is validated here too, and
     // the runtime gives the effective durations.
     Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
     if (!runtime) {
-      fmt::print(stderr, "skinview info: {}: {}\n", source->label, runtime.error());
-      return kExitFailure;
+      return Outcome::failure(fmt::format("{}: {}", source->label, runtime.error()));
     }
     const scene::SkinnedModel& model = source->model;
     fmt::print("model: {}{}\n", model.name.empty() ? "(unnamed)" : model.name,

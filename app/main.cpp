@@ -1,6 +1,4 @@
 // skinview: the command-line entry point. Commands live in *_command.cpp.
-#include <cstdlib>
-#include <cstring>
 #include <exception>
 #include <map>
 #include <string>
@@ -10,15 +8,19 @@
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/messages.hpp"
 #include "app/model_source.hpp"
 #include "engine/util/cache_dir.hpp"
 
 namespace {
 
-bool environmentFlag(const char* name) {
-  const char* value = std::getenv(name);
-  return value != nullptr && (std::strcmp(value, "1") == 0 || std::strcmp(value, "true") == 0 ||
-                              std::strcmp(value, "yes") == 0);
+// "shader run" for the `run` subcommand of `shader`: the words of a command
+// as a user types them, for message prefixes.
+std::string commandWords(const CLI::App& command) {
+  const CLI::App* parent = command.get_parent();
+  if (parent == nullptr) return "";
+  const std::string above = commandWords(*parent);
+  return above.empty() ? command.get_name() : above + " " + command.get_name();
 }
 
 }  // namespace
@@ -41,7 +43,8 @@ int main(int argc, char** argv) {
   std::string device;
   app.add_option("--device", device, "Vulkan device by index or name substring (default: lavapipe)");
   app.add_flag("--validation", global.validation,
-               "Enable the Khronos validation layer; messages make the exit status 3");
+               "Enable the Khronos validation layer; messages make the exit status 3")
+      ->envname("SKINVIEW_VALIDATION");
   app.add_flag("--no-cache", global.noCache,
                "Neither read nor write the on-disk caches (Vulkan pipeline cache, compiled SPIR-V)");
   addGlobalModelOptions(app);
@@ -58,22 +61,6 @@ int main(int argc, char** argv) {
   std::string commandList;  // for the message below, from the registrations
   for (const auto& [name, runner] : runners) commandList += (commandList.empty() ? "" : ", ") + name;
 
-  // CLI11 reports an unknown command word only as "a subcommand is required";
-  // name it instead.
-  for (int i = 1; i < argc; ++i) {
-    const std::string word = argv[i];
-    if (word == "--device") {
-      ++i;
-      continue;
-    }
-    if (word.empty() || word[0] == '-') continue;
-    if (!runners.count(word)) {
-      fmt::print(stderr, "skinview: unknown command '{}' (commands: {}; see skinview --help)\n", word, commandList);
-      return kExitUsage;
-    }
-    break;
-  }
-
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -83,18 +70,32 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitUsage;
+    // CLI11 reports an unknown command word only as "a subcommand is
+    // required": name it instead.
+    const std::vector<std::string> rest = app.remaining();
+    if (app.get_subcommands().empty() && !rest.empty() && !rest[0].empty() && rest[0][0] != '-') {
+      return conclude(
+          Outcome::usage(fmt::format("unknown command '{}' (commands: {}; see skinview --help)", rest[0], commandList)));
+    }
+    CLI::App* failed = &app;
+    for (CLI::App* sub = &app; !sub->get_subcommands().empty();) failed = sub = sub->get_subcommands().front();
+    setMessageCommand(commandWords(*failed));
+    return conclude(Outcome::usage(fmt::format("{} (see {} --help)", e.what(),
+                                                 failed == &app ? std::string("skinview") : "skinview " + commandWords(*failed))));
   }
   if (!device.empty()) global.device = device;
-  if (environmentFlag("SKINVIEW_VALIDATION")) global.validation = true;
   if (global.noCache) skinview::disableCachesForProcess();
 
+  CLI::App* command = app.get_subcommands().front();
+  CLI::App* deepest = command;
+  while (!deepest->get_subcommands().empty()) deepest = deepest->get_subcommands().front();
+  setMessageCommand(commandWords(*deepest));
   try {
-    for (CLI::App* sub : app.get_subcommands()) return runners.at(sub->get_name())();
+    return conclude(runners.at(command->get_name())());
   } catch (const std::exception& e) {
-    fmt::print(stderr, "skinview: {}\n", e.what());
-    return kExitFailure;
+    // Only the unexpected gets here: a Vulkan call that failed where no user
+    // input could be the cause (gpu::VulkanError, engine/gpu/check.hpp), or
+    // memory exhaustion.
+    return conclude(Outcome::failure(e.what()));
   }
-  return kExitUsage;
 }

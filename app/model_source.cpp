@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include "app/messages.hpp"
 #include "engine/model/model_loader.hpp"
 #include "engine/scene/arm.hpp"
 #include "engine/scene/chain_rig.hpp"
@@ -48,12 +49,15 @@ Result<ModelSource> loadModelArgument(const ModelArguments& args) {
   options.keepWeights = args.keepWeights;
   options.allowExternalFiles = args.allowExternalFiles || globalAllowExternalFiles;
   Result<scene::SkinnedModel> model = model::loadModel(path, options);
-  if (!model) return makeError(model.error());
+  if (!model && model.errorKind() == ErrorKind::NotPermitted) {
+    return makeError(model.error() + "; pass --allow-external-files to allow it");
+  }
+  if (!model) return model.failure();
   return ModelSource{std::move(model).value(), path, path};
 }
 
 void printImportNotes(const ModelSource& source) {
-  for (const std::string& note : source.model.importNotes) fmt::print(stderr, "note: {}\n", note);
+  for (const std::string& note : source.model.importNotes) printNote(note);
 }
 
 std::string listAnimations(const scene::SkinnedRuntime& runtime) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include <fmt/format.h>
+
 namespace skinview::app {
 namespace {
 
@@ -60,6 +62,15 @@ Result<glm::vec4> parseColor(const std::string& text) {
   }
   if (parts.size() != 3 && parts.size() != 4) return makeError("--background '" + text + "': " + form);
   return glm::vec4(parts[0], parts[1], parts[2], parts.size() == 4 ? parts[3] : 1.0f);
+}
+
+std::string formatImageSize(ImageSize size) { return fmt::format("{}x{}", size.width, size.height); }
+
+std::string formatColor(const glm::vec4& color) {
+  std::string text = fmt::format("{:g},{:g},{:g}", static_cast<double>(color.r), static_cast<double>(color.g),
+                                 static_cast<double>(color.b));
+  if (color.a != 1.0f) text += fmt::format(",{:g}", static_cast<double>(color.a));
+  return text;
 }
 
 Result<float> parseSeconds(const std::string& option, const std::string& text) {

@@ -24,7 +24,7 @@ namespace {
 struct PoseArgs {
   ModelArguments model;
   std::string anim;   // empty: the first animation
-  std::string time;   // empty: not given
+  std::optional<float> time;  // seconds; none: not given
   bool bindPose = false;
   std::string out;
 };
@@ -36,58 +36,45 @@ CommandRunner addPoseCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("pose", "Write the mesh posed at a time (CPU reference skinning) as OBJ");
   addModelArguments(*cmd, args->model);
   CLI::Option* anim = cmd->add_option("--anim", args->anim, "Animation by name or index (default: the first)");
-  CLI::Option* time = cmd->add_option("--time", args->time,
-                                      "Seconds into the animation, >= 0 (past the end: the last pose, with a warning)");
+  CLI::Option* time =
+      addParsedOption(*cmd, "--time", args->time, [](const std::string& t) { return parseSeconds("--time", t); },
+                      "Seconds into the animation, >= 0 (past the end: the last pose, with a warning)")
+          ->type_name("SECONDS");
   cmd->add_flag("--bind-pose", args->bindPose, "Write the bind pose instead of an animation")
       ->excludes(anim)
       ->excludes(time);
   cmd->add_option("--out", args->out, "Output .obj path (missing folders are created)")->required();
 
-  return [args]() -> int {
-    std::optional<float> seconds;
-    if (!args->time.empty()) {
-      Result<float> parsed = parseSeconds("--time", args->time);
-      if (!parsed) {
-        fmt::print(stderr, "skinview pose: {}\n", parsed.error());
-        return kExitUsage;
-      }
-      seconds = *parsed;
-    }
+  return [args]() -> Outcome {
+    std::optional<float> seconds = args->time;
     if (!seconds && !args->bindPose) {
-      fmt::print(stderr, "skinview pose: give --time SECONDS (with --anim to choose) or --bind-pose\n");
-      return kExitUsage;
+      return Outcome::usage("give --time SECONDS (with --anim to choose) or --bind-pose");
     }
 
     Result<ModelSource> source = loadModelArgument(args->model);
     if (source) printImportNotes(*source);
     if (!source) {
-      fmt::print(stderr, "skinview pose: {}\n", source.error());
-      return kExitFailure;
+      return Outcome::failure(source.error());
     }
     Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
     if (!runtime) {
-      fmt::print(stderr, "skinview pose: {}: {}\n", source->label, runtime.error());
-      return kExitFailure;
+      return Outcome::failure(fmt::format("{}: {}", source->label, runtime.error()));
     }
 
     std::optional<size_t> animation;
     std::string what = "the bind pose";
     if (!args->bindPose) {
       if (runtime->animations.empty()) {
-        fmt::print(stderr, "skinview pose: {} has no animations; use --bind-pose\n", source->label);
-        return kExitUsage;
+        return Outcome::usage(fmt::format("{} has no animations; use --bind-pose", source->label));
       }
       Result<size_t> found = args->anim.empty() ? Result<size_t>(size_t{0}) : findAnimation(*runtime, args->anim);
       if (!found) {
-        fmt::print(stderr, "skinview pose: {}\n", found.error());
-        return kExitUsage;
+        return Outcome::usage(found.error());
       }
       animation = *found;
       const anim::Animation& a = runtime->animations[*found];
       if (*seconds > a.duration) {
-        fmt::print(stderr,
-                   "skinview pose: warning: --time {} is past the end of '{}' ({:g} s); writing the pose at {:g} s\n",
-                   args->time, a.name, static_cast<double>(a.duration), static_cast<double>(a.duration));
+        printWarning(fmt::format("--time {} is past the end of '{}' ({:g} s); writing the pose at {:g} s", *args->time, a.name, static_cast<double>(a.duration), static_cast<double>(a.duration)));
         seconds = a.duration;
       }
       what = fmt::format("animation {} '{}' at {:g} s", *found, a.name, static_cast<double>(*seconds));
@@ -95,13 +82,11 @@ CommandRunner addPoseCommand(CLI::App& app) {
 
     const std::filesystem::path out = args->out;
     if (auto ready = prepareOutput(out); !ready) {
-      fmt::print(stderr, "skinview pose: {}\n", ready.error());
-      return kExitFailure;
+      return Outcome::failure(ready.error());
     }
     Result<scene::PosedMesh> posed = scene::poseReference(*runtime, animation, seconds.value_or(0.0f));
     if (!posed) {
-      fmt::print(stderr, "skinview pose: {}: {}\n", source->label, posed.error());
-      return kExitFailure;
+      return Outcome::failure(fmt::format("{}: {}", source->label, posed.error()));
     }
     model::ObjMeshView mesh;
     mesh.positions = posed->positions;
@@ -111,8 +96,7 @@ CommandRunner addPoseCommand(CLI::App& app) {
     const std::string comment =
         fmt::format("skinview pose: {}, {}\none OBJ vertex per model vertex, in model order", source->label, what);
     if (auto written = model::writeObj(out, mesh, comment); !written) {
-      fmt::print(stderr, "skinview pose: {}\n", written.error());
-      return kExitFailure;
+      return Outcome::failure(written.error());
     }
     fmt::print("wrote {}: {} vertices, {} triangles ({}, {})\n", out.string(), mesh.positions.size(),
                mesh.indices.size() / 3, source->label, what);

@@ -30,18 +30,16 @@ std::string formatRate(double rate) {
 
 }  // namespace
 
-ProgressMode chooseProgressMode(uint32_t totalFrames) {
-  if (const char* value = std::getenv("SKINVIEW_PROGRESS"); value != nullptr && *value != '\0') {
-    const std::string v = lower(value);
-    if (v == "bar") return ProgressMode::Bar;
-    if (v == "lines") return ProgressMode::Lines;
-    if (v == "none") return ProgressMode::None;
-    static bool reported = false;
-    if (!reported) {
-      fmt::print(stderr, "skinview: SKINVIEW_PROGRESS='{}' is not bar, lines or none; ignored\n", value);
-      reported = true;
-    }
-  }
+Result<ProgressMode> parseProgressMode(const std::string& text) {
+  const std::string v = lower(text);
+  if (v == "bar") return ProgressMode::Bar;
+  if (v == "lines") return ProgressMode::Lines;
+  if (v == "none") return ProgressMode::None;
+  return makeError("--progress '" + text + "' is not bar, lines or none (SKINVIEW_PROGRESS takes the same)");
+}
+
+ProgressMode chooseProgressMode(uint32_t totalFrames, std::optional<ProgressMode> requested) {
+  if (requested) return *requested;
   if (totalFrames <= 1) return ProgressMode::None;
   return isatty(STDERR_FILENO) ? ProgressMode::Bar : ProgressMode::Lines;
 }

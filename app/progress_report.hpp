@@ -4,9 +4,11 @@
 // The formatting functions are pure so that they can be checked in isolation.
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "app/frame_plan.hpp"
+#include "engine/util/result.hpp"
 
 namespace skinview::app {
 
@@ -16,10 +18,12 @@ enum class ProgressMode {
   None,
 };
 
-// SKINVIEW_PROGRESS=bar|lines|none (any case) when set; otherwise None for a
-// single frame, Bar when stderr is a terminal, else Lines. An unknown value
-// is reported once on stderr and ignored.
-ProgressMode chooseProgressMode(uint32_t totalFrames);
+// --progress bar|lines|none (any case; also from SKINVIEW_PROGRESS).
+Result<ProgressMode> parseProgressMode(const std::string& text);
+
+// The mode asked for, when there is one; otherwise None for a single frame,
+// Bar when stderr is a terminal, else Lines.
+ProgressMode chooseProgressMode(uint32_t totalFrames, std::optional<ProgressMode> requested);
 
 // "[#######.......] 12/48  3.1 frames/s  eta 11 s" (`barWidth` cells between
 // the brackets; rate and eta "--" before the first frame).

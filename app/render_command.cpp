@@ -17,11 +17,11 @@
 #include "engine/gpu/render_pass.hpp"
 #include "engine/image/contact_sheet.hpp"
 #include "engine/image/png_io.hpp"
-#include "engine/render/camera.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "engine/render/scene_renderer.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/scene/weight_heat_map.hpp"
+#include "engine/view/camera.hpp"
 
 namespace skinview::app {
 namespace {
@@ -35,10 +35,10 @@ double millisecondsBetween(Clock::time_point a, Clock::time_point b) {
 // The camera of frame 0; later frames add their turntable offset to its
 // azimuth. Automatic framing covers the bounds at every azimuth the whole
 // sequence (not just this shard) shows, so that all shards frame alike.
-render::OrbitCamera baseCamera(const CameraRequest& request, const scene::Bounds& bounds, float aspect,
+view::OrbitCamera baseCamera(const CameraRequest& request, const scene::Bounds& bounds, float aspect,
                                std::optional<uint32_t> turntable) {
   if (request.distance) {
-    return render::aimCamera(bounds, request.azimuthDegrees, request.elevationDegrees, *request.distance,
+    return view::aimCamera(bounds, request.azimuthDegrees, request.elevationDegrees, *request.distance,
                              request.fovYDegrees);
   }
   if (turntable) {
@@ -46,9 +46,9 @@ render::OrbitCamera baseCamera(const CameraRequest& request, const scene::Bounds
     for (uint32_t i = 0; i < *turntable; ++i) {
       azimuths[i] = request.azimuthDegrees + 360.0f * static_cast<float>(i) / static_cast<float>(*turntable);
     }
-    return render::frameBoundsOrbit(bounds, aspect, azimuths, request.elevationDegrees, request.fovYDegrees);
+    return view::frameBoundsOrbit(bounds, aspect, azimuths, request.elevationDegrees, request.fovYDegrees);
   }
-  return render::frameBounds(bounds, aspect, request.azimuthDegrees, request.elevationDegrees, request.fovYDegrees);
+  return view::frameBounds(bounds, aspect, request.azimuthDegrees, request.elevationDegrees, request.fovYDegrees);
 }
 
 std::string cellLabel(const FrameRequest& request, const PlannedFrame& frame, float baseAzimuth) {
@@ -61,24 +61,21 @@ std::string cellLabel(const FrameRequest& request, const PlannedFrame& frame, fl
   return image::contactSheetTimeLabel(frame.seconds);
 }
 
-int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::App& cmd) {
+Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::App& cmd) {
   const auto start = Clock::now();
   Result<RenderSettings> settings = parseRenderSettings(args, cmd);
   if (!settings) {
-    fmt::print(stderr, "skinview render: {}\n", settings.error());
-    return kExitUsage;
+    return Outcome::usage(settings.error());
   }
 
   Result<ModelSource> source = loadModelArgument(args.model);
   if (source) printImportNotes(*source);
   if (!source) {
-    fmt::print(stderr, "skinview render: {}\n", source.error());
-    return kExitFailure;
+    return Outcome::failure(source.error());
   }
   Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
   if (!runtime) {
-    fmt::print(stderr, "skinview render: {}: {}\n", source->label, runtime.error());
-    return kExitFailure;
+    return Outcome::failure(fmt::format("{}: {}", source->label, runtime.error()));
   }
 
   std::optional<size_t> animation;
@@ -86,44 +83,39 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
   if (!args.bindPose && !runtime->animations.empty()) {
     Result<size_t> found = args.anim.empty() ? Result<size_t>(size_t{0}) : findAnimation(*runtime, args.anim);
     if (!found) {
-      fmt::print(stderr, "skinview render: {}\n", found.error());
-      return kExitUsage;
+      return Outcome::usage(found.error());
     }
     animation = *found;
     request.animationDuration = runtime->animations[*found].duration;
     request.animationName = runtime->animations[*found].name;
   } else if (!args.anim.empty()) {
-    fmt::print(stderr, "skinview render: {} has no animations\n", source->label);
-    return kExitUsage;
+    return Outcome::usage(fmt::format("{} has no animations", source->label));
   }
 
   Result<FramePlan> plan = planFrames(request);
   if (!plan) {
-    fmt::print(stderr, "skinview render: {}\n", plan.error());
-    return kExitUsage;
+    return Outcome::usage(plan.error());
   }
-  for (const std::string& warning : plan->warnings) fmt::print(stderr, "skinview render: warning: {}\n", warning);
+  for (const std::string& warning : plan->warnings) printWarning(warning);
   const bool sheet = plan->kind == PlanKind::ContactSheet;
   const bool sequence = plan->kind == PlanKind::Sequence;
   if (sheet) {
     if (auto size = image::checkContactSheetSize(plan->sheetColumns, plan->sheetRows, settings->size.width,
                                                  settings->size.height);
         !size) {
-      fmt::print(stderr, "skinview render: --contact-sheet: {}\n", size.error());
-      return kExitUsage;
+      return Outcome::usage(fmt::format("--contact-sheet: {}", size.error()));
     }
   }
   if (sheet && hasFramePlaceholder(args.out)) {
-    fmt::print(stderr, "skinview render: --out {}: a contact sheet is one file; drop {{frame}}\n", args.out);
-    return kExitUsage;
+    return Outcome::usage(fmt::format("--out {}: a contact sheet is one file; drop {{frame}}", args.out));
   }
   if (auto pattern = checkFramePattern(args.out, sequence); !pattern) {
-    fmt::print(stderr, "skinview render: {}\n", pattern.error());
-    return kExitUsage;
+    return Outcome::usage(pattern.error());
   }
   const uint32_t digits = frameNumberDigits(*plan);
   if (plan->emptyShard()) {
-    fmt::print("shard {} of a {}-frame sequence is empty: nothing to render\n", args.shard, plan->totalFrames);
+    fmt::print("shard {}/{} of a {}-frame sequence is empty: nothing to render\n", args.shard->first, args.shard->second,
+               plan->totalFrames);
     return kExitOk;
   }
   // Every output name is formed before any work.
@@ -131,8 +123,7 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
   for (const PlannedFrame& frame : plan->frames) {
     Result<std::string> path = frameFileName(args.out, frame.number, digits);
     if (!path) {
-      fmt::print(stderr, "skinview render: {}\n", path.error());
-      return kExitUsage;
+      return Outcome::usage(path.error());
     }
     outputs.push_back(*path);
     if (sheet) break;
@@ -146,8 +137,7 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
   if (!args.weights.empty()) {
     Result<uint32_t> bone = scene::findBoneArgument(runtime->skeleton, args.weights);
     if (!bone) {
-      fmt::print(stderr, "skinview render: --weights: {}\n", bone.error());
-      return kExitUsage;
+      return Outcome::usage(fmt::format("--weights: {}", bone.error()));
     }
     look.weightsBone = *bone;
   }
@@ -158,67 +148,60 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
   if (settings->gpuSkinning) {
     Result<vsskin::SkinningShader> shader = loadShaderArgument(args.shader, *runtime);
     if (!shader) {
-      fmt::print(stderr, "skinview render: {}\n", shader.error());
-      return kExitFailure;
+      return Outcome::failure(shader.error());
     }
     desc.shader = std::move(shader).value();
   }
   Result<scene::Bounds> bounds = scene::framingBounds(*runtime, animation);
   if (!bounds) {
-    fmt::print(stderr, "skinview render: {}\n", bounds.error());
-    return kExitFailure;
+    return Outcome::failure(bounds.error());
   }
   desc.bounds = *bounds;
 
-  std::optional<gpu::GpuContext> gpuContext = openGpu(global, render::sceneFeatures(look));
-  if (!gpuContext) return kExitFailure;
+  Result<gpu::GpuContext> gpuContext = openGpu(global, render::sceneFeatures(look));
+  if (!gpuContext) return Outcome::failure(gpuContext.error());
   const gpu::Device& device = gpuContext->device;
   Result<VkSampleCountFlagBits> samples = gpu::sampleCountFlag(device, settings->msaa);
   if (!samples) {
-    fmt::print(stderr, "skinview render: --msaa: {}\n", samples.error());
-    return finish(*gpuContext, kExitUsage);
+    return finish(*gpuContext, Outcome::usage(fmt::format("--msaa: {}", samples.error())));
   }
   // Every output path is checked (and its folders made) before any frame,
   // after the options the device decides on.
   for (const std::string& path : outputs) {
     if (auto ready = prepareOutput(path); !ready) {
-      fmt::print(stderr, "skinview render: {}\n", ready.error());
-      return finish(*gpuContext, kExitFailure);
+      return finish(*gpuContext, Outcome::failure(ready.error()));
     }
   }
   const VkExtent2D extent{settings->size.width, settings->size.height};
   Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(device, extent, *samples);
   if (!target) {
-    fmt::print(stderr, "skinview render: {}\n", target.error());
-    return finish(*gpuContext, kExitFailure);
+    return finish(*gpuContext, Outcome::failure(target.error()));
   }
   desc.pass = target->target().passInfo();
   Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, *runtime, desc);
   if (!scene) {
-    fmt::print(stderr, "skinview render: {}\n", scene.error());
-    return finish(*gpuContext, kExitFailure);
+    return finish(*gpuContext, Outcome::failure(scene.error()));
   }
-  for (const std::string& note : scene->notes()) fmt::print(stderr, "skinview render: note: {}\n", note);
+  for (const std::string& note : scene->notes()) printNote(note);
   if (settings->gpuSkinning) fmt::print("skinned on the {}\n", scene->skinningDescription());
 
   const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
-  const render::OrbitCamera base = baseCamera(settings->camera, *bounds, aspect, request.turntable);
+  const view::OrbitCamera base = baseCamera(settings->camera, *bounds, aspect, request.turntable);
   const image::TextChunks metadata = render::rendererMetadata(device);
   const auto renderStart = Clock::now();
   ProgressReport progress(static_cast<uint32_t>(plan->frames.size()),
-                          sequence ? chooseProgressMode(static_cast<uint32_t>(plan->frames.size()))
+                          sequence ? chooseProgressMode(static_cast<uint32_t>(plan->frames.size()), args.progress)
                                    : ProgressMode::None);
   image::Rgba8Image picture;  // reused by every frame of a sequence
   std::vector<image::Rgba8Image> cells;
   std::vector<std::string> labels;
   for (size_t i = 0; i < plan->frames.size(); ++i) {
     const PlannedFrame& frame = plan->frames[i];
-    render::OrbitCamera camera = base;
+    view::OrbitCamera camera = base;
     camera.azimuthDegrees = base.azimuthDegrees + frame.azimuthOffsetDegrees;
     if (auto prepared = scene->prepareFrame(animation, frame.seconds, camera, aspect); !prepared) {
       progress.finish();
-      fmt::print(stderr, "skinview render: frame {}: {}\n", frame.number, prepared.error());
-      return finish(*gpuContext, kExitFailure);
+      return finish(*gpuContext, Outcome::failure(fmt::format("frame {}: {}", frame.number, prepared.error())));
     }
     target->renderInto([&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); },
                        look.background, picture);
@@ -229,8 +212,7 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
     }
     if (auto written = image::writePng(outputs[i], picture, metadata); !written) {
       progress.finish();
-      fmt::print(stderr, "skinview render: {}\n", written.error());
-      return finish(*gpuContext, kExitFailure);
+      return finish(*gpuContext, Outcome::failure(written.error()));
     }
     progress.frameDone(frame, outputs[i]);
   }
@@ -238,12 +220,10 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
   if (sheet) {
     Result<image::Rgba8Image> composed = image::composeContactSheet(cells, plan->sheetColumns, plan->sheetRows, labels);
     if (!composed) {
-      fmt::print(stderr, "skinview render: --contact-sheet: {}\n", composed.error());
-      return finish(*gpuContext, kExitFailure);
+      return finish(*gpuContext, Outcome::failure(fmt::format("--contact-sheet: {}", composed.error())));
     }
     if (auto written = image::writePng(outputs[0], *composed, metadata); !written) {
-      fmt::print(stderr, "skinview render: {}\n", written.error());
-      return finish(*gpuContext, kExitFailure);
+      return finish(*gpuContext, Outcome::failure(written.error()));
     }
   }
   const auto end = Clock::now();
@@ -264,8 +244,9 @@ int runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::Ap
                cells.size() == 1 ? "" : "s",
                1000.0 * static_cast<double>(cells.size()) / std::max(renderMs, 1e-3), millisecondsBetween(start, end));
   } else {
-    const std::string shardText = args.shard.empty() ? std::string()
-                                                     : fmt::format(" (shard {} of {} frames)", args.shard, plan->totalFrames);
+    const std::string shardText =
+        args.shard ? fmt::format(" (shard {}/{} of {} frames)", args.shard->first, args.shard->second, plan->totalFrames)
+                   : std::string();
     fmt::print("wrote frames {}..{} to {}{} ({}x{}, {}, {}) on {}: set-up {:.0f} ms; {}\n", plan->frames.front().number,
                plan->frames.back().number, args.out, shardText, extent.width, extent.height, source->label, what,
                device.info().name, millisecondsBetween(start, renderStart), progress.summary());
@@ -283,7 +264,7 @@ CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global) {
       "turntable or a contact sheet");
   addRenderOptions(*cmd, *args);
   const CLI::App* command = cmd;
-  return [args, &global, command]() -> int { return runRender(*args, global, *command); };
+  return [args, &global, command]() -> Outcome { return runRender(*args, global, *command); };
 }
 
 }  // namespace skinview::app

@@ -2,18 +2,19 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "engine/gpu/offscreen_target.hpp"
-#include "engine/render/camera.hpp"
+#include "engine/view/camera.hpp"
 
 namespace skinview::app {
 namespace {
 
 std::string presetNames() {
   std::string names;
-  for (const render::CameraPreset& p : render::cameraPresets()) names += (names.empty() ? "" : ", ") + std::string(p.name);
+  for (const view::CameraPreset& p : view::cameraPresets()) names += (names.empty() ? "" : ", ") + std::string(p.name);
   return names;
 }
 
@@ -35,34 +36,43 @@ std::optional<std::vector<float>> parseNumbers(const std::string& text) {
   }
 }
 
-Result<CameraRequest> parseCamera(const RenderArgs& args) {
+// --camera AZIMUTH,ELEVATION[,DISTANCE].
+Result<CameraRequest> parseCameraOption(const std::string& text) {
+  const std::string form = "--camera '" + text +
+                           "': expected AZIMUTH,ELEVATION[,DISTANCE] (degrees, degrees from -90 to 90, scene "
+                           "units > 0; no distance: framed automatically)";
+  const std::optional<std::vector<float>> v = parseNumbers(text);
+  if (!v || v->size() < 2 || v->size() > 3) return makeError(form);
+  if (!((*v)[1] >= -90.0f && (*v)[1] <= 90.0f)) return makeError(form);
+  if (v->size() == 3 && !((*v)[2] > 0.0f)) return makeError(form);
   CameraRequest camera;
-  camera.fovYDegrees = args.fov;
-  if (!(args.fov >= 1.0f && args.fov <= 170.0f)) {
-    return makeError("--fov " + std::to_string(args.fov) + " is outside 1 to 170 degrees");
-  }
-  if (!args.view.empty()) {
-    const std::optional<render::CameraPreset> preset = render::findCameraPreset(args.view);
-    if (!preset) return makeError("--view '" + args.view + "' is not a preset (presets: " + presetNames() + ")");
-    camera.azimuthDegrees = preset->azimuthDegrees;
-    camera.elevationDegrees = preset->elevationDegrees;
-  }
-  if (!args.camera.empty()) {
-    const std::string form = "--camera '" + args.camera +
-                             "': expected AZIMUTH,ELEVATION[,DISTANCE] (degrees, degrees from -90 to 90, scene "
-                             "units > 0; no distance: framed automatically)";
-    const std::optional<std::vector<float>> v = parseNumbers(args.camera);
-    if (!v || v->size() < 2 || v->size() > 3) return makeError(form);
-    if (!((*v)[1] >= -90.0f && (*v)[1] <= 90.0f)) return makeError(form);
-    if (v->size() == 3 && !((*v)[2] > 0.0f)) return makeError(form);
-    camera.azimuthDegrees = (*v)[0];
-    camera.elevationDegrees = (*v)[1];
-    if (v->size() == 3) camera.distance = (*v)[2];
-  }
+  camera.azimuthDegrees = (*v)[0];
+  camera.elevationDegrees = (*v)[1];
+  if (v->size() == 3) camera.distance = (*v)[2];
   return camera;
 }
 
+// --view NAME.
+Result<view::CameraPreset> parsePreset(const std::string& name) {
+  const std::optional<view::CameraPreset> preset = view::findCameraPreset(name);
+  if (!preset) return makeError("--view '" + name + "' is not a preset (presets: " + presetNames() + ")");
+  return *preset;
+}
+
 }  // namespace
+
+CLI::Option* addSkinningOption(CLI::App& cmd, render::SkinningPath& path, const std::string& help) {
+  return addParsedOption(
+             cmd, "--skinning", path,
+             [](const std::string& text) -> Result<render::SkinningPath> {
+               if (text == "cpu") return render::SkinningPath::Cpu;
+               if (text == "gpu") return render::SkinningPath::Gpu;
+               return makeError("--skinning '" + text + "' is not cpu or gpu");
+             },
+             help)
+      ->type_name("cpu|gpu")
+      ->default_str(path == render::SkinningPath::Gpu ? "gpu" : "cpu");
+}
 
 void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
   addModelArguments(cmd, a.model);
@@ -70,43 +80,68 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
   cmd.add_flag("--bind-pose", a.bindPose, "Render the bind pose instead of an animation")->excludes(anim);
 
   const std::string timing = "Time";
-  cmd.add_option("--time", a.time,
-                 "Seconds into the animation for a still (default: 30 % of its length; past the end: a warning and "
-                 "the last pose)")
+  addParsedOption(cmd, "--time", a.time, [](const std::string& t) { return parseSeconds("--time", t); },
+                  "Seconds into the animation for a still (default: 30 % of its length; past the end: a warning and "
+                  "the last pose)")
+      ->type_name("SECONDS")
       ->group(timing);
-  cmd.add_option("--frames", a.frames, "A sequence: frame numbers FIRST:LAST at --fps, both included")->group(timing);
-  cmd.add_option("--duration", a.duration, "A sequence from 0 s: round(D * fps) frames, a loop of D seconds")
+  addParsedOption(cmd, "--frames", a.frames, parseFrameRange,
+                  "A sequence: frame numbers FIRST:LAST at --fps, both included")
+      ->type_name("FIRST:LAST")
+      ->group(timing);
+  addParsedOption(cmd, "--duration", a.duration, [](const std::string& t) { return parseSeconds("--duration", t); },
+                  "A sequence from 0 s: round(D * fps) frames, a loop of D seconds")
+      ->type_name("SECONDS")
       ->group(timing);
   cmd.add_option("--fps", a.fps, "Frames per second of a sequence (0.001 to 1000)")
       ->capture_default_str()
       ->group(timing);
-  cmd.add_option("--shard", a.shard,
-                 "Render only block K of N (K/N, from 1) of a sequence: N processes or machines write every frame "
-                 "once together")
+  addParsedOption(cmd, "--shard", a.shard, parseShard,
+                  "Render only block K of N (K/N, from 1) of a sequence: N processes or machines write every frame "
+                  "once together")
+      ->type_name("K/N")
       ->group(timing);
 
   const std::string output = "Output";
-  cmd.add_option("--size", a.size, "Image size WIDTHxHEIGHT, 1 to 8192 each (each cell of a contact sheet)")
-      ->capture_default_str()
+  addParsedOption(cmd, "--size", a.size,
+                  [](const std::string& t) { return parseImageSize(t, gpu::kMaxOffscreenDimension); },
+                  "Image size WIDTHxHEIGHT, 1 to 8192 each (each cell of a contact sheet)")
+      ->type_name("WxH")
+      ->default_str(formatImageSize(a.size))
       ->group(output);
   cmd.add_option("--out", a.out,
                  "Output PNG; {frame} (or {frame:W} for W digits) is replaced by the frame number, which a sequence "
                  "needs; missing folders are created")
       ->capture_default_str()
       ->group(output);
-  cmd.add_option("--contact-sheet", a.contactSheet,
-                 "One PNG of COLSxROWS frames spread over the animation (or --frames/--duration/--turntable), each "
-                 "labelled with its time (a turntable's with its azimuth)")
+  addParsedOption(cmd, "--contact-sheet", a.contactSheet, parseContactSheet,
+                  "One PNG of COLSxROWS frames spread over the animation (or --frames/--duration/--turntable), each "
+                  "labelled with its time (a turntable's with its azimuth)")
+      ->type_name("COLSxROWS")
+      ->group(output);
+  addParsedOption(cmd, "--progress", a.progress, parseProgressMode,
+                  "How a sequence reports its progress: bar (redrawn on stderr), lines (one per frame on stdout) or "
+                  "none; default: a bar on a terminal, lines otherwise")
+      ->type_name("MODE")
+      ->envname("SKINVIEW_PROGRESS")
       ->group(output);
 
   const std::string cameraGroup = "Camera";
-  cmd.add_option("--camera", a.camera,
-                 "AZIMUTH,ELEVATION[,DISTANCE]: degrees about +y from +z, degrees above the ground (-90 to 90), "
-                 "scene units (default 20,15 framed automatically over the whole animation)")
+  addParsedOption(cmd, "--camera", a.camera, parseCameraOption,
+                  fmt::format("AZIMUTH,ELEVATION[,DISTANCE]: degrees about +y from +z, degrees above the ground (-90 "
+                              "to 90), scene units (default {:g},{:g} framed automatically over the whole animation)",
+                              static_cast<double>(view::kDefaultAzimuthDegrees),
+                              static_cast<double>(view::kDefaultElevationDegrees)))
+      ->type_name("AZ,EL[,DIST]")
       ->group(cameraGroup);
-  cmd.add_option("--view", a.view, "A camera preset: " + presetNames() + " (--camera overrides its angles)")
+  addParsedOption(cmd, "--view", a.preset, parsePreset,
+                  "A camera preset: " + presetNames() + " (--camera overrides its angles)")
+      ->type_name("NAME")
       ->group(cameraGroup);
-  cmd.add_option("--fov", a.fov, "Vertical field of view in degrees, 1 to 170")->capture_default_str()->group(cameraGroup);
+  cmd.add_option("--fov", a.fov, "Vertical field of view in degrees, 1 to 170")
+      ->check(CLI::Range(1.0f, 170.0f))
+      ->capture_default_str()
+      ->group(cameraGroup);
   cmd.add_option("--turntable", a.turntable,
                  "Orbit the camera once every N frames (N frames at --time, or with --frames/--duration while the "
                  "animation plays)")
@@ -114,8 +149,9 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
       ->group(cameraGroup);
 
   const std::string look = "Look";
-  cmd.add_option("--background", a.background, "Clear colour R,G,B[,A] in [0,1] or #RRGGBB")
-      ->capture_default_str()
+  addParsedOption(cmd, "--background", a.background, parseColor, "Clear colour R,G,B[,A] in [0,1] or #RRGGBB")
+      ->type_name("COLOUR")
+      ->default_str(formatColor(a.background))
       ->group(look);
   cmd.add_option("--msaa", a.msaa, "Samples per pixel (1, 2, 4, 8, ... as the device supports; lavapipe: 1 or 4)")
       ->capture_default_str()
@@ -129,69 +165,51 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
       ->group(look);
 
   const std::string skinning = "Skinning";
-  cmd.add_option("--skinning", a.skinning,
-                 "cpu: the CPU skinner, lit per pixel; gpu: a translated vs_1_1 shader, lit per vertex by it "
-                 "(--shader and --binding imply gpu)")
-      ->check(CLI::IsMember({"cpu", "gpu"}))
-      ->capture_default_str()
+  addSkinningOption(cmd, a.skinning,
+                    "cpu: the CPU skinner, lit per pixel; gpu: a translated vs_1_1 shader, lit per vertex by it "
+                    "(--shader and --binding imply gpu)")
       ->group(skinning);
   addShaderArguments(cmd, a.shader);
 }
 
 Result<RenderSettings> parseRenderSettings(const RenderArgs& args, const CLI::App& cmd) {
   RenderSettings s;
-  Result<ImageSize> size = parseImageSize(args.size, gpu::kMaxOffscreenDimension);
-  if (!size) return makeError(size.error());
-  s.size = *size;
-  Result<glm::vec4> background = parseColor(args.background);
-  if (!background) return makeError(background.error());
-  s.background = *background;
-  Result<CameraRequest> camera = parseCamera(args);
-  if (!camera) return makeError(camera.error());
-  s.camera = *camera;
+  s.size = args.size;
+  s.background = args.background;
+  // --view gives the angles, --camera overrides them; --fov applies to both.
+  if (args.preset) {
+    s.camera.azimuthDegrees = args.preset->azimuthDegrees;
+    s.camera.elevationDegrees = args.preset->elevationDegrees;
+  }
+  if (args.camera) {
+    s.camera.azimuthDegrees = args.camera->azimuthDegrees;
+    s.camera.elevationDegrees = args.camera->elevationDegrees;
+    s.camera.distance = args.camera->distance;
+  }
+  s.camera.fovYDegrees = args.fov;
   if (args.msaa < 1 || args.msaa > 64 || (args.msaa & (args.msaa - 1)) != 0) {
     return makeError("--msaa " + std::to_string(args.msaa) + " is not a power of two from 1 to 64");
   }
   s.msaa = args.msaa;
-  for (const char* option : {"--anim", "--weights", "--time", "--frames", "--duration", "--camera", "--view"}) {
+  for (const char* option : {"--anim", "--weights"}) {
     if (cmd.count(option) > 0 && cmd.get_option(option)->as<std::string>().empty()) {
       return makeError(std::string(option) + " is empty: give a value or leave the option out");
     }
   }
   const bool shaderNamed = cmd.count("--shader") > 0 || cmd.count("--binding") > 0;
-  if (shaderNamed && cmd.count("--skinning") > 0 && args.skinning == "cpu") {
+  if (shaderNamed && cmd.count("--skinning") > 0 && args.skinning == render::SkinningPath::Cpu) {
     return makeError("--skinning cpu with --shader or --binding: a vs_1_1 shader skins on the GPU (drop one of them)");
   }
-  s.gpuSkinning = args.skinning == "gpu" || shaderNamed;
+  s.gpuSkinning = args.skinning == render::SkinningPath::Gpu || shaderNamed;
 
   FrameRequest& f = s.frames;
-  if (!args.time.empty()) {
-    Result<float> t = parseSeconds("--time", args.time);
-    if (!t) return makeError(t.error());
-    f.time = *t;
-  }
-  if (!args.frames.empty()) {
-    auto range = parseFrameRange(args.frames);
-    if (!range) return makeError(range.error());
-    f.frames = *range;
-  }
-  if (!args.duration.empty()) {
-    Result<float> d = parseSeconds("--duration", args.duration);
-    if (!d) return makeError(d.error());
-    f.duration = *d;
-  }
+  f.time = args.time;
+  f.frames = args.frames;
+  f.duration = args.duration;
   f.fps = args.fps;
   if (args.turntable > 0) f.turntable = args.turntable;
-  if (!args.contactSheet.empty()) {
-    auto sheet = parseContactSheet(args.contactSheet);
-    if (!sheet) return makeError(sheet.error());
-    f.contactSheet = *sheet;
-  }
-  if (!args.shard.empty()) {
-    auto shard = parseShard(args.shard);
-    if (!shard) return makeError(shard.error());
-    f.shard = *shard;
-  }
+  f.contactSheet = args.contactSheet;
+  f.shard = args.shard;
   f.wholeAnimationByDefault = hasFramePlaceholder(args.out);
   return s;
 }

@@ -1,7 +1,7 @@
 #pragma once
-// The options of `skinview render` as typed, and their checked forms. Parsing
-// that needs no model (sizes, colours, the camera) happens here, before the
-// model is loaded, so that a bad option fails fast with exit status 2.
+// The options of `skinview render`, typed as CLI11 parses them, and the checks
+// across options that need no model. Both happen before the model is loaded,
+// so that a bad option fails fast with exit status 2.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -14,47 +14,58 @@
 #include "app/option_parsing.hpp"
 #include "app/shader_source.hpp"
 #include "app/frame_plan.hpp"
+#include "app/progress_report.hpp"
+#include "engine/render/scene_renderer.hpp"
 #include "engine/util/result.hpp"
+#include "engine/view/camera.hpp"
+#include "engine/view/defaults.hpp"
 
 namespace skinview::app {
 
+// The camera the user asked for. Angles in degrees; no distance: automatic
+// framing over the whole animation (and every turntable azimuth).
+struct CameraRequest {
+  float azimuthDegrees = view::kDefaultAzimuthDegrees;
+  float elevationDegrees = view::kDefaultElevationDegrees;
+  std::optional<float> distance;
+  float fovYDegrees = view::kDefaultFovYDegrees;
+};
+
+// The options of `skinview render`, typed by CLI11 as it parses (each value
+// checked by its parser in app/option_parsing.hpp or app/frame_plan.hpp).
+// What stays text is resolved against the model: --anim and --weights.
 struct RenderArgs {
   ModelArguments model;
-  std::string anim;  // empty: the first animation
+  std::string anim;  // a name or an index; empty: the first animation
   bool bindPose = false;
-  std::string time;      // empty: the default (frame_sequence.hpp)
-  std::string frames;    // "A:B"
-  std::string duration;  // seconds
+  std::optional<float> time;                             // --time, seconds; none: the default still time
+  std::optional<std::pair<uint32_t, uint32_t>> frames;   // --frames FIRST:LAST
+  std::optional<float> duration;                         // --duration, seconds
   float fps = 30.0f;
-  std::string size = "640x480";
+  ImageSize size{640, 480};
   std::string out = "render.png";
-  std::string background = "0.11,0.12,0.14";
-  std::string camera;  // "AZIMUTH,ELEVATION[,DISTANCE]"
-  std::string view;    // a preset name
-  float fov = 40.0f;
+  glm::vec4 background = view::kDefaultBackground;
+  std::optional<CameraRequest> camera;        // --camera AZIMUTH,ELEVATION[,DISTANCE] (its fov unused)
+  std::optional<view::CameraPreset> preset;   // --view NAME
+  float fov = view::kDefaultFovYDegrees;
   uint32_t turntable = 0;  // 0: off
   uint32_t msaa = 1;
   bool skeleton = false;
   bool wireframe = false;
   bool grid = false;
   std::string weights;  // a bone name or index
-  std::string skinning = "cpu";
+  render::SkinningPath skinning = render::SkinningPath::Cpu;
   ShaderArguments shader;
-  std::string contactSheet;  // "COLSxROWS"
-  std::string shard;         // "K/N"
+  std::optional<std::pair<uint32_t, uint32_t>> contactSheet;  // --contact-sheet COLSxROWS
+  std::optional<std::pair<uint32_t, uint32_t>> shard;         // --shard K/N
+  std::optional<ProgressMode> progress;                       // --progress, or SKINVIEW_PROGRESS
 };
 
 // Registers every option on `cmd`, with its help text.
 void addRenderOptions(CLI::App& cmd, RenderArgs& args);
 
-// The camera the user asked for. Angles in degrees; no distance: automatic
-// framing over the whole animation (and every turntable azimuth).
-struct CameraRequest {
-  float azimuthDegrees = 20.0f;
-  float elevationDegrees = 15.0f;
-  std::optional<float> distance;
-  float fovYDegrees = 40.0f;
-};
+// --skinning cpu|gpu (render and view).
+CLI::Option* addSkinningOption(CLI::App& cmd, render::SkinningPath& path, const std::string& help);
 
 // What the options say, before a model is known.
 struct RenderSettings {

@@ -67,22 +67,19 @@ void addBytecodeCommands(CLI::App* shader, ShaderArgs& a, CLI::App*& assemble, C
   disasm->add_flag("--offsets", a.offsets, "Give each instruction its DWORD offset as a comment");
 }
 
-int runAssemble(const ShaderArgs& a) {
+Outcome runAssemble(const ShaderArgs& a) {
   if (!validArrayName(a.arrayName)) {
-    fmt::print(stderr, "skinview shader assemble: --name '{}' is not a C identifier\n", a.arrayName);
-    return kExitUsage;
+    return Outcome::usage(fmt::format("--name '{}' is not a C identifier", a.arrayName));
   }
   Result<std::string> source = readShaderFile(a.file);
   if (!source) {
-    fmt::print(stderr, "skinview shader assemble: {}\n", source.error());
-    return kExitFailure;
+    return Outcome::failure(source.error());
   }
   // The input's own form, told by its content; the output's is a.format.
   const vs11::ShaderInput input = vs11::compileShaderInput(*source, compileOptions(a), vs11::ShaderFormat::Auto);
   fmt::print(stderr, "{}", input.compiled.formatted());
   if (!input.ok()) {
-    fmt::print(stderr, "skinview shader assemble: {} has errors; nothing written\n", a.file);
-    return kExitFailure;
+    return Outcome::failure(fmt::format("{} has errors; nothing written", a.file));
   }
   vs11::EncodeOptions encode;
   if (!a.noAnnotations) encode.annotations = vs11::annotationLines(input.annotations);
@@ -96,8 +93,7 @@ int runAssemble(const ShaderArgs& a) {
     written = writeShaderOutput(a.out, reinterpret_cast<const char*>(tokens.data()), tokens.size() * sizeof(uint32_t));
   }
   if (!written) {
-    fmt::print(stderr, "skinview shader assemble: {}\n", written.error());
-    return kExitFailure;
+    return Outcome::failure(written.error());
   }
   fmt::print("wrote {} ({} DWORDs, {} instructions, {} slots{})\n", a.out, tokens.size(),
              input.compiled.program.instructions.size(), input.compiled.program.slotCount,
@@ -105,17 +101,15 @@ int runAssemble(const ShaderArgs& a) {
   return kExitOk;
 }
 
-int runDisasm(const ShaderArgs& a) {
+Outcome runDisasm(const ShaderArgs& a) {
   Result<std::string> source = readShaderFile(a.file);
   if (!source) {
-    fmt::print(stderr, "skinview shader disasm: {}\n", source.error());
-    return kExitFailure;
+    return Outcome::failure(source.error());
   }
   const vs11::ShaderInput input = vs11::compileShaderInput(*source, compileOptions(a), a.format);
   fmt::print(stderr, "{}", input.compiled.formatted());
   if (!input.ok()) {
-    fmt::print(stderr, "skinview shader disasm: {} has errors\n", a.file);
-    return kExitFailure;
+    return Outcome::failure(fmt::format("{} has errors", a.file));
   }
   std::string text;
   if (input.format != vs11::ShaderFormat::Text) {
@@ -146,8 +140,7 @@ int runDisasm(const ShaderArgs& a) {
     return kExitOk;
   }
   if (Result<void> written = writeShaderOutput(a.out, text.data(), text.size()); !written) {
-    fmt::print(stderr, "skinview shader disasm: {}\n", written.error());
-    return kExitFailure;
+    return Outcome::failure(written.error());
   }
   return kExitOk;
 }

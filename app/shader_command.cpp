@@ -46,7 +46,7 @@ void addCommonOptions(CLI::App* cmd, ShaderArgs& a) {
 Result<std::optional<vs11::VertexDeclaration>> loadDeclaration(const ShaderArgs& a, const vs11::Program& program) {
   if (a.declaration.empty()) return std::optional<vs11::VertexDeclaration>{};
   Result<std::string> bytes = readFileBounded(a.declaration, kMaxShaderFileBytes, "declaration files");
-  if (!bytes) return makeError(bytes.error());
+  if (!bytes) return bytes.failure();
   vs11::DeclarationResult d = vs11::readDeclaration(*bytes, a.declaration, a.constantCount);
   if (!d.ok()) return makeError(vs11::formatDiagnostics(d.diagnostics));
   const auto bindings = vs11::resolveInputBindings(program);
@@ -58,13 +58,12 @@ Result<std::optional<vs11::VertexDeclaration>> loadDeclaration(const ShaderArgs&
   return std::optional<vs11::VertexDeclaration>(std::move(d.declaration));
 }
 
-int runCheck(const ShaderArgs& a) {
-  std::vector<vs11::InputOverride> overrides;
-  if (int code = parseDecl(a, "check", overrides); code != kExitOk) return code;
+Outcome runCheck(const ShaderArgs& a) {
+  Result<std::vector<vs11::InputOverride>> overrides = parseDecl(a);
+  if (!overrides) return Outcome::usage(overrides.error());
   Result<std::string> source = readShaderFile(a.file);
   if (!source) {
-    fmt::print(stderr, "skinview shader check: {}\n", source.error());
-    return kExitFailure;
+    return Outcome::failure(source.error());
   }
   const vs11::ShaderInput input =
       vs11::compileShaderInput(*source, compileOptions(a), a.format, !a.declaration.empty());
@@ -78,47 +77,43 @@ int runCheck(const ShaderArgs& a) {
   return kExitOk;
 }
 
-int runGlsl(const ShaderArgs& a) {
-  std::vector<vs11::InputOverride> overrides;
-  if (int code = parseDecl(a, "glsl", overrides); code != kExitOk) return code;
-  std::optional<CompiledShader> shader = compileShader(a, "glsl", overrides);
-  if (!shader) return kExitFailure;
+Outcome runGlsl(const ShaderArgs& a) {
+  Result<std::vector<vs11::InputOverride>> overrides = parseDecl(a);
+  if (!overrides) return Outcome::usage(overrides.error());
+  Result<CompiledShader> shader = compileShader(a, *overrides);
+  if (!shader) return Outcome::failure(shader.error());
   vs11::GlslOptions options;
   options.inputs = shader->bindings;
   vs11::GlslResult glsl = vs11::emitGlsl(shader->result.program, options);
   if (!glsl.error.empty()) {
-    fmt::print(stderr, "skinview shader glsl: {}: {}\n", a.file, glsl.error);
-    return kExitFailure;
+    return Outcome::failure(fmt::format("{}: {}", a.file, glsl.error));
   }
   if (a.out.empty()) {
     fmt::print("{}", glsl.source);
     return kExitOk;
   }
   if (auto written = writeShaderOutput(a.out, glsl.source.data(), glsl.source.size()); !written) {
-    fmt::print(stderr, "skinview shader glsl: {}\n", written.error());
-    return kExitFailure;
+    return Outcome::failure(written.error());
   }
   return kExitOk;
 }
 
-int runSpirv(const ShaderArgs& a) {
-  std::vector<vs11::InputOverride> overrides;
-  if (int code = parseDecl(a, "spirv", overrides); code != kExitOk) return code;
-  std::optional<CompiledShader> shader = compileShader(a, "spirv", overrides);
-  if (!shader) return kExitFailure;
+Outcome runSpirv(const ShaderArgs& a) {
+  Result<std::vector<vs11::InputOverride>> overrides = parseDecl(a);
+  if (!overrides) return Outcome::usage(overrides.error());
+  Result<CompiledShader> shader = compileShader(a, *overrides);
+  if (!shader) return Outcome::failure(shader.error());
   vs11::GlslOptions options;
   options.inputs = shader->bindings;
   vs11::SpirvResult spirv = vs11::emitSpirv(shader->result.program, options);
   if (!spirv.ok()) {
-    fmt::print(stderr, "skinview shader spirv: {}: {}\n", a.file, spirv.error);
-    return kExitFailure;
+    return Outcome::failure(fmt::format("{}: {}", a.file, spirv.error));
   }
   // The words as they are in memory: little-endian on every machine skinview runs on.
   if (auto written = writeShaderOutput(a.out, reinterpret_cast<const char*>(spirv.words.data()),
                                 spirv.words.size() * sizeof(uint32_t));
       !written) {
-    fmt::print(stderr, "skinview shader spirv: {}\n", written.error());
-    return kExitFailure;
+    return Outcome::failure(written.error());
   }
   return kExitOk;
 }
@@ -134,38 +129,27 @@ vs11::CompileOptions compileOptions(const ShaderArgs& a) {
   return options;
 }
 
-int parseDecl(const ShaderArgs& a, const char* command, std::vector<vs11::InputOverride>& overrides) {
-  if (a.decl.empty()) return kExitOk;
+Result<std::vector<vs11::InputOverride>> parseDecl(const ShaderArgs& a) {
+  if (a.decl.empty()) return std::vector<vs11::InputOverride>{};
   vs11::InputOverrideParse parsed = vs11::parseInputOverrides(a.decl);
   if (!parsed.error.empty()) {
-    fmt::print(stderr, "skinview shader {}: --decl '{}': {} (expected e.g. v2=blendindices,v3=normal)\n", command,
-               a.decl, parsed.error);
-    return kExitUsage;
+    return makeError(fmt::format("--decl '{}': {} (expected e.g. v2=blendindices,v3=normal)", a.decl, parsed.error));
   }
-  overrides = std::move(parsed.overrides);
-  return kExitOk;
+  return std::move(parsed.overrides);
 }
 
-std::optional<CompiledShader> compileShader(const ShaderArgs& a, const char* command,
-                                            const std::vector<vs11::InputOverride>& overrides) {
+Result<CompiledShader> compileShader(const ShaderArgs& a, const std::vector<vs11::InputOverride>& overrides) {
   Result<std::string> source = readShaderFile(a.file);
-  if (!source) {
-    fmt::print(stderr, "skinview shader {}: {}\n", command, source.error());
-    return std::nullopt;
-  }
+  if (!source) return source.failure();
   CompiledShader shader;
   shader.input = vs11::compileShaderInput(*source, compileOptions(a), a.format, !a.declaration.empty());
   shader.result = shader.input.compiled;
   fmt::print(stderr, "{}", shader.result.formatted());  // warnings too
-  if (!shader.result.ok()) {
-    fmt::print(stderr, "skinview shader {}: {} has errors\n", command, a.file);
-    return std::nullopt;
-  }
+  if (!shader.result.ok()) return makeError(a.file + " has errors");
   Result<std::optional<vs11::VertexDeclaration>> decl = loadDeclaration(a, shader.result.program);
   if (!decl) {
-    fmt::print(stderr, "{}", decl.error());
-    fmt::print(stderr, "skinview shader {}: {} does not fit its declaration\n", command, a.file);
-    return std::nullopt;
+    fmt::print(stderr, "{}", decl.error());  // the declaration's diagnostics, file:line first
+    return makeError(a.file + " does not fit its declaration");
   }
   if (*decl) shader.declaredConstants = (*decl)->constants;
   shader.bindings = vs11::resolveInputBindings(shader.result.program, overrides);
@@ -229,7 +213,7 @@ CommandRunner addShaderCommand(CLI::App& app, const GlobalOptions& global) {
   CLI::App* disasm = nullptr;
   addBytecodeCommands(shader, *args, assemble, disasm);
 
-  return [args, check, glsl, spirv, run, assemble, disasm, &global]() -> int {
+  return [args, check, glsl, spirv, run, assemble, disasm, &global]() -> Outcome {
     if (assemble->parsed()) return runAssemble(*args);
     if (disasm->parsed()) return runDisasm(*args);
     if (check->parsed()) return runCheck(*args);

@@ -43,13 +43,14 @@ struct CompiledShader {
 
 vs11::CompileOptions compileOptions(const ShaderArgs& a);
 
-// Parses --decl into `overrides`; prints the message and returns kExitUsage when malformed.
-int parseDecl(const ShaderArgs& a, const char* command, std::vector<vs11::InputOverride>& overrides);
+// --decl's overrides (none without it); the error names the option.
+Result<std::vector<vs11::InputOverride>> parseDecl(const ShaderArgs& a);
 
-// Reads and compiles the file, binds inputs with `overrides` (from parseDecl); prints the
-// diagnostics (warnings too) on stderr. nullopt: the reason was printed (exit kExitFailure).
-std::optional<CompiledShader> compileShader(const ShaderArgs& a, const char* command,
-                                            const std::vector<vs11::InputOverride>& overrides);
+// Reads and compiles the file and binds inputs with `overrides` (from
+// parseDecl). The compiler's diagnostics (warnings too) and a declaration's
+// are printed on stderr as they are, file:line first; the error is the closing
+// sentence ("FILE has errors").
+Result<CompiledShader> compileShader(const ShaderArgs& a, const std::vector<vs11::InputOverride>& overrides);
 
 // The file's bytes (bounded by kMaxShaderFileBytes); the message names the file.
 Result<std::string> readShaderFile(const std::string& path);
@@ -64,8 +65,8 @@ void addFormatOption(CLI::App* cmd, vs11::ShaderFormat& format);
 void addRunOptions(CLI::App* run, ShaderArgs& a);
 // `shader assemble` and `shader disasm` (shader_bytecode_command.cpp).
 void addBytecodeCommands(CLI::App* shader, ShaderArgs& a, CLI::App*& assemble, CLI::App*& disasm);
-int runAssemble(const ShaderArgs& a);
-int runDisasm(const ShaderArgs& a);
-int runShader(const ShaderArgs& a, const GlobalOptions& global);
+Outcome runAssemble(const ShaderArgs& a);
+Outcome runDisasm(const ShaderArgs& a);
+Outcome runShader(const ShaderArgs& a, const GlobalOptions& global);
 
 }  // namespace skinview::app

@@ -202,19 +202,6 @@ std::vector<Layout> runOnCpu(const vs11::Program& program, const std::vector<Cas
   return results;
 }
 
-std::optional<gpu::GpuContext> openCaptureGpu(const GlobalOptions& global) {
-  gpu::GpuContextOptions options;
-  options.instance.validation = global.validation;
-  options.device.request = global.device;
-  options.device.features.vertexPipelineStoresAndAtomics = true;  // the capture buffer
-  Result<gpu::GpuContext> context = gpu::createGpuContext(options);
-  if (!context) {
-    fmt::print(stderr, "skinview: {}\n", context.error());
-    return std::nullopt;
-  }
-  return std::move(context).value();
-}
-
 // The cases grouped by identical constant files (compared bit for bit): one
 // captureVertices call (one submission) per group, one vertex per case.
 Result<std::vector<Layout>> runOnGpu(const gpu::Device& device, const CompiledShader& shader,
@@ -353,21 +340,20 @@ void addRunOptions(CLI::App* run, ShaderArgs& a) {
       "submission. Needs the device feature vertexPipelineStoresAndAtomics.");
 }
 
-int runShader(const ShaderArgs& a, const GlobalOptions& global) {
+Outcome runShader(const ShaderArgs& a, const GlobalOptions& global) {
   Case base;
   Result<Registers> constants = parseAssignments("--const", 'c', a.consts, a.constantCount);
   Result<Registers> inputs = parseAssignments("--input", 'v', a.inputs, a.constantCount);
   if (!constants || !inputs) {
-    fmt::print(stderr, "skinview shader run: {}\n", !constants ? constants.error() : inputs.error());
-    return kExitUsage;
+    return Outcome::usage(!constants ? constants.error() : inputs.error());
   }
   base.constants = std::move(*constants);
   base.inputs = std::move(*inputs);
-  std::vector<vs11::InputOverride> overrides;
-  if (int code = parseDecl(a, "run", overrides); code != kExitOk) return code;
+  Result<std::vector<vs11::InputOverride>> overrides = parseDecl(a);
+  if (!overrides) return Outcome::usage(overrides.error());
 
-  std::optional<CompiledShader> shader = compileShader(a, "run", overrides);
-  if (!shader) return kExitFailure;
+  Result<CompiledShader> shader = compileShader(a, *overrides);
+  if (!shader) return Outcome::failure(shader.error());
   const vs11::Program& program = shader->result.program;
   // The declaration's constants first; --const values win over them.
   for (const vs11::DeclaredConstant& c : shader->declaredConstants) {
@@ -378,8 +364,7 @@ int runShader(const ShaderArgs& a, const GlobalOptions& global) {
   if (!a.cases.empty()) {
     Result<std::vector<Case>> loaded = loadCases(a.cases, base, program.constantCount);
     if (!loaded) {
-      fmt::print(stderr, "skinview shader run: {}\n", loaded.error());
-      return kExitFailure;
+      return Outcome::failure(loaded.error());
     }
     cases = std::move(*loaded);
   }
@@ -387,12 +372,14 @@ int runShader(const ShaderArgs& a, const GlobalOptions& global) {
   std::vector<Layout> results;
   std::optional<gpu::GpuContext> context;
   if (a.backend == "gpu" && !cases.empty()) {
-    context = openCaptureGpu(global);
-    if (!context) return kExitFailure;
+    gpu::FeatureRequirements features;
+    features.vertexPipelineStoresAndAtomics = true;  // the capture buffer
+    Result<gpu::GpuContext> opened = openGpu(global, features);
+    if (!opened) return Outcome::failure(opened.error());
+    context.emplace(std::move(opened).value());
     Result<std::vector<Layout>> gpuResults = runOnGpu(context->device, *shader, cases);
     if (!gpuResults) {
-      fmt::print(stderr, "skinview shader run: {}: {}\n", a.file, gpuResults.error());
-      return finish(*context, kExitFailure);
+      return finish(*context, Outcome::failure(fmt::format("{}: {}", a.file, gpuResults.error())));
     }
     results = std::move(*gpuResults);
   } else {
@@ -407,7 +394,7 @@ int runShader(const ShaderArgs& a, const GlobalOptions& global) {
     for (size_t i = 0; i < results.size(); ++i) out += (i ? ",\n " : "\n ") + toJson(results[i], written, a.raw);
     fmt::print("{}\n", out + (results.empty() ? "]" : "\n]"));
   }
-  return context ? finish(*context, kExitOk) : kExitOk;
+  return context ? finish(*context, kExitOk) : Outcome(kExitOk);
 }
 
 }  // namespace skinview::app

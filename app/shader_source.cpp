@@ -41,7 +41,11 @@ Result<vsskin::SkinningShader> loadShaderArgument(const ShaderArguments& args, c
   if (!args.binding.empty()) sidecar = args.binding;
   std::optional<std::filesystem::path> declaration;
   if (!args.declaration.empty()) declaration = args.declaration;
-  return vsskin::loadSkinningShader(path, sidecar, args.constants, args.format, declaration);
+  Result<vsskin::SkinningShader> shader = vsskin::loadSkinningShader(path, sidecar, args.constants, args.format, declaration);
+  if (!shader && shader.errorKind() == ErrorKind::MissingInput) {
+    return makeError(shader.error() + "; give it one with --binding FILE (docs/gpu-skinning.md)");
+  }
+  return shader;
 }
 
 }  // namespace skinview::app

@@ -6,6 +6,7 @@
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "app/option_parsing.hpp"
+#include "app/render_options.hpp"
 #include "app/viewer/input_script.hpp"
 #include "app/viewer/viewer_window.hpp"
 #include "engine/gpu/offscreen_target.hpp"
@@ -15,9 +16,8 @@ namespace {
 
 struct ViewArgs {
   viewer::ViewerOptions options;
-  std::string size = "1280x720";
-  std::string background = "0.11,0.12,0.14";
-  std::string skinning = "cpu";
+  ImageSize size{1280, 720};
+  render::SkinningPath skinning = render::SkinningPath::Cpu;
   std::string script;
   std::string screenshots = ".";
 };
@@ -30,16 +30,20 @@ CommandRunner addViewCommand(CLI::App& app, const GlobalOptions& global) {
       "view", "Open a window to inspect a model (default: the built-in arm) and its animations; F1 lists the keys");
   addModelArguments(*cmd, args->options.model);
   cmd->add_option("--anim", args->options.anim, "Animation by name or index to start with (default: the first)");
-  cmd->add_option("--size", args->size, "Window size WIDTHxHEIGHT in screen pixels")->capture_default_str();
-  cmd->add_option("--background", args->background, "Clear colour R,G,B[,A] in [0,1] or #RRGGBB")
-      ->capture_default_str();
+  addParsedOption(*cmd, "--size", args->size,
+                  [](const std::string& t) { return parseImageSize(t, gpu::kMaxOffscreenDimension); },
+                  "Window size WIDTHxHEIGHT in screen pixels")
+      ->type_name("WxH")
+      ->default_str(formatImageSize(args->size));
+  addParsedOption(*cmd, "--background", args->options.background, parseColor,
+                  "Clear colour R,G,B[,A] in [0,1] or #RRGGBB")
+      ->type_name("COLOUR")
+      ->default_str(formatColor(args->options.background));
   cmd->add_option("--msaa", args->options.msaa, "Samples per pixel (as the device supports; lavapipe: 1 or 4)")
       ->capture_default_str();
   cmd->add_flag("--vsync", args->options.vsync, "Present in step with the display (FIFO) instead of as fast as possible");
   cmd->add_flag("--paused", args->options.paused, "Start paused at 0 s");
-  cmd->add_option("--skinning", args->skinning, "Start with cpu or gpu skinning (C switches)")
-      ->check(CLI::IsMember({"cpu", "gpu"}))
-      ->capture_default_str();
+  addSkinningOption(*cmd, args->skinning, "Start with cpu or gpu skinning (C switches)");
   addShaderArguments(*cmd, args->options.shader);
   cmd->add_option("--script", args->script,
                   "Replay timed input events and screenshots from FILE on a simulated clock (1/60 s per frame), then "
@@ -47,28 +51,16 @@ CommandRunner addViewCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--screenshots", args->screenshots, "Folder for F12 screenshots (skinview-NNN.png)")
       ->capture_default_str();
   const CLI::App* command = cmd;
-  return [args, &global, command]() -> int {
-    Result<ImageSize> size = parseImageSize(args->size, gpu::kMaxOffscreenDimension);
-    if (!size) {
-      fmt::print(stderr, "skinview view: {}\n", size.error());
-      return kExitUsage;
-    }
-    Result<glm::vec4> background = parseColor(args->background);
-    if (!background) {
-      fmt::print(stderr, "skinview view: {}\n", background.error());
-      return kExitUsage;
-    }
+  return [args, &global, command]() -> Outcome {
     viewer::ViewerOptions options = args->options;
-    options.width = size->width;
-    options.height = size->height;
-    options.background = *background;
-    options.gpuSkinning = args->skinning == "gpu" || command->count("--shader") > 0 || command->count("--binding") > 0;
+    options.width = args->size.width;
+    options.height = args->size.height;
+    options.gpuSkinning = args->skinning == render::SkinningPath::Gpu || command->count("--shader") > 0 || command->count("--binding") > 0;
     options.screenshotFolder = args->screenshots;
     if (!args->script.empty()) {
       Result<viewer::InputScript> script = viewer::parseInputScript(args->script);
       if (!script) {
-        fmt::print(stderr, "skinview view: {}\n", script.error());
-        return kExitUsage;
+        return Outcome::usage(script.error());
       }
       options.script = std::move(script).value();
     }

@@ -31,13 +31,23 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR
 
 # Libraries and headers, spelled from the include root as inside the tree
 # ("engine/gpu/device.hpp", "vs11/program.hpp", "shaders/shared/frame_uniforms.h").
+# The headers are each library's public ones, as skinview_header_tree listed
+# them (cmake/skinview_headers.cmake): vs11's internals are not installed. The
+# targets' include directory is include/skinview (their INSTALL_INTERFACE).
 install(TARGETS vs11 engine_core engine EXPORT skinviewTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skinview)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/vs11 ${PROJECT_SOURCE_DIR}/engine
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skinview FILES_MATCHING PATTERN "*.hpp")
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/shared DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skinview/shaders
-  FILES_MATCHING PATTERN "*.h")
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(library IN ITEMS vs11 engine_core engine skinview_shaders)
+  get_property(folders TARGET ${library} PROPERTY SKINVIEW_HEADER_DIRECTORIES)
+  foreach(folder IN LISTS folders)
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skinview/${folder}
+      FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
+  endforeach()
+  get_property(headers TARGET ${library} PROPERTY SKINVIEW_PUBLIC_HEADERS)
+  foreach(header IN LISTS headers)
+    get_filename_component(folder ${header} DIRECTORY)
+    install(FILES ${PROJECT_SOURCE_DIR}/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skinview/${folder})
+  endforeach()
+endforeach()
 install(EXPORT skinviewTargets NAMESPACE skinview:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skinview)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/skinviewConfig.cmake.in
   ${CMAKE_BINARY_DIR}/skinviewConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skinview)

@@ -1,14 +1,17 @@
-# The engine, in two static libraries. Both depend on vs11 only among our
-# libraries. Includes are spelled from the repository root
-# ("engine/gpu/context.hpp") so that they never collide with system headers.
+# The engine, in two static libraries, one per layer (docs/architecture.md).
+# Both depend on vs11 only among our libraries. Includes are spelled from the
+# repository root ("engine/gpu/device.hpp") so that they never collide with
+# system headers, but the root is no one's include path: each library exposes
+# its own folders alone (skinview_header_tree, cmake/skinview_headers.cmake),
+# so engine_core cannot include the Vulkan engine, and neither can include app/.
 #
 # engine_core: everything that needs no Vulkan (images, animation, skinning,
-# scenes, model import and export, file utilities). The fuzz targets and the
+# scenes, model import and export, file utilities, driving vs_1_1 skinning
+# shaders, the camera and the overlays' geometry). The fuzz targets and the
 # sanitizer build of the CPU tests link this alone.
 add_library(engine_core STATIC
   image/png_io.cpp
   image/image_compare.cpp
-  image/golden.cpp
   image/text_label.cpp
   image/contact_sheet.cpp
   image/edge_mask.cpp
@@ -42,9 +45,20 @@ add_library(engine_core STATIC
   util/cache_dir.cpp
   util/cache_file.cpp
   util/sha256.cpp
-  scene/procedural_mesh.cpp
+  vsskin/shader_interface.cpp
+  vsskin/batching.cpp
+  vsskin/constant_file.cpp
+  vsskin/vertex_stream.cpp
+  vsskin/skinning_shader.cpp
+  vsskin/spirv_cache.cpp
+  vsskin/output_check.cpp
+  view/camera.cpp
+  view/overlay_geometry.cpp
+  ${SKINVIEW_BUILTIN_SHADERS_CPP}   # shaders/skin/*.vsh as text (vsskin/builtin_shaders.hpp)
 )
-target_include_directories(engine_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/skinview>)
+add_dependencies(engine_core skinview_builtin_shaders)
+skinview_header_tree(engine_core DIRECTORIES
+  engine/anim engine/skin engine/scene engine/model engine/image engine/util engine/vsskin engine/view)
 target_compile_definitions(engine_core PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE      # Vulkan and D3D clip space: z in [0, w]
   GLM_FORCE_RADIANS
@@ -73,14 +87,6 @@ add_library(engine STATIC
   gpu/render_pass.cpp
   gpu/texture.cpp
   gpu/swapchain.cpp
-  vsskin/shader_interface.cpp
-  vsskin/batching.cpp
-  vsskin/constant_file.cpp
-  vsskin/vertex_stream.cpp
-  vsskin/skinning_shader.cpp
-  vsskin/spirv_cache.cpp
-  vsskin/output_check.cpp
-  render/camera.cpp
   render/material_bindings.cpp
   render/mesh_renderer.cpp
   render/offscreen_render.cpp
@@ -90,11 +96,9 @@ add_library(engine STATIC
   render/vs_skin_capture.cpp
   render/skinning_check.cpp
   render/overlay_renderer.cpp
-  render/overlay_geometry.cpp
   render/scene_renderer.cpp
-  ${SKINVIEW_BUILTIN_SHADERS_CPP}   # shaders/skin/*.vsh as text (vsskin/builtin_shaders.hpp)
 )
-add_dependencies(engine skinview_builtin_shaders)
+skinview_header_tree(engine DIRECTORIES engine/gpu engine/render)
 target_compile_definitions(engine PUBLIC
   VK_NO_PROTOTYPES)                # every entry point comes from gpu/loader.hpp
 target_link_libraries(engine

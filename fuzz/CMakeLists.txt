@@ -28,5 +28,5 @@ target_link_libraries(fuzz_bytecode_seeds PRIVATE vs11 skinview_warnings)
 add_dependencies(fuzzers fuzz_bytecode_seeds)
 
 add_executable(fuzz_seed_models seed_models.cpp)
-target_link_libraries(fuzz_seed_models PRIVATE engine_core skinview_warnings)
+target_link_libraries(fuzz_seed_models PRIVATE engine_core skinview_test_headers skinview_warnings)  # tests/model/test_models.hpp
 add_dependencies(fuzzers fuzz_seed_models)

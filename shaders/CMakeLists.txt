@@ -1,6 +1,8 @@
 # GLSL shaders of our own, compiled to SPIR-V at build time with glslangValidator
 # and embedded as uint32_t arrays in generated headers ("shaders/mesh.vert.spv.h").
 # glslangValidator writes a depfile, so editing an #included header recompiles.
+# The fuzzing tree adds this folder too, for the embedded skinning shaders at
+# the end: nothing there links skinview_shaders, so no GLSL is compiled.
 set(SKINVIEW_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${SKINVIEW_SHADER_OUT}/shaders)
 file(MAKE_DIRECTORY ${SKINVIEW_SHADER_OUT}/shaders/bench)
@@ -35,13 +37,14 @@ endforeach()
 
 add_custom_target(skinview_shaders_spirv DEPENDS ${generated_headers})
 
-# Consumers include "shaders/<name>.spv.h" and the shared C++/GLSL structs
-# ("shaders/shared/*.h").
+# Consumers include "shaders/<name>.spv.h" (generated) and the shared C++/GLSL
+# structs ("shaders/shared/*.h", this target's header tree).
 add_library(skinview_shaders INTERFACE)
-target_include_directories(skinview_shaders INTERFACE ${SKINVIEW_SHADER_OUT} ${PROJECT_SOURCE_DIR})
+target_include_directories(skinview_shaders INTERFACE ${SKINVIEW_SHADER_OUT})
+skinview_header_tree(skinview_shaders DIRECTORIES shaders/shared)
 add_dependencies(skinview_shaders skinview_shaders_spirv)
 
-# Our vs_1_1 skinning shaders (shaders/skin/*.vsh), embedded in the engine as
+# Our vs_1_1 skinning shaders (shaders/skin/*.vsh), embedded in engine_core as
 # text (engine/vsskin/builtin_shaders.hpp): `builtin:skin4_dx9.vsh` names one,
 # and skinview picks one by a model's influences without a file on disk.
 file(GLOB skin_shaders CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/skin/*.vsh)
@@ -54,5 +57,6 @@ add_custom_command(
   DEPENDS ${skin_shaders} ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
   COMMENT "embedding shaders/skin/*.vsh"
   VERBATIM)
-# The engine compiles the file; this target makes it (engine/CMakeLists.txt depends on it).
+# engine_core compiles the file (in the fuzzing tree too); this target makes it
+# (engine/CMakeLists.txt depends on it).
 add_custom_target(skinview_builtin_shaders DEPENDS ${SKINVIEW_SHADER_OUT}/builtin_shaders.cpp)

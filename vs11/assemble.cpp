@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "vs11/parser.hpp"
+#include "vs11/preprocessor.hpp"
 #include "vs11/validator.hpp"
 
 namespace vs11 {

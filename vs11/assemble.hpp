@@ -6,7 +6,6 @@
 
 #include "vs11/diagnostics.hpp"
 #include "vs11/include_resolver.hpp"
-#include "vs11/preprocessor.hpp"
 #include "vs11/program.hpp"
 
 namespace vs11 {

@@ -4,5 +4,5 @@ add_library(skinview_viewer_logic STATIC
   viewer_controls.cpp
   input_script.cpp
 )
-target_include_directories(skinview_viewer_logic PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(skinview_viewer_logic PRIVATE engine skinview_warnings)
+skinview_header_tree(skinview_viewer_logic DIRECTORIES app/viewer)
+target_link_libraries(skinview_viewer_logic PUBLIC engine PRIVATE skinview_warnings)

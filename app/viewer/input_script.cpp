@@ -91,14 +91,14 @@ class LineParser {
   }
   Result<float> number(std::string_view argument) {
     Result<std::string_view> w = word(argument);
-    if (!w) return makeError(w.error());
+    if (!w) return w.failure();
     const std::optional<float> value = parseNumber<float>(*w);
     if (!value) return error(std::string(argument) + " '" + std::string(*w) + "' is not a number");
     return *value;
   }
   Result<uint32_t> pixels(std::string_view argument) {
     Result<std::string_view> w = word(argument);
-    if (!w) return makeError(w.error());
+    if (!w) return w.failure();
     const std::optional<uint32_t> value = parseNumber<uint32_t>(*w);
     if (!value || *value < 1 || *value > kMaxScriptWindowSize) {
       return error(std::string(argument) + " '" + std::string(*w) + "' must be a whole number of pixels from 1 to " +
@@ -108,14 +108,14 @@ class LineParser {
   }
   Result<glm::vec2> position() {
     Result<float> x = number("X");
-    if (!x) return makeError(x.error());
+    if (!x) return x.failure();
     Result<float> y = number("Y");
-    if (!y) return makeError(y.error());
+    if (!y) return y.failure();
     return glm::vec2(*x, *y);
   }
   Result<MouseButton> button() {
     Result<std::string_view> w = word("BUTTON");
-    if (!w) return makeError(w.error());
+    if (!w) return w.failure();
     const std::optional<MouseButton> b = mouseButtonFromName(*w);
     if (!b) return error("unknown button '" + std::string(*w) + "' (buttons: left, middle, right)");
     return *b;
@@ -154,50 +154,50 @@ class LineParser {
 
 template <typename T>
 Result<ScriptAction> finish(LineParser& parser, T action) {
-  if (Result<void> ended = parser.end(); !ended) return makeError(ended.error());
+  if (Result<void> ended = parser.end(); !ended) return ended.failure();
   return ScriptAction(std::move(action));
 }
 
 Result<ScriptAction> parseAction(LineParser& p, std::string_view event, const std::filesystem::path& base) {
   if (event == "key") {
     Result<std::string_view> name = p.word("NAME");
-    if (!name) return makeError(name.error());
+    if (!name) return name.failure();
     const std::optional<Key> key = keyFromName(*name);
     if (!key) return p.error("unknown key '" + std::string(*name) + "' (keys: " + keyNameList() + ")");
     Result<Modifiers> modifiers = p.modifiers();
-    if (!modifiers) return makeError(modifiers.error());
+    if (!modifiers) return modifiers.failure();
     return ScriptAction(KeyEvent{*key, *modifiers});
   }
   if (event == "mouse-down" || event == "mouse-up") {
     Result<MouseButton> button = p.button();
-    if (!button) return makeError(button.error());
+    if (!button) return button.failure();
     Result<glm::vec2> position = p.position();
-    if (!position) return makeError(position.error());
+    if (!position) return position.failure();
     if (event == "mouse-up") return finish(p, MouseUpEvent{*button, *position});
     Result<Modifiers> modifiers = p.modifiers();
-    if (!modifiers) return makeError(modifiers.error());
+    if (!modifiers) return modifiers.failure();
     return ScriptAction(MouseDownEvent{*button, *position, *modifiers});
   }
   if (event == "mouse-move") {
     Result<glm::vec2> position = p.position();
-    if (!position) return makeError(position.error());
+    if (!position) return position.failure();
     return finish(p, MouseMoveEvent{*position});
   }
   if (event == "scroll") {
     Result<float> steps = p.number("STEPS");
-    if (!steps) return makeError(steps.error());
+    if (!steps) return steps.failure();
     return finish(p, ScrollEvent{*steps});
   }
   if (event == "resize") {
     Result<uint32_t> width = p.pixels("W");
-    if (!width) return makeError(width.error());
+    if (!width) return width.failure();
     Result<uint32_t> height = p.pixels("H");
-    if (!height) return makeError(height.error());
+    if (!height) return height.failure();
     return finish(p, ResizeEvent{*width, *height});
   }
   if (event == "drop" || event == "screenshot") {
     Result<std::filesystem::path> path = p.path(base);
-    if (!path) return makeError(path.error());
+    if (!path) return path.failure();
     if (event == "drop") return ScriptAction(DropEvent{*path});
     if (path->extension() != ".png") return p.error("'" + path->string() + "' must be a .png file");
     return ScriptAction(ScreenshotEvent{*path});
@@ -261,7 +261,7 @@ Result<InputScript> parseInputScriptText(std::string_view text, const std::files
     }
     LineParser parser(prefix, event, rest);
     Result<ScriptAction> action = parseAction(parser, event, baseFolder);
-    if (!action) return makeError(action.error());
+    if (!action) return action.failure();
     if (std::holds_alternative<QuitEvent>(*action)) quitLine = lineNumber;
     script.events.push_back(ScriptEvent{*seconds, lineNumber, std::move(*action)});
     previousTime = timeToken;

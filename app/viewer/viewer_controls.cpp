@@ -78,7 +78,7 @@ void zoomBySteps(ViewerState& state, float steps) {
 
 // A preset's angles, with the framing distance and no pan.
 void usePreset(ViewerState& state, std::string_view name) {
-  const std::optional<render::CameraPreset> preset = render::findCameraPreset(name);
+  const std::optional<view::CameraPreset> preset = view::findCameraPreset(name);
   if (!preset) return;
   state.camera = CameraState{};
   state.camera.azimuthDegrees = preset->azimuthDegrees;
@@ -278,7 +278,7 @@ void applyDrag(ViewerState& state, MouseButton button, Modifiers modifiers, glm:
     // At the target's depth (distance d) a pixel spans 2 d tan(fov / 2) /
     // height scene units; moving the target against the drag keeps the point
     // under the cursor under it.
-    const render::OrbitCamera current =
+    const view::OrbitCamera current =
         cameraFor(state, geometry.framingBounds, size.x / size.y, geometry.fovYDegrees);
     const float radius = std::max(geometry.framingBounds.radius(), 1e-4f);
     const float unitsPerPixel = 2.0f * current.distance * std::tan(glm::radians(geometry.fovYDegrees) * 0.5f) / size.y;
@@ -309,10 +309,7 @@ void advanceTime(ViewerState& state, double dtSeconds, const SceneFacts& facts) 
     state.seconds = 0.0;
     return;
   }
-  const double seconds = std::fmod(state.seconds + dtSeconds * playbackSpeed(state), duration);
-  // Steps that add up to the loop's end land a rounding error short of it:
-  // that is the start, as one step of the whole length would give.
-  state.seconds = duration - seconds < 1e-9 * std::max(1.0, duration) ? 0.0 : seconds;
+  state.seconds = anim::playbackTime(state.seconds + dtSeconds * playbackSpeed(state), duration, anim::PlaybackMode::Loop);
 }
 
 void scrubTo(ViewerState& state, double seconds, const SceneFacts& facts) {
@@ -327,11 +324,11 @@ void selectAnimation(ViewerState& state, size_t animation, const SceneFacts& fac
   state.bindPose = false;  // choosing an animation is asking to see it
 }
 
-render::OrbitCamera cameraFor(const ViewerState& state, const scene::Bounds& framingBounds, float aspect,
+view::OrbitCamera cameraFor(const ViewerState& state, const scene::Bounds& framingBounds, float aspect,
                               float fovYDegrees) {
   const CameraState& view = state.camera;
-  render::OrbitCamera camera =
-      render::frameBounds(framingBounds, aspect, view.azimuthDegrees, view.elevationDegrees, fovYDegrees);
+  view::OrbitCamera camera =
+      view::frameBounds(framingBounds, aspect, view.azimuthDegrees, view.elevationDegrees, fovYDegrees);
   // Only touched when the state differs from the framing, so that the
   // untouched state is frameBounds' camera to the bit.
   if (view.distanceFactor != 1.0f) {

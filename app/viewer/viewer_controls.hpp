@@ -15,10 +15,10 @@
 
 #include <glm/glm.hpp>
 
-#include "engine/render/camera.hpp"
 #include "engine/render/scene_renderer.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "engine/view/camera.hpp"
 
 namespace skinview::viewer {
 
@@ -179,7 +179,7 @@ void selectAnimation(ViewerState& state, size_t animation, const SceneFacts& fac
 // at least 1/1000 of the distance) and the target moved by the pan in the
 // camera's right / up directions. The untouched state gives frameBounds'
 // camera exactly, as `skinview render` does.
-render::OrbitCamera cameraFor(const ViewerState& state, const scene::Bounds& framingBounds, float aspect,
+view::OrbitCamera cameraFor(const ViewerState& state, const scene::Bounds& framingBounds, float aspect,
                               float fovYDegrees);
 render::SceneLook lookFor(const ViewerState& state, glm::vec4 background);
 render::SkinningPath skinningFor(const ViewerState& state);

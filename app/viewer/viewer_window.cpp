@@ -50,7 +50,7 @@ struct LoadedModel {
 
 Result<LoadedModel> loadModel(const app::ModelArguments& arguments, const app::ShaderArguments& shaderArguments) {
   Result<app::ModelSource> source = app::loadModelArgument(arguments);
-  if (!source) return makeError(source.error());
+  if (!source) return source.failure();
   app::printImportNotes(*source);
   Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
   if (!runtime) return makeError(source->label + ": " + runtime.error());
@@ -101,7 +101,7 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImag
 class Viewer {
  public:
   Viewer(const ViewerOptions& options, const app::GlobalOptions& global) : options_(options), global_(global) {}
-  int run();
+  app::Outcome run();
 
  private:
   Result<void> open();
@@ -130,6 +130,9 @@ class Viewer {
   gpu::BufferResource readback_;  // screenshots: the swapchain image's bytes
   std::optional<LoadedModel> model_;
   std::optional<render::SceneRenderer> scene_;
+  // The GPU-vs-CPU error figure's capture of model_'s shader, made on first use
+  // and kept until the model changes (no pipeline per measurement).
+  std::optional<render::VsSkinCapture> capture_;
   // What the camera frames: the current animation's framingBounds, as
   // `skinview render` frames it (recomputed when the animation changes).
   scene::Bounds bounds_;
@@ -143,33 +146,35 @@ class Viewer {
   std::optional<std::filesystem::path> scriptScreenshotPath_;
   int screenshotCounter_ = 0;
   bool resizePending_ = false;
-  int exitCode_ = app::kExitOk;
+  // kExitFailure once a reported error (a frame, a screenshot) failed the run.
+  app::ExitCode exitCode_ = app::kExitOk;
 };
 
 Result<void> Viewer::open() {
   Result<std::unique_ptr<GlfwLibrary>> glfw = GlfwLibrary::init();
-  if (!glfw) return makeError(glfw.error());
+  if (!glfw) return glfw.failure();
   glfw_ = std::move(glfw).value();
   Result<std::vector<std::string>> extensions = GlfwLibrary::requiredInstanceExtensions();
-  if (!extensions) return makeError(extensions.error());
+  if (!extensions) return extensions.failure();
 
   Result<LoadedModel> model = loadModel(options_.model, options_.shader);
-  if (!model) return makeError(model.error());
+  if (!model) return model.failure();
   model_ = std::move(model).value();
 
   Result<std::unique_ptr<GlfwWindow>> window = GlfwWindow::create(
       "skinview - " + model_->label, static_cast<int>(options_.width), static_cast<int>(options_.height));
-  if (!window) return makeError(window.error());
+  if (!window) return window.failure();
   window_ = std::move(window).value();
 
   gpu::FeatureRequirements features;
   features.fillModeNonSolid = true;                // the wireframe toggle
   features.vertexPipelineStoresAndAtomics = true;  // the GPU-vs-CPU error figure captures positions
-  gpu_ = app::openGpu(global_, features, *extensions, {VK_KHR_SWAPCHAIN_EXTENSION_NAME});
-  if (!gpu_) return makeError("cannot open the Vulkan device (see above)");
+  Result<gpu::GpuContext> gpu = app::openGpu(global_, features, *extensions, {VK_KHR_SWAPCHAIN_EXTENSION_NAME});
+  if (!gpu) return gpu.failure();
+  gpu_.emplace(std::move(gpu).value());
   const gpu::Device& device = gpu_->device;
   Result<gpu::Surface> surface = window_->createSurface(gpu_->instance);
-  if (!surface) return makeError(surface.error());
+  if (!surface) return surface.failure();
   surface_ = std::move(surface).value();
 
   gpu::SwapchainOptions swapchainOptions;
@@ -179,12 +184,12 @@ Result<void> Viewer::open() {
   swapchainOptions.samples = *samples;
   Result<gpu::SwapchainTarget> swapchain =
       gpu::SwapchainTarget::create(device, surface_, window_->framebufferSize(), swapchainOptions);
-  if (!swapchain) return makeError(swapchain.error());
+  if (!swapchain) return swapchain.failure();
   swapchain_.emplace(std::move(swapchain).value());
 
   Result<std::unique_ptr<ImGuiLayer>> imgui =
       ImGuiLayer::create(gpu_->instance, device, window_->handle(), swapchain_->passInfo(), swapchain_->imageCount());
-  if (!imgui) return makeError(imgui.error());
+  if (!imgui) return imgui.failure();
   imgui_ = std::move(imgui).value();
 
   sync_.pool = gpu::createCommandPool(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
@@ -195,11 +200,11 @@ Result<void> Viewer::open() {
   state_ = initialViewerState(model_->facts, !options_.paused);
   state_.gpuSkinning = options_.gpuSkinning && model_->shader.has_value();
   if (options_.gpuSkinning && !model_->shader) {
-    fmt::print(stderr, "skinview view: no GPU skinning for this model: {}\n", model_->shaderProblem);
+    app::printMessage(app::MessageLevel::Error, "no GPU skinning for this model: " + model_->shaderProblem);
   }
   if (!options_.anim.empty()) {
     Result<size_t> found = app::findAnimation(*model_->runtime, options_.anim);
-    if (!found) return makeError(found.error());
+    if (!found) return found.failure();
     selectAnimation(state_, *found, model_->facts);
   }
   return buildRenderer();
@@ -209,7 +214,7 @@ Result<bool> Viewer::updateFraming() {
   const std::optional<size_t> animation = animationFor(state_);
   if (boundsValid_ && animation == boundsAnimation_) return false;
   Result<scene::Bounds> bounds = scene::framingBounds(*model_->runtime, animation);
-  if (!bounds) return makeError(bounds.error());
+  if (!bounds) return bounds.failure();
   bounds_ = *bounds;
   boundsAnimation_ = animation;
   boundsValid_ = true;
@@ -217,7 +222,7 @@ Result<bool> Viewer::updateFraming() {
 }
 
 Result<void> Viewer::buildRenderer() {
-  if (auto framed = updateFraming(); !framed) return makeError(framed.error());
+  if (auto framed = updateFraming(); !framed) return framed.failure();
   const gpu::Device& device = gpu_->device;
   VK_CHECK(vkDeviceWaitIdle(device));
   scene_.reset();
@@ -229,7 +234,7 @@ Result<void> Viewer::buildRenderer() {
   desc.bounds = bounds_;
   desc.overlaysSwitchable = true;
   Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, *model_->runtime, desc);
-  if (!scene) return makeError(scene.error());
+  if (!scene) return scene.failure();
   scene_.emplace(std::move(scene).value());
   built_ = state_;
   figures_.skinning = scene_->skinningDescription();
@@ -306,10 +311,11 @@ Result<void> Viewer::applyRequests() {
     Result<LoadedModel> model = loadModel(arguments, options_.shader);
     if (!model) {
       // A bad drop is reported and the current model stays.
-      fmt::print(stderr, "skinview view: {}\n", model.error());
+      app::printMessage(app::MessageLevel::Error, model.error());
     } else {
       VK_CHECK(vkDeviceWaitIdle(gpu_->device));
       scene_.reset();
+      capture_.reset();
       model_ = std::move(model).value();
       boundsValid_ = false;
       const ViewerState previous = state_;
@@ -325,7 +331,7 @@ Result<void> Viewer::applyRequests() {
   // A new framing (another animation, the bind pose) moves the grid too:
   // SceneRenderer places it at creation.
   Result<bool> framed = updateFraming();
-  if (!framed) return makeError(framed.error());
+  if (!framed) return framed.failure();
   if (*framed) return buildRenderer();
   if (state_.weightsBone != built_.weightsBone || state_.gpuSkinning != built_.gpuSkinning) return buildRenderer();
   const bool wireframe = state_.wireframe && scene_->wireframeAvailable();
@@ -346,10 +352,10 @@ bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotP
   }
   const VkExtent2D extent = swapchain_->extent();
   const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
-  const render::OrbitCamera camera = cameraFor(state_, bounds_, aspect, kFovYDegrees);
+  const view::OrbitCamera camera = cameraFor(state_, bounds_, aspect, kFovYDegrees);
   if (auto prepared = scene_->prepareFrame(animationFor(state_), static_cast<float>(state_.seconds), camera, aspect);
       !prepared) {
-    fmt::print(stderr, "skinview view: {}\n", prepared.error());
+    app::printMessage(app::MessageLevel::Error, prepared.error());
     exitCode_ = app::kExitFailure;
     state_.quitRequested = true;
     return false;
@@ -429,9 +435,9 @@ bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotP
 
   if (screenshot) {
     if (!copy) {
-      fmt::print(stderr, "skinview view: this surface's images cannot be copied: no screenshot\n");
+      app::printMessage(app::MessageLevel::Error, "this surface's images cannot be copied: no screenshot");
     } else if (auto written = writeScreenshot(screenshotPath, extent); !written) {
-      fmt::print(stderr, "skinview view: {}\n", written.error());
+      app::printMessage(app::MessageLevel::Error, written.error());
       exitCode_ = app::kExitFailure;
     } else {
       fmt::print("screenshot {} ({}x{})\n", screenshotPath.string(), extent.width, extent.height);
@@ -460,7 +466,8 @@ Result<void> Viewer::writeScreenshot(const std::filesystem::path& path, VkExtent
 
 // The panel's GPU-vs-CPU figure: the vs_1_1 shader's positions, captured on
 // the GPU, against the double-precision reference skinner, for the current
-// pose. A capture builds its own pipeline, so this runs about once a second.
+// pose. The capture waits for its own submission, so this runs about once a
+// second rather than every frame.
 void Viewer::measureSkinningError() {
   if (!state_.gpuSkinning || !model_->prepared) {
     figures_.maxVertexError.reset();
@@ -471,21 +478,24 @@ void Viewer::measureSkinningError() {
   Result<std::vector<glm::mat4>> palette = scene::samplePalette(*model_->runtime, animation, t);
   Result<scene::PosedMesh> reference = scene::poseReference(*model_->runtime, animation, t);
   if (!palette || !reference) return;
-  Result<std::vector<render::CaptureRecord>> captured = render::captureSkinnedOutputs(
-      gpu_->device, *model_->shader, *model_->prepared, *palette, vsskin::SceneConstants{});
-  if (!captured) {
-    figures_.maxVertexError.reset();
-    return;
+  if (!capture_) {
+    Result<render::VsSkinCapture> made = render::VsSkinCapture::create(gpu_->device, *model_->shader, *model_->prepared);
+    if (!made) {
+      figures_.maxVertexError.reset();
+      return;
+    }
+    capture_.emplace(std::move(made).value());
   }
-  figures_.maxVertexError = vsskin::checkPositions(*captured, model_->prepared->batched.sourceVertex, reference->positions,
+  const std::span<const render::CaptureRecord> captured = capture_->run(*palette, vsskin::SceneConstants{});
+  figures_.maxVertexError = vsskin::checkPositions(captured, model_->prepared->batched.sourceVertex, reference->positions,
                                                    std::numeric_limits<double>::infinity())
                                .max;
 }
 
-int Viewer::run() {
+app::Outcome Viewer::run() {
   if (auto opened = open(); !opened) {
-    fmt::print(stderr, "skinview view: {}\n", opened.error());
-    return gpu_ ? app::finish(gpu_->instance, app::kExitFailure) : app::kExitFailure;
+    app::Outcome failed = app::Outcome::failure(opened.error());
+    return gpu_ ? app::finish(gpu_->instance, std::move(failed)) : failed;
   }
   std::optional<ScriptPlayer> player;
   if (options_.script) player.emplace(*options_.script);
@@ -505,7 +515,7 @@ int Viewer::run() {
       advanceTime(state_, wall, model_->facts);
     }
     if (auto applied = applyRequests(); !applied) {
-      fmt::print(stderr, "skinview view: {}\n", applied.error());
+      app::printMessage(app::MessageLevel::Error, applied.error());
       exitCode_ = app::kExitFailure;
       break;
     }
@@ -542,7 +552,7 @@ int Viewer::run() {
 
 namespace skinview::viewer {
 
-int runViewer(const ViewerOptions& options, const app::GlobalOptions& global) {
+app::Outcome runViewer(const ViewerOptions& options, const app::GlobalOptions& global) {
   Viewer viewer(options, global);
   return viewer.run();
 }

@@ -14,6 +14,7 @@
 #include "app/model_source.hpp"
 #include "app/shader_source.hpp"
 #include "app/viewer/input_script.hpp"
+#include "engine/view/defaults.hpp"
 
 namespace skinview::viewer {
 
@@ -21,7 +22,7 @@ struct ViewerOptions {
   app::ModelArguments model;
   std::string anim;  // empty: the first animation
   uint32_t width = 1280, height = 720;  // window size, screen pixels
-  glm::vec4 background{0.11f, 0.12f, 0.14f, 1.0f};
+  glm::vec4 background = view::kDefaultBackground;
   uint32_t msaa = 1;
   bool vsync = false;
   bool gpuSkinning = false;
@@ -36,6 +37,6 @@ struct ViewerOptions {
 // Opens the window and runs until it is closed, Escape/Q, or the script
 // ends. Prints a summary (frames, seconds, frames per second). Returns an
 // exit status (app/exit_codes.hpp); every failure is printed with its reason.
-int runViewer(const ViewerOptions& options, const app::GlobalOptions& global);
+app::Outcome runViewer(const ViewerOptions& options, const app::GlobalOptions& global);
 
 }  // namespace skinview::viewer

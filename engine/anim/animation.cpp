@@ -109,9 +109,9 @@ Result<Animation> buildAnimation(const RawAnimation& raw, const Skeleton& skelet
     std::optional<uint32_t> bone = skeleton.findBone(track.bone);
     if (!bone) return makeError(where + ": the skeleton has no bone of that name");
     if (!animated.insert(*bone).second) return makeError(where + ": a second track for the same bone");
-    if (auto ok = validateChannel(track.rotation, where + ", rotation"); !ok) return makeError(ok.error());
-    if (auto ok = validateChannel(track.translation, where + ", translation"); !ok) return makeError(ok.error());
-    if (auto ok = validateChannel(track.scale, where + ", scale"); !ok) return makeError(ok.error());
+    if (auto ok = validateChannel(track.rotation, where + ", rotation"); !ok) return ok.failure();
+    if (auto ok = validateChannel(track.translation, where + ", translation"); !ok) return ok.failure();
+    if (auto ok = validateChannel(track.scale, where + ", scale"); !ok) return ok.failure();
     for (size_t v = 0; v < track.rotation.values.size(); ++v) {
       const bool isTangent = track.rotation.interpolation == Interpolation::CubicSpline && v % 3 != 1;
       if (!isTangent && glm::length(track.rotation.values[v]) < 1e-6f) {
@@ -171,22 +171,23 @@ Result<void> sampleAnimation(const Animation& animation, const Skeleton& skeleto
   return {};
 }
 
-float playbackTime(float time, float duration, PlaybackMode mode) {
-  if (!(duration > 0.0f) || !std::isfinite(time)) return 0.0f;
+double playbackTime(double time, double duration, PlaybackMode mode) {
+  if (!(duration > 0.0) || !std::isfinite(time) || !std::isfinite(duration)) return 0.0;
   switch (mode) {
     case PlaybackMode::Clamp:
-      return std::clamp(time, 0.0f, duration);
+      return std::clamp(time, 0.0, duration);
     case PlaybackMode::Loop: {
-      const float t = std::fmod(time, duration);
-      return t < 0.0f ? t + duration : t;
+      double t = std::fmod(time, duration);
+      if (t < 0.0) t += duration;
+      return duration - t < 1e-9 * std::max(1.0, duration) ? 0.0 : t;
     }
     case PlaybackMode::PingPong: {
-      float t = std::fmod(time, 2.0f * duration);
-      if (t < 0.0f) t += 2.0f * duration;
-      return t <= duration ? t : 2.0f * duration - t;
+      double t = std::fmod(time, 2.0 * duration);
+      if (t < 0.0) t += 2.0 * duration;
+      return t <= duration ? t : 2.0 * duration - t;
     }
   }
-  return 0.0f;
+  return 0.0;
 }
 
 }  // namespace skinview::anim

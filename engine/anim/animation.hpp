@@ -95,7 +95,11 @@ Result<void> sampleAnimation(const Animation& animation, const Skeleton& skeleto
 
 enum class PlaybackMode { Loop, Clamp, PingPong };
 
-// The animation time for a playback clock `time` (seconds, any value).
-float playbackTime(float time, float duration, PlaybackMode mode);
+// The animation time, in [0, duration], for a playback clock `time` (seconds,
+// any value; 0 when it is not finite or the duration is not positive). Loop:
+// a clock a rounding error (1e-9 of the duration) short of a whole number of
+// loops is the start, as a clock that adds frame steps up to the loop's end
+// means it. The viewer's clock runs through this.
+double playbackTime(double time, double duration, PlaybackMode mode);
 
 }  // namespace skinview::anim

@@ -97,7 +97,7 @@ bool Skeleton::hasScale() const {
 }
 
 Result<Skeleton> buildSkeleton(const RawSkeleton& raw) {
-  if (auto valid = validateSkeleton(raw); !valid) return makeError(valid.error());
+  if (auto valid = validateSkeleton(raw); !valid) return valid.failure();
   Skeleton s;
   const size_t count = raw.bones.size();
   s.names.reserve(count);
@@ -113,7 +113,7 @@ Result<Skeleton> buildSkeleton(const RawSkeleton& raw) {
     s.inverseBind = raw.inverseBind;
   } else {
     std::vector<glm::mat4> model(count);
-    if (auto ok = localToModel(s.parents, s.bindPose, model); !ok) return makeError(ok.error());
+    if (auto ok = localToModel(s.parents, s.bindPose, model); !ok) return ok.failure();
     s.inverseBind.resize(count);
     for (size_t i = 0; i < count; ++i) s.inverseBind[i] = glm::inverse(model[i]);
   }

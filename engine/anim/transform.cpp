@@ -33,16 +33,6 @@ glm::quat slerpShortest(const glm::quat& a, const glm::quat& b, float t) {
   return glm::normalize(a * wa + target * wb);
 }
 
-glm::quat nlerpShortest(const glm::quat& a, const glm::quat& b, float t) {
-  const glm::quat target = glm::dot(a, b) < 0.0f ? -b : b;
-  return glm::normalize(a * (1.0f - t) + target * t);
-}
-
-float angleBetween(const glm::quat& a, const glm::quat& b) {
-  const float d = std::min(std::abs(glm::dot(glm::normalize(a), glm::normalize(b))), 1.0f);
-  return 2.0f * std::acos(d);
-}
-
 std::optional<std::string> decomposeMatrix(const glm::mat4& m, Transform& out) {
   for (int c = 0; c < 4; ++c) {
     for (int r = 0; r < 4; ++r) {

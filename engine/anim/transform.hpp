@@ -33,10 +33,4 @@ std::optional<std::string> decomposeMatrix(const glm::mat4& m, Transform& out);
 // angular speed in between. Near-parallel inputs fall back to normalised lerp.
 glm::quat slerpShortest(const glm::quat& a, const glm::quat& b, float t);
 
-// Normalised linear interpolation along the shortest arc (for pose blending).
-glm::quat nlerpShortest(const glm::quat& a, const glm::quat& b, float t);
-
-// The rotation angle between two rotations, in radians, in [0, pi].
-float angleBetween(const glm::quat& a, const glm::quat& b);
-
 }  // namespace skinview::anim

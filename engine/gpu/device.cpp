@@ -11,7 +11,7 @@ namespace skinview::gpu {
 Result<Device> createDevice(const Instance& instance, const DeviceOptions& options) {
   std::vector<PhysicalDeviceInfo> devices = describePhysicalDevices(instance.get());
   Result<uint32_t> chosen = chooseDevice(devices, options.request);
-  if (!chosen) return makeError(chosen.error());
+  if (!chosen) return chosen.failure();
 
   Device device;
   device.info_ = devices[*chosen];
@@ -90,7 +90,7 @@ std::filesystem::path pipelineCacheFilePath(const Device& device, const std::fil
 
 Result<void> loadPipelineCacheFile(Device& device, const std::filesystem::path& path) {
   Result<std::vector<std::byte>> data = readPipelineCacheFile(path, device.pipelineCacheIdentity());
-  if (!data) return makeError(data.error());
+  if (!data) return data.failure();
   if (data->empty()) return {};
   PipelineCache loaded = createPipelineCache(device, *data);
   const VkPipelineCache source = loaded.get();
@@ -105,9 +105,9 @@ Result<void> savePipelineCacheFile(const Device& device, const std::filesystem::
 
 Result<GpuContext> createGpuContext(const GpuContextOptions& options) {
   Result<Instance> instance = createInstance(options.instance);
-  if (!instance) return makeError(instance.error());
+  if (!instance) return instance.failure();
   Result<Device> device = createDevice(*instance, options.device);
-  if (!device) return makeError(device.error());
+  if (!device) return device.failure();
   return GpuContext{std::move(instance).value(), std::move(device).value()};
 }
 

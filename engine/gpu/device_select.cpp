@@ -113,7 +113,10 @@ Result<uint32_t> chooseDevice(std::span<const PhysicalDeviceInfo> devices, const
     if (std::all_of(r.begin(), r.end(), [](unsigned char c) { return std::isdigit(c) != 0; })) {
       unsigned long index = r.size() > 9 ? devices.size() : std::stoul(r);
       if (index < devices.size()) picked = &devices[index];
-      if (!picked) return makeError("--device " + r + ": no device with that index; devices are:" + listDevices(devices));
+      if (!picked) {
+        return makeError("no Vulkan device has the index " + r + "; devices are:" + listDevices(devices),
+                         ErrorKind::InvalidArgument);
+      }
     } else {
       const std::string needle = lowercase(r);
       for (const auto& d : devices) {
@@ -122,12 +125,18 @@ Result<uint32_t> chooseDevice(std::span<const PhysicalDeviceInfo> devices, const
           break;
         }
       }
-      if (!picked) return makeError("--device " + r + ": no device name contains it; devices are:" + listDevices(devices));
+      if (!picked) {
+        return makeError("no Vulkan device name contains '" + r + "'; devices are:" + listDevices(devices),
+                         ErrorKind::InvalidArgument);
+      }
     }
-    if (!picked->hasGraphicsQueue) return makeError("--device " + r + ": " + picked->name + " has no graphics queue");
+    if (!picked->hasGraphicsQueue) {
+      return makeError("the requested device " + picked->name + " has no graphics queue", ErrorKind::InvalidArgument);
+    }
     if (picked->apiVersion < kRequiredApiVersion) {
-      return makeError("--device " + r + ": " + picked->name + " offers Vulkan " + apiVersionString(picked->apiVersion) +
-                       "; skinview needs 1.2 or later");
+      return makeError("the requested device " + picked->name + " offers Vulkan " +
+                           apiVersionString(picked->apiVersion) + "; skinview needs 1.2 or later",
+                       ErrorKind::InvalidArgument);
     }
     return picked->index;
   }

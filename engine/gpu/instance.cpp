@@ -68,7 +68,7 @@ void printValidationMessage(const ValidationMessage& message) {
 }
 
 Result<Instance> createInstance(const InstanceOptions& options) {
-  if (auto loaded = loadVulkanLoader(); !loaded) return makeError(loaded.error());
+  if (auto loaded = loadVulkanLoader(); !loaded) return loaded.failure();
 
   uint32_t loaderVersion = VK_API_VERSION_1_0;
   if (vkEnumerateInstanceVersion != nullptr) VK_CHECK(vkEnumerateInstanceVersion(&loaderVersion));
@@ -85,7 +85,7 @@ Result<Instance> createInstance(const InstanceOptions& options) {
     auto available = enumerate<VkLayerProperties>(
         "vkEnumerateInstanceLayerProperties",
         [](uint32_t* n, VkLayerProperties* p) { return vkEnumerateInstanceLayerProperties(n, p); });
-    if (!available) return makeError(available.error());
+    if (!available) return available.failure();
     bool found = std::any_of(available->begin(), available->end(),
                              [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayerName) == 0; });
     if (!found) {
@@ -103,7 +103,7 @@ Result<Instance> createInstance(const InstanceOptions& options) {
         "vkEnumerateInstanceExtensionProperties", [](uint32_t* n, VkExtensionProperties* p) {
           return vkEnumerateInstanceExtensionProperties(kValidationLayerName, n, p);
         });
-    if (!layerExtensions) return makeError(layerExtensions.error());
+    if (!layerExtensions) return layerExtensions.failure();
     synchronizationValidation = std::any_of(layerExtensions->begin(), layerExtensions->end(), [](const auto& e) {
       return std::strcmp(e.extensionName, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME) == 0;
     });
@@ -113,14 +113,14 @@ Result<Instance> createInstance(const InstanceOptions& options) {
   auto listed = enumerate<VkExtensionProperties>(
       "vkEnumerateInstanceExtensionProperties",
       [](uint32_t* n, VkExtensionProperties* p) { return vkEnumerateInstanceExtensionProperties(nullptr, n, p); });
-  if (!listed) return makeError(listed.error());
+  if (!listed) return listed.failure();
   std::vector<VkExtensionProperties> availableExtensions = std::move(listed).value();
   if (options.validation) {  // and those the validation layer provides
     auto fromLayer = enumerate<VkExtensionProperties>(
         "vkEnumerateInstanceExtensionProperties", [](uint32_t* n, VkExtensionProperties* p) {
           return vkEnumerateInstanceExtensionProperties(kValidationLayerName, n, p);
         });
-    if (!fromLayer) return makeError(fromLayer.error());
+    if (!fromLayer) return fromLayer.failure();
     availableExtensions.insert(availableExtensions.end(), fromLayer->begin(), fromLayer->end());
   }
   for (const char* wanted : extensions) {

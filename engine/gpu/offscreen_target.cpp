@@ -24,9 +24,9 @@ Result<void> validateOffscreenExtent(VkExtent2D extent, const VkPhysicalDeviceLi
 }
 
 Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent, VkSampleCountFlagBits samples) {
-  if (auto valid = validateOffscreenExtent(extent, device.limits()); !valid) return makeError(valid.error());
+  if (auto valid = validateOffscreenExtent(extent, device.limits()); !valid) return valid.failure();
   if (auto supported = sampleCountFlag(device, static_cast<uint32_t>(samples)); !supported) {
-    return makeError(supported.error());
+    return supported.failure();
   }
   const bool multisampled = samples != VK_SAMPLE_COUNT_1_BIT;
 

@@ -105,7 +105,7 @@ std::vector<std::byte> pipelineCacheData(VkDevice device, VkPipelineCache cache)
 Result<std::vector<std::byte>> readPipelineCacheFile(const std::filesystem::path& path,
                                                      const PipelineCacheIdentity& expected) {
   Result<std::optional<std::vector<std::byte>>> file = readCacheFile(path, kMaxPipelineCacheFileBytes);
-  if (!file) return makeError(file.error());
+  if (!file) return file.failure();
   if (!file->has_value()) return std::vector<std::byte>();
   if (Result<void> valid = validatePipelineCacheData(**file, expected); !valid) {
     return makeError(path.string() + ": not this device's pipeline cache: " + valid.error());

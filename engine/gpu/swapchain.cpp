@@ -46,7 +46,7 @@ Result<SwapchainTarget> SwapchainTarget::create(const Device& device, VkSurfaceK
   VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(device.physical(), surface, &count, formats.data()));
   if (formats.empty()) return makeError("the window's surface offers no image format");
   Result<VkSampleCountFlagBits> samples = sampleCountFlag(device, static_cast<uint32_t>(options.samples));
-  if (!samples) return makeError(samples.error());
+  if (!samples) return samples.failure();
 
   SwapchainTarget t;
   t.device_ = &device;

@@ -54,7 +54,7 @@ Result<void> checkContactSheetSize(uint32_t columns, uint32_t rows, uint32_t cel
       width * height > kMaxContactSheetPixels) {
     return makeError(fmt::format(
         "contact sheet {}x{} of {}x{} cells would be {}x{} pixels: at most {} per side and {} Mpixels; use fewer "
-        "cells or a smaller --size",
+        "or smaller cells",
         columns, rows, cellWidth, cellHeight, width, height, kMaxContactSheetPixelsPerSide,
         kMaxContactSheetPixels >> 20));
   }
@@ -86,7 +86,7 @@ Result<Rgba8Image> composeContactSheet(std::span<const Rgba8Image> cells, uint32
                                    c.width, c.height, cw, ch));
     }
   }
-  if (Result<void> size = checkContactSheetSize(columns, rows, cw, ch, style.gap); !size) return makeError(size.error());
+  if (Result<void> size = checkContactSheetSize(columns, rows, cw, ch, style.gap); !size) return size.failure();
   const uint64_t width = uint64_t{columns} * cw + (uint64_t{columns} + 1) * style.gap;
   const uint64_t height = uint64_t{rows} * ch + (uint64_t{rows} + 1) * style.gap;
 

@@ -34,14 +34,17 @@ bool clipSegment(glm::dvec2& a, glm::dvec2& b, double x0, double y0, double x1, 
 
 // Marks the pixels along a-b, sampled four times per pixel of length; the
 // growth by the radius afterwards covers the corners a sample steps over.
+// Clipping keeps every sample in [0, width) x [0, height), so truncation is
+// the floor and no sample needs a clamp.
 void markSegment(glm::dvec2 a, glm::dvec2 b, uint32_t width, uint32_t height, std::vector<uint8_t>& bits) {
   if (!clipSegment(a, b, 0.0, 0.0, static_cast<double>(width) - 1e-9, static_cast<double>(height) - 1e-9)) return;
   const double length = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
   const auto steps = static_cast<uint64_t>(std::ceil(length * 4.0)) + 1;
+  const glm::dvec2 step = (b - a) / static_cast<double>(steps);
   for (uint64_t i = 0; i <= steps; ++i) {
-    const glm::dvec2 p = a + (b - a) * (static_cast<double>(i) / static_cast<double>(steps));
-    const auto x = static_cast<uint32_t>(std::clamp(std::floor(p.x), 0.0, static_cast<double>(width - 1)));
-    const auto y = static_cast<uint32_t>(std::clamp(std::floor(p.y), 0.0, static_cast<double>(height - 1)));
+    const glm::dvec2 p = i == steps ? b : a + step * static_cast<double>(i);
+    const uint32_t x = std::min(static_cast<uint32_t>(p.x), width - 1);
+    const uint32_t y = std::min(static_cast<uint32_t>(p.y), height - 1);
     bits[size_t{y} * width + x] = 1;
   }
 }

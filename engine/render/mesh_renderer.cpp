@@ -58,7 +58,7 @@ void validateMesh(const scene::Mesh& mesh) {
 
 }  // namespace
 
-shared::FrameUniforms litFrameUniforms(const OrbitCamera& camera, float aspect) {
+shared::FrameUniforms litFrameUniforms(const view::OrbitCamera& camera, float aspect) {
   shared::FrameUniforms u{};
   u.viewProjection = camera.projection(aspect) * camera.view();
   u.model = glm::mat4(1.0f);
@@ -136,6 +136,14 @@ void MeshRenderer::setVertices(std::span<const scene::MeshVertex> vertices) {
                                 " vertices for a mesh of " + std::to_string(vertexCount_));
   }
   std::memcpy(vertices_.mapped, vertices.data(), vertices.size_bytes());
+}
+
+skin::SkinningOutput MeshRenderer::skinningTarget(bool withNormals) {
+  auto* first = static_cast<scene::MeshVertex*>(vertices_.mapped);
+  skin::SkinningOutput out;
+  out.positions = skin::StridedVec3(&first->position.x, vertexCount_, sizeof(scene::MeshVertex));
+  if (withNormals) out.normals = skin::StridedVec3(&first->normal.x, vertexCount_, sizeof(scene::MeshVertex));
+  return out;
 }
 
 void MeshRenderer::setUniforms(const shared::FrameUniforms& uniforms) {

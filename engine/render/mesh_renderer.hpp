@@ -20,9 +20,10 @@
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
-#include "engine/render/camera.hpp"
 #include "engine/render/material_bindings.hpp"  // also declares samplerDesc
 #include "engine/scene/mesh.hpp"
+#include "engine/skin/skinning.hpp"
+#include "engine/view/camera.hpp"
 #include "shaders/shared/frame_uniforms.h"
 #include "shaders/shared/material_constants.h"
 
@@ -30,7 +31,7 @@ namespace skinview::render {
 
 // The default look: a warm key light from the upper left front, sky/ground
 // ambient, a skin-like albedo.
-shared::FrameUniforms litFrameUniforms(const OrbitCamera& camera, float aspect);
+shared::FrameUniforms litFrameUniforms(const view::OrbitCamera& camera, float aspect);
 
 class MeshRenderer {
  public:
@@ -50,6 +51,13 @@ class MeshRenderer {
   // std::invalid_argument otherwise): a mesh skinned on the CPU each frame.
   // One frame in flight, as setUniforms.
   void setVertices(std::span<const scene::MeshVertex> vertices);
+
+  // The positions and normals of the vertex buffer itself (mapped, coherent)
+  // as a skinning output: the CPU skinner writes a frame's vertices there
+  // with no copy in between; texture coordinates and colours stay as create
+  // uploaded them. Normals are empty when `withNormals` is false. The same
+  // rule as setVertices: one frame in flight.
+  skin::SkinningOutput skinningTarget(bool withNormals);
 
   // Writes the uniform block. The caller makes sure no submitted frame that
   // reads it is still executing (one frame in flight).

@@ -9,7 +9,7 @@ namespace skinview::render {
 Result<OffscreenRenderer> OffscreenRenderer::create(const gpu::Device& device, VkExtent2D size,
                                                     VkSampleCountFlagBits samples) {
   Result<gpu::OffscreenTarget> target = gpu::createOffscreenTarget(device, size, samples);
-  if (!target) return makeError(target.error());
+  if (!target) return target.failure();
 
   OffscreenRenderer r;
   r.device_ = &device;
@@ -62,10 +62,10 @@ image::Rgba8Image OffscreenRenderer::render(const DrawRecorder& record, const gl
 
 Result<image::Rgba8Image> renderStill(const gpu::Device& device, const scene::Mesh& mesh, const StillOptions& options) {
   Result<OffscreenRenderer> renderer = OffscreenRenderer::create(device, options.size);
-  if (!renderer) return makeError(renderer.error());
+  if (!renderer) return renderer.failure();
   const float aspect = static_cast<float>(options.size.width) / static_cast<float>(options.size.height);
-  OrbitCamera camera =
-      frameBounds(options.framing.value_or(mesh.bounds()), aspect, options.azimuthDegrees, options.elevationDegrees, options.fovYDegrees);
+  view::OrbitCamera camera =
+      view::frameBounds(options.framing.value_or(mesh.bounds()), aspect, options.azimuthDegrees, options.elevationDegrees, options.fovYDegrees);
   MeshRenderer meshRenderer = MeshRenderer::create(device, renderer->target().renderPass(), mesh);
   meshRenderer.setUniforms(litFrameUniforms(camera, aspect));
   return renderer->render(meshRenderer, options.background);

@@ -13,6 +13,7 @@
 #include "engine/image/image.hpp"
 #include "engine/render/mesh_renderer.hpp"
 #include "engine/util/result.hpp"
+#include "engine/view/defaults.hpp"
 
 namespace skinview::render {
 
@@ -49,7 +50,7 @@ class OffscreenRenderer {
 
 struct StillOptions {
   VkExtent2D size{640, 480};
-  glm::vec4 background{0.11f, 0.12f, 0.14f, 1.0f};
+  glm::vec4 background = view::kDefaultBackground;
   float azimuthDegrees = 35.0f;
   float elevationDegrees = 20.0f;
   float fovYDegrees = 40.0f;

@@ -14,19 +14,10 @@
 
 namespace skinview::render {
 
-uint32_t packRgba8(const glm::vec4& color) {
-  uint32_t packed = 0;
-  for (int c = 0; c < 4; ++c) {
-    const float v = std::clamp(color[c], 0.0f, 1.0f);
-    packed |= static_cast<uint32_t>(std::lround(v * 255.0f)) << (8 * c);
-  }
-  return packed;
-}
-
 OverlayRenderer OverlayRenderer::create(const gpu::Device& device, const gpu::PassInfo& pass, uint32_t maxVertices) {
   OverlayRenderer r;
   r.capacity_ = std::max(maxVertices, 2u);
-  r.vertices_ = gpu::createBuffer(device, VkDeviceSize{r.capacity_} * sizeof(OverlayVertex),
+  r.vertices_ = gpu::createBuffer(device, VkDeviceSize{r.capacity_} * sizeof(view::OverlayVertex),
                                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
 
   const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
@@ -44,10 +35,10 @@ OverlayRenderer OverlayRenderer::create(const gpu::Device& device, const gpu::Pa
   desc.samples = pass.samples;
   desc.vertexSpirv = overlay_vert_spv;
   desc.fragmentSpirv = overlay_frag_spv;
-  desc.bindings = {{0, sizeof(OverlayVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  desc.bindings = {{0, sizeof(view::OverlayVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   desc.attributes = {
-      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(OverlayVertex, position)},
-      {1, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(OverlayVertex, rgba)},
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(view::OverlayVertex, position)},
+      {1, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(view::OverlayVertex, rgba)},
   };
   desc.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
   desc.cullMode = VK_CULL_MODE_NONE;
@@ -61,7 +52,7 @@ OverlayRenderer OverlayRenderer::create(const gpu::Device& device, const gpu::Pa
   return r;
 }
 
-void OverlayRenderer::setLines(std::span<const OverlayVertex> depthTested, std::span<const OverlayVertex> onTop) {
+void OverlayRenderer::setLines(std::span<const view::OverlayVertex> depthTested, std::span<const view::OverlayVertex> onTop) {
   if (depthTested.size() % 2 != 0 || onTop.size() % 2 != 0) {
     throw std::invalid_argument("OverlayRenderer::setLines: a line list needs an even number of vertices");
   }
@@ -69,7 +60,7 @@ void OverlayRenderer::setLines(std::span<const OverlayVertex> depthTested, std::
     throw std::invalid_argument("OverlayRenderer::setLines: " + std::to_string(depthTested.size() + onTop.size()) +
                                 " vertices for room for " + std::to_string(capacity_));
   }
-  auto* out = static_cast<OverlayVertex*>(vertices_.mapped);
+  auto* out = static_cast<view::OverlayVertex*>(vertices_.mapped);
   std::copy(depthTested.begin(), depthTested.end(), out);
   std::copy(onTop.begin(), onTop.end(), out + depthTested.size());
   depthTestedCount_ = static_cast<uint32_t>(depthTested.size());

@@ -16,19 +16,9 @@
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
 #include "engine/gpu/render_pass.hpp"
+#include "engine/view/overlay_geometry.hpp"
 
 namespace skinview::render {
-
-// One end of a line: a model-space position and an RGBA8 colour (R in the
-// low byte), written as is (display space).
-struct OverlayVertex {
-  glm::vec3 position{0.0f};
-  uint32_t rgba = 0xffffffffu;
-};
-static_assert(sizeof(OverlayVertex) == 16, "OverlayVertex is the vertex layout of shaders/overlay.vert");
-
-// Packs a colour with components in [0, 1] (clamped) into OverlayVertex::rgba.
-uint32_t packRgba8(const glm::vec4& color);
 
 class OverlayRenderer {
  public:
@@ -41,7 +31,7 @@ class OverlayRenderer {
   // This frame's lines: pairs of vertices (an even count each); together at
   // most maxVertices (throws std::invalid_argument otherwise). One frame in
   // flight: no submitted frame reading the buffer may still be executing.
-  void setLines(std::span<const OverlayVertex> depthTested, std::span<const OverlayVertex> onTop);
+  void setLines(std::span<const view::OverlayVertex> depthTested, std::span<const view::OverlayVertex> onTop);
   void setViewProjection(const glm::mat4& viewProjection) { viewProjection_ = viewProjection; }
 
   // Record inside the pass: the depth-tested list after the surfaces, the

@@ -28,8 +28,9 @@ gpu::FeatureRequirements sceneFeatures(const SceneLook& look) {
 Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const scene::SkinnedRuntime& runtime,
                                             const SceneRendererDesc& desc) {
   if (desc.look.wireframe && !device.enabledFeatures().fillModeNonSolid) {
-    return makeError("--wireframe needs the device feature fillModeNonSolid, which was not enabled (or " +
-                     device.info().name + " lacks it)");
+    return makeError("the wireframe overlay needs the device feature fillModeNonSolid, which was not enabled (or " +
+                         device.info().name + " lacks it)",
+                     ErrorKind::Unsupported);
   }
   SceneRenderer r;
   r.look_ = desc.look;
@@ -54,16 +55,16 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
     if (!desc.shader) return makeError("GPU skinning needs a vs_1_1 shader");
     const vsskin::SkinningShader& shader = *desc.shader;
     Result<vsskin::PreparedMesh> prepared = vsskin::prepareMesh(shader, model);
-    if (!prepared) return makeError(prepared.error());
+    if (!prepared) return prepared.failure();
     if (desc.look.weightsBone && !streamHasTexcoord(prepared->stream)) {
       return makeError(shader.path.filename().string() +
                        " reads no texture coordinate, which the weights heat map rides in (use a shader with a "
-                       "texcoord input passed to oT0, or --skinning cpu)");
+                       "texcoord input passed to oT0, or skin on the CPU)");
     }
     Result<VsSkinRenderer> skin = VsSkinRenderer::create(device, desc.pass.renderPass, shader, *prepared,
                                                          *model.materials, defaultAlbedo(), desc.pass.samples,
                                                          r.wireframeBuilt_);
-    if (!skin) return makeError(skin.error());
+    if (!skin) return skin.failure();
     r.skin_.emplace(std::move(skin).value());
     r.description_ = "GPU by " + shader.path.string() + " (" + std::to_string(shader.interface.influences) +
                      " influences, " + std::to_string(r.skin_->batchCount()) +
@@ -75,20 +76,17 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
     // positions and normals.
     scene::PosedMesh bind{model.positions, model.normals};
     const scene::Mesh mesh = scene::toStaticMesh(model, bind);
-    r.vertices_ = mesh.vertices;
-    r.skinnedPositions_.resize(model.vertexCount());
-    r.skinnedNormals_.resize(model.normals.size());
     r.mesh_.emplace(MeshRenderer::create(device, desc.pass.renderPass, mesh, desc.pass.samples, r.wireframeBuilt_));
     r.description_ = "CPU by skinFast";
   }
 
   uint32_t overlayVertices = 0;
   if (r.gridBuilt_) {
-    r.grid_ = groundGrid(desc.bounds);
+    r.grid_ = view::groundGrid(desc.bounds);
     overlayVertices += static_cast<uint32_t>(r.grid_.lines.size());
   }
   if (r.skeletonBuilt_) {
-    r.skeleton_ = skeletonLayout(model, desc.look.weightsBone, 0.015f * std::max(desc.bounds.radius(), 1e-4f));
+    r.skeleton_ = view::skeletonLayout(model, desc.look.weightsBone, 0.015f * std::max(desc.bounds.radius(), 1e-4f));
     r.skeletonLines_.resize(r.skeleton_.vertexCount());
     overlayVertices += r.skeleton_.vertexCount();
   }
@@ -96,35 +94,56 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
   return r;
 }
 
-Result<void> SceneRenderer::prepareFrame(std::optional<size_t> animation, float seconds, const OrbitCamera& view,
+Result<void> SceneRenderer::prepareFrame(std::optional<size_t> animation, float seconds, const view::OrbitCamera& camera,
                                          float aspect) {
-  // The grid reaches past the model: keep it between the planes.
-  OrbitCamera camera = view;
-  if (look_.grid) includeInDepthRange(camera, grid_.extent);
   if (auto sampled = sampler_->sample(animation, seconds); !sampled) return sampled;
-  const std::span<const glm::mat4> palette = sampler_->palette();
+  return preparePosed(sampler_->palette(), sampler_->modelPose(), camera, aspect);
+}
+
+Result<void> SceneRenderer::prepareFrame(std::span<const glm::mat4> palette, const view::OrbitCamera& camera,
+                                         float aspect) {
+  if (palette.size() != runtime_->paletteSize()) {
+    return makeError("a palette of " + std::to_string(palette.size()) + " matrices for a model with " +
+                         std::to_string(runtime_->paletteSize()) + " palette entries",
+                     ErrorKind::InvalidArgument);
+  }
+  return preparePosed(palette, {}, camera, aspect);
+}
+
+Result<void> SceneRenderer::setVertexStream(std::span<const uint8_t> bytes) {
+  if (!skin_) return makeError("a vertex stream for a renderer that skins on the CPU", ErrorKind::InvalidArgument);
+  if (bytes.size() != skin_->vertexStreamBytes()) {
+    return makeError("a vertex stream of " + std::to_string(bytes.size()) + " bytes for batches of " +
+                         std::to_string(skin_->vertexStreamBytes()),
+                     ErrorKind::InvalidArgument);
+  }
+  skin_->setVertices(bytes);
+  return {};
+}
+
+Result<void> SceneRenderer::preparePosed(std::span<const glm::mat4> palette, std::span<const glm::mat4> modelPose,
+                                         const view::OrbitCamera& view, float aspect) {
+  // The grid reaches past the model: keep it between the planes.
+  view::OrbitCamera camera = view;
+  if (look_.grid) view::includeInDepthRange(camera, grid_.extent);
   if (path_ == SkinningPath::Gpu) {
     skin_->setFrame(palette, vsSkinSceneConstants(camera, aspect));
   } else {
-    if (auto skinned = skin::skinFast(runtime_->skinningInput(), palette, skin::paletteHasScale(palette),
-                                      {skinnedPositions_, skinnedNormals_});
+    // Straight into the mapped vertex buffer: no intermediate copy.
+    const skin::SkinningInput input = runtime_->skinningInput();
+    if (auto skinned = skin::skinFast(input, palette, skin::paletteHasScale(palette),
+                                      mesh_->skinningTarget(!input.normals.empty()));
         !skinned) {
       return skinned;
     }
-    for (size_t v = 0; v < vertices_.size(); ++v) {
-      vertices_[v].position = skinnedPositions_[v];
-      if (v < skinnedNormals_.size()) vertices_[v].normal = skinnedNormals_[v];
-    }
-    mesh_->setVertices(vertices_);
     mesh_->setUniforms(litFrameUniforms(camera, aspect));
   }
   if (overlay_) {
-    if (look_.skeleton) {
-      skeletonLines(skeleton_, sampler_->modelPose(), runtime_->skeleton.lengths, skeletonLines_);
-    }
-    const std::span<const OverlayVertex> none;
-    overlay_->setLines(look_.grid ? std::span<const OverlayVertex>(grid_.lines) : none,
-                       look_.skeleton ? std::span<const OverlayVertex>(skeletonLines_) : none);
+    const bool skeleton = look_.skeleton && !modelPose.empty();
+    if (skeleton) view::skeletonLines(skeleton_, modelPose, runtime_->skeleton.lengths, skeletonLines_);
+    const std::span<const view::OverlayVertex> none;
+    overlay_->setLines(look_.grid ? std::span<const view::OverlayVertex>(grid_.lines) : none,
+                       skeleton ? std::span<const view::OverlayVertex>(skeletonLines_) : none);
     overlay_->setViewProjection(camera.projection(aspect) * camera.view());
   }
   return {};

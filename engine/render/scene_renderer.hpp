@@ -20,13 +20,14 @@
 
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/render_pass.hpp"
-#include "engine/render/camera.hpp"
 #include "engine/render/mesh_renderer.hpp"
-#include "engine/render/overlay_geometry.hpp"
 #include "engine/render/overlay_renderer.hpp"
 #include "engine/render/vs_skin_renderer.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/util/result.hpp"
+#include "engine/view/camera.hpp"
+#include "engine/view/defaults.hpp"
+#include "engine/view/overlay_geometry.hpp"
 #include "engine/vsskin/skinning_shader.hpp"
 
 namespace skinview::render {
@@ -34,7 +35,7 @@ namespace skinview::render {
 enum class SkinningPath { Cpu, Gpu };
 
 struct SceneLook {
-  glm::vec4 background{0.11f, 0.12f, 0.14f, 1.0f};  // clear colour, RGBA in [0, 1], written as is
+  glm::vec4 background = view::kDefaultBackground;  // clear colour, RGBA in [0, 1], written as is
   bool skeleton = false;   // bones drawn over everything, visible through the mesh
   bool wireframe = false;  // triangle edges over the surface (device feature fillModeNonSolid)
   bool grid = false;       // a ground grid under the model, hidden behind it
@@ -73,7 +74,19 @@ class SceneRenderer {
 
   // Poses the model at `seconds` of `animation` (nullopt: the bind pose) for
   // `camera`, and writes everything record() reads. Allocates nothing.
-  Result<void> prepareFrame(std::optional<size_t> animation, float seconds, const OrbitCamera& camera, float aspect);
+  Result<void> prepareFrame(std::optional<size_t> animation, float seconds, const view::OrbitCamera& camera, float aspect);
+
+  // The same with a palette the caller sampled (one matrix per palette entry
+  // of the runtime, or the one identity of a pre-skinned runtime): `compare`
+  // draws exactly the palette it checks. The skeleton overlay needs a pose
+  // and is not drawn by this form.
+  Result<void> prepareFrame(std::span<const glm::mat4> palette, const view::OrbitCamera& camera, float aspect);
+
+  // GPU path: replaces the vs_1_1 shader's vertex stream (vsskin::
+  // buildVertexStream over this renderer's batches) for the next frames: a
+  // bind pose changed on the CPU, such as CPU-skinned vertices under an
+  // identity palette. Fails on the CPU path or on a stream of another size.
+  Result<void> setVertexStream(std::span<const uint8_t> bytes);
 
   // Switches the skeleton, wireframe and grid of look() for the next
   // prepareFrame. Fails when one is switched on that the renderer was not
@@ -98,6 +111,10 @@ class SceneRenderer {
  private:
   SceneRenderer() = default;
 
+  // Writes what record() reads for `palette`; `modelPose` empty: no skeleton.
+  Result<void> preparePosed(std::span<const glm::mat4> palette, std::span<const glm::mat4> modelPose,
+                            const view::OrbitCamera& camera, float aspect);
+
   // unique_ptr: PoseSampler points into the runtime, which must not move.
   std::unique_ptr<scene::SkinnedRuntime> runtime_;
   std::unique_ptr<scene::PoseSampler> sampler_;
@@ -108,17 +125,14 @@ class SceneRenderer {
   bool skeletonBuilt_ = false;
   std::string description_;
   // CPU path
-  std::optional<MeshRenderer> mesh_;
-  std::vector<glm::vec3> skinnedPositions_;
-  std::vector<glm::vec3> skinnedNormals_;
-  std::vector<scene::MeshVertex> vertices_;
+  std::optional<MeshRenderer> mesh_;  // its vertex buffer is the skinner's output
   // GPU path
   std::optional<VsSkinRenderer> skin_;
   // Overlays
   std::optional<OverlayRenderer> overlay_;
-  GroundGrid grid_;
-  SkeletonLayout skeleton_;
-  std::vector<OverlayVertex> skeletonLines_;
+  view::GroundGrid grid_;
+  view::SkeletonLayout skeleton_;
+  std::vector<view::OverlayVertex> skeletonLines_;
 };
 
 }  // namespace skinview::render

@@ -34,39 +34,47 @@ Result<SkinningCheck> SkinningCheck::create(const gpu::Device& device, const vss
   c.written_ = vsskin::writtenOutputs(shader.program);
 
   Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(shader, runtime);
-  if (!mesh) return makeError(mesh.error());
+  if (!mesh) return mesh.failure();
   c.mesh_ = std::move(mesh).value();
   c.triangles_ = vsskin::checkTriangles(c.mesh_.batched, runtime.indices);
 
   // The CPU-skinned side: the bind pose to begin with, replaced every frame.
   Result<scene::PosedMesh> bind = scene::poseShaderReference(runtime, std::nullopt, 0.0f);
-  if (!bind) return makeError(bind.error());
+  if (!bind) return bind.failure();
   c.passRuntime_ = preskinnedRuntime(runtime, *bind);
   Result<vsskin::PreparedMesh> passMesh = vsskin::prepareMesh(shader, c.passRuntime_);
-  if (!passMesh) return makeError(passMesh.error());
+  if (!passMesh) return passMesh.failure();
   c.passMesh_ = std::move(passMesh).value();
 
-  // The frame's camera and light, as `skinview render --skinning gpu` frames a still.
-  const float aspect = static_cast<float>(options.size.width) / static_cast<float>(options.size.height);
-  const StillOptions still;
-  const OrbitCamera camera = frameBounds(bounds, aspect, still.azimuthDegrees, still.elevationDegrees);
-  c.lit_ = vsSkinSceneConstants(camera, aspect);
+  // The frame's camera and light, as `skinview render --skinning gpu` frames a
+  // still by default (view/defaults.hpp).
+  c.aspect_ = static_cast<float>(options.size.width) / static_cast<float>(options.size.height);
+  c.camera_ = view::frameBounds(bounds, c.aspect_, view::kDefaultAzimuthDegrees, view::kDefaultElevationDegrees,
+                                view::kDefaultFovYDegrees);
+  c.lit_ = vsSkinSceneConstants(c.camera_, c.aspect_);
   c.viewProjection_ = glm::dmat4(c.lit_.projection) * glm::dmat4(c.lit_.view);
 
   Result<VsSkinCapture> gpuCapture = VsSkinCapture::create(device, shader, c.mesh_);
-  if (!gpuCapture) return makeError(gpuCapture.error());
+  if (!gpuCapture) return gpuCapture.failure();
   c.gpuCapture_.emplace(std::move(gpuCapture).value());
   Result<VsSkinCapture> passCapture = VsSkinCapture::create(device, shader, c.passMesh_);
-  if (!passCapture) return makeError(passCapture.error());
+  if (!passCapture) return passCapture.failure();
   c.passCapture_.emplace(std::move(passCapture).value());
   if (options.pictures) {
-    Result<VsSkinStillRenderer> g = VsSkinStillRenderer::create(device, options.size, shader, c.mesh_, *runtime.materials);
-    if (!g) return makeError(g.error());
-    c.gpuRenderer_.emplace(std::move(g).value());
-    Result<VsSkinStillRenderer> p =
-        VsSkinStillRenderer::create(device, options.size, shader, c.passMesh_, *runtime.materials);
-    if (!p) return makeError(p.error());
-    c.passRenderer_.emplace(std::move(p).value());
+    Result<OffscreenRenderer> target = OffscreenRenderer::create(device, options.size);
+    if (!target) return target.failure();
+    c.target_.emplace(std::move(target).value());
+    SceneRendererDesc desc;
+    desc.pass = c.target_->target().passInfo();
+    desc.skinning = SkinningPath::Gpu;
+    desc.shader = shader;
+    desc.bounds = bounds;
+    Result<SceneRenderer> g = SceneRenderer::create(device, runtime, desc);
+    if (!g) return g.failure();
+    c.gpuScene_.emplace(std::move(g).value());
+    Result<SceneRenderer> p = SceneRenderer::create(device, c.passRuntime_, desc);
+    if (!p) return p.failure();
+    c.passScene_.emplace(std::move(p).value());
   }
   return c;
 }
@@ -106,15 +114,21 @@ Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, co
   if (!reference.normals.empty()) passRuntime_.normals = reference.normals;
   Result<vsskin::VertexStream> stream =
       vsskin::buildVertexStream(shader_.interface, shader_.bindings, passRuntime_, passMesh_.batched);
-  if (!stream) return makeError(stream.error());
+  if (!stream) return stream.failure();
   passCapture_->setVertices(stream->bytes);
   const std::span<const CaptureRecord> want = passCapture_->run(kIdentityPalette, lit_);
   v.outputs = vsskin::checkOutputs(lit, source, want, passMesh_.batched.sourceVertex, vertexCount_, written_, tol);
 
-  if (gpuRenderer_) {
-    gpuPicture_ = gpuRenderer_->render(palette, lit_, StillOptions{}.background);
-    passRenderer_->setVertices(stream->bytes);
-    cpuPicture_ = passRenderer_->render(kIdentityPalette, lit_, StillOptions{}.background);
+  if (target_) {
+    const auto draw = [this](SceneRenderer& scene, image::Rgba8Image& picture) {
+      target_->renderInto([&scene](VkCommandBuffer cmd, VkExtent2D size) { scene.record(cmd, size); },
+                          scene.look().background, picture);
+    };
+    if (auto prepared = gpuScene_->prepareFrame(palette, camera_, aspect_); !prepared) return prepared.failure();
+    draw(*gpuScene_, gpuPicture_);
+    if (auto replaced = passScene_->setVertexStream(stream->bytes); !replaced) return replaced.failure();
+    if (auto prepared = passScene_->prepareFrame(kIdentityPalette, camera_, aspect_); !prepared) return prepared.failure();
+    draw(*passScene_, cpuPicture_);
     // Only edges whose vertices agree on the screen are forgiven.
     mask_ = image::triangleEdgeMask(options_.size.width, options_.size.height, screen, vertexOk_, modelIndices_,
                                     options_.edgeRadius);

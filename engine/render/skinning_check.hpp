@@ -26,6 +26,8 @@
 #include "engine/image/image.hpp"
 #include "engine/image/image_compare.hpp"
 #include "engine/render/vs_skin_capture.hpp"
+#include "engine/render/offscreen_render.hpp"
+#include "engine/render/scene_renderer.hpp"
 #include "engine/render/vs_skin_still.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/skinned_runtime.hpp"
@@ -97,12 +99,17 @@ class SkinningCheck {
   std::vector<uint32_t> modelIndices_;  // the runtime's triangles, for the edge mask
   size_t vertexCount_ = 0;
   double diagonal_ = 1.0;
-  vsskin::SceneConstants lit_;          // the frame's camera and light
+  view::OrbitCamera camera_;            // the frame's camera: render's default view of the bounds
+  float aspect_ = 1.0f;
+  vsskin::SceneConstants lit_;          // its scene constants (camera and light) for the captures
   glm::dmat4 viewProjection_{1.0};
   std::array<uint8_t, vs11::kCaptureVec4sPerVertex> written_{};
   vsskin::Finding triangles_;
   std::optional<VsSkinCapture> gpuCapture_, passCapture_;
-  std::optional<VsSkinStillRenderer> gpuRenderer_, passRenderer_;
+  // Pictures: both sides through the scene renderer of `render` and `view`
+  // (GPU path, the same shader), into one offscreen target.
+  std::optional<OffscreenRenderer> target_;
+  std::optional<SceneRenderer> gpuScene_, passScene_;
   image::Rgba8Image gpuPicture_, cpuPicture_;
   image::PixelMask mask_;
   std::vector<uint8_t> vertexOk_;

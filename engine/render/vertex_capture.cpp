@@ -38,7 +38,7 @@ Result<void> validateJob(const gpu::Device& device, const VertexCaptureJob& job)
 }  // namespace
 
 Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const VertexCaptureJob& job) {
-  if (auto ok = validateJob(device, job); !ok) return makeError(ok.error());
+  if (auto ok = validateJob(device, job); !ok) return ok.failure();
 
   // Triangle-list draws process whole triangles only: the draw is padded to a
   // multiple of 3 with zeroed vertices whose records are dropped.

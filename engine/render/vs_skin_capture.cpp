@@ -38,7 +38,7 @@ Result<VsSkinCapture> VsSkinCapture::create(const gpu::Device& device, const vss
   if (!spirv.ok()) return makeError(where + spirv.error);
 
   Result<SkinBatchBuffers> created = SkinBatchBuffers::create(device, shader, mesh);
-  if (!created) return makeError(created.error());
+  if (!created) return created.failure();
 
   VsSkinCapture c;
   c.device_ = &device;
@@ -101,7 +101,7 @@ Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& devi
                                                          std::span<const glm::mat4> palette,
                                                          const vsskin::SceneConstants& scene) {
   Result<VsSkinCapture> capture = VsSkinCapture::create(device, shader, mesh);
-  if (!capture) return makeError(capture.error());
+  if (!capture) return capture.failure();
   const std::span<const CaptureRecord> records = capture->run(palette, scene);
   return std::vector<CaptureRecord>(records.begin(), records.end());
 }

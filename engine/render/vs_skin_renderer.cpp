@@ -126,7 +126,7 @@ Result<SkinBatchBuffers> SkinBatchBuffers::create(const gpu::Device& device, con
   }
   SkinBatchBuffers b;
   Result<SkinVertexInput> input = skinVertexInput(shader, stream, deviceBufferFeatures(device));
-  if (!input) return makeError(input.error());
+  if (!input) return input.failure();
   b.input_ = std::move(input).value();
 
   // The batch table, checked: index ranges inside the list, indices naming
@@ -254,7 +254,7 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   VsSkinRenderer r;
   r.glsl_ = emitted.source;
   Result<SkinBatchBuffers> buffers = SkinBatchBuffers::create(device, shader, mesh);
-  if (!buffers) return makeError(buffers.error());
+  if (!buffers) return buffers.failure();
   r.buffers_ = std::move(buffers).value();
 
   // Set 1 and the push constants of every draw; see MaterialBindings. The

@@ -89,6 +89,8 @@ class SkinBatchBuffers {
   // drawn through the shader with an identity palette (the CPU side of
   // `skinview compare`). One frame in flight, as writeConstants.
   void writeVertices(std::span<const uint8_t> bytes);
+  // The size writeVertices takes.
+  size_t vertexStreamBytes() const { return static_cast<size_t>(vertices_.size); }
 
   // Binds the vertex buffers (0 and, if used, 1) and the index buffer.
   void bindGeometry(VkCommandBuffer cmd) const;
@@ -146,6 +148,7 @@ class VsSkinRenderer {
   }
   // See SkinBatchBuffers::writeVertices.
   void setVertices(std::span<const uint8_t> bytes) { buffers_.writeVertices(bytes); }
+  size_t vertexStreamBytes() const { return buffers_.vertexStreamBytes(); }
 
   // Records the draws; call inside the render pass the renderer was made for.
   void record(VkCommandBuffer cmd, VkExtent2D extent) const;

@@ -4,7 +4,7 @@
 
 namespace skinview::render {
 
-vsskin::SceneConstants vsSkinSceneConstants(const OrbitCamera& camera, float aspect) {
+vsskin::SceneConstants vsSkinSceneConstants(const view::OrbitCamera& camera, float aspect) {
   const shared::FrameUniforms look = litFrameUniforms(camera, aspect);
   vsskin::SceneConstants s;
   s.view = camera.view();
@@ -16,7 +16,7 @@ vsskin::SceneConstants vsSkinSceneConstants(const OrbitCamera& camera, float asp
 }
 
 glm::vec4 defaultAlbedo() {
-  const shared::FrameUniforms look = litFrameUniforms(OrbitCamera{}, 1.0f);
+  const shared::FrameUniforms look = litFrameUniforms(view::OrbitCamera{}, 1.0f);
   return glm::vec4(glm::vec3(look.baseColor), 1.0f);
 }
 
@@ -38,10 +38,10 @@ Result<VsSkinStillRenderer> VsSkinStillRenderer::create(const gpu::Device& devic
                                                         const vsskin::PreparedMesh& mesh,
                                                         const scene::MaterialLibrary& materials) {
   Result<OffscreenRenderer> target = OffscreenRenderer::create(device, size);
-  if (!target) return makeError(target.error());
+  if (!target) return target.failure();
   Result<VsSkinRenderer> skin =
       VsSkinRenderer::create(device, target->target().renderPass(), shader, mesh, materials, defaultAlbedo());
-  if (!skin) return makeError(skin.error());
+  if (!skin) return skin.failure();
   return VsSkinStillRenderer(std::move(target).value(), std::move(skin).value());
 }
 

@@ -9,11 +9,11 @@
 
 #include "engine/gpu/device.hpp"
 #include "engine/image/image.hpp"
-#include "engine/render/camera.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "engine/render/vs_skin_renderer.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/util/result.hpp"
+#include "engine/view/camera.hpp"
 #include "engine/vsskin/skinning_shader.hpp"
 
 namespace skinview::render {
@@ -21,7 +21,7 @@ namespace skinview::render {
 // The light of litFrameUniforms for a vs_1_1 shader: the same key light
 // direction and colour as `diffuse`, the mean of the sky and ground ambient
 // as `ambient` (alpha 1); view and projection from `camera`.
-vsskin::SceneConstants vsSkinSceneConstants(const OrbitCamera& camera, float aspect);
+vsskin::SceneConstants vsSkinSceneConstants(const view::OrbitCamera& camera, float aspect);
 
 // The default look's albedo (litFrameUniforms().baseColor, alpha 1): what
 // batches without a material are multiplied by.

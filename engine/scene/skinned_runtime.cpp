@@ -81,7 +81,7 @@ Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
   r.skeleton = std::move(skeleton).value();
   for (const anim::RawAnimation& raw : model.animations) {
     Result<anim::Animation> a = anim::buildAnimation(raw, r.skeleton);
-    if (!a) return makeError(a.error());
+    if (!a) return a.failure();
     r.animations.push_back(std::move(a).value());
   }
   const SkinnedMesh& mesh = model.mesh;
@@ -94,8 +94,8 @@ Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
                        "; the mesh has " + std::to_string(mesh.vertices.size()));
     }
   }
-  if (auto ok = validateVertices(mesh); !ok) return makeError(ok.error());
-  if (auto ok = validateSubmeshes(mesh, model.materials); !ok) return makeError(ok.error());
+  if (auto ok = validateVertices(mesh); !ok) return ok.failure();
+  if (auto ok = validateSubmeshes(mesh, model.materials); !ok) return ok.failure();
   if (model.palette.empty()) {
     for (uint32_t b = 0; b < r.skeleton.boneCount(); ++b) r.paletteBones.push_back(b);
     r.paletteInverseBind = r.skeleton.inverseBind;
@@ -149,18 +149,18 @@ Result<std::vector<glm::mat4>> sampleModelPose(const SkinnedRuntime& runtime, st
     }
     anim::SamplingCache cache;
     if (auto ok = anim::sampleAnimation(runtime.animations[*animation], s, time, cache, local); !ok) {
-      return makeError(ok.error());
+      return ok.failure();
     }
   }
   std::vector<glm::mat4> model(s.boneCount());
-  if (auto ok = anim::localToModel(s.parents, local, model); !ok) return makeError(ok.error());
+  if (auto ok = anim::localToModel(s.parents, local, model); !ok) return ok.failure();
   return model;
 }
 
 Result<std::vector<glm::mat4>> samplePalette(const SkinnedRuntime& runtime, std::optional<size_t> animation,
                                              float time) {
   Result<std::vector<glm::mat4>> model = sampleModelPose(runtime, animation, time);
-  if (!model) return makeError(model.error());
+  if (!model) return model.failure();
   std::vector<glm::mat4> palette(runtime.paletteSize());
   for (size_t j = 0; j < palette.size(); ++j) palette[j] = (*model)[runtime.paletteBones[j]] * runtime.paletteInverseBind[j];
   return palette;
@@ -183,31 +183,31 @@ Result<void> PoseSampler::sample(std::optional<size_t> animation, float time) {
     if (cachedAnimation_ != animation) cache_ = {};  // cursors are per animation
     cachedAnimation_ = animation;
     if (auto ok = anim::sampleAnimation(r.animations[*animation], r.skeleton, time, cache_, local_); !ok) {
-      return makeError(ok.error());
+      return ok.failure();
     }
   }
-  if (auto ok = anim::localToModel(r.skeleton.parents, local_, model_); !ok) return makeError(ok.error());
+  if (auto ok = anim::localToModel(r.skeleton.parents, local_, model_); !ok) return ok.failure();
   for (size_t j = 0; j < palette_.size(); ++j) palette_[j] = model_[r.paletteBones[j]] * r.paletteInverseBind[j];
   return {};
 }
 
 Result<PosedMesh> poseReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time) {
   Result<std::vector<glm::mat4>> palette = samplePalette(runtime, animation, time);
-  if (!palette) return makeError(palette.error());
+  if (!palette) return palette.failure();
   PosedMesh posed;
   posed.positions.resize(runtime.vertexCount());
   posed.normals.resize(runtime.normals.size());
   if (auto ok = skin::skinReference(runtime.skinningInput(), *palette, skin::paletteHasScale(*palette),
                                     {posed.positions, posed.normals});
       !ok) {
-    return makeError(ok.error());
+    return ok.failure();
   }
   return posed;
 }
 
 Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time) {
   Result<std::vector<glm::mat4>> palette = samplePalette(runtime, animation, time);
-  if (!palette) return makeError(palette.error());
+  if (!palette) return palette.failure();
   return poseShaderReference(runtime, *palette);
 }
 
@@ -220,9 +220,9 @@ Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::span<c
   skin::SkinningInput positionsOnly = input;
   positionsOnly.normals = {};
   if (auto ok = skin::skinReference(positionsOnly, palette, false, {posed.positions, {}}); !ok) {
-    return makeError(ok.error());
+    return ok.failure();
   }
-  if (auto ok = skin::blendNormalsReference(input, palette, posed.normals); !ok) return makeError(ok.error());
+  if (auto ok = skin::blendNormalsReference(input, palette, posed.normals); !ok) return ok.failure();
   return posed;
 }
 
@@ -252,8 +252,8 @@ Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size
   std::optional<Bounds> all;
   for (uint32_t i = 0; i < count; ++i) {
     const float t = count == 1 ? 0.0f : duration * static_cast<float>(i) / static_cast<float>(count - 1);
-    if (auto ok = sampler.sample(animation, t); !ok) return makeError(ok.error());
-    if (auto ok = skin::skinFast(input, sampler.palette(), false, {positions, {}}); !ok) return makeError(ok.error());
+    if (auto ok = sampler.sample(animation, t); !ok) return ok.failure();
+    if (auto ok = skin::skinFast(input, sampler.palette(), false, {positions, {}}); !ok) return ok.failure();
     for (const glm::vec3& p : positions) {
       if (!all) all = Bounds{p, p};
       all->min = glm::min(all->min, p);

@@ -41,6 +41,12 @@ Result<void> validateSizes(const SkinningInput& in, size_t paletteSize, const Sk
     return makeError("skinning: the output holds " + sizeText(out.normals.size()) + " normals, the input " +
                      sizeText(in.normals.size()));
   }
+  for (const StridedVec3* o : {&out.positions, &out.normals}) {
+    if (!o->empty() && (o->strideBytes < sizeof(glm::vec3) || o->strideBytes % sizeof(float) != 0)) {
+      return makeError("skinning: an output stride of " + sizeText(o->strideBytes) +
+                       " bytes (it must be a multiple of 4, at least 12)");
+    }
+  }
   if (paletteSize == 0 && vertices > 0) return makeError("skinning: the palette is empty");
   return {};
 }
@@ -94,9 +100,9 @@ Result<void> skinReference(const SkinningInput& in, std::span<const glm::mat4> p
       sum += w * (S[b] * p);  // v = sum_i w[i] * S[b[i]] * p
       blended += w * glm::dmat3(S[b]);
     }
-    out.positions[v] = glm::vec3(sum);
+    out.positions.set(v, glm::vec3(sum));
     if (!in.normals.empty()) {
-      out.normals[v] = glm::vec3(transformNormal(blended, glm::dvec3(in.normals[v]), paletteHasScale));
+      out.normals.set(v, glm::vec3(transformNormal(blended, glm::dvec3(in.normals[v]), paletteHasScale)));
     }
   }
   return {};
@@ -146,7 +152,7 @@ void skinScalar(const Job& job) {
     }
     const float* pIn = job.positions + 3 * v;
     const float p[3] = {pIn[0], pIn[1], pIn[2]};  // read before writing: the output may be the input
-    float* o = job.outPositions + 3 * v;
+    float* o = job.outPositions + job.outPositionStride * v;
     o[0] = m[0] * p[0] + m[3] * p[1] + m[6] * p[2] + m[9];
     o[1] = m[1] * p[0] + m[4] * p[1] + m[7] * p[2] + m[10];
     o[2] = m[2] * p[0] + m[5] * p[1] + m[8] * p[2] + m[11];
@@ -154,7 +160,7 @@ void skinScalar(const Job& job) {
       const glm::mat3 blended(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]);
       const float* nIn = job.normals + 3 * v;
       const glm::vec3 t = transformNormal(blended, glm::vec3(nIn[0], nIn[1], nIn[2]), job.inverseTranspose);
-      float* nOut = job.outNormals + 3 * v;
+      float* nOut = job.outNormals + job.outNormalStride * v;
       nOut[0] = t.x;
       nOut[1] = t.y;
       nOut[2] = t.z;
@@ -249,8 +255,10 @@ Result<void> skinFastWith(Kernel kernel, const SkinningInput& in, std::span<cons
   job.normals = normals ? &in.normals[0].x : nullptr;
   job.bones = palette.size();
   job.inverseTranspose = paletteHasScale;
-  job.outPositions = &out.positions[0].x;
-  job.outNormals = normals ? &out.normals[0].x : nullptr;
+  job.outPositions = out.positions.first;
+  job.outNormals = normals ? out.normals.first : nullptr;
+  job.outPositionStride = out.positions.strideBytes / sizeof(float);
+  job.outNormalStride = normals ? out.normals.strideBytes / sizeof(float) : 3;
   std::vector<CacheLineMatrix> copy;
   switch (kernel) {
     case Kernel::Scalar:

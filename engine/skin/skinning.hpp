@@ -17,6 +17,7 @@
 // inverse transpose of the blended 3x3 when it has. Both renormalise.
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -34,9 +35,41 @@ struct SkinningInput {
   std::span<const glm::vec3> normals;  // empty: no normals
 };
 
+// Where skinned vectors go: `count` x, y, z float triples, the first at
+// `first`, each `strideBytes` after the one before. Packed (a glm::vec3 array,
+// stride 12) or one field of interleaved vertices (&vertices[0].position,
+// stride sizeof(Vertex)): the mapped vertex buffer itself, with no copy in
+// between, as ozz-animation's SkinningJob writes. The stride is a multiple of
+// 4 and at least 12; the memory belongs to the caller.
+struct StridedVec3 {
+  float* first = nullptr;
+  size_t count = 0;
+  size_t strideBytes = sizeof(glm::vec3);
+
+  StridedVec3() = default;
+  StridedVec3(float* first_, size_t count_, size_t strideBytes_) : first(first_), count(count_), strideBytes(strideBytes_) {}
+  // A packed array.
+  StridedVec3(std::span<glm::vec3> packed)  // NOLINT: implicit by design
+      : first(packed.empty() ? nullptr : &packed[0].x), count(packed.size()) {}
+  StridedVec3(std::vector<glm::vec3>& packed) : StridedVec3(std::span<glm::vec3>(packed)) {}  // NOLINT
+
+  size_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  bool packed() const { return strideBytes == sizeof(glm::vec3); }
+  float* at(size_t i) const {
+    return reinterpret_cast<float*>(reinterpret_cast<unsigned char*>(first) + i * strideBytes);
+  }
+  void set(size_t i, const glm::vec3& v) const {
+    float* d = at(i);
+    d[0] = v.x;
+    d[1] = v.y;
+    d[2] = v.z;
+  }
+};
+
 struct SkinningOutput {
-  std::span<glm::vec3> positions;
-  std::span<glm::vec3> normals;  // must be sized like the input normals
+  StridedVec3 positions;
+  StridedVec3 normals;  // must be sized like the input normals
 };
 
 // Checks the data once (at load): every joint < paletteSize; every weight finite

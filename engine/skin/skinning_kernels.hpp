@@ -42,6 +42,10 @@ struct Job {
   bool inverseTranspose = false;  // normals by the inverse transpose (palette has scale)
   float* outPositions = nullptr;
   float* outNormals = nullptr;  // null exactly when normals is null
+  // Floats from one output vector to the next: 3 when packed, more for a
+  // field of interleaved vertices (skinning.hpp's StridedVec3).
+  size_t outPositionStride = 3;
+  size_t outNormalStride = 3;
 };
 
 void skinScalar(const Job& job);

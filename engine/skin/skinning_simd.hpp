@@ -119,11 +119,6 @@ inline __m128 cofactorNormal(__m128 c0, __m128 c1, __m128 c2, const float* n, __
   return madd(k0, splat(n), madd(k1, splat(n + 1), _mm_mul_ps(k2, splat(n + 2))));
 }
 
-// Copies the first `count` vertices (3 floats each) of a 12-float group.
-inline void copyXyz(float* d, const float* s, size_t count) {
-  for (size_t i = 0; i < 3 * count; ++i) d[i] = s[i];
-}
-
 // ---- The loop all kernels share ------------------------------------------
 
 enum class NormalMode { None, Rotate, InverseTranspose };
@@ -142,15 +137,27 @@ constexpr size_t kPrefetchAhead = 128;
   if (normals) _mm_prefetch(reinterpret_cast<const char*>(job.normals + 3 * v), _MM_HINT_T0);
 }
 
+// Writes `count` xyz triples from the packed `s` to `d`, `stride` floats apart.
+inline void scatterXyz(float* d, size_t stride, const float* s, size_t count) {
+  for (size_t i = 0; i < count; ++i) {
+    d[stride * i + 0] = s[3 * i + 0];
+    d[stride * i + 1] = s[3 * i + 1];
+    d[stride * i + 2] = s[3 * i + 2];
+  }
+}
+
 // Runs Group::run(job, v, outPositions, outNormals) on groups of four vertices
 // v[0..3], writing 12 floats of positions (and of normals) at the outputs. The
 // last, partial group repeats its last vertex and goes through a local buffer,
 // so every vertex takes the same arithmetic (a vertex's result does not depend
-// on its place in the mesh). Each group reads its inputs before writing, so
-// skinning in place (outputs over inputs) works. Group::kInfluences is the
-// influence count (0: read it from the job), Group::kNormals whether there are normals.
-template <class Group>
-inline void forEachGroup(const Job& jobIn) {
+// on its place in the mesh). With strided outputs (interleaved vertices) every
+// group goes through the local buffer and is scattered from there: the same
+// arithmetic, so the same bits as packed outputs. Each group reads its inputs
+// before writing, so skinning in place (outputs over inputs) works.
+// Group::kInfluences is the influence count (0: read it from the job),
+// Group::kNormals whether there are normals.
+template <class Group, bool kPacked>
+inline void forEachGroupOf(const Job& jobIn) {
   // A local copy: the SIMD stores may alias anything, and would otherwise make
   // the compiler reload every field of the job after each group.
   const Job job = jobIn;
@@ -158,23 +165,45 @@ inline void forEachGroup(const Job& jobIn) {
   const size_t count = job.count;
   float* const outP = job.outPositions;
   float* const outN = job.outNormals;
+  const size_t strideP = kPacked ? 3 : job.outPositionStride;
+  const size_t strideN = kPacked ? 3 : job.outNormalStride;
+  const auto runGroup = [&](const size_t (&group)[4], size_t v) {
+    if constexpr (kPacked) {
+      Group::run(job, group, outP + 3 * v, Group::kNormals ? outN + 3 * v : nullptr);
+    } else {
+      float p[12], nrm[12];
+      Group::run(job, group, p, nrm);
+      scatterXyz(outP + strideP * v, strideP, p, 4);
+      if (Group::kNormals) scatterXyz(outN + strideN * v, strideN, nrm, 4);
+    }
+  };
   size_t v = 0;
   for (; v + 4 + kPrefetchAhead <= count; v += 4) {  // prefetching only addresses inside the arrays
     prefetchInputs(job, n, Group::kNormals, v + kPrefetchAhead);
     const size_t group[4] = {v, v + 1, v + 2, v + 3};
-    Group::run(job, group, outP + 3 * v, Group::kNormals ? outN + 3 * v : nullptr);
+    runGroup(group, v);
   }
   for (; v + 4 <= count; v += 4) {
     const size_t group[4] = {v, v + 1, v + 2, v + 3};
-    Group::run(job, group, outP + 3 * v, Group::kNormals ? outN + 3 * v : nullptr);
+    runGroup(group, v);
   }
   if (v < count) {
     const size_t last = count - 1;
     const size_t group[4] = {v, v + 1 < last ? v + 1 : last, v + 2 < last ? v + 2 : last, last};
     float p[12], nrm[12];
     Group::run(job, group, p, nrm);
-    copyXyz(outP + 3 * v, p, count - v);
-    if (Group::kNormals) copyXyz(outN + 3 * v, nrm, count - v);
+    scatterXyz(outP + strideP * v, strideP, p, count - v);
+    if (Group::kNormals) scatterXyz(outN + strideN * v, strideN, nrm, count - v);
+  }
+}
+
+template <class Group>
+inline void forEachGroup(const Job& job) {
+  const bool packed = job.outPositionStride == 3 && (job.outNormals == nullptr || job.outNormalStride == 3);
+  if (packed) {
+    forEachGroupOf<Group, true>(job);
+  } else {
+    forEachGroupOf<Group, false>(job);
   }
 }
 

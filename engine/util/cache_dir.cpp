@@ -52,7 +52,7 @@ CacheDir resolveCacheDir(const CacheEnvironment& environment) {
 }
 
 CacheDir resolveCacheDir() {
-  if (cachesDisabledForProcess()) return {std::nullopt, "caching is off (--no-cache)"};
+  if (cachesDisabledForProcess()) return {std::nullopt, "caching is off for this process"};
   return resolveCacheDir(currentCacheEnvironment());
 }
 

@@ -266,10 +266,11 @@ Result<ShaderInterface> parseShaderInterface(std::string_view text, std::string_
       return makeError(std::string(sourceName) + ":" + std::to_string(lineNumber) + ": " + e.message);
     }
   }
+  if (!any && sidecar) return makeError(std::string(sourceName) + ": the interface file is empty");
   if (!any) {
     return makeError(std::string(sourceName) +
-                     (sidecar ? ": the interface file is empty"
-                              : ": the shader has no interface annotations ('; @palette ...' lines); give --binding FILE"));
+                         ": the shader has no interface annotations ('; @palette ...' lines) and no interface file was given",
+                     ErrorKind::MissingInput);
   }
   if (auto ok = checkComplete(s, seen); !ok) return makeError(std::string(sourceName) + ": " + ok.error());
   return s;
@@ -279,7 +280,7 @@ Result<ShaderInterface> loadShaderInterface(const std::filesystem::path& shader,
                                             const std::optional<std::filesystem::path>& sidecar) {
   const std::filesystem::path& path = sidecar ? *sidecar : shader;
   Result<std::string> text = readFileBounded(path, kMaxShaderFileBytes, "shader files");
-  if (!text) return makeError(text.error());
+  if (!text) return text.failure();
   return parseShaderInterface(*text, path.string(), sidecar.has_value());
 }
 

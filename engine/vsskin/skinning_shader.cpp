@@ -76,7 +76,8 @@ Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
                                           vs11::ShaderFormat format,
                                           const std::optional<std::filesystem::path>& declaration) {
   if (constantCount < 1 || constantCount > 256) {
-    return makeError("--constants " + std::to_string(constantCount) + ": the constant file holds 1 to 256 registers");
+    return makeError("a constant file of " + std::to_string(constantCount) + " registers: vs_1_1 constant files hold 1 to 256",
+                     ErrorKind::InvalidArgument);
   }
   SkinningShader s;
   s.path = path;
@@ -91,7 +92,7 @@ Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
     s.source = std::string(*text);
   } else {
     Result<std::string> text = readFileBounded(path, kMaxShaderFileBytes, "shader files");
-    if (!text) return makeError(text.error());
+    if (!text) return text.failure();
     s.source = std::move(text).value();
   }
   vs11::CompileOptions options;
@@ -102,7 +103,7 @@ Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
   std::optional<vs11::VertexDeclaration> decl;
   if (declaration) {
     Result<std::string> bytes = readFileBounded(*declaration, kMaxShaderFileBytes, "declaration files");
-    if (!bytes) return makeError(bytes.error());
+    if (!bytes) return bytes.failure();
     vs11::DeclarationResult d = vs11::readDeclaration(*bytes, declaration->string(), constantCount);
     if (!d.ok()) return makeError(vs11::formatDiagnostics(d.diagnostics));
     decl = std::move(d.declaration);
@@ -113,11 +114,11 @@ Result<SkinningShader> loadSkinningShader(const std::filesystem::path& path,
   if (!input.ok() && input.format != vs11::ShaderFormat::Text) return makeError(input.compiled.formatted());
   Result<ShaderInterface> iface =
       sidecar ? loadShaderInterface(path, sidecar) : parseShaderInterface(input.annotations, path.string(), false);
-  if (!iface) return makeError(iface.error());
+  if (!iface) return iface.failure();
   s.interface = std::move(iface).value();
   if (!input.ok()) return makeError(input.compiled.formatted());
   if (decl) {
-    if (auto applied = applyDeclaration(s.interface, *decl, declaration->string()); !applied) return makeError(applied.error());
+    if (auto applied = applyDeclaration(s.interface, *decl, declaration->string()); !applied) return applied.failure();
   }
   s.program = std::move(input.compiled.program);
   s.bindings = vs11::resolveInputBindings(s.program);

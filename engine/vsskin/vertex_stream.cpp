@@ -38,21 +38,21 @@ Result<VertexStream> buildVertexStream(const ShaderInterface& shader,
     return {};
   };
   const uint32_t weightCount = mesh.influences - 1;
-  if (auto ok = add("position", AttributeRole::Position, shader.positionInput, AttributeFormat::Float3); !ok) return makeError(ok.error());
+  if (auto ok = add("position", AttributeRole::Position, shader.positionInput, AttributeFormat::Float3); !ok) return ok.failure();
   if (weightCount > 0) {
     if (!shader.weightsInput) return makeError("the shader blends several bones but names no weights input");
     const AttributeFormat f = weightCount == 1 ? AttributeFormat::Float1 : weightCount == 2 ? AttributeFormat::Float2 : AttributeFormat::Float3;
-    if (auto ok = add("weights", AttributeRole::Weights, *shader.weightsInput, f); !ok) return makeError(ok.error());
+    if (auto ok = add("weights", AttributeRole::Weights, *shader.weightsInput, f); !ok) return ok.failure();
   }
   const AttributeFormat indexFormat = shader.indexFormat == IndexFormat::D3DColor ? AttributeFormat::Bgra8Unorm
                                       : shader.indexFormat == IndexFormat::UByte4 ? AttributeFormat::Rgba8UScaled
                                                                                   : AttributeFormat::Float4;
-  if (auto ok = add("indices", AttributeRole::Indices, shader.indicesInput, indexFormat); !ok) return makeError(ok.error());
+  if (auto ok = add("indices", AttributeRole::Indices, shader.indicesInput, indexFormat); !ok) return ok.failure();
   if (shader.normalInput) {
-    if (auto ok = add("normal", AttributeRole::Normal, *shader.normalInput, AttributeFormat::Float3); !ok) return makeError(ok.error());
+    if (auto ok = add("normal", AttributeRole::Normal, *shader.normalInput, AttributeFormat::Float3); !ok) return ok.failure();
   }
   if (shader.texcoordInput) {
-    if (auto ok = add("texcoord", AttributeRole::Texcoord, *shader.texcoordInput, AttributeFormat::Float2); !ok) return makeError(ok.error());
+    if (auto ok = add("texcoord", AttributeRole::Texcoord, *shader.texcoordInput, AttributeFormat::Float2); !ok) return ok.failure();
   }
 
   s.vertexCount = static_cast<uint32_t>(mesh.vertexCount());

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/anim/animation.hpp"
+#include "tests/support/pose_jobs.hpp"
 
 using namespace skinview::anim;
 using skinview::Result;
@@ -114,11 +115,20 @@ TEST(AnimationValidation, EachFaultIsNamed) {
 }
 
 TEST(Playback, LoopClampAndPingPong) {
-  EXPECT_FLOAT_EQ(playbackTime(5.0f, 2.0f, PlaybackMode::Loop), 1.0f);
-  EXPECT_FLOAT_EQ(playbackTime(-0.5f, 2.0f, PlaybackMode::Loop), 1.5f);
-  EXPECT_FLOAT_EQ(playbackTime(5.0f, 2.0f, PlaybackMode::Clamp), 2.0f);
-  EXPECT_FLOAT_EQ(playbackTime(-1.0f, 2.0f, PlaybackMode::Clamp), 0.0f);
-  EXPECT_FLOAT_EQ(playbackTime(2.5f, 2.0f, PlaybackMode::PingPong), 1.5f);
-  EXPECT_FLOAT_EQ(playbackTime(4.5f, 2.0f, PlaybackMode::PingPong), 0.5f);
-  EXPECT_FLOAT_EQ(playbackTime(1.0f, 0.0f, PlaybackMode::Loop), 0.0f);
+  EXPECT_DOUBLE_EQ(playbackTime(5.0, 2.0, PlaybackMode::Loop), 1.0);
+  EXPECT_DOUBLE_EQ(playbackTime(-0.5, 2.0, PlaybackMode::Loop), 1.5);
+  EXPECT_DOUBLE_EQ(playbackTime(5.0, 2.0, PlaybackMode::Clamp), 2.0);
+  EXPECT_DOUBLE_EQ(playbackTime(-1.0, 2.0, PlaybackMode::Clamp), 0.0);
+  EXPECT_DOUBLE_EQ(playbackTime(2.5, 2.0, PlaybackMode::PingPong), 1.5);
+  EXPECT_DOUBLE_EQ(playbackTime(4.5, 2.0, PlaybackMode::PingPong), 0.5);
+  EXPECT_DOUBLE_EQ(playbackTime(1.0, 0.0, PlaybackMode::Loop), 0.0);
+  EXPECT_DOUBLE_EQ(playbackTime(std::nan(""), 2.0, PlaybackMode::Loop), 0.0);
+}
+
+TEST(Playback, LoopStepsThatAddUpToTheEndAreTheStart) {
+  // 4 s of 1/60 s steps: the sum lands a rounding error away from 4.
+  double clock = 0.0;
+  for (int i = 0; i < 240; ++i) clock = playbackTime(clock + 1.0 / 60.0, 4.0, PlaybackMode::Loop);
+  EXPECT_LT(clock, 1e-6);
+  EXPECT_GE(clock, 0.0);
 }

@@ -8,6 +8,7 @@
 
 #include "engine/anim/pose.hpp"
 #include "engine/anim/skeleton.hpp"
+#include "tests/support/pose_jobs.hpp"
 
 using namespace skinview::anim;
 using skinview::Result;

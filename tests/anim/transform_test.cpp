@@ -5,6 +5,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "engine/anim/transform.hpp"
+#include "tests/support/pose_jobs.hpp"
 
 using namespace skinview::anim;
 

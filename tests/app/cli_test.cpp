@@ -72,7 +72,7 @@ TEST(Cli, DeviceByNameAndIndex) {
   EXPECT_CONTAINS(bad.err, "llvmpipe");
   ProcessResult badName = runSkinview({"--device", "nosuchgpu", "render", "--out", dir + "/c.png"});
   EXPECT_EQ(badName.exitCode, 1);
-  EXPECT_CONTAINS(badName.err, "no device name contains it");
+  EXPECT_CONTAINS(badName.err, "--device nosuchgpu: no Vulkan device name contains 'nosuchgpu'");
 }
 
 struct BadInvocation {

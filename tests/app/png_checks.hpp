@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/image/golden.hpp"
 #include "engine/image/png_io.hpp"
+#include "tests/support/golden.hpp"
 
 namespace skinview::testing {
 

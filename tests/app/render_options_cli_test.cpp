@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/image/golden.hpp"
 #include "engine/image/png_io.hpp"
-#include "tests/app/png_checks.hpp"
 #include "tests/app/cli_checks.hpp"
+#include "tests/app/png_checks.hpp"
+#include "tests/support/golden.hpp"
 #include "tests/support/run_process.hpp"
 
 using skinview::testing::expectFileMatchesGolden;

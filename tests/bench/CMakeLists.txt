@@ -3,7 +3,8 @@
 add_custom_target(benchmarks)
 function(skinview_add_benchmark name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE engine benchmark::benchmark benchmark::benchmark_main skinview_warnings)
+  target_link_libraries(${name} PRIVATE engine skinview_cpu_test_support benchmark::benchmark benchmark::benchmark_main
+    skinview_warnings)
   add_dependencies(benchmarks ${name})
 endfunction()
 

@@ -37,15 +37,16 @@
 #include "engine/image/image_compare.hpp"
 #include "engine/image/png_io.hpp"
 #include "engine/model/gltf_loader.hpp"
-#include "engine/render/camera.hpp"
 #include "engine/render/vs_skin_renderer.hpp"
 #include "engine/render/vs_skin_still.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/skin/skinning.hpp"
+#include "engine/view/camera.hpp"
 #include "engine/vsskin/skinning_shader.hpp"
 #include "shaders/bench/passthrough_lit.vert.spv.h"
 #include "shaders/bench/skin4_hand.vert.spv.h"
 #include "tests/bench/bench_skin_pipeline.hpp"
+#include "tests/support/pose_jobs.hpp"
 
 using namespace skinview;
 
@@ -104,7 +105,7 @@ const Scene* sceneOrNull(std::string& error) {
     Result<scene::Bounds> framing = scene::animationBounds(*runtime, size_t{0});
     if (!framing) return failure = framing.error(), std::nullopt;
     const float aspect = static_cast<float>(kSize.width) / static_cast<float>(kSize.height);
-    const render::OrbitCamera camera = render::frameBounds(*framing, aspect, 20.0f, 15.0f, 40.0f);
+    const view::OrbitCamera camera = view::frameBounds(*framing, aspect, 20.0f, 15.0f, 40.0f);
     return Scene{std::move(runtime).value(), std::move(shader).value(), std::move(mesh).value(),
                  render::vsSkinSceneConstants(camera, aspect)};
   }();
@@ -126,7 +127,7 @@ class Player {
   bool advance() {
     const anim::Animation& animation = runtime_.animations[0];
     clock_ += kFrameSeconds;
-    const float t = anim::playbackTime(clock_, animation.duration, anim::PlaybackMode::Loop);
+    const auto t = static_cast<float>(anim::playbackTime(clock_, animation.duration, anim::PlaybackMode::Loop));
     if (!anim::sampleAnimation(animation, runtime_.skeleton, t, cache_, local_)) return false;
     if (!anim::localToModel(runtime_.skeleton.parents, local_, model_)) return false;
     for (size_t j = 0; j < palette_.size(); ++j) {

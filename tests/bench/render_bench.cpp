@@ -7,7 +7,7 @@
 
 #include "engine/gpu/device.hpp"
 #include "engine/render/offscreen_render.hpp"
-#include "engine/scene/procedural_mesh.hpp"
+#include "tests/support/procedural_mesh.hpp"
 
 using namespace skinview;
 
@@ -37,7 +37,7 @@ void BM_RenderStaticArm(benchmark::State& state) {
   scene::Mesh mesh = scene::makeStaticArmMesh();
   render::MeshRenderer meshRenderer = render::MeshRenderer::create(ctx.device, renderer->target().renderPass(), mesh);
   const float aspect = static_cast<float>(size.width) / static_cast<float>(size.height);
-  meshRenderer.setUniforms(render::litFrameUniforms(render::frameBounds(mesh.bounds(), aspect), aspect));
+  meshRenderer.setUniforms(render::litFrameUniforms(view::frameBounds(mesh.bounds(), aspect), aspect));
   for (auto _ : state) {
     image::Rgba8Image pixels = renderer->render(meshRenderer, {0.1f, 0.1f, 0.1f, 1.0f});
     benchmark::DoNotOptimize(pixels.pixels.data());

@@ -70,7 +70,8 @@ TEST(ChooseDevice, UnknownRequestListsTheDevices) {
   for (std::string request : {"7", "radeon", "99999999999999999999"}) {
     auto r = chooseDevice(devices, request);
     ASSERT_FALSE(r) << request;
-    EXPECT_NE(r.error().find("--device " + request), std::string::npos) << r.error();
+    EXPECT_NE(r.error().find(request), std::string::npos) << r.error();
+    EXPECT_EQ(r.errorKind(), skinview::ErrorKind::InvalidArgument);
     EXPECT_NE(r.error().find("llvmpipe"), std::string::npos) << r.error();
     EXPECT_NE(r.error().find("GeForce"), std::string::npos) << r.error();
   }

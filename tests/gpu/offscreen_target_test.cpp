@@ -2,8 +2,8 @@
 
 #include "engine/gpu/offscreen_target.hpp"
 #include "engine/render/offscreen_render.hpp"
-#include "engine/scene/procedural_mesh.hpp"
 #include "tests/support/gpu_test_context.hpp"
+#include "tests/support/procedural_mesh.hpp"
 
 using namespace skinview;
 
@@ -52,7 +52,7 @@ TEST(OffscreenTarget, ClearColourReadsBackExactlyAtSeveralSizes) {
     ASSERT_TRUE(renderer) << renderer.error();
     // Camera far behind: only the clear colour (UNORM: 0.2 -> 51, 0.4 -> 102) is seen.
     render::MeshRenderer mesh = render::MeshRenderer::create(ctx->device, renderer->target().renderPass(), empty);
-    render::OrbitCamera camera;
+    view::OrbitCamera camera;
     camera.target = glm::vec3(0.0f, 0.0f, 1000.0f);
     camera.distance = 1.0f;
     camera.azimuthDegrees = 0.0f;

@@ -20,11 +20,11 @@
 #include "engine/image/image_compare.hpp"
 #include "engine/image/png_io.hpp"
 #include "engine/model/gltf_loader.hpp"
-#include "engine/render/camera.hpp"
 #include "engine/render/vs_skin_capture.hpp"
 #include "engine/render/vs_skin_renderer.hpp"
 #include "engine/scene/arm.hpp"
 #include "engine/scene/chain_rig.hpp"
+#include "engine/view/camera.hpp"
 #include "tests/support/gpu_test_context.hpp"
 
 namespace skinview::render {
@@ -82,7 +82,7 @@ std::string label(const Case& c, float t) {
 vsskin::SceneConstants litScene(const scene::SkinnedRuntime& r, float aspect) {
   Result<scene::Bounds> bounds = scene::animationBounds(r, size_t{0});
   EXPECT_TRUE(bounds) << bounds.error();
-  const OrbitCamera camera = frameBounds(*bounds, aspect);
+  const view::OrbitCamera camera = view::frameBounds(*bounds, aspect);
   vsskin::SceneConstants s;
   s.view = camera.view();
   s.projection = camera.projection(aspect);

@@ -1,5 +1,6 @@
 # PNG::PNG is linked directly because png_io_test writes palette, gray and
-# 16-bit files with libpng itself to test the reader's conversions.
+# 16-bit files with libpng itself to test the reader's conversions. The
+# contact sheet test checks its sheet with the golden harness (tests/support).
 skinview_add_test(image_tests
-  SOURCES png_io_test.cpp image_compare_test.cpp golden_test.cpp contact_sheet_test.cpp edge_mask_test.cpp
-  LIBS engine_core PNG::PNG)
+  SOURCES png_io_test.cpp image_compare_test.cpp contact_sheet_test.cpp edge_mask_test.cpp
+  LIBS engine_core skinview_cpu_test_support PNG::PNG)

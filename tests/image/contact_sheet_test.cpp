@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/image/golden.hpp"
 #include "engine/image/text_label.hpp"
+#include "tests/support/golden.hpp"
 
 namespace skinview::image {
 namespace {

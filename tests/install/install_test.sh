@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # install_test.sh BUILD_DIR WORK_DIR: skinview as a user installs it.
 #  1. `cmake --install` into an empty prefix: skinview, its man page, docs,
-#     the libraries, headers and CMake package are there;
+#     the libraries, their public headers (vs11's internals not) and CMake
+#     package are there;
 #  2. the installed skinview renders with GPU skinning from another folder,
 #     with the build's shader folders out of reach (our vs_1_1 shaders and
 #     GLSL are compiled into it);
@@ -24,6 +25,11 @@ check install cmake --install "$build" --prefix "$prefix"
 check installed_files test -x "$prefix/bin/skinview" -a -f "$prefix/share/man/man1/skinview.1" \
   -a -f "$prefix/share/doc/skinview/README.md" -a -f "$prefix/lib/libengine.a" \
   -a -f "$prefix/include/skinview/engine/gpu/device.hpp" -a -f "$prefix/lib/cmake/skinview/skinviewConfig.cmake"
+# The public headers only: vs11's internals and the test support stay out.
+check installed_headers test -f "$prefix/include/skinview/vs11/program.hpp" \
+  -a -f "$prefix/include/skinview/engine/view/camera.hpp" -a -f "$prefix/include/skinview/engine/vsskin/skinning_shader.hpp" \
+  -a -f "$prefix/include/skinview/shaders/shared/frame_uniforms.h" -a ! -e "$prefix/include/skinview/vs11/lexer.hpp" \
+  -a ! -e "$prefix/include/skinview/engine/image/golden.hpp" -a ! -e "$prefix/include/skinview/tests"
 mkdir -p "$work/elsewhere"
 check installed_render_gpu bash -c "cd '$work/elsewhere' && '$prefix/bin/skinview' --validation render --skinning gpu \
   --size 160x120 --out a.png && test -s a.png"

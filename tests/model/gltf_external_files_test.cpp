@@ -61,11 +61,13 @@ void expectTheTriangle(const Result<scene::SkinnedModel>& m) {
   EXPECT_EQ(m->mesh.vertices[2].position, glm::vec3(0, 1, 0));
 }
 
-// The message the brief gives: file, element, URI, the rule and the way out.
+// The message the brief gives: file, element, URI and the rule; the kind
+// NotPermitted lets the caller name its way out (the CLI's
+// --allow-external-files, checked in tests/app/external_files_cli_test.cpp).
 void expectOutside(const Result<scene::SkinnedModel>& m, const std::string& uri, const std::string& element = "buffers[0].uri") {
   ASSERT_FALSE(m) << "a URI leading outside the model's folder loaded";
   EXPECT_CONTAINS(m.error(), "doc.gltf: " + element + " \"" + uri + "\" is outside the model's folder");
-  EXPECT_CONTAINS(m.error(), "pass --allow-external-files to allow it");
+  EXPECT_EQ(m.errorKind(), ErrorKind::NotPermitted) << m.error();
 }
 
 // ---- contained references load ----

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "engine/gpu/device.hpp"
-#include "engine/image/golden.hpp"
 #include "engine/render/offscreen_render.hpp"
+#include "tests/support/golden.hpp"
 
 namespace skinview::testing {
 

@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <vector>
 
-#include "engine/image/golden.hpp"
-#include "tests/render/expect_golden.hpp"
 #include "engine/image/image_compare.hpp"
 #include "engine/render/offscreen_render.hpp"
-#include "engine/scene/procedural_mesh.hpp"
+#include "tests/render/expect_golden.hpp"
+#include "tests/support/golden.hpp"
 #include "tests/support/gpu_test_context.hpp"
+#include "tests/support/procedural_mesh.hpp"
 
 using namespace skinview;
 

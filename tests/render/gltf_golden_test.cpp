@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/image/golden.hpp"
-#include "tests/render/expect_golden.hpp"
 #include "engine/model/gltf_loader.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "tests/render/expect_golden.hpp"
+#include "tests/support/golden.hpp"
 #include "tests/support/gpu_test_context.hpp"
 
 using namespace skinview;

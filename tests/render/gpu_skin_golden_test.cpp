@@ -9,15 +9,15 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/image/golden.hpp"
-#include "tests/render/expect_golden.hpp"
 #include "engine/model/gltf_loader.hpp"
-#include "engine/render/camera.hpp"
 #include "engine/render/vs_skin_still.hpp"
 #include "engine/scene/arm.hpp"
 #include "engine/scene/chain_rig.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "engine/view/camera.hpp"
+#include "tests/render/expect_golden.hpp"
 #include "tests/render/test_models.hpp"
+#include "tests/support/golden.hpp"
 #include "tests/support/gpu_test_context.hpp"
 
 using namespace skinview;
@@ -66,7 +66,7 @@ TEST_P(GpuSkinGolden, MatchesTheGoldenImage) {
       render::VsSkinStillRenderer::create(ctx->device, size, *shader, *mesh, *runtime->materials);
   ASSERT_TRUE(renderer) << renderer.error();
   const float aspect = 240.0f / 180.0f;
-  const render::OrbitCamera camera = render::frameBounds(*bounds, aspect, 30.0f, 15.0f);
+  const view::OrbitCamera camera = view::frameBounds(*bounds, aspect, 30.0f, 15.0f);
   const image::Rgba8Image picture =
       renderer->render(*palette, render::vsSkinSceneConstants(camera, aspect), glm::vec4(0.11f, 0.12f, 0.14f, 1.0f));
   skinview::testing::expectMatchesGolden(picture, ctx->device, c.golden);

@@ -11,8 +11,8 @@
 #include "engine/gpu/texture.hpp"
 #include "engine/render/mesh_renderer.hpp"
 #include "engine/render/offscreen_render.hpp"
-#include "engine/scene/procedural_mesh.hpp"
 #include "tests/support/gpu_test_context.hpp"
+#include "tests/support/procedural_mesh.hpp"
 
 using namespace skinview;
 

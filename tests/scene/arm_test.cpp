@@ -7,6 +7,7 @@
 #include "engine/anim/pose.hpp"
 #include "engine/scene/arm.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "tests/support/pose_jobs.hpp"
 
 using namespace skinview;
 

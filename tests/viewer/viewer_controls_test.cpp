@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "app/viewer/viewer_controls.hpp"
-#include "engine/render/camera.hpp"
 #include "engine/scene/arm.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "engine/view/camera.hpp"
 
 using namespace skinview;
 using namespace skinview::viewer;
@@ -35,7 +35,7 @@ ViewerState pressed(Key key, Modifiers modifiers = {}, ViewerState state = initi
 }
 
 // Where `point` lands in a window of `size` pixels (y down).
-glm::vec2 windowPosition(const render::OrbitCamera& camera, glm::vec3 point, glm::vec2 size) {
+glm::vec2 windowPosition(const view::OrbitCamera& camera, glm::vec3 point, glm::vec2 size) {
   const glm::vec4 clip = camera.projection(size.x / size.y) * camera.view() * glm::vec4(point, 1.0f);
   const glm::vec2 ndc = glm::vec2(clip) / clip.w;
   return {(ndc.x + 1.0f) * 0.5f * size.x, (1.0f - ndc.y) * 0.5f * size.y};
@@ -58,8 +58,8 @@ TEST(ViewerState, StartsWithRendersCameraAndTheFirstAnimation) {
 
 TEST(ViewerCamera, UntouchedStateIsRendersFramingExactly) {
   for (float aspect : {0.5f, 1.0f, 16.0f / 9.0f}) {
-    const render::OrbitCamera expected = render::frameBounds(kBounds, aspect, 20.0f, 15.0f, 40.0f);
-    const render::OrbitCamera camera = cameraFor(initialViewerState(twoAnimations()), kBounds, aspect, 40.0f);
+    const view::OrbitCamera expected = view::frameBounds(kBounds, aspect, 20.0f, 15.0f, 40.0f);
+    const view::OrbitCamera camera = cameraFor(initialViewerState(twoAnimations()), kBounds, aspect, 40.0f);
     EXPECT_EQ(camera.target, expected.target);
     EXPECT_EQ(camera.azimuthDegrees, expected.azimuthDegrees);
     EXPECT_EQ(camera.elevationDegrees, expected.elevationDegrees);
@@ -158,7 +158,7 @@ TEST(ViewerKeys, PresetsAreRendersAndResetTheZoomAndPan) {
   moved.camera = CameraState{-70.0f, 40.0f, 3.0f, glm::vec2(0.2f, -0.1f)};
   for (const auto& [key, name] : presets) {
     const ViewerState state = pressed(key, kNone, moved);
-    const std::optional<render::CameraPreset> preset = render::findCameraPreset(name);
+    const std::optional<view::CameraPreset> preset = view::findCameraPreset(name);
     ASSERT_TRUE(preset.has_value());
     EXPECT_EQ(state.camera.azimuthDegrees, preset->azimuthDegrees) << name;
     EXPECT_EQ(state.camera.elevationDegrees, preset->elevationDegrees) << name;
@@ -286,9 +286,9 @@ TEST(ViewerDrag, PanningKeepsThePointUnderTheCursorAndTheDepths) {
     ViewerState state = initialViewerState(twoAnimations());
     state.camera.distanceFactor = 0.7f;
     const MouseButton button = modifiers.shift ? MouseButton::Left : MouseButton::Middle;
-    const render::OrbitCamera before = cameraFor(state, kBounds, aspect, 40.0f);
+    const view::OrbitCamera before = cameraFor(state, kBounds, aspect, 40.0f);
     applyDrag(state, button, modifiers, {30.0f, -20.0f}, geometry);
-    const render::OrbitCamera after = cameraFor(state, kBounds, aspect, 40.0f);
+    const view::OrbitCamera after = cameraFor(state, kBounds, aspect, 40.0f);
     const glm::vec3 moved = after.target - before.target;
     EXPECT_GT(glm::length(moved), 0.0f);
     EXPECT_NEAR(glm::dot(moved, glm::normalize(before.eye() - before.target)), 0.0f, 1e-5f);
@@ -319,11 +319,11 @@ TEST(ViewerDrag, RightDragAndWheelZoomWithinLimits) {
 }
 
 TEST(ViewerCamera, ZoomScalesTheFramingDistanceAndKeepsValidPlanes) {
-  const render::OrbitCamera framed = render::frameBounds(kBounds, 1.5f, 20.0f, 15.0f, 40.0f);
+  const view::OrbitCamera framed = view::frameBounds(kBounds, 1.5f, 20.0f, 15.0f, 40.0f);
   for (float factor : {kMinDistanceFactor, 0.3f, 2.0f, kMaxDistanceFactor}) {
     ViewerState state = initialViewerState(twoAnimations());
     state.camera.distanceFactor = factor;
-    const render::OrbitCamera camera = cameraFor(state, kBounds, 1.5f, 40.0f);
+    const view::OrbitCamera camera = cameraFor(state, kBounds, 1.5f, 40.0f);
     EXPECT_FLOAT_EQ(camera.distance, framed.distance * factor);
     EXPECT_GE(camera.nearPlane, camera.distance * 0.001f * 0.999f);
     EXPECT_GT(camera.farPlane, camera.nearPlane);

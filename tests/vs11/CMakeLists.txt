@@ -17,7 +17,7 @@ skinview_add_test(vs11_tests
     spirv_backend_test.cpp
     validator_test.cpp
     version_test.cpp
-  LIBS vs11)
+  LIBS vs11_internals)  # vs11 and its internal headers (lexer, parser, preprocessor, ...)
 # The GLSL back-end tests compile the emitted text with the glslangValidator the build uses
 # for its own shaders (a test-time tool only; vs11 itself does not link glslang).
 if(GLSLANG_VALIDATOR)

@@ -21,10 +21,16 @@ namespace skinview::model::gltf {
 // A fault in the file; the message names the glTF element ("accessors[3]:
 // ...") but not the file (parseGltfModel adds it).
 struct GltfError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit GltfError(const std::string& message, ErrorKind kind_ = ErrorKind::Failed)
+      : std::runtime_error(message), kind(kind_) {}
+  ErrorKind kind;
 };
 
 [[noreturn]] inline void fail(const std::string& message) { throw GltfError(message); }
+// A file the options refuse to read (outside the model's folder without
+// allowExternalFiles): ErrorKind::NotPermitted, so that a caller can say how
+// to allow it.
+[[noreturn]] inline void refuse(const std::string& message) { throw GltfError(message, ErrorKind::NotPermitted); }
 
 struct ImportContext {
   const tinygltf::Model& gltf;

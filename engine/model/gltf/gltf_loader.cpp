@@ -117,7 +117,7 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
   if (!scan) return makeError(file + ": " + scan.error());
   std::vector<std::string> uriNotes;
   Result<std::unique_ptr<gltf::ExternalFiles>> files = gltf::ExternalFiles::check(*scan, baseDir, options, uriNotes);
-  if (!files) return makeError(file + ": " + files.error());
+  if (!files) return makeError(file + ": " + files.error(), files.errorKind());
 
   tinygltf::Model gltfModel;
   tinygltf::TinyGLTF reader;
@@ -169,7 +169,7 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
     gltf::importMeshes(ctx);
     gltf::importAnimations(ctx);
   } catch (const gltf::GltfError& e) {
-    return makeError(file + ": " + e.what());
+    return makeError(file + ": " + e.what(), e.kind);
   } catch (const std::bad_alloc&) {
     return makeError(file + ": ran out of memory while importing");
   }

@@ -164,10 +164,10 @@ class MeshImporter {
                 (ctx_.options.keepWeights ? "" : " and renormalised"));
     }
     if (counts_.renormalised) {
-      ctx_.note(std::to_string(counts_.renormalised) + " vertices had weights not summing to 1; renormalised (--keep-weights keeps them)");
+      ctx_.note(std::to_string(counts_.renormalised) + " vertices had weights not summing to 1; renormalised (a load with keepWeights leaves them)");
     }
     if (counts_.unnormalised) {
-      ctx_.note(std::to_string(counts_.unnormalised) + " vertices have weights not summing to 1; kept as they are (--keep-weights)");
+      ctx_.note(std::to_string(counts_.unnormalised) + " vertices have weights not summing to 1; kept as they are (keepWeights)");
     }
     if (counts_.unweighted) {
       ctx_.note(std::to_string(counts_.unweighted) + " skinned vertices have all weights zero; they follow their mesh node");

@@ -15,8 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::string_view kAllowHint = "; pass --allow-external-files to allow it";
-
 int hexValue(char c) {
   if (c >= '0' && c <= '9') return c - '0';
   if (c >= 'a' && c <= 'f') return c - 'a' + 10;
@@ -206,8 +204,8 @@ Result<std::unique_ptr<ExternalFiles>> ExternalFiles::check(const JsonScan& scan
       const fs::path relative(*decoded);
       const fs::path target = relative.is_absolute() ? relative.lexically_normal() : (folder / relative).lexically_normal();
       if (!options.allowExternalFiles) {
-        if (relative.is_absolute()) fail(shown + " is outside the model's folder (an absolute path)" + std::string(kAllowHint));
-        if (!within(folder, target)) fail(shown + " is outside the model's folder" + std::string(kAllowHint));
+        if (relative.is_absolute()) refuse(shown + " is outside the model's folder (an absolute path)");
+        if (!within(folder, target)) refuse(shown + " is outside the model's folder");
       }
       const fs::file_status status = fs::status(target, ec);
       std::optional<std::string> missing;
@@ -224,8 +222,7 @@ Result<std::unique_ptr<ExternalFiles>> ExternalFiles::check(const JsonScan& scan
       const fs::path real = fs::canonical(target, ec);
       if (ec) fail(shown + ": " + target.string() + " cannot be resolved (" + ec.message() + ")");
       if (!options.allowExternalFiles && !within(realFolder, real)) {
-        fail(shown + " is outside the model's folder (through a symbolic link, it leads to " + real.string() + ")" +
-             std::string(kAllowHint));
+        refuse(shown + " is outside the model's folder (through a symbolic link, it leads to " + real.string() + ")");
       }
       const uint64_t bytes = fs::file_size(real, ec);
       if (ec) fail(shown + ": the size of " + real.string() + " cannot be read (" + ec.message() + ")");
@@ -244,7 +241,7 @@ Result<std::unique_ptr<ExternalFiles>> ExternalFiles::check(const JsonScan& scan
       files->allowed_.insert(real.string());
     }
   } catch (const GltfError& e) {
-    return makeError(e.what());
+    return makeError(e.what(), e.kind);
   }
   return files;
 }

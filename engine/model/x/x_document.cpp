@@ -253,10 +253,10 @@ class ObjectParser {
     while (t_[i_].kind != Kind::End) {
       const Token& k = t_[i_];
       if (k.kind == Kind::Template) {
-        if (auto ok = skipTemplate(doc); !ok) return makeError(ok.error());
+        if (auto ok = skipTemplate(doc); !ok) return ok.failure();
       } else if (k.kind == Kind::Name) {
         Result<XObject> o = object(1);
-        if (!o) return makeError(o.error());
+        if (!o) return o.failure();
         doc.objects.push_back(std::move(o).value());
       } else if (k.kind == Kind::Separator) {
         ++i_;
@@ -333,7 +333,7 @@ class ObjectParser {
         }
         case Kind::Name: {
           Result<XObject> child = object(depth + 1);
-          if (!child) return makeError(child.error());
+          if (!child) return child.failure();
           o.children.push_back(std::move(child).value());
           break;
         }
@@ -381,7 +381,7 @@ Result<XDocument> readXDocument(std::string_view bytes, const std::string& file,
   const bool compressed = doc.format == "tzip" || doc.format == "bzip";
   if (compressed) {
     Result<std::string> out = inflateMszip(content, file, limits);
-    if (!out) return makeError(out.error());
+    if (!out) return out.failure();
     inflated = std::move(out).value();
     content = inflated;
   } else if (doc.format != "txt " && doc.format != "bin ") {
@@ -390,7 +390,7 @@ Result<XDocument> readXDocument(std::string_view bytes, const std::string& file,
   const bool binary = doc.format == "bin " || doc.format == "bzip";
   Result<std::vector<Token>> tokens =
       binary ? tokenizeBinary(content, doc.floatBits, file, limits) : tokenizeText(content, file, limits);
-  if (!tokens) return makeError(tokens.error());
+  if (!tokens) return tokens.failure();
   // Text lines count from the header's line.
   return ObjectParser(*tokens, file, limits).parse(std::move(doc));
 }
@@ -412,7 +412,7 @@ Result<double> XReader::number(std::string_view member) {
 Result<uint32_t> XReader::count(std::string_view member, uint64_t max) {
   const std::string w = where();
   Result<double> v = number(member);
-  if (!v) return makeError(v.error());
+  if (!v) return v.failure();
   if (*v < 0 || *v != std::floor(*v) || *v > static_cast<double>(max)) {
     char text[32];
     std::snprintf(text, sizeof text, "%.10g", *v);

@@ -94,7 +94,7 @@ class Importer {
   [[noreturn]] void fail(const std::string& message) { throw makeError(message); }
   template <typename T>
   T check(Result<T> r) {
-    if (!r) throw makeError(r.error());
+    if (!r) throw r.failure();
     return std::move(r).value();
   }
 
@@ -364,7 +364,7 @@ class Importer {
                          "; using " + alone.filename().string() + " beside the model");
         path = alone;
       } else if (!options_.allowExternalFiles) {
-        fail(at + "TextureFilename \"" + name + "\" is outside the model's folder; pass --allow-external-files to allow it");
+        throw makeError(at + "TextureFilename \"" + name + "\" is outside the model's folder", ErrorKind::NotPermitted);
       }
     }
     Result<std::string> bytes = readFileBounded(path, 256ull << 20, "textures");
@@ -592,8 +592,8 @@ class Importer {
       n.push_back(file_ + ": " + std::to_string(truncated_) + " vertices had more than four influences (up to " +
                   std::to_string(maxInfluences_) + "); the four largest were kept" + (options_.keepWeights ? "" : " and renormalised"));
     }
-    if (renormalised_) n.push_back(file_ + ": " + std::to_string(renormalised_) + " vertices had weights not summing to 1; renormalised (--keep-weights keeps them)");
-    if (unnormalised_) n.push_back(file_ + ": " + std::to_string(unnormalised_) + " vertices have weights not summing to 1, kept as they are (--keep-weights)");
+    if (renormalised_) n.push_back(file_ + ": " + std::to_string(renormalised_) + " vertices had weights not summing to 1; renormalised (a load with keepWeights leaves them)");
+    if (unnormalised_) n.push_back(file_ + ": " + std::to_string(unnormalised_) + " vertices have weights not summing to 1, kept as they are (keepWeights)");
     for (const std::string& a : openAnimations_) {
       n.push_back(file_ + ": " + a + " is 'open' (AnimationOptions): it plays once and holds its last pose");
     }
@@ -619,13 +619,13 @@ class Importer {
 Result<scene::SkinnedModel> parseXModel(std::string_view bytes, const std::string& name,
                                         const std::filesystem::path& folder, const XLoadOptions& options) {
   Result<x::XDocument> doc = x::readXDocument(bytes, name, options.limits);
-  if (!doc) return makeError(doc.error());
+  if (!doc) return doc.failure();
   return Importer(name, folder, options).run(*doc);
 }
 
 Result<scene::SkinnedModel> loadXModel(const std::filesystem::path& path, const XLoadOptions& options) {
   Result<std::string> bytes = readFileBounded(path, options.limits.maxFileBytes, ".x files");
-  if (!bytes) return makeError(bytes.error());
+  if (!bytes) return bytes.failure();
   return parseXModel(*bytes, path.filename().string(), path.parent_path().empty() ? "." : path.parent_path(), options);
 }
 

@@ -1,5 +1,8 @@
 #pragma once
-// Meshes made by code, deterministically (the same bytes on every machine).
+// Meshes made by code, deterministically (the same bytes on every machine):
+// the static arm of the first renderer's tests. Test support
+// (skinview_cpu_test_support, moved out of engine/scene: no product code uses
+// it), in the namespace of the meshes it makes.
 #include <span>
 
 #include "engine/scene/mesh.hpp"

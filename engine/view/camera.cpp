@@ -1,11 +1,11 @@
-#include "engine/render/camera.hpp"
+#include "engine/view/camera.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace skinview::render {
+namespace skinview::view {
 
 glm::vec3 OrbitCamera::eye() const {
   const float az = glm::radians(azimuthDegrees);
@@ -58,9 +58,9 @@ OrbitCamera frameBounds(const scene::Bounds& bounds, float aspect, float azimuth
   return camera;
 }
 
-}  // namespace skinview::render
+}  // namespace skinview::view
 
-namespace skinview::render {
+namespace skinview::view {
 namespace {
 
 // Near and far planes around a sphere of `radius` about the target.
@@ -124,4 +124,4 @@ std::optional<CameraPreset> findCameraPreset(std::string_view name) {
   return std::nullopt;
 }
 
-}  // namespace skinview::render
+}  // namespace skinview::view

@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "engine/render/overlay_geometry.hpp"
 #include "engine/scene/arm.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "engine/view/overlay_geometry.hpp"
 
 using namespace skinview;
 
@@ -34,11 +34,11 @@ TEST(GroundGrid, LiesUnderTheBoundsAndReachesPastThem) {
   for (const scene::Bounds& b : {scene::Bounds{{-1.0f, 0.2f, -0.5f}, {2.0f, 3.0f, 0.5f}},
                                  scene::Bounds{{-0.01f, -5.0f, -0.01f}, {0.01f, 5.0f, 0.01f}},  // a thin pole
                                  scene::Bounds{{100.0f, 1.0f, 100.0f}, {140.0f, 2.0f, 180.0f}}}) {
-    const render::GroundGrid grid = render::groundGrid(b);
+    const view::GroundGrid grid = view::groundGrid(b);
     ASSERT_FALSE(grid.lines.empty());
     ASSERT_EQ(grid.lines.size() % 2, 0u);
     EXPECT_TRUE(isNiceSpacing(grid.spacing)) << grid.spacing;
-    for (const render::OverlayVertex& v : grid.lines) {
+    for (const view::OverlayVertex& v : grid.lines) {
       EXPECT_EQ(v.position.y, b.min.y);
       // Every line sits on a multiple of the spacing along one axis.
       const float onX = std::abs(v.position.x / grid.spacing - std::round(v.position.x / grid.spacing));
@@ -60,19 +60,19 @@ TEST(GroundGrid, LiesUnderTheBoundsAndReachesPastThem) {
 }
 
 TEST(GroundGrid, ColoursTheAxesWhereTheyCrossIt) {
-  const render::GroundGrid around = render::groundGrid({{-1.0f, 0.0f, -1.0f}, {1.0f, 2.0f, 1.0f}});
+  const view::GroundGrid around = view::groundGrid({{-1.0f, 0.0f, -1.0f}, {1.0f, 2.0f, 1.0f}});
   std::set<uint32_t> colours;
-  for (const render::OverlayVertex& v : around.lines) colours.insert(v.rgba);
+  for (const view::OverlayVertex& v : around.lines) colours.insert(v.rgba);
   EXPECT_GE(colours.size(), 3u);  // lines, x axis, z axis (and major lines)
-  const render::GroundGrid away = render::groundGrid({{100.0f, 0.0f, 100.0f}, {101.0f, 1.0f, 101.0f}});
-  const uint32_t xAxis = render::packRgba8({0.78f, 0.30f, 0.30f, 1.0f});
+  const view::GroundGrid away = view::groundGrid({{100.0f, 0.0f, 100.0f}, {101.0f, 1.0f, 101.0f}});
+  const uint32_t xAxis = view::packRgba8({0.78f, 0.30f, 0.30f, 1.0f});
   EXPECT_TRUE(std::none_of(away.lines.begin(), away.lines.end(), [&](const auto& v) { return v.rgba == xAxis; }));
   EXPECT_TRUE(std::any_of(around.lines.begin(), around.lines.end(), [&](const auto& v) { return v.rgba == xAxis; }));
 }
 
 TEST(SkeletonLayout, DrawsEveryJointOfTheArmToItsTip) {
   const scene::SkinnedRuntime arm = armRuntime();
-  const render::SkeletonLayout layout = render::skeletonLayout(arm, std::nullopt, 0.01f);
+  const view::SkeletonLayout layout = view::skeletonLayout(arm, std::nullopt, 0.01f);
   EXPECT_EQ(layout.joints.size(), arm.paletteBones.size());
   // Native bones have lengths: one segment each, to its own tip.
   size_t withLength = 0;
@@ -88,7 +88,7 @@ TEST(SkeletonLayout, LinksImportedJointsToTheirNearestJointAncestor) {
   // As imported from glTF: no lengths, and bone 1 a helper node (not a joint).
   std::fill(r.skeleton.lengths.begin(), r.skeleton.lengths.end(), 0.0f);
   r.paletteBones.erase(std::remove(r.paletteBones.begin(), r.paletteBones.end(), 1u), r.paletteBones.end());
-  const render::SkeletonLayout layout = render::skeletonLayout(r, 2u, 0.01f);
+  const view::SkeletonLayout layout = view::skeletonLayout(r, 2u, 0.01f);
   for (const auto& s : layout.segments) {
     ASSERT_TRUE(s.childBone);
     EXPECT_NE(s.bone, 1u);
@@ -104,16 +104,16 @@ TEST(SkeletonLayout, LinksImportedJointsToTheirNearestJointAncestor) {
 
 TEST(SkeletonLines, PutsHeadsAtJointsAndTipsAtTheBoneEnds) {
   const scene::SkinnedRuntime arm = armRuntime();
-  const render::SkeletonLayout layout = render::skeletonLayout(arm, std::nullopt, 0.02f);
+  const view::SkeletonLayout layout = view::skeletonLayout(arm, std::nullopt, 0.02f);
   Result<std::vector<glm::mat4>> pose = scene::sampleModelPose(arm, size_t{0}, 1.0f);
   ASSERT_TRUE(pose) << pose.error();
-  std::vector<render::OverlayVertex> lines(layout.vertexCount());
-  render::skeletonLines(layout, *pose, arm.skeleton.lengths, lines);
+  std::vector<view::OverlayVertex> lines(layout.vertexCount());
+  view::skeletonLines(layout, *pose, arm.skeleton.lengths, lines);
   for (size_t s = 0; s < layout.segments.size(); ++s) {
     const uint32_t bone = layout.segments[s].bone;
     const glm::vec3 head = glm::vec3((*pose)[bone][3]);
     const glm::vec3 tip = glm::vec3((*pose)[bone] * glm::vec4(0.0f, arm.skeleton.lengths[bone], 0.0f, 1.0f));
-    const render::OverlayVertex* v = &lines[s * 24];
+    const view::OverlayVertex* v = &lines[s * 24];
     for (int i = 0; i < 4; ++i) {
       EXPECT_LT(glm::distance(v[i * 6 + 0].position, head), 1e-5f);  // head -> ring
       EXPECT_LT(glm::distance(v[i * 6 + 5].position, tip), 1e-5f);   // ring -> tip
@@ -136,11 +136,11 @@ TEST(SkeletonLines, PutsHeadsAtJointsAndTipsAtTheBoneEnds) {
       EXPECT_NEAR(glm::distance(a, b), 0.04f, 1e-5f);
     }
   }
-  std::vector<render::OverlayVertex> small(layout.vertexCount() - 1);
-  EXPECT_THROW(render::skeletonLines(layout, *pose, arm.skeleton.lengths, small), std::invalid_argument);
+  std::vector<view::OverlayVertex> small(layout.vertexCount() - 1);
+  EXPECT_THROW(view::skeletonLines(layout, *pose, arm.skeleton.lengths, small), std::invalid_argument);
 }
 
 TEST(PackRgba8, RoundsAndClampsEachChannel) {
-  EXPECT_EQ(render::packRgba8({1.0f, 0.0f, 0.0f, 1.0f}), 0xff0000ffu);
-  EXPECT_EQ(render::packRgba8({0.0f, 0.5f, 2.0f, -1.0f}), 0x00ff8000u);
+  EXPECT_EQ(view::packRgba8({1.0f, 0.0f, 0.0f, 1.0f}), 0xff0000ffu);
+  EXPECT_EQ(view::packRgba8({0.0f, 0.5f, 2.0f, -1.0f}), 0x00ff8000u);
 }

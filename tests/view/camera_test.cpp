@@ -7,14 +7,14 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "engine/render/camera.hpp"
+#include "engine/view/camera.hpp"
 
 using namespace skinview;
 
 namespace {
 // Projects the 8 corners and the sphere's extreme points; all must land in NDC.
 void expectInsideFrustum(const scene::Bounds& b, float aspect, float azimuth, float elevation) {
-  render::OrbitCamera cam = render::frameBounds(b, aspect, azimuth, elevation);
+  view::OrbitCamera cam = view::frameBounds(b, aspect, azimuth, elevation);
   glm::mat4 vp = cam.projection(aspect) * cam.view();
   const glm::vec3 c = b.center();
   for (int i = 0; i < 8; ++i) {
@@ -43,7 +43,7 @@ TEST(FrameBounds, KeepsTheBoundsInsideTheViewForWideAndTallImages) {
 TEST(FrameBounds, FillsTheViewTightly) {
   scene::Bounds b{{-1.0f, -0.5f, -0.2f}, {1.0f, 0.5f, 0.2f}};
   for (float aspect : {0.5f, 1.0f, 2.5f}) {
-    render::OrbitCamera cam = render::frameBounds(b, aspect, 20.0f, 15.0f, 40.0f, 1.0f);
+    view::OrbitCamera cam = view::frameBounds(b, aspect, 20.0f, 15.0f, 40.0f, 1.0f);
     const glm::mat4 vp = cam.projection(aspect) * cam.view();
     float extent = 0.0f;
     for (int i = 0; i < 8; ++i) {
@@ -57,7 +57,7 @@ TEST(FrameBounds, FillsTheViewTightly) {
 }
 
 TEST(OrbitCamera, EyeFollowsAzimuthAndElevation) {
-  render::OrbitCamera cam;
+  view::OrbitCamera cam;
   cam.distance = 2.0f;
   cam.azimuthDegrees = 90.0f;
   cam.elevationDegrees = 0.0f;
@@ -73,7 +73,7 @@ TEST(OrbitCamera, EyeFollowsAzimuthAndElevation) {
 TEST(OrbitCameraView, MatchesYUpBelowThePolesAndStaysDefinedAtThem) {
   for (float azimuth : {0.0f, 35.0f, 120.0f, -90.0f}) {
     for (float elevation : {-80.0f, -10.0f, 0.0f, 45.0f, 89.0f}) {
-      render::OrbitCamera cam;
+      view::OrbitCamera cam;
       cam.azimuthDegrees = azimuth;
       cam.elevationDegrees = elevation;
       const glm::mat4 yUp = glm::lookAt(cam.eye(), cam.target, glm::vec3(0, 1, 0));
@@ -83,7 +83,7 @@ TEST(OrbitCameraView, MatchesYUpBelowThePolesAndStaysDefinedAtThem) {
       }
     }
     for (float pole : {90.0f, -90.0f}) {
-      render::OrbitCamera cam;
+      view::OrbitCamera cam;
       cam.azimuthDegrees = azimuth;
       cam.elevationDegrees = pole;
       const glm::mat4 view = cam.view();
@@ -98,7 +98,7 @@ TEST(OrbitCameraView, MatchesYUpBelowThePolesAndStaysDefinedAtThem) {
     }
   }
   // Top view from azimuth 0: +x is to the right and -z up in the image.
-  render::OrbitCamera top;
+  view::OrbitCamera top;
   top.azimuthDegrees = 0.0f;
   top.elevationDegrees = 90.0f;
   const glm::mat4 view = top.view();
@@ -111,14 +111,14 @@ TEST(FrameBoundsOrbit, KeepsTheBoundsInsideAtEveryAzimuthWithOneDistance) {
   std::vector<float> azimuths;
   for (int i = 0; i < 12; ++i) azimuths.push_back(15.0f + 30.0f * static_cast<float>(i));
   const float aspect = 4.0f / 3.0f;
-  const render::OrbitCamera orbit = render::frameBoundsOrbit(b, aspect, azimuths, 20.0f, 40.0f);
+  const view::OrbitCamera orbit = view::frameBoundsOrbit(b, aspect, azimuths, 20.0f, 40.0f);
   EXPECT_EQ(orbit.azimuthDegrees, 15.0f);
   float largest = 0.0f, smallest = 1e9f;
   for (float azimuth : azimuths) {
-    const float d = render::frameBounds(b, aspect, azimuth, 20.0f, 40.0f).distance;
+    const float d = view::frameBounds(b, aspect, azimuth, 20.0f, 40.0f).distance;
     largest = std::max(largest, d);
     smallest = std::min(smallest, d);
-    render::OrbitCamera cam = orbit;
+    view::OrbitCamera cam = orbit;
     cam.azimuthDegrees = azimuth;
     const glm::mat4 vp = cam.projection(aspect) * cam.view();
     for (int i = 0; i < 8; ++i) {
@@ -137,22 +137,22 @@ TEST(FrameBoundsOrbit, KeepsTheBoundsInsideAtEveryAzimuthWithOneDistance) {
 
 TEST(AimCamera, UsesTheGivenDistanceAndKeepsTheBoxBetweenThePlanes) {
   const scene::Bounds b{{-1.0f, -1.0f, -1.0f}, {1.0f, 1.0f, 1.0f}};
-  const render::OrbitCamera far = render::aimCamera(b, 30.0f, 10.0f, 10.0f, 50.0f);
+  const view::OrbitCamera far = view::aimCamera(b, 30.0f, 10.0f, 10.0f, 50.0f);
   EXPECT_EQ(far.distance, 10.0f);
   EXPECT_EQ(far.fovYDegrees, 50.0f);
   EXPECT_LT(far.nearPlane, 10.0f - std::sqrt(3.0f));
   EXPECT_GT(far.farPlane, 10.0f + std::sqrt(3.0f));
-  const render::OrbitCamera inside = render::aimCamera(b, 0.0f, 0.0f, 0.5f, 40.0f);  // inside the box
+  const view::OrbitCamera inside = view::aimCamera(b, 0.0f, 0.0f, 0.5f, 40.0f);  // inside the box
   EXPECT_GT(inside.nearPlane, 0.0f);
   EXPECT_LE(inside.nearPlane, 0.5f * 0.001f + 1e-7f);
 }
 
 TEST(IncludeInDepthRange, WidensThePlanesToCoverAnotherBoxAndNeverNarrows) {
   const scene::Bounds model{{-0.5f, 0.0f, -0.5f}, {0.5f, 2.0f, 0.5f}};
-  render::OrbitCamera cam = render::frameBounds(model, 1.0f, 20.0f, 15.0f);
+  view::OrbitCamera cam = view::frameBounds(model, 1.0f, 20.0f, 15.0f);
   const float nearBefore = cam.nearPlane, farBefore = cam.farPlane;
   const scene::Bounds floor{{-6.0f, 0.0f, -6.0f}, {6.0f, 0.0f, 6.0f}};
-  render::includeInDepthRange(cam, floor);
+  view::includeInDepthRange(cam, floor);
   EXPECT_LE(cam.nearPlane, nearBefore);
   EXPECT_GT(cam.farPlane, farBefore);
   const glm::mat4 view = cam.view();
@@ -164,15 +164,15 @@ TEST(IncludeInDepthRange, WidensThePlanesToCoverAnotherBoxAndNeverNarrows) {
     }
     EXPECT_LE(depth, cam.farPlane);
   }
-  render::OrbitCamera again = cam;
-  render::includeInDepthRange(again, model);  // already inside: unchanged
+  view::OrbitCamera again = cam;
+  view::includeInDepthRange(again, model);  // already inside: unchanged
   EXPECT_EQ(again.nearPlane, cam.nearPlane);
   EXPECT_EQ(again.farPlane, cam.farPlane);
 }
 
 TEST(CameraPresets, NameTheDocumentedViewpoints) {
   const auto expect = [](const char* name, float azimuth, float elevation) {
-    const std::optional<render::CameraPreset> p = render::findCameraPreset(name);
+    const std::optional<view::CameraPreset> p = view::findCameraPreset(name);
     ASSERT_TRUE(p) << name;
     EXPECT_EQ(p->azimuthDegrees, azimuth) << name;
     EXPECT_EQ(p->elevationDegrees, elevation) << name;
@@ -182,7 +182,7 @@ TEST(CameraPresets, NameTheDocumentedViewpoints) {
   expect("top", 0.0f, 90.0f);
   expect("three-quarter", 35.0f, 20.0f);
   expect("back", 180.0f, 0.0f);
-  EXPECT_FALSE(render::findCameraPreset("Front"));
-  EXPECT_FALSE(render::findCameraPreset(""));
-  EXPECT_GE(render::cameraPresets().size(), 4u);
+  EXPECT_FALSE(view::findCameraPreset("Front"));
+  EXPECT_FALSE(view::findCameraPreset(""));
+  EXPECT_GE(view::cameraPresets().size(), 4u);
 }

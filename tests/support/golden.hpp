@@ -1,8 +1,10 @@
 #pragma once
 // Golden-image harness: compares a rendered frame with a committed baseline
 // PNG, writes inspection artefacts when they differ, and rewrites the baseline
-// on request. Used by the render tests and by `skinview compare`.
-// docs/golden-images.md describes the workflow.
+// on request. Test support (skinview_cpu_test_support), used by the image,
+// render and CLI tests and never by the product; it keeps the namespace of the
+// metric it applies (engine/image/image_compare.hpp, which `skinview compare`
+// uses too). docs/golden-images.md describes the workflow.
 #include <filesystem>
 #include <string>
 

@@ -1,6 +1,7 @@
 #pragma once
 // The lines of the overlays, built on the CPU (no Vulkan): the ground grid
-// and the skeleton of a pose. The skeleton's layout is worked out once per
+// and the skeleton of a pose, as OverlayVertex pairs (the vertex layout that
+// render::OverlayRenderer draws). The skeleton's layout is worked out once per
 // model; each frame then writes its lines into a caller-owned span, without
 // allocating.
 #include <cstdint>
@@ -10,11 +11,21 @@
 
 #include <glm/glm.hpp>
 
-#include "engine/render/overlay_renderer.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 
-namespace skinview::render {
+namespace skinview::view {
+
+// One end of a line: a model-space position and an RGBA8 colour (R in the
+// low byte), written as is (display space).
+struct OverlayVertex {
+  glm::vec3 position{0.0f};
+  uint32_t rgba = 0xffffffffu;
+};
+static_assert(sizeof(OverlayVertex) == 16, "OverlayVertex is the vertex layout of shaders/overlay.vert");
+
+// Packs a colour with components in [0, 1] (clamped) into OverlayVertex::rgba.
+uint32_t packRgba8(const glm::vec4& color);
 
 struct GroundGrid {
   std::vector<OverlayVertex> lines;  // vertex pairs
@@ -60,4 +71,4 @@ SkeletonLayout skeletonLayout(const scene::SkinnedRuntime& runtime, std::optiona
 void skeletonLines(const SkeletonLayout& layout, std::span<const glm::mat4> modelPose,
                    std::span<const float> lengths, std::span<OverlayVertex> out);
 
-}  // namespace skinview::render
+}  // namespace skinview::view

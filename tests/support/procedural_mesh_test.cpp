@@ -5,7 +5,7 @@
 #include <map>
 #include <utility>
 
-#include "engine/scene/procedural_mesh.hpp"
+#include "tests/support/procedural_mesh.hpp"
 
 using namespace skinview;
 

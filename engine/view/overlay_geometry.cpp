@@ -1,11 +1,11 @@
-#include "engine/render/overlay_geometry.hpp"
+#include "engine/view/overlay_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace skinview::render {
+namespace skinview::view {
 namespace {
 
 constexpr uint32_t kVerticesPerSegment = 24;  // 12 lines
@@ -36,6 +36,15 @@ void line(std::vector<OverlayVertex>& out, const glm::vec3& a, const glm::vec3& 
 glm::vec3 origin(const glm::mat4& m) { return glm::vec3(m[3]); }
 
 }  // namespace
+
+uint32_t packRgba8(const glm::vec4& color) {
+  uint32_t packed = 0;
+  for (int c = 0; c < 4; ++c) {
+    const float v = std::clamp(color[c], 0.0f, 1.0f);
+    packed |= static_cast<uint32_t>(std::lround(v * 255.0f)) << (8 * c);
+  }
+  return packed;
+}
 
 GroundGrid groundGrid(const scene::Bounds& bounds) {
   const glm::vec3 extent = bounds.max - bounds.min;
@@ -142,4 +151,4 @@ void skeletonLines(const SkeletonLayout& layout, std::span<const glm::mat4> mode
   }
 }
 
-}  // namespace skinview::render
+}  // namespace skinview::view

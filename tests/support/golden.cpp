@@ -1,4 +1,4 @@
-#include "engine/image/golden.hpp"
+#include "tests/support/golden.hpp"
 
 #include <cerrno>
 #include <cmath>

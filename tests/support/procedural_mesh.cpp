@@ -1,4 +1,4 @@
-#include "engine/scene/procedural_mesh.hpp"
+#include "tests/support/procedural_mesh.hpp"
 
 #include <cmath>
 #include <vector>

@@ -1,5 +1,6 @@
 #pragma once
-// An orbit camera and automatic framing of bounds.
+// An orbit camera and automatic framing of bounds (no Vulkan: the renderer,
+// the viewer and the command line share it).
 #include <optional>
 #include <span>
 #include <string>
@@ -10,7 +11,7 @@
 
 #include "engine/scene/mesh.hpp"
 
-namespace skinview::render {
+namespace skinview::view {
 
 // A camera orbiting `target`. Angles in degrees: azimuth about +y from +z
 // toward +x, elevation above the xz plane (-90 to 90: straight up or down the
@@ -27,7 +28,7 @@ struct OrbitCamera {
 
   glm::vec3 eye() const;
   glm::mat4 view() const;
-  // Right-handed, clip z in [0, w], clip y up (the viewport flips it; see gpu/pipeline.hpp).
+  // Right-handed, clip z in [0, w], clip y up (the renderer's viewport flips it: engine/gpu/pipeline.hpp).
   glm::mat4 projection(float aspect) const;
 };
 
@@ -65,4 +66,4 @@ struct CameraPreset {
 std::span<const CameraPreset> cameraPresets();
 std::optional<CameraPreset> findCameraPreset(std::string_view name);
 
-}  // namespace skinview::render
+}  // namespace skinview::view
