@@ -15,6 +15,7 @@
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/option_parsing.hpp"
 #include "app/shader_common.hpp"
 #include "engine/util/text_file.hpp"
 #include "vs11/assemble.hpp"
@@ -34,7 +35,8 @@ void addCommonOptions(CLI::App* cmd, ShaderArgs& a) {
                   "reads must be declared; its constants are preloaded (run); the stream may hold no dcl");
   cmd->add_option("-D", a.defines, "Preprocessor define NAME or NAME=VALUE (repeatable)")->allow_extra_args(false);
   cmd->add_option("-I", a.includes, "Folder searched by #include (repeatable)")->allow_extra_args(false);
-  cmd->add_option("--decl", a.decl, "Input overrides, e.g. v2=blendindices,v3=normal,v7=texcoord0");
+  addParsedOption(*cmd, "--decl", a.overrides, parseDecl, "Input overrides, e.g. v2=blendindices,v3=normal,v7=texcoord0")
+      ->type_name("OVERRIDES");
   cmd->add_option("--constants", a.constantCount, "Size of the constant file, 1..256")
       ->check(CLI::Range(1u, vs11::kMaxConstants))
       ->capture_default_str();
@@ -59,8 +61,6 @@ Result<std::optional<vs11::VertexDeclaration>> loadDeclaration(const ShaderArgs&
 }
 
 Outcome runCheck(const ShaderArgs& a) {
-  Result<std::vector<vs11::InputOverride>> overrides = parseDecl(a);
-  if (!overrides) return Outcome::usage(overrides.error());
   Result<std::string> source = readShaderFile(a.file);
   if (!source) {
     return Outcome::failure(source.error());
@@ -78,9 +78,7 @@ Outcome runCheck(const ShaderArgs& a) {
 }
 
 Outcome runGlsl(const ShaderArgs& a) {
-  Result<std::vector<vs11::InputOverride>> overrides = parseDecl(a);
-  if (!overrides) return Outcome::usage(overrides.error());
-  Result<CompiledShader> shader = compileShader(a, *overrides);
+  Result<CompiledShader> shader = compileShader(a, a.overrides);
   if (!shader) return Outcome::failure(shader.error());
   vs11::GlslOptions options;
   options.inputs = shader->bindings;
@@ -99,9 +97,7 @@ Outcome runGlsl(const ShaderArgs& a) {
 }
 
 Outcome runSpirv(const ShaderArgs& a) {
-  Result<std::vector<vs11::InputOverride>> overrides = parseDecl(a);
-  if (!overrides) return Outcome::usage(overrides.error());
-  Result<CompiledShader> shader = compileShader(a, *overrides);
+  Result<CompiledShader> shader = compileShader(a, a.overrides);
   if (!shader) return Outcome::failure(shader.error());
   vs11::GlslOptions options;
   options.inputs = shader->bindings;
@@ -129,11 +125,10 @@ vs11::CompileOptions compileOptions(const ShaderArgs& a) {
   return options;
 }
 
-Result<std::vector<vs11::InputOverride>> parseDecl(const ShaderArgs& a) {
-  if (a.decl.empty()) return std::vector<vs11::InputOverride>{};
-  vs11::InputOverrideParse parsed = vs11::parseInputOverrides(a.decl);
+Result<std::vector<vs11::InputOverride>> parseDecl(const std::string& text) {
+  vs11::InputOverrideParse parsed = vs11::parseInputOverrides(text);
   if (!parsed.error.empty()) {
-    return makeError(fmt::format("--decl '{}': {} (expected e.g. v2=blendindices,v3=normal)", a.decl, parsed.error));
+    return makeError(fmt::format("--decl '{}': {} (expected e.g. v2=blendindices,v3=normal)", text, parsed.error));
   }
   return std::move(parsed.overrides);
 }

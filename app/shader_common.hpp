@@ -19,7 +19,7 @@ struct ShaderArgs {
   std::string file;
   std::vector<std::string> defines;   // -D
   std::vector<std::string> includes;  // -I
-  std::string decl;                   // --decl
+  std::vector<vs11::InputOverride> overrides;  // --decl
   uint32_t constantCount = vs11::kDefaultConstants;
   std::string out;                    // -o (glsl, spirv)
   std::string backend = "cpu";        // run --backend
@@ -43,8 +43,8 @@ struct CompiledShader {
 
 vs11::CompileOptions compileOptions(const ShaderArgs& a);
 
-// --decl's overrides (none without it); the error names the option.
-Result<std::vector<vs11::InputOverride>> parseDecl(const ShaderArgs& a);
+// --decl's overrides; the error names the option.
+Result<std::vector<vs11::InputOverride>> parseDecl(const std::string& text);
 
 // Reads and compiles the file and binds inputs with `overrides` (from
 // parseDecl). The compiler's diagnostics (warnings too) and a declaration's

@@ -349,10 +349,7 @@ Outcome runShader(const ShaderArgs& a, const GlobalOptions& global) {
   }
   base.constants = std::move(*constants);
   base.inputs = std::move(*inputs);
-  Result<std::vector<vs11::InputOverride>> overrides = parseDecl(a);
-  if (!overrides) return Outcome::usage(overrides.error());
-
-  Result<CompiledShader> shader = compileShader(a, *overrides);
+  Result<CompiledShader> shader = compileShader(a, a.overrides);
   if (!shader) return Outcome::failure(shader.error());
   const vs11::Program& program = shader->result.program;
   // The declaration's constants first; --const values win over them.

@@ -91,7 +91,7 @@ add_library(engine STATIC
   render/mesh_renderer.cpp
   render/offscreen_render.cpp
   render/vertex_capture.cpp
-  render/vs_skin_still.cpp
+  render/vs_skin_scene.cpp
   render/vs_skin_renderer.cpp
   render/vs_skin_capture.cpp
   render/skinning_check.cpp

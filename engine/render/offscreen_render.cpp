@@ -60,15 +60,28 @@ image::Rgba8Image OffscreenRenderer::render(const DrawRecorder& record, const gl
   return picture;
 }
 
-Result<image::Rgba8Image> renderStill(const gpu::Device& device, const scene::Mesh& mesh, const StillOptions& options) {
-  Result<OffscreenRenderer> renderer = OffscreenRenderer::create(device, options.size);
-  if (!renderer) return renderer.failure();
-  const float aspect = static_cast<float>(options.size.width) / static_cast<float>(options.size.height);
-  view::OrbitCamera camera =
-      view::frameBounds(options.framing.value_or(mesh.bounds()), aspect, options.azimuthDegrees, options.elevationDegrees, options.fovYDegrees);
-  MeshRenderer meshRenderer = MeshRenderer::create(device, renderer->target().renderPass(), mesh);
-  meshRenderer.setUniforms(litFrameUniforms(camera, aspect));
-  return renderer->render(meshRenderer, options.background);
+Result<image::Rgba8Image> renderStill(const gpu::Device& device, const scene::SkinnedRuntime& runtime,
+                                      const StillRequest& request) {
+  Result<OffscreenRenderer> target = OffscreenRenderer::create(device, request.size, request.samples);
+  if (!target) return target.failure();
+  Result<scene::Bounds> bounds =
+      request.framing ? Result<scene::Bounds>(*request.framing) : scene::framingBounds(runtime, request.animation);
+  if (!bounds) return bounds.failure();
+  SceneRendererDesc desc = request.scene;
+  desc.pass = target->target().passInfo();
+  desc.bounds = *bounds;
+  Result<SceneRenderer> scene = SceneRenderer::create(device, runtime, desc);
+  if (!scene) return scene.failure();
+  const float aspect = static_cast<float>(request.size.width) / static_cast<float>(request.size.height);
+  const view::OrbitCamera camera = view::frameBounds(*bounds, aspect, request.azimuthDegrees,
+                                                     request.elevationDegrees, request.fovYDegrees);
+  if (auto prepared = scene->prepareFrame(request.animation, request.seconds, camera, aspect); !prepared) {
+    return prepared.failure();
+  }
+  image::Rgba8Image picture;
+  target->renderInto([&scene](VkCommandBuffer cmd, VkExtent2D size) { scene->record(cmd, size); },
+                     desc.look.background, picture);
+  return picture;
 }
 
 image::TextChunks rendererMetadata(const gpu::Device& device) {

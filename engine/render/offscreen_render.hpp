@@ -12,6 +12,8 @@
 #include "engine/gpu/offscreen_target.hpp"
 #include "engine/image/image.hpp"
 #include "engine/render/mesh_renderer.hpp"
+#include "engine/render/scene_renderer.hpp"
+#include "engine/scene/skinned_runtime.hpp"
 #include "engine/util/result.hpp"
 #include "engine/view/defaults.hpp"
 
@@ -48,19 +50,30 @@ class OffscreenRenderer {
   gpu::Fence fence_;
 };
 
-struct StillOptions {
+// What renderStill draws: the model at one moment, through the scene renderer
+// of `skinview render` (`scene`: CPU or vs_1_1 skinning, look; its pass and
+// bounds are filled in here), from a camera at these angles framing the
+// model over the whole animation.
+struct StillRequest {
   VkExtent2D size{640, 480};
-  glm::vec4 background = view::kDefaultBackground;
-  float azimuthDegrees = 35.0f;
-  float elevationDegrees = 20.0f;
-  float fovYDegrees = 40.0f;
-  // What the camera frames; empty: the mesh's own bounds. Pass the bounds over
-  // a whole animation so that a sequence keeps one framing.
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  std::optional<size_t> animation;  // none: the bind pose
+  float seconds = 0.0f;
+  float azimuthDegrees = view::kDefaultAzimuthDegrees;
+  float elevationDegrees = view::kDefaultElevationDegrees;
+  float fovYDegrees = view::kDefaultFovYDegrees;
+  // What the camera frames; empty: scene::framingBounds of the animation, as
+  // `skinview render` frames it.
   std::optional<scene::Bounds> framing;
+  SceneRendererDesc scene;
 };
 
-// One still of `mesh`, framed automatically on its bounds.
-Result<image::Rgba8Image> renderStill(const gpu::Device& device, const scene::Mesh& mesh, const StillOptions& options);
+// One picture of `runtime` as `skinview render` makes it (OffscreenRenderer +
+// SceneRenderer, the one frame path): the shortest way from a model to pixels
+// for a program that embeds the engine. Errors as SceneRenderer::create and
+// OffscreenRenderer::create give them.
+Result<image::Rgba8Image> renderStill(const gpu::Device& device, const scene::SkinnedRuntime& runtime,
+                                      const StillRequest& request);
 
 // PNG text chunks that say what made an image: Software, Renderer (device
 // name), Driver (driver name and info), Vulkan (device API version).

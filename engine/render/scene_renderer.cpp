@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "engine/render/vs_skin_still.hpp"
+#include "engine/render/vs_skin_scene.hpp"
 #include "engine/scene/weight_heat_map.hpp"
 #include "engine/skin/skinning.hpp"
 

@@ -28,7 +28,7 @@
 #include "engine/render/vs_skin_capture.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "engine/render/scene_renderer.hpp"
-#include "engine/render/vs_skin_still.hpp"
+#include "engine/render/vs_skin_scene.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/util/result.hpp"

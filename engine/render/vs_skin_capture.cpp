@@ -96,14 +96,4 @@ std::span<const CaptureRecord> VsSkinCapture::run(std::span<const glm::mat4> pal
   return records_;
 }
 
-Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& device, const vsskin::SkinningShader& shader,
-                                                         const vsskin::PreparedMesh& mesh,
-                                                         std::span<const glm::mat4> palette,
-                                                         const vsskin::SceneConstants& scene) {
-  Result<VsSkinCapture> capture = VsSkinCapture::create(device, shader, mesh);
-  if (!capture) return capture.failure();
-  const std::span<const CaptureRecord> records = capture->run(palette, scene);
-  return std::vector<CaptureRecord>(records.begin(), records.end());
-}
-
 }  // namespace skinview::render

@@ -73,17 +73,4 @@ class VsSkinCapture {
   std::vector<CaptureRecord> records_;
 };
 
-// One capture, made and run once (VsSkinCapture::create then run()):
-// Runs `shader` over `mesh` (prepared for it) on the GPU with this frame's
-// `palette` and `scene` constants, one submission waited for; record v belongs
-// to batched vertex v (every batched vertex is named by its own batch's
-// indices, so every record is written, once per batch that owns it). Fails, with
-// the reason, when the device lacks vertexPipelineStoresAndAtomics, the mesh
-// was not prepared for the shader (see SkinBatchBuffers::create) or the
-// translation fails; gpu::VulkanError on a failed Vulkan call.
-Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& device, const vsskin::SkinningShader& shader,
-                                                         const vsskin::PreparedMesh& mesh,
-                                                         std::span<const glm::mat4> palette,
-                                                         const vsskin::SceneConstants& scene);
-
 }  // namespace skinview::render

@@ -8,7 +8,7 @@
 //   BM_CpuSkinPassThrough skin::skinFast into host-visible vertex buffers, drawn
 //                         by a vertex shader that only projects and lights
 //                         (shaders/bench/passthrough_lit.vert), same fragment stage;
-//   BM_GpuSkinVs11Still   the engine's own frame, VsSkinStillRenderer::render.
+//   BM_GpuSkinVs11Still   the engine's own frame path: SceneRenderer into an OffscreenRenderer.
 // One iteration is one frame at a time 1/60 s later than the last: sample the
 // animation, model-space pose, palette, constants (or CPU skinning), draw,
 // wait and, with readback:1 (what a headless frame does), read the pixels back.
@@ -37,8 +37,11 @@
 #include "engine/image/image_compare.hpp"
 #include "engine/image/png_io.hpp"
 #include "engine/model/gltf_loader.hpp"
+#include "engine/render/offscreen_render.hpp"
+#include "engine/render/scene_renderer.hpp"
+#include "engine/view/defaults.hpp"
 #include "engine/render/vs_skin_renderer.hpp"
-#include "engine/render/vs_skin_still.hpp"
+#include "engine/render/vs_skin_scene.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/skin/skinning.hpp"
 #include "engine/view/camera.hpp"
@@ -58,7 +61,7 @@ VkExtent2D targetSize(const benchmark::State& state) {
   return {static_cast<uint32_t>(state.range(0)), static_cast<uint32_t>(state.range(1))};
 }
 constexpr float kFrameSeconds = 1.0f / 60.0f;
-const glm::vec4 kBackground{0.11f, 0.12f, 0.14f, 1.0f};
+const glm::vec4 kBackground = view::kDefaultBackground;
 
 bool validationRequested() {
   const char* v = std::getenv("SKINVIEW_VALIDATION");
@@ -105,7 +108,8 @@ const Scene* sceneOrNull(std::string& error) {
     Result<scene::Bounds> framing = scene::animationBounds(*runtime, size_t{0});
     if (!framing) return failure = framing.error(), std::nullopt;
     const float aspect = static_cast<float>(kSize.width) / static_cast<float>(kSize.height);
-    const view::OrbitCamera camera = view::frameBounds(*framing, aspect, 20.0f, 15.0f, 40.0f);
+    const view::OrbitCamera camera = view::frameBounds(*framing, aspect, view::kDefaultAzimuthDegrees,
+                                                       view::kDefaultElevationDegrees, view::kDefaultFovYDegrees);
     return Scene{std::move(runtime).value(), std::move(shader).value(), std::move(mesh).value(),
                  render::vsSkinSceneConstants(camera, aspect)};
   }();
@@ -380,22 +384,42 @@ void BM_CpuSkinPassThrough(benchmark::State& state) {
 }
 BENCHMARK(BM_CpuSkinPassThrough)->Apply(frameArguments)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
-// (a) through the engine's own frame (OffscreenRenderer: always reads back).
+// (a) through the engine's own frame path: SceneRenderer on the GPU path into
+// an OffscreenRenderer (always reads back), as `skinview render --skinning gpu`.
 void BM_GpuSkinVs11Still(benchmark::State& state) {
   const Scene* scene = setUp(state);
   if (!scene) return;
   gpu::GpuContext& ctx = context();
   const uint64_t messagesBefore = ctx.instance.validationMessageCount();
   try {
-    Result<render::VsSkinStillRenderer> renderer = render::VsSkinStillRenderer::create(
-        ctx.device, targetSize(state), scene->shader, scene->mesh, *scene->runtime.materials);
+    Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(ctx.device, targetSize(state));
+    if (!target) return state.SkipWithError(target.error().c_str());
+    Result<scene::Bounds> framing = scene::animationBounds(scene->runtime, size_t{0});
+    if (!framing) return state.SkipWithError(framing.error().c_str());
+    render::SceneRendererDesc desc;
+    desc.pass = target->target().passInfo();
+    desc.skinning = render::SkinningPath::Gpu;
+    desc.shader = scene->shader;
+    desc.bounds = *framing;
+    Result<render::SceneRenderer> renderer = render::SceneRenderer::create(ctx.device, scene->runtime, desc);
     if (!renderer) return state.SkipWithError(renderer.error().c_str());
+    const VkExtent2D size = targetSize(state);
+    const float aspect = static_cast<float>(size.width) / static_cast<float>(size.height);
+    const view::OrbitCamera camera = view::frameBounds(*framing, aspect, view::kDefaultAzimuthDegrees,
+                                                       view::kDefaultElevationDegrees, view::kDefaultFovYDegrees);
     Player player(scene->runtime);
-    if (!player.advance()) return state.SkipWithError("sampling the animation failed");
-    checkFirstFrame(state, "vs11_still", renderer->render(player.palette(), scene->constants, kBackground));
+    image::Rgba8Image pixels;
+    const auto frame = [&]() -> bool {
+      if (!player.advance()) return false;
+      if (!renderer->prepareFrame(player.palette(), camera, aspect)) return false;
+      target->renderInto([&](VkCommandBuffer cmd, VkExtent2D extent) { renderer->record(cmd, extent); }, kBackground,
+                         pixels);
+      return true;
+    };
+    if (!frame()) return state.SkipWithError("the first frame failed");
+    checkFirstFrame(state, "vs11_still", pixels);
     for (auto _ : state) {
-      if (!player.advance()) return state.SkipWithError("sampling the animation failed");
-      image::Rgba8Image pixels = renderer->render(player.palette(), scene->constants, kBackground);
+      if (!frame()) return state.SkipWithError("a frame failed");
       benchmark::DoNotOptimize(pixels.pixels.data());
     }
   } catch (const std::exception& e) {

@@ -30,6 +30,18 @@
 namespace skinview::render {
 namespace {
 
+// One capture, made and run once: `shader` over `mesh` with this frame's
+// palette and scene constants (record v belongs to batched vertex v).
+Result<std::vector<CaptureRecord>> captureSkinnedOutputs(const gpu::Device& device, const vsskin::SkinningShader& shader,
+                                                         const vsskin::PreparedMesh& mesh,
+                                                         std::span<const glm::mat4> palette,
+                                                         const vsskin::SceneConstants& scene) {
+  Result<VsSkinCapture> capture = VsSkinCapture::create(device, shader, mesh);
+  if (!capture) return capture.failure();
+  const std::span<const CaptureRecord> records = capture->run(palette, scene);
+  return std::vector<CaptureRecord>(records.begin(), records.end());
+}
+
 const std::string kShaders = std::string(SKINVIEW_SOURCE_DIR) + "/shaders/skin/";
 const std::filesystem::path kOutput = SKINVIEW_TEST_OUTPUT_DIR;
 

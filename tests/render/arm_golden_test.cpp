@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "engine/render/offscreen_render.hpp"
+#include "tests/support/static_mesh_still.hpp"
 #include "engine/scene/arm.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "tests/render/expect_golden.hpp"
@@ -21,12 +22,12 @@ void checkArmAt(float time, const std::string& name) {
   ASSERT_TRUE(posed) << posed.error();
   Result<scene::Bounds> bounds = scene::animationBounds(*arm, size_t{0});
   ASSERT_TRUE(bounds) << bounds.error();
-  render::StillOptions options;
+  skinview::testing::StaticStill options;
   options.size = {320, 240};
   options.azimuthDegrees = 0.0f;
   options.elevationDegrees = 10.0f;
   options.framing = *bounds;
-  auto picture = render::renderStill(ctx->device, scene::toStaticMesh(*arm, *posed), options);
+  auto picture = skinview::testing::renderStaticMesh(ctx->device, scene::toStaticMesh(*arm, *posed), options);
   ASSERT_TRUE(picture) << picture.error();
   skinview::testing::expectMatchesGolden(*picture, ctx->device, name);
 }

@@ -7,6 +7,7 @@
 
 #include "engine/image/image_compare.hpp"
 #include "engine/render/offscreen_render.hpp"
+#include "tests/support/static_mesh_still.hpp"
 #include "tests/render/expect_golden.hpp"
 #include "tests/support/golden.hpp"
 #include "tests/support/gpu_test_context.hpp"
@@ -16,8 +17,8 @@ using namespace skinview;
 
 namespace {
 
-render::StillOptions goldenOptions() {
-  render::StillOptions options;
+skinview::testing::StaticStill goldenOptions() {
+  skinview::testing::StaticStill options;
   options.size = {320, 240};
   return options;
 }
@@ -38,7 +39,7 @@ size_t distinctColours(const image::Rgba8Image& img) {
 // Golden: the static arm, lit, auto-framed, 320x240 (label "golden").
 TEST(FirstRenderer, MatchesTheGoldenImage) {
   SKINVIEW_REQUIRE_GPU(ctx);
-  auto picture = render::renderStill(ctx->device, scene::makeStaticArmMesh(), goldenOptions());
+  auto picture = skinview::testing::renderStaticMesh(ctx->device, scene::makeStaticArmMesh(), goldenOptions());
   ASSERT_TRUE(picture) << picture.error();
   ASSERT_EQ(picture->width, 320u);
   ASSERT_EQ(picture->height, 240u);
@@ -50,8 +51,8 @@ TEST(FirstRenderer, MatchesTheGoldenImage) {
 TEST(FirstRenderer, TheSameRenderTwiceGivesIdenticalBytes) {
   SKINVIEW_REQUIRE_GPU(ctx);
   scene::Mesh mesh = scene::makeStaticArmMesh();
-  auto first = render::renderStill(ctx->device, mesh, goldenOptions());
-  auto second = render::renderStill(ctx->device, mesh, goldenOptions());
+  auto first = skinview::testing::renderStaticMesh(ctx->device, mesh, goldenOptions());
+  auto second = skinview::testing::renderStaticMesh(ctx->device, mesh, goldenOptions());
   ASSERT_TRUE(first && second);
   EXPECT_TRUE(first->pixels == second->pixels);
   EXPECT_TRUE(image::compareImages(*first, *second).exact);
@@ -59,9 +60,9 @@ TEST(FirstRenderer, TheSameRenderTwiceGivesIdenticalBytes) {
 
 TEST(FirstRenderer, TheMeshIsInFrameAndTheBackgroundShowsAroundIt) {
   SKINVIEW_REQUIRE_GPU(ctx);
-  render::StillOptions options = goldenOptions();
+  skinview::testing::StaticStill options = goldenOptions();
   options.background = {0.0f, 0.0f, 1.0f, 1.0f};
-  auto picture = render::renderStill(ctx->device, scene::makeStaticArmMesh(), options);
+  auto picture = skinview::testing::renderStaticMesh(ctx->device, scene::makeStaticArmMesh(), options);
   ASSERT_TRUE(picture) << picture.error();
   // The border rows and columns are all background: automatic framing keeps the mesh inside.
   auto isBackground = [&](uint32_t x, uint32_t y) {

@@ -11,6 +11,7 @@
 
 #include "engine/model/gltf_loader.hpp"
 #include "engine/render/offscreen_render.hpp"
+#include "tests/support/static_mesh_still.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "tests/render/expect_golden.hpp"
 #include "tests/support/golden.hpp"
@@ -54,12 +55,12 @@ TEST_P(GltfGolden, MatchesTheGoldenImage) {
   ASSERT_TRUE(posed) << posed.error();
   Result<scene::Bounds> bounds = scene::animationBounds(*runtime, size_t{0});
   ASSERT_TRUE(bounds) << bounds.error();
-  render::StillOptions options;
+  skinview::testing::StaticStill options;
   options.size = {240, 180};
   options.azimuthDegrees = 30.0f;
   options.elevationDegrees = 15.0f;
   options.framing = *bounds;
-  auto picture = render::renderStill(ctx->device, scene::toStaticMesh(*runtime, *posed), options);
+  auto picture = skinview::testing::renderStaticMesh(ctx->device, scene::toStaticMesh(*runtime, *posed), options);
   ASSERT_TRUE(picture) << picture.error();
   skinview::testing::expectMatchesGolden(*picture, ctx->device, c.golden);
 }

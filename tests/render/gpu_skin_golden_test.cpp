@@ -10,7 +10,7 @@
 #include <string>
 
 #include "engine/model/gltf_loader.hpp"
-#include "engine/render/vs_skin_still.hpp"
+#include "engine/render/vs_skin_scene.hpp"
 #include "engine/scene/arm.hpp"
 #include "engine/scene/chain_rig.hpp"
 #include "engine/scene/skinned_runtime.hpp"
@@ -56,19 +56,22 @@ TEST_P(GpuSkinGolden, MatchesTheGoldenImage) {
   Result<vsskin::SkinningShader> shader =
       vsskin::loadSkinningShader(std::filesystem::path(SKINVIEW_SOURCE_DIR) / "shaders/skin" / c.shader);
   ASSERT_TRUE(shader) << shader.error();
-  Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(*shader, *runtime);
-  ASSERT_TRUE(mesh) << mesh.error();
+  // Through the product's frame path (render::renderStill: SceneRenderer on
+  // the GPU path), as `skinview render --skinning gpu` draws it.
+  render::StillRequest request;
+  request.size = {240, 180};
+  request.animation = size_t{0};
+  request.seconds = c.time;
+  request.azimuthDegrees = 30.0f;
+  request.elevationDegrees = 15.0f;
   Result<scene::Bounds> bounds = scene::animationBounds(*runtime, size_t{0});
-  Result<std::vector<glm::mat4>> palette = scene::samplePalette(*runtime, size_t{0}, c.time);
-  ASSERT_TRUE(bounds && palette);
-  const VkExtent2D size{240, 180};
-  Result<render::VsSkinStillRenderer> renderer =
-      render::VsSkinStillRenderer::create(ctx->device, size, *shader, *mesh, *runtime->materials);
-  ASSERT_TRUE(renderer) << renderer.error();
-  const float aspect = 240.0f / 180.0f;
-  const view::OrbitCamera camera = view::frameBounds(*bounds, aspect, 30.0f, 15.0f);
-  const image::Rgba8Image picture =
-      renderer->render(*palette, render::vsSkinSceneConstants(camera, aspect), glm::vec4(0.11f, 0.12f, 0.14f, 1.0f));
+  ASSERT_TRUE(bounds) << bounds.error();
+  request.framing = *bounds;
+  request.scene.skinning = render::SkinningPath::Gpu;
+  request.scene.shader = *shader;
+  Result<image::Rgba8Image> rendered = render::renderStill(ctx->device, *runtime, request);
+  ASSERT_TRUE(rendered) << rendered.error();
+  const image::Rgba8Image& picture = *rendered;
   skinview::testing::expectMatchesGolden(picture, ctx->device, c.golden);
 }
 

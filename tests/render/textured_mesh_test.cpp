@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/render/offscreen_render.hpp"
+#include "tests/support/static_mesh_still.hpp"
 #include "tests/render/expect_golden.hpp"
 #include "tests/support/golden.hpp"
 #include "tests/support/gpu_test_context.hpp"
@@ -281,7 +282,7 @@ TEST(TexturedMesh, MipmapsAverageInLinearLightAndTheirAbsenceAliases) {
 // same bytes.
 TEST(TexturedMesh, SubmeshesWithoutMaterialKeepTheDefaultLook) {
   SKINVIEW_REQUIRE_GPU(ctx);
-  render::StillOptions options;
+  skinview::testing::StaticStill options;
   options.size = {160, 120};
   const scene::Mesh plain = scene::makeStaticArmMesh();
   scene::Mesh one = plain;
@@ -292,9 +293,9 @@ TEST(TexturedMesh, SubmeshesWithoutMaterialKeepTheDefaultLook) {
   library->textures.push_back(checker(4, kWhite, kOrange, {}));
   library->materials.push_back({"unused", glm::vec4(0.0f, 1.0f, 0.0f, 1.0f), 0u});
   split.materials = library;
-  auto a = render::renderStill(ctx->device, plain, options);
-  auto b = render::renderStill(ctx->device, one, options);
-  auto c = render::renderStill(ctx->device, split, options);
+  auto a = skinview::testing::renderStaticMesh(ctx->device, plain, options);
+  auto b = skinview::testing::renderStaticMesh(ctx->device, one, options);
+  auto c = skinview::testing::renderStaticMesh(ctx->device, split, options);
   ASSERT_TRUE(a && b && c);
   EXPECT_TRUE(a->pixels == b->pixels);
   EXPECT_TRUE(a->pixels == c->pixels);
@@ -356,10 +357,10 @@ scene::Mesh texturedCube() {
 // (front, material 0), -x (left, material 1) and +y (top, default look).
 TEST(TexturedMesh, CubeMatchesTheGoldenImage) {
   SKINVIEW_REQUIRE_GPU(ctx);
-  render::StillOptions options;
+  skinview::testing::StaticStill options;
   options.size = {320, 240};
   options.azimuthDegrees = -35.0f;
-  auto picture = render::renderStill(ctx->device, texturedCube(), options);
+  auto picture = skinview::testing::renderStaticMesh(ctx->device, texturedCube(), options);
   ASSERT_TRUE(picture) << picture.error();
 
   skinview::testing::expectMatchesGolden(*picture, ctx->device, "textured_cube");

@@ -335,6 +335,65 @@ TEST(SkinningKernels, SkinningInPlaceEqualsSkinningIntoOtherArrays) {
   }
 }
 
+// Interleaved outputs (a strided StridedVec3, as a mapped vertex buffer of
+// 48-byte vertices is) get the same bits as packed arrays, every kernel, every
+// influence count, with and without scale, and the bytes between the fields
+// are left alone.
+TEST(SkinningKernels, StridedOutputsEqualPackedOutputsBitForBit) {
+  struct Vertex {
+    glm::vec3 position;
+    glm::vec3 normal;
+    float other[6];
+  };
+  static_assert(sizeof(Vertex) == 48);
+  std::mt19937 rng(21);
+  for (Kernel kernel : supportedKernels()) {
+    for (uint32_t influences : {1u, 2u, 3u, 4u, 6u}) {
+      for (bool scale : {false, true}) {
+        Rig r = randomRig(rng, 1003, influences, 40);
+        std::vector<glm::mat4> palette = randomPalette(rng, 40, scale);
+        std::vector<glm::vec3> p(r.positions.size()), n(r.normals.size());
+        ASSERT_TRUE(detail::skinFastWith(kernel, r.input(), palette, scale, {p, n}));
+        std::vector<Vertex> vertices(r.positions.size());
+        for (Vertex& v : vertices) std::fill(std::begin(v.other), std::end(v.other), 7.0f);
+        const SkinningOutput strided{StridedVec3(&vertices[0].position.x, vertices.size(), sizeof(Vertex)),
+                                     StridedVec3(&vertices[0].normal.x, vertices.size(), sizeof(Vertex))};
+        ASSERT_TRUE(detail::skinFastWith(kernel, r.input(), palette, scale, strided));
+        for (size_t v = 0; v < vertices.size(); ++v) {
+          ASSERT_EQ(std::memcmp(&vertices[v].position, &p[v], sizeof(glm::vec3)), 0)
+              << detail::kernelName(kernel) << " influences " << influences << " vertex " << v;
+          ASSERT_EQ(std::memcmp(&vertices[v].normal, &n[v], sizeof(glm::vec3)), 0)
+              << detail::kernelName(kernel) << " influences " << influences << " vertex " << v;
+          for (float f : vertices[v].other) ASSERT_EQ(f, 7.0f) << "vertex " << v << " written past its fields";
+        }
+      }
+    }
+  }
+  // The reference skinner writes strided outputs too.
+  Rig r = randomRig(rng, 17, 4, 5);
+  std::vector<glm::mat4> palette = randomPalette(rng, 5, false);
+  std::vector<glm::vec3> p(r.positions.size()), n(r.normals.size());
+  ASSERT_TRUE(skinReference(r.input(), palette, false, {p, n}));
+  std::vector<Vertex> vertices(r.positions.size());
+  ASSERT_TRUE(skinReference(r.input(), palette, false,
+                            {StridedVec3(&vertices[0].position.x, vertices.size(), sizeof(Vertex)),
+                             StridedVec3(&vertices[0].normal.x, vertices.size(), sizeof(Vertex))}));
+  for (size_t v = 0; v < vertices.size(); ++v) EXPECT_EQ(vertices[v].position, p[v]);
+}
+
+TEST(SkinningValidation, AStrideShorterThanAVectorOrNotOfWholeFloatsIsRefused) {
+  std::mt19937 rng(22);
+  Rig r = randomRig(rng, 8, 4, 3);
+  std::vector<glm::mat4> palette = randomPalette(rng, 3, false);
+  std::vector<float> space(8 * 16);
+  for (size_t stride : {size_t{8}, size_t{13}}) {
+    const SkinningOutput out{StridedVec3(space.data(), 8, stride), StridedVec3(space.data(), 8, 16)};
+    const Result<void> skinned = skinFast(r.input(), palette, false, out);
+    ASSERT_FALSE(skinned) << stride;
+    EXPECT_NE(skinned.error().find("stride"), std::string::npos) << skinned.error();
+  }
+}
+
 // The kernels copy a palette that is not 64-byte aligned (when the mesh is
 // large enough for it to pay; always, for SSE2, one not 16-byte aligned): the
 // results must not depend on it.

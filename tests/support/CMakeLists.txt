@@ -15,9 +15,10 @@ if(SKINVIEW_FUZZ)
   return()
 endif()
 
-# skinview_test_support (normal tree): the validated GPU context and the
-# process runner, with the CPU part above.
-add_library(skinview_test_support STATIC gpu_test_context.cpp run_process.cpp)
+# skinview_test_support (normal tree): the validated GPU context, the process
+# runner and stills of static meshes (static_mesh_still.hpp), with the CPU
+# part above.
+add_library(skinview_test_support STATIC gpu_test_context.cpp run_process.cpp static_mesh_still.cpp)
 target_link_libraries(skinview_test_support PUBLIC engine skinview_cpu_test_support GTest::gtest PRIVATE skinview_warnings)
 target_compile_definitions(skinview_test_support PRIVATE
   SKINVIEW_EXECUTABLE="$<TARGET_FILE:skinview>"

@@ -1,5 +1,6 @@
 // consumer OUT.png: the built-in arm at 1 s, skinned by the engine's CPU
-// skinner and rendered offscreen at 160x120, written as PNG. Exit 1 with the
+// skinner and rendered offscreen at 160x120 through the engine's frame path
+// (render::renderStill), written as PNG. Exit 1 with the
 // reason on any failure.
 #include <cstdio>
 
@@ -25,14 +26,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "consumer: %s\n", runtime.error().c_str());
     return 1;
   }
-  Result<scene::PosedMesh> posed = scene::poseReference(*runtime, size_t{0}, 1.0f);
-  if (!posed) {
-    std::fprintf(stderr, "consumer: %s\n", posed.error().c_str());
-    return 1;
-  }
-  render::StillOptions options;
-  options.size = {160, 120};
-  Result<image::Rgba8Image> picture = render::renderStill(context->device, scene::toStaticMesh(*runtime, *posed), options);
+  render::StillRequest request;  // CPU skinning, the default look and camera
+  request.size = {160, 120};
+  request.animation = size_t{0};
+  request.seconds = 1.0f;
+  Result<image::Rgba8Image> picture = render::renderStill(context->device, *runtime, request);
   if (!picture) {
     std::fprintf(stderr, "consumer: %s\n", picture.error().c_str());
     return 1;

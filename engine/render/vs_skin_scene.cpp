@@ -1,4 +1,4 @@
-#include "engine/render/vs_skin_still.hpp"
+#include "engine/render/vs_skin_scene.hpp"
 
 #include "engine/render/mesh_renderer.hpp"
 
@@ -31,24 +31,6 @@ scene::SkinnedRuntime preskinnedRuntime(const scene::SkinnedRuntime& runtime, co
   r.paletteBones = {0};
   r.paletteInverseBind = {glm::mat4(1.0f)};
   return r;
-}
-
-Result<VsSkinStillRenderer> VsSkinStillRenderer::create(const gpu::Device& device, VkExtent2D size,
-                                                        const vsskin::SkinningShader& shader,
-                                                        const vsskin::PreparedMesh& mesh,
-                                                        const scene::MaterialLibrary& materials) {
-  Result<OffscreenRenderer> target = OffscreenRenderer::create(device, size);
-  if (!target) return target.failure();
-  Result<VsSkinRenderer> skin =
-      VsSkinRenderer::create(device, target->target().renderPass(), shader, mesh, materials, defaultAlbedo());
-  if (!skin) return skin.failure();
-  return VsSkinStillRenderer(std::move(target).value(), std::move(skin).value());
-}
-
-image::Rgba8Image VsSkinStillRenderer::render(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene,
-                                              const glm::vec4& background) {
-  skin_.setFrame(palette, scene);
-  return target_.render([this](VkCommandBuffer cmd, VkExtent2D extent) { skin_.record(cmd, extent); }, background);
 }
 
 }  // namespace skinview::render
