@@ -40,6 +40,7 @@ add_library(engine_core STATIC
   model/gltf/gltf_uri.cpp
   model/x/x_document.cpp
   model/x/x_model.cpp
+  model/x/x_texture.cpp
   model/obj_writer.cpp
   util/text_file.cpp
   util/cache_dir.cpp

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "engine/scene/mesh.hpp"
+#include "engine/view/defaults.hpp"
 
 namespace skinview::view {
 
@@ -19,10 +20,10 @@ namespace skinview::view {
 // the orientation of its azimuth). Distance in scene units.
 struct OrbitCamera {
   glm::vec3 target{0.0f};
-  float azimuthDegrees = 35.0f;
-  float elevationDegrees = 20.0f;
+  float azimuthDegrees = kDefaultAzimuthDegrees;
+  float elevationDegrees = kDefaultElevationDegrees;
   float distance = 5.0f;
-  float fovYDegrees = 40.0f;
+  float fovYDegrees = kDefaultFovYDegrees;
   float nearPlane = 0.1f;
   float farPlane = 100.0f;
 
@@ -35,8 +36,9 @@ struct OrbitCamera {
 // A camera at the given angles, as close as it can be while all eight corners
 // of `bounds` stay inside both the horizontal and the vertical field of view
 // (with `margin` >= 1 of room), and near/far planes just around the box.
-OrbitCamera frameBounds(const scene::Bounds& bounds, float aspect, float azimuthDegrees = 35.0f,
-                        float elevationDegrees = 20.0f, float fovYDegrees = 40.0f, float margin = 1.05f);
+OrbitCamera frameBounds(const scene::Bounds& bounds, float aspect, float azimuthDegrees = kDefaultAzimuthDegrees,
+                        float elevationDegrees = kDefaultElevationDegrees, float fovYDegrees = kDefaultFovYDegrees,
+                        float margin = 1.05f);
 
 // One distance for a camera that orbits: the largest frameBounds distance over
 // `azimuths` (degrees; the result has the first), with near and far planes

@@ -10,10 +10,9 @@
 #include <set>
 #include <sstream>
 
-#include <stb/stb_image.h>
-
 #include "engine/anim/transform.hpp"
 #include "engine/model/x/x_conventions.hpp"
+#include "engine/model/x/x_texture.hpp"
 #include "engine/model/x_loader.hpp"
 #include "engine/util/text_file.hpp"
 
@@ -335,58 +334,17 @@ class Importer {
     return index;
   }
 
-  // The texture file beside the model. A path that leaves the model's folder
-  // (absolute, "..") is refused unless allowExternalFiles; an absolute path
-  // from another machine ("C:\\art\\skin.bmp") is looked up by its file name
-  // in the model's folder first, with a note.
+  // The texture file beside the model (x_texture.hpp's rules), decoded once.
   std::optional<uint32_t> texture(std::string name, const std::string& at) {
     if (name.empty()) return std::nullopt;
     if (folder_.empty()) {
       notes_.push_back("textures are not loaded from memory: " + name);
       return std::nullopt;
     }
-    std::string normal = name;
-    std::replace(normal.begin(), normal.end(), '\\', '/');
-    while (normal.find("//") != std::string::npos) normal.replace(normal.find("//"), 2, "/");
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const fs::path base = fs::weakly_canonical(folder_, ec);
-    fs::path path = fs::weakly_canonical(base / fs::path(normal), ec);
-    const bool absolute = fs::path(normal).is_absolute() || (normal.size() > 1 && normal[1] == ':');
-    auto inside = [&](const fs::path& p) {
-      const std::string b = base.string() + "/";
-      return p.string().rfind(b, 0) == 0;
-    };
-    if (absolute || !inside(path)) {
-      const fs::path alone = base / fs::path(normal).filename();
-      if (fs::exists(alone, ec)) {
-        notes_.push_back("TextureFilename \"" + name + "\" " + (absolute ? "is absolute" : "leaves the model's folder") +
-                         "; using " + alone.filename().string() + " beside the model");
-        path = alone;
-      } else if (!options_.allowExternalFiles) {
-        throw makeError(at + "TextureFilename \"" + name + "\" is outside the model's folder", ErrorKind::NotPermitted);
-      }
-    }
-    Result<std::string> bytes = readFileBounded(path, 256ull << 20, "textures");
-    if (!bytes) {
-      notes_.push_back("texture " + name + " not loaded: " + bytes.error());
-      return std::nullopt;
-    }
-    int w = 0, h = 0, comp = 0;
-    stbi_uc* pixels = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes->data()), static_cast<int>(bytes->size()),
-                                            &w, &h, &comp, 4);
-    if (!pixels || w <= 0 || h <= 0 || uint64_t(w) * uint64_t(h) > (1u << 26)) {
-      if (pixels) stbi_image_free(pixels);
-      notes_.push_back("texture " + name + " not loaded: it does not decode (or is over 8192x8192)");
-      return std::nullopt;
-    }
-    scene::Texture t;
-    t.name = name;
-    t.width = static_cast<uint32_t>(w);
-    t.height = static_cast<uint32_t>(h);
-    t.rgba.assign(pixels, pixels + size_t{t.width} * t.height * 4);
-    stbi_image_free(pixels);
-    model_.materials.textures.push_back(std::move(t));
+    const std::filesystem::path path = check(x::findTextureFile(name, at, folder_, options_.allowExternalFiles, notes_));
+    std::optional<scene::Texture> t = x::loadTextureFile(path, name, notes_);
+    if (!t) return std::nullopt;
+    model_.materials.textures.push_back(std::move(*t));
     return static_cast<uint32_t>(model_.materials.textures.size() - 1);
   }
 
