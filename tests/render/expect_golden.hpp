@@ -1,6 +1,6 @@
 #pragma once
 // The golden-image check every render test makes: `picture` against
-// tests/golden/<name>.png with the project's metric (engine/image/golden.hpp),
+// tests/golden/<name>.png with the project's metric (tests/support/golden.hpp),
 // actual and diff images written under this executable's test output, the
 // device recorded beside the baseline. Header-only because it uses the test
 // executable's SKINVIEW_SOURCE_DIR and SKINVIEW_TEST_OUTPUT_DIR.
