@@ -60,6 +60,10 @@ struct SkinnedModel {
   // the user ("CesiumMan.gltf: 210 vertices had weights not summing to 1;
   // renormalised"). Printed once per load by the commands.
   std::vector<std::string> importNotes;
+  // Vertices whose weights the importer renormalised to sum to 1 (a load
+  // with keepWeights leaves them as the file has them): a caller can say how
+  // to keep them in its own terms.
+  size_t renormalisedVertices = 0;
 };
 
 }  // namespace skinview::scene

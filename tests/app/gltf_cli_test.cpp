@@ -92,6 +92,10 @@ TEST(GltfCli, CesiumManReportsRenormalisedWeightsOnce) {
   const ProcessResult kept = runSkinview({"info", sharedModel("CesiumMan/CesiumMan.gltf"), "--keep-weights"});
   ASSERT_EQ(kept.exitCode, 0) << kept.err;
   EXPECT_CONTAINS(kept.out, "210 vertices have weights not summing to 1; kept as they are");
+  // The engine's note names no option; the app says how to keep the weights,
+  // and only when they were renormalised.
+  EXPECT_CONTAINS(info.out, "--keep-weights loads the weights as the file has them");
+  EXPECT_EQ(kept.out.find("--keep-weights loads"), std::string::npos) << kept.out;
   // Other commands print the note on stderr, once.
   const std::string dir = freshOutputDir("gltf_pose_note");
   const ProcessResult pose = runSkinview({"pose", sharedModel("CesiumMan/CesiumMan.gltf"), "--time", "0.5", "--out", dir + "/p.obj"});

@@ -164,10 +164,11 @@ class MeshImporter {
                 (ctx_.options.keepWeights ? "" : " and renormalised"));
     }
     if (counts_.renormalised) {
-      ctx_.note(std::to_string(counts_.renormalised) + " vertices had weights not summing to 1; renormalised (a load with keepWeights leaves them)");
+      ctx_.note(std::to_string(counts_.renormalised) + " vertices had weights not summing to 1; renormalised");
+      ctx_.out.renormalisedVertices += counts_.renormalised;
     }
     if (counts_.unnormalised) {
-      ctx_.note(std::to_string(counts_.unnormalised) + " vertices have weights not summing to 1; kept as they are (keepWeights)");
+      ctx_.note(std::to_string(counts_.unnormalised) + " vertices have weights not summing to 1; kept as they are");
     }
     if (counts_.unweighted) {
       ctx_.note(std::to_string(counts_.unweighted) + " skinned vertices have all weights zero; they follow their mesh node");

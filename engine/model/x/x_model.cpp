@@ -550,8 +550,9 @@ class Importer {
       n.push_back(file_ + ": " + std::to_string(truncated_) + " vertices had more than four influences (up to " +
                   std::to_string(maxInfluences_) + "); the four largest were kept" + (options_.keepWeights ? "" : " and renormalised"));
     }
-    if (renormalised_) n.push_back(file_ + ": " + std::to_string(renormalised_) + " vertices had weights not summing to 1; renormalised (a load with keepWeights leaves them)");
-    if (unnormalised_) n.push_back(file_ + ": " + std::to_string(unnormalised_) + " vertices have weights not summing to 1, kept as they are (keepWeights)");
+    if (renormalised_) n.push_back(file_ + ": " + std::to_string(renormalised_) + " vertices had weights not summing to 1; renormalised");
+    model_.renormalisedVertices += renormalised_;
+    if (unnormalised_) n.push_back(file_ + ": " + std::to_string(unnormalised_) + " vertices have weights not summing to 1, kept as they are");
     for (const std::string& a : openAnimations_) {
       n.push_back(file_ + ": " + a + " is 'open' (AnimationOptions): it plays once and holds its last pose");
     }
