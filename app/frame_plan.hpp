@@ -1,7 +1,7 @@
 #pragma once
 // Which frames a render writes: stills, sequences, turntables, contact sheets
-// and shards of a sequence, planned from the command line's request (app/) before any
-// Vulkan work. Pure: no GPU, no files. Every error and warning names the
+// and shards of a sequence, planned from the command line's request before
+// any Vulkan work. Pure: no GPU, no files. Every error and warning names the
 // option it is about ("--frames", "--duration", "--shard", ...).
 //
 // Terms:

@@ -155,7 +155,7 @@ CommandRunner addInfoCommand(CLI::App& app) {
     if (!model.importNotes.empty()) {
       fmt::print("import notes: {}\n", model.importNotes.size());
       for (const std::string& note : model.importNotes) fmt::print("  {}\n", note);
-      if (model.renormalisedVertices > 0) fmt::print("  (--keep-weights loads the weights as the file has them)\n");
+      if (model.renormalisedVertices > 0) fmt::print("  ({})\n", kKeepWeightsHint);
     }
     if (command->count("--shader") || command->count("--binding") || command->count("--constants")) {
       return printShaderFit(args->shader, *runtime);

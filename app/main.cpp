@@ -23,6 +23,14 @@ std::string commandWords(const CLI::App& command) {
   return above.empty() ? command.get_name() : above + " " + command.get_name();
 }
 
+// The innermost subcommand the command line chose (`run` of `shader run`),
+// or `app` itself when none was.
+CLI::App* chosenCommand(CLI::App& app) {
+  CLI::App* deepest = &app;
+  while (!deepest->get_subcommands().empty()) deepest = deepest->get_subcommands().front();
+  return deepest;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,21 +85,16 @@ int main(int argc, char** argv) {
       return conclude(
           Outcome::usage(fmt::format("unknown command '{}' (commands: {}; see skinview --help)", rest[0], commandList)));
     }
-    CLI::App* failed = &app;
-    for (CLI::App* sub = &app; !sub->get_subcommands().empty();) failed = sub = sub->get_subcommands().front();
-    setMessageCommand(commandWords(*failed));
-    return conclude(Outcome::usage(fmt::format("{} (see {} --help)", e.what(),
-                                                 failed == &app ? std::string("skinview") : "skinview " + commandWords(*failed))));
+    const std::string words = commandWords(*chosenCommand(app));
+    setMessageCommand(words);
+    return conclude(Outcome::usage(fmt::format("{} (see skinview{}{} --help)", e.what(), words.empty() ? "" : " ", words)));
   }
   if (!device.empty()) global.device = device;
   if (global.noCache) skinview::disableCachesForProcess();
 
-  CLI::App* command = app.get_subcommands().front();
-  CLI::App* deepest = command;
-  while (!deepest->get_subcommands().empty()) deepest = deepest->get_subcommands().front();
-  setMessageCommand(commandWords(*deepest));
+  setMessageCommand(commandWords(*chosenCommand(app)));
   try {
-    return conclude(runners.at(command->get_name())());
+    return conclude(runners.at(app.get_subcommands().front()->get_name())());
   } catch (const std::exception& e) {
     // Only the unexpected gets here: a Vulkan call that failed where no user
     // input could be the cause (gpu::VulkanError, engine/gpu/check.hpp), or

@@ -58,7 +58,7 @@ Result<ModelSource> loadModelArgument(const ModelArguments& args) {
 
 void printImportNotes(const ModelSource& source) {
   for (const std::string& note : source.model.importNotes) printNote(note);
-  if (source.model.renormalisedVertices > 0) printNote("--keep-weights loads the weights as the file has them");
+  if (source.model.renormalisedVertices > 0) printNote(kKeepWeightsHint);
 }
 
 std::string listAnimations(const scene::SkinnedRuntime& runtime) {

@@ -45,8 +45,13 @@ void addGlobalModelOptions(CLI::App& app);
 // in model.importNotes; printImportNotes shows them.
 Result<ModelSource> loadModelArgument(const ModelArguments& args);
 
-// The importer's notes, one "note: ..." line each, on stderr.
+// The importer's notes, one "note: ..." line each, on stderr, and
+// kKeepWeightsHint when the importer renormalised weights.
 void printImportNotes(const ModelSource& source);
+
+// How to keep the weights an importer renormalised (SkinnedModel::
+// renormalisedVertices), in this command line's terms.
+inline constexpr const char* kKeepWeightsHint = "--keep-weights loads the weights as the file has them";
 
 // "available: 0 'walk', 1 'run'" (or that there are none), for messages.
 std::string listAnimations(const scene::SkinnedRuntime& runtime);

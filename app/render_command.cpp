@@ -100,8 +100,8 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   const bool sheet = plan->kind == PlanKind::ContactSheet;
   const bool sequence = plan->kind == PlanKind::Sequence;
   if (sheet) {
-    if (auto size = image::checkContactSheetSize(plan->sheetColumns, plan->sheetRows, settings->size.width,
-                                                 settings->size.height);
+    if (auto size = image::checkContactSheetSize(plan->sheetColumns, plan->sheetRows, args.size.width,
+                                                 args.size.height);
         !size) {
       return Outcome::usage(fmt::format("--contact-sheet: {}", size.error()));
     }
@@ -130,7 +130,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   }
 
   render::SceneLook look;
-  look.background = settings->background;
+  look.background = args.background;
   look.skeleton = args.skeleton;
   look.wireframe = args.wireframe;
   look.grid = args.grid;
@@ -161,7 +161,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   Result<gpu::GpuContext> gpuContext = openGpu(global, render::sceneFeatures(look));
   if (!gpuContext) return Outcome::failure(gpuContext.error());
   const gpu::Device& device = gpuContext->device;
-  Result<VkSampleCountFlagBits> samples = gpu::sampleCountFlag(device, settings->msaa);
+  Result<VkSampleCountFlagBits> samples = gpu::sampleCountFlag(device, args.msaa);
   if (!samples) {
     return finish(*gpuContext, Outcome::usage(fmt::format("--msaa: {}", samples.error())));
   }
@@ -172,7 +172,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
       return finish(*gpuContext, Outcome::failure(ready.error()));
     }
   }
-  const VkExtent2D extent{settings->size.width, settings->size.height};
+  const VkExtent2D extent{args.size.width, args.size.height};
   Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(device, extent, *samples);
   if (!target) {
     return finish(*gpuContext, Outcome::failure(target.error()));

@@ -174,8 +174,6 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
 
 Result<RenderSettings> parseRenderSettings(const RenderArgs& args, const CLI::App& cmd) {
   RenderSettings s;
-  s.size = args.size;
-  s.background = args.background;
   // --view gives the angles, --camera overrides them; --fov applies to both.
   if (args.preset) {
     s.camera.azimuthDegrees = args.preset->azimuthDegrees;
@@ -190,7 +188,6 @@ Result<RenderSettings> parseRenderSettings(const RenderArgs& args, const CLI::Ap
   if (args.msaa < 1 || args.msaa > 64 || (args.msaa & (args.msaa - 1)) != 0) {
     return makeError("--msaa " + std::to_string(args.msaa) + " is not a power of two from 1 to 64");
   }
-  s.msaa = args.msaa;
   for (const char* option : {"--anim", "--weights"}) {
     if (cmd.count(option) > 0 && cmd.get_option(option)->as<std::string>().empty()) {
       return makeError(std::string(option) + " is empty: give a value or leave the option out");

@@ -67,12 +67,10 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& args);
 // --skinning cpu|gpu (render and view).
 CLI::Option* addSkinningOption(CLI::App& cmd, render::SkinningPath& path, const std::string& help);
 
-// What the options say, before a model is known.
+// What the options say together, before a model is known (what one option
+// alone says stays in RenderArgs: size, background, msaa...).
 struct RenderSettings {
-  ImageSize size;  // of each image (each cell of a contact sheet)
-  glm::vec4 background{0.0f};
-  CameraRequest camera;
-  uint32_t msaa = 1;
+  CameraRequest camera;  // --view, then --camera, with --fov
   bool gpuSkinning = false;
   FrameRequest frames;  // without the animation's duration and name
 };

@@ -130,14 +130,6 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
   return r;
 }
 
-void MeshRenderer::setVertices(std::span<const scene::MeshVertex> vertices) {
-  if (vertices.size() != vertexCount_) {
-    throw std::invalid_argument("MeshRenderer::setVertices: " + std::to_string(vertices.size()) +
-                                " vertices for a mesh of " + std::to_string(vertexCount_));
-  }
-  std::memcpy(vertices_.mapped, vertices.data(), vertices.size_bytes());
-}
-
 skin::SkinningOutput MeshRenderer::skinningTarget(bool withNormals) {
   auto* first = static_cast<scene::MeshVertex*>(vertices_.mapped);
   skin::SkinningOutput out;

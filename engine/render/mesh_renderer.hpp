@@ -47,16 +47,11 @@ class MeshRenderer {
   static MeshRenderer create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh,
                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false);
 
-  // Replaces the vertices (same count as at create; throws
-  // std::invalid_argument otherwise): a mesh skinned on the CPU each frame.
-  // One frame in flight, as setUniforms.
-  void setVertices(std::span<const scene::MeshVertex> vertices);
-
   // The positions and normals of the vertex buffer itself (mapped, coherent)
   // as a skinning output: the CPU skinner writes a frame's vertices there
   // with no copy in between; texture coordinates and colours stay as create
-  // uploaded them. Normals are empty when `withNormals` is false. The same
-  // rule as setVertices: one frame in flight.
+  // uploaded them. Normals are empty when `withNormals` is false. One frame
+  // in flight, as setUniforms.
   skin::SkinningOutput skinningTarget(bool withNormals);
 
   // Writes the uniform block. The caller makes sure no submitted frame that

@@ -8,16 +8,13 @@
 #include "engine/scene/arm.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "tests/support/pose_jobs.hpp"
+#include "tests/support/arm_runtime.hpp"
 
 using namespace skinview;
 
 namespace {
 
-scene::SkinnedRuntime armRuntime() {
-  Result<scene::SkinnedRuntime> r = scene::buildSkinnedRuntime(scene::makeArmModel());
-  EXPECT_TRUE(r) << r.error();
-  return std::move(r).value();
-}
+using skinview::testing::armRuntime;
 
 // The forearm's rotation angle relative to the upper arm at time t, degrees.
 float elbowAngle(const scene::SkinnedRuntime& arm, float t) {

@@ -8,16 +8,13 @@
 #include "engine/scene/arm.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/scene/weight_heat_map.hpp"
+#include "tests/support/arm_runtime.hpp"
 
 using namespace skinview;
 
 namespace {
 
-scene::SkinnedRuntime armRuntime() {
-  Result<scene::SkinnedRuntime> r = scene::buildSkinnedRuntime(scene::makeArmModel());
-  EXPECT_TRUE(r) << r.error();
-  return std::move(r).value();
-}
+using skinview::testing::armRuntime;
 
 }  // namespace
 

@@ -3,4 +3,4 @@
 # fuzzing tree runs it too.
 skinview_add_test(view_tests
   SOURCES camera_test.cpp overlay_geometry_test.cpp
-  LIBS engine_core)
+  LIBS engine_core skinview_test_headers)

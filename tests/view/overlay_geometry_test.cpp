@@ -12,16 +12,13 @@
 #include "engine/scene/arm.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/view/overlay_geometry.hpp"
+#include "tests/support/arm_runtime.hpp"
 
 using namespace skinview;
 
 namespace {
 
-scene::SkinnedRuntime armRuntime() {
-  Result<scene::SkinnedRuntime> r = scene::buildSkinnedRuntime(scene::makeArmModel());
-  EXPECT_TRUE(r) << r.error();
-  return std::move(r).value();
-}
+using skinview::testing::armRuntime;
 
 bool isNiceSpacing(float s) {
   const float mantissa = s / std::pow(10.0f, std::floor(std::log10(s) + 1e-6f));
