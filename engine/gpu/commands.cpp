@@ -42,6 +42,13 @@ Semaphore createSemaphore(const Device& device) {
   return Semaphore(device, semaphore);
 }
 
+void beginOneTimeCommands(VkCommandBuffer cmd) {
+  VkCommandBufferBeginInfo begin{};
+  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+}
+
 void recordHostReadBarrier(VkCommandBuffer cmd, VkBuffer buffer) {
   VkBufferMemoryBarrier toHost{};
   toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;

@@ -22,6 +22,12 @@ VkCommandBuffer allocateCommandBuffer(const Device& device, VkCommandPool pool);
 Fence createFence(const Device& device);
 Semaphore createSemaphore(const Device& device);
 
+// Begins recording `cmd` for one submission (ONE_TIME_SUBMIT). `cmd` may be
+// one recorded before, from a pool made with
+// VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT, once its last submission
+// has finished: beginning resets it.
+void beginOneTimeCommands(VkCommandBuffer cmd);
+
 // After a copy into `buffer` (transfer stage): its bytes are visible to host
 // reads once the submission's fence has signalled.
 void recordHostReadBarrier(VkCommandBuffer cmd, VkBuffer buffer);

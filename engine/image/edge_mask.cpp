@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace skinview::image {
 namespace {
@@ -32,20 +34,39 @@ bool clipSegment(glm::dvec2& a, glm::dvec2& b, double x0, double y0, double x1, 
   return true;
 }
 
-// Marks the pixels along a-b, sampled four times per pixel of length; the
-// growth by the radius afterwards covers the corners a sample steps over.
-// Clipping keeps every sample in [0, width) x [0, height), so truncation is
-// the floor and no sample needs a clamp.
+// Marks every pixel the segment a-b passes through, walking the pixel grid
+// from a to b one boundary crossing at a time (Amanatides and Woo): the cost
+// is the number of pixels marked. Clipping keeps a and b in
+// [0, width) x [0, height); the clamps only guard the last ulp.
 void markSegment(glm::dvec2 a, glm::dvec2 b, uint32_t width, uint32_t height, std::vector<uint8_t>& bits) {
-  if (!clipSegment(a, b, 0.0, 0.0, static_cast<double>(width) - 1e-9, static_cast<double>(height) - 1e-9)) return;
-  const double length = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
-  const auto steps = static_cast<uint64_t>(std::ceil(length * 4.0)) + 1;
-  const glm::dvec2 step = (b - a) / static_cast<double>(steps);
-  for (uint64_t i = 0; i <= steps; ++i) {
-    const glm::dvec2 p = i == steps ? b : a + step * static_cast<double>(i);
-    const uint32_t x = std::min(static_cast<uint32_t>(p.x), width - 1);
-    const uint32_t y = std::min(static_cast<uint32_t>(p.y), height - 1);
-    bits[size_t{y} * width + x] = 1;
+  const double x1 = static_cast<double>(width) - 1e-9, y1 = static_cast<double>(height) - 1e-9;
+  const auto inside = [x1, y1](const glm::dvec2& p) { return p.x >= 0.0 && p.x <= x1 && p.y >= 0.0 && p.y <= y1; };
+  if (!(inside(a) && inside(b)) && !clipSegment(a, b, 0.0, 0.0, x1, y1)) return;
+  const auto cell = [](double c, uint32_t size) {
+    return static_cast<int64_t>(std::min(static_cast<double>(size - 1), std::max(0.0, std::floor(c))));
+  };
+  int64_t x = cell(a.x, width), y = cell(a.y, height);
+  const int64_t endX = cell(b.x, width), endY = cell(b.y, height);
+  const glm::dvec2 d = b - a;
+  const int64_t stepX = d.x > 0.0 ? 1 : -1, stepY = d.y > 0.0 ? 1 : -1;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  // Parameter t along a-b (0 at a, 1 at b) of the next vertical and of the
+  // next horizontal pixel boundary, and the step between two of each.
+  const double deltaX = d.x != 0.0 ? 1.0 / std::abs(d.x) : kNever;
+  const double deltaY = d.y != 0.0 ? 1.0 / std::abs(d.y) : kNever;
+  double nextX = d.x != 0.0 ? (d.x > 0.0 ? static_cast<double>(x + 1) - a.x : a.x - static_cast<double>(x)) * deltaX : kNever;
+  double nextY = d.y != 0.0 ? (d.y > 0.0 ? static_cast<double>(y + 1) - a.y : a.y - static_cast<double>(y)) * deltaY : kNever;
+  bits[static_cast<size_t>(y) * width + static_cast<size_t>(x)] = 1;
+  for (int64_t left = std::abs(endX - x) + std::abs(endY - y); left > 0; --left) {
+    // Branch-free: which boundary comes next is as good as random.
+    const bool alongX = nextX < nextY;
+    x += alongX ? stepX : 0;
+    y += alongX ? 0 : stepY;
+    nextX += alongX ? deltaX : 0.0;
+    nextY += alongX ? 0.0 : deltaY;
+    x = std::clamp<int64_t>(x, 0, int64_t{width} - 1);
+    y = std::clamp<int64_t>(y, 0, int64_t{height} - 1);
+    bits[static_cast<size_t>(y) * width + static_cast<size_t>(x)] = 1;
   }
 }
 
@@ -77,26 +98,63 @@ void grow(PixelMask& m, uint32_t radius) {
 
 size_t PixelMask::count() const { return static_cast<size_t>(std::count(bits.begin(), bits.end(), uint8_t{1})); }
 
-PixelMask triangleEdgeMask(uint32_t width, uint32_t height, std::span<const glm::dvec3> screen,
-                           std::span<const uint8_t> usable, std::span<const uint32_t> indices, uint32_t radius) {
-  PixelMask m;
+TriangleEdges collectTriangleEdges(std::span<const uint32_t> indices) {
+  struct Entry {
+    uint32_t lo, hi, third;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(indices.size());
+  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+    for (size_t e = 0; e < 3; ++e) {
+      const uint32_t a = indices[t + e], b = indices[t + (e + 1) % 3], third = indices[t + (e + 2) % 3];
+      entries.push_back({std::min(a, b), std::max(a, b), third});
+    }
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
+    return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.third < y.third;
+  });
+  TriangleEdges edges;
+  edges.opposite.reserve(entries.size());
+  for (size_t i = 0; i < entries.size(); ++i) {
+    if (i == 0 || entries[i].lo != entries[i - 1].lo || entries[i].hi != entries[i - 1].hi) {
+      edges.ends.push_back({entries[i].lo, entries[i].hi});
+      edges.firstOpposite.push_back(static_cast<uint32_t>(edges.opposite.size()));
+    }
+    edges.opposite.push_back(entries[i].third);
+  }
+  edges.firstOpposite.push_back(static_cast<uint32_t>(edges.opposite.size()));
+  return edges;
+}
+
+void triangleEdgeMaskInto(PixelMask& m, uint32_t width, uint32_t height, std::span<const glm::dvec3> screen,
+                          std::span<const uint8_t> usable, const TriangleEdges& edges, uint32_t radius) {
   m.width = width;
   m.height = height;
   m.bits.assign(size_t{width} * height, 0);
-  if (width == 0 || height == 0) return m;
+  if (width == 0 || height == 0) return;
   auto ok = [&](uint32_t v) {
     if (v >= screen.size()) return false;
     if (!usable.empty() && (v >= usable.size() || usable[v] == 0)) return false;
     return std::isfinite(screen[v].x) && std::isfinite(screen[v].y);
   };
-  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
-    const uint32_t v[3] = {indices[t], indices[t + 1], indices[t + 2]};
-    if (!ok(v[0]) || !ok(v[1]) || !ok(v[2])) continue;
-    for (int e = 0; e < 3; ++e) {
-      markSegment(glm::dvec2(screen[v[e]]), glm::dvec2(screen[v[(e + 1) % 3]]), width, height, m.bits);
+  for (size_t e = 0; e < edges.ends.size(); ++e) {
+    const auto [a, b] = edges.ends[e];
+    if (!ok(a) || !ok(b)) continue;
+    // Drawn when one of its triangles is wholly usable, as that triangle's
+    // own three edges would be.
+    bool anyTriangle = false;
+    for (uint32_t i = edges.firstOpposite[e]; i < edges.firstOpposite[e + 1] && !anyTriangle; ++i) {
+      anyTriangle = ok(edges.opposite[i]);
     }
+    if (anyTriangle) markSegment(glm::dvec2(screen[a]), glm::dvec2(screen[b]), width, height, m.bits);
   }
   grow(m, radius);
+}
+
+PixelMask triangleEdgeMask(uint32_t width, uint32_t height, std::span<const glm::dvec3> screen,
+                           std::span<const uint8_t> usable, std::span<const uint32_t> indices, uint32_t radius) {
+  PixelMask m;
+  triangleEdgeMaskInto(m, width, height, screen, usable, collectTriangleEdges(indices), radius);
   return m;
 }
 

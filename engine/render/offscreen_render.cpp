@@ -25,32 +25,30 @@ image::Rgba8Image OffscreenRenderer::render(const MeshRenderer& mesh, const glm:
   return render([&mesh](VkCommandBuffer cmd, VkExtent2D extent) { mesh.record(cmd, extent); }, clearColor);
 }
 
-void OffscreenRenderer::renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out) {
-  const gpu::Device& device = *device_;
-  // vkBeginCommandBuffer resets the buffer (the pool allows it); the previous
-  // frame's fence wait guarantees it is no longer executing.
-  VkCommandBufferBeginInfo begin{};
-  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
-
+void recordOffscreenFrame(VkCommandBuffer cmd, const gpu::OffscreenTarget& target, const DrawRecorder& record,
+                          const glm::vec4& clearColor) {
   VkClearValue clears[2]{};
   clears[0].color = {{clearColor.r, clearColor.g, clearColor.b, clearColor.a}};
   clears[1].depthStencil = {1.0f, 0};
   VkRenderPassBeginInfo pass{};
   pass.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-  pass.renderPass = target_.renderPass();
-  pass.framebuffer = target_.framebuffer();
-  pass.renderArea = {{0, 0}, target_.extent()};
+  pass.renderPass = target.renderPass();
+  pass.framebuffer = target.framebuffer();
+  pass.renderArea = {{0, 0}, target.extent()};
   pass.clearValueCount = 2;
   pass.pClearValues = clears;
-  vkCmdBeginRenderPass(cmd_, &pass, VK_SUBPASS_CONTENTS_INLINE);
-  record(cmd_, target_.extent());
-  vkCmdEndRenderPass(cmd_);
-  target_.recordReadback(cmd_);
-  VK_CHECK(vkEndCommandBuffer(cmd_));
+  vkCmdBeginRenderPass(cmd, &pass, VK_SUBPASS_CONTENTS_INLINE);
+  record(cmd, target.extent());
+  vkCmdEndRenderPass(cmd);
+  target.recordReadback(cmd);
+}
 
-  gpu::submitAndWait(device, cmd_, fence_);
+void OffscreenRenderer::renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out) {
+  // The previous frame's fence wait guarantees cmd_ is no longer executing.
+  gpu::beginOneTimeCommands(cmd_);
+  recordOffscreenFrame(cmd_, target_, record, clearColor);
+  VK_CHECK(vkEndCommandBuffer(cmd_));
+  gpu::submitAndWait(*device_, cmd_, fence_);
   target_.readPixelsInto(out);
 }
 

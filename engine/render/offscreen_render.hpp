@@ -19,6 +19,19 @@
 
 namespace skinview::render {
 
+// Draws recorded inside a render pass of an OffscreenTarget: given the
+// command buffer and the target's extent.
+using DrawRecorder = std::function<void(VkCommandBuffer, VkExtent2D)>;
+
+// Records one frame into `target` in `cmd`, a command buffer the caller has
+// begun and will submit: the render pass (colour cleared to `clearColor`, RGBA
+// in [0, 1], written as is: UNORM target; depth to 1), `record`'s draws in
+// it, and the readback. Once the submission's fence has signalled,
+// target.readPixelsInto gives the pixels. Several frames into different
+// targets can so share one submission (render::SkinningCheck's two pictures).
+void recordOffscreenFrame(VkCommandBuffer cmd, const gpu::OffscreenTarget& target, const DrawRecorder& record,
+                          const glm::vec4& clearColor);
+
 // Owns a target, a command buffer and a fence; renders one frame at a time.
 class OffscreenRenderer {
  public:
@@ -36,7 +49,6 @@ class OffscreenRenderer {
 
   // The same with any recorder of draws for target().renderPass() (a
   // VsSkinRenderer, say): `record` is called inside the render pass.
-  using DrawRecorder = std::function<void(VkCommandBuffer, VkExtent2D)>;
   image::Rgba8Image render(const DrawRecorder& record, const glm::vec4& clearColor);
   // The same into `out` (reused when its size matches: no allocation).
   void renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out);

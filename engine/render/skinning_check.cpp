@@ -4,6 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "engine/gpu/check.hpp"
+#include "engine/gpu/commands.hpp"
+#include "engine/gpu/loader.hpp"
 #include "engine/render/offscreen_render.hpp"
 
 namespace skinview::render {
@@ -30,7 +33,7 @@ Result<SkinningCheck> SkinningCheck::create(const gpu::Device& device, const vss
   c.shader_ = shader;
   c.vertexCount_ = runtime.vertexCount();
   c.diagonal_ = std::max(1e-30, static_cast<double>(glm::length(bounds.max - bounds.min)));
-  c.modelIndices_ = runtime.indices;
+  c.modelEdges_ = image::collectTriangleEdges(runtime.indices);
   c.written_ = vsskin::writtenOutputs(shader.program);
 
   Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(shader, runtime);
@@ -54,18 +57,20 @@ Result<SkinningCheck> SkinningCheck::create(const gpu::Device& device, const vss
   c.lit_ = vsSkinSceneConstants(c.camera_, c.aspect_);
   c.viewProjection_ = glm::dmat4(c.lit_.projection) * glm::dmat4(c.lit_.view);
 
-  Result<VsSkinCapture> gpuCapture = VsSkinCapture::create(device, shader, c.mesh_);
-  if (!gpuCapture) return gpuCapture.failure();
-  c.gpuCapture_.emplace(std::move(gpuCapture).value());
-  Result<VsSkinCapture> passCapture = VsSkinCapture::create(device, shader, c.passMesh_);
-  if (!passCapture) return passCapture.failure();
-  c.passCapture_.emplace(std::move(passCapture).value());
+  for (auto [capture, prepared] : {std::pair{&c.modelCapture_, &c.mesh_}, std::pair{&c.litCapture_, &c.mesh_},
+                                std::pair{&c.passCapture_, &c.passMesh_}}) {
+    Result<VsSkinCapture> made = VsSkinCapture::create(device, shader, *prepared);
+    if (!made) return made.failure();
+    capture->emplace(std::move(made).value());
+  }
   if (options.pictures) {
-    Result<OffscreenRenderer> target = OffscreenRenderer::create(device, options.size);
-    if (!target) return target.failure();
-    c.target_.emplace(std::move(target).value());
+    for (std::optional<gpu::OffscreenTarget>* target : {&c.gpuTarget_, &c.passTarget_}) {
+      Result<gpu::OffscreenTarget> made = gpu::createOffscreenTarget(device, options.size);
+      if (!made) return made.failure();
+      target->emplace(std::move(made).value());
+    }
     SceneRendererDesc desc;
-    desc.pass = c.target_->target().passInfo();
+    desc.pass = c.gpuTarget_->passInfo();  // the two targets are alike
     desc.skinning = SkinningPath::Gpu;
     desc.shader = shader;
     desc.bounds = bounds;
@@ -76,6 +81,10 @@ Result<SkinningCheck> SkinningCheck::create(const gpu::Device& device, const vss
     if (!p) return p.failure();
     c.passScene_.emplace(std::move(p).value());
   }
+  c.device_ = &device;
+  c.commandPool_ = gpu::createCommandPool(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
+  c.cmd_ = gpu::allocateCommandBuffer(device, c.commandPool_);
+  c.fence_ = gpu::createFence(device);
   return c;
 }
 
@@ -95,13 +104,45 @@ Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, co
   const std::vector<uint32_t>& source = mesh_.batched.sourceVertex;
   FrameVerdict v;
 
-  // Model-space positions: identity view and projection.
-  v.positions = vsskin::checkPositions(gpuCapture_->run(palette, vsskin::SceneConstants{}), source,
-                                       reference.positions, positionTolerance());
+  // The CPU-skinned side's vertex stream, for its capture and its picture.
+  passRuntime_.positions = reference.positions;
+  if (!reference.normals.empty()) passRuntime_.normals = reference.normals;
+  Result<vsskin::VertexStream> stream =
+      vsskin::buildVertexStream(shader_.interface, shader_.bindings, passRuntime_, passMesh_.batched);
+  if (!stream) return stream.failure();
 
-  // Through the frame's camera: the screen, then every other output against
-  // the CPU-skinned mesh through the same shader.
-  const std::span<const CaptureRecord> lit = gpuCapture_->run(palette, lit_);
+  // What the pictures read: the palette and camera of each side, the
+  // CPU-skinned side's vertices (the previous frame's submission has completed).
+  if (gpuTarget_) {
+    if (auto prepared = gpuScene_->prepareFrame(palette, camera_, aspect_); !prepared) return prepared.failure();
+    if (auto replaced = passScene_->setVertexStream(stream->bytes); !replaced) return replaced.failure();
+    if (auto prepared = passScene_->prepareFrame(kIdentityPalette, camera_, aspect_); !prepared) {
+      return prepared.failure();
+    }
+  }
+  passCapture_->setVertices(stream->bytes);
+
+  // The frame's GPU work, one submission: the GPU side's model-space
+  // positions (identity view and projection) and its outputs through the
+  // frame's camera; the same shader over the CPU-skinned mesh through the same
+  // camera (the reference for every other output); both pictures.
+  gpu::beginOneTimeCommands(cmd_);
+  modelCapture_->record(cmd_, palette, vsskin::SceneConstants{});
+  litCapture_->record(cmd_, palette, lit_);
+  passCapture_->record(cmd_, kIdentityPalette, lit_);
+  if (gpuTarget_) {
+    for (auto [scene, target] : {std::pair{&*gpuScene_, &*gpuTarget_}, std::pair{&*passScene_, &*passTarget_}}) {
+      recordOffscreenFrame(
+          cmd_, *target, [scene](VkCommandBuffer cmd, VkExtent2D size) { scene->record(cmd, size); },
+          scene->look().background);
+    }
+  }
+  VK_CHECK(vkEndCommandBuffer(cmd_));
+  gpu::submitAndWait(*device_, cmd_, fence_);
+
+  v.positions = vsskin::checkPositions(modelCapture_->records(), source, reference.positions, positionTolerance());
+  // Through the frame's camera: the screen, then every other output.
+  const std::span<const CaptureRecord> lit = litCapture_->records();
   const std::vector<glm::dvec3> screen =
       vsskin::projectToScreen(reference.positions, viewProjection_, options_.size.width, options_.size.height);
   vertexOk_.assign(vertexCount_, 1);
@@ -109,29 +150,15 @@ Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, co
                                                  screenTolerance(), tol.depth, vertexOk_);
   v.screen = std::move(s.screen);
   v.depth = std::move(s.depth);
+  v.outputs = vsskin::checkOutputs(lit, source, passCapture_->records(), passMesh_.batched.sourceVertex, vertexCount_,
+                                   written_, tol);
 
-  passRuntime_.positions = reference.positions;
-  if (!reference.normals.empty()) passRuntime_.normals = reference.normals;
-  Result<vsskin::VertexStream> stream =
-      vsskin::buildVertexStream(shader_.interface, shader_.bindings, passRuntime_, passMesh_.batched);
-  if (!stream) return stream.failure();
-  passCapture_->setVertices(stream->bytes);
-  const std::span<const CaptureRecord> want = passCapture_->run(kIdentityPalette, lit_);
-  v.outputs = vsskin::checkOutputs(lit, source, want, passMesh_.batched.sourceVertex, vertexCount_, written_, tol);
-
-  if (target_) {
-    const auto draw = [this](SceneRenderer& scene, image::Rgba8Image& picture) {
-      target_->renderInto([&scene](VkCommandBuffer cmd, VkExtent2D size) { scene.record(cmd, size); },
-                          scene.look().background, picture);
-    };
-    if (auto prepared = gpuScene_->prepareFrame(palette, camera_, aspect_); !prepared) return prepared.failure();
-    draw(*gpuScene_, gpuPicture_);
-    if (auto replaced = passScene_->setVertexStream(stream->bytes); !replaced) return replaced.failure();
-    if (auto prepared = passScene_->prepareFrame(kIdentityPalette, camera_, aspect_); !prepared) return prepared.failure();
-    draw(*passScene_, cpuPicture_);
+  if (gpuTarget_) {
+    gpuTarget_->readPixelsInto(gpuPicture_);
+    passTarget_->readPixelsInto(cpuPicture_);
     // Only edges whose vertices agree on the screen are forgiven.
-    mask_ = image::triangleEdgeMask(options_.size.width, options_.size.height, screen, vertexOk_, modelIndices_,
-                                    options_.edgeRadius);
+    image::triangleEdgeMaskInto(mask_, options_.size.width, options_.size.height, screen, vertexOk_, modelEdges_,
+                                options_.edgeRadius);
     v.picture = image::compareImagesOffMask(gpuPicture_, cpuPicture_, mask_.bits, options_.pictureThresholds);
   }
   return v;

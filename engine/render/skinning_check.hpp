@@ -11,9 +11,10 @@
 // (image/edge_mask.hpp): coverage there flips with the last bit of a vertex
 // position, so a picture check that counted it would fail correct skinning.
 //
-// Everything (captures, renderers, pipelines, buffers) is made once in
-// create() and reused for every frame: a frame allocates only the vertex
-// stream of the CPU-skinned side and the pictures.
+// Everything (captures, renderers, pipelines, buffers, targets) is made once
+// in create() and reused for every frame, and a frame's GPU work (three
+// captures and two pictures) is one submission: a frame allocates only the
+// vertex stream of the CPU-skinned side.
 #include <array>
 #include <optional>
 #include <span>
@@ -26,7 +27,8 @@
 #include "engine/image/image.hpp"
 #include "engine/image/image_compare.hpp"
 #include "engine/render/vs_skin_capture.hpp"
-#include "engine/render/offscreen_render.hpp"
+#include "engine/gpu/handles.hpp"
+#include "engine/gpu/offscreen_target.hpp"
 #include "engine/render/scene_renderer.hpp"
 #include "engine/render/vs_skin_scene.hpp"
 #include "engine/scene/mesh.hpp"
@@ -91,12 +93,13 @@ class SkinningCheck {
 
  private:
   SkinningCheck() = default;
+  const gpu::Device* device_ = nullptr;  // not owned; outlives the check
   SkinningCheckOptions options_;
   vsskin::SkinningShader shader_;
   vsskin::PreparedMesh mesh_;           // the GPU side
   scene::SkinnedRuntime passRuntime_;   // the CPU-skinned side: identity palette
   vsskin::PreparedMesh passMesh_;
-  std::vector<uint32_t> modelIndices_;  // the runtime's triangles, for the edge mask
+  image::TriangleEdges modelEdges_;     // the runtime's triangles' edges, for the edge mask
   size_t vertexCount_ = 0;
   double diagonal_ = 1.0;
   view::OrbitCamera camera_;            // the frame's camera: render's default view of the bounds
@@ -105,11 +108,16 @@ class SkinningCheck {
   glm::dmat4 viewProjection_{1.0};
   std::array<uint8_t, vs11::kCaptureVec4sPerVertex> written_{};
   vsskin::Finding triangles_;
-  std::optional<VsSkinCapture> gpuCapture_, passCapture_;
+  // The GPU side with identity transforms (model-space positions) and through
+  // the frame's camera; the CPU-skinned side through the frame's camera.
+  std::optional<VsSkinCapture> modelCapture_, litCapture_, passCapture_;
   // Pictures: both sides through the scene renderer of `render` and `view`
-  // (GPU path, the same shader), into one offscreen target.
-  std::optional<OffscreenRenderer> target_;
+  // (GPU path, the same shader), each into its own target.
+  std::optional<gpu::OffscreenTarget> gpuTarget_, passTarget_;
   std::optional<SceneRenderer> gpuScene_, passScene_;
+  gpu::CommandPool commandPool_;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with commandPool_
+  gpu::Fence fence_;
   image::Rgba8Image gpuPicture_, cpuPicture_;
   image::PixelMask mask_;
   std::vector<uint8_t> vertexOk_;

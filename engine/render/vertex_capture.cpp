@@ -89,7 +89,8 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
 
   gpu::CommandPool cmdPool = gpu::createCommandPool(device);
   const VkCommandBuffer cmd = gpu::allocateCommandBuffer(device, cmdPool);  // freed with the pool
-  beginCapture(cmd, renderPass, framebuffer);
+  gpu::beginOneTimeCommands(cmd);
+  beginCapturePass(cmd, renderPass, framebuffer);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
   std::vector<VkBuffer> vertexBuffers;
@@ -99,8 +100,10 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
     vkCmdBindVertexBuffers(cmd, 0, static_cast<uint32_t>(vertexBuffers.size()), vertexBuffers.data(), offsets.data());
   }
   vkCmdDraw(cmd, drawCount, 1, 0, 0);
+  vkCmdEndRenderPass(cmd);  // its dependency makes the stores visible to the host
+  VK_CHECK(vkEndCommandBuffer(cmd));
   gpu::Fence fence = gpu::createFence(device);
-  finishCapture(device, cmd, fence);
+  gpu::submitAndWait(device, cmd, fence);
 
   std::vector<glm::vec4> result(size_t{job.vertexCount} * job.vec4sPerVertex);
   std::memcpy(result.data(), capture.mapped, result.size() * sizeof(glm::vec4));
@@ -140,23 +143,13 @@ gpu::Framebuffer createCaptureFramebuffer(const gpu::Device& device, VkRenderPas
   return gpu::Framebuffer(device, rawFramebuffer);
 }
 
-void beginCapture(VkCommandBuffer cmd, VkRenderPass renderPass, VkFramebuffer framebuffer) {
-  VkCommandBufferBeginInfo begin{};
-  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+void beginCapturePass(VkCommandBuffer cmd, VkRenderPass renderPass, VkFramebuffer framebuffer) {
   VkRenderPassBeginInfo passBegin{};
   passBegin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
   passBegin.renderPass = renderPass;
   passBegin.framebuffer = framebuffer;
   passBegin.renderArea = {{0, 0}, {1, 1}};
   vkCmdBeginRenderPass(cmd, &passBegin, VK_SUBPASS_CONTENTS_INLINE);
-}
-
-void finishCapture(const gpu::Device& device, VkCommandBuffer cmd, VkFence fence) {
-  vkCmdEndRenderPass(cmd);  // its dependency makes the stores visible to the host
-  VK_CHECK(vkEndCommandBuffer(cmd));
-  gpu::submitAndWait(device, cmd, fence);
 }
 
 gpu::Pipeline createCapturePipeline(const gpu::Device& device, VkPipelineLayout layout, VkRenderPass renderPass,

@@ -55,15 +55,11 @@ gpu::Pipeline createCapturePipeline(const gpu::Device& device, VkPipelineLayout 
                                     std::span<const uint32_t> vertexSpirv,
                                     std::span<const VkVertexInputBindingDescription> bindings,
                                     std::span<const VkVertexInputAttributeDescription> attributes);
-// ... and the recording around the caller's binds and draws: beginCapture
-// begins `cmd` (a fresh primary buffer, one-time submit) and `renderPass` over
-// the 1x1 `framebuffer` (`cmd` may be one recorded before, from a pool made
-// with VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT, once its last
-// submission has finished); finishCapture ends both, submits `cmd` signalling
-// `fence` and waits, after which the pass's dependency has made the
-// vertex-stage stores visible to host reads. Throws gpu::VulkanError on a
-// failed call or a time-out.
-void beginCapture(VkCommandBuffer cmd, VkRenderPass renderPass, VkFramebuffer framebuffer);
-void finishCapture(const gpu::Device& device, VkCommandBuffer cmd, VkFence fence);
+// ... and the render pass around the caller's binds and draws, recorded into
+// a command buffer the caller has begun (gpu::beginOneTimeCommands): it
+// begins `renderPass` over the 1x1 `framebuffer`. Ending it with
+// vkCmdEndRenderPass makes, through the pass's dependency, the vertex-stage
+// stores visible to host reads once the submission's fence has signalled.
+void beginCapturePass(VkCommandBuffer cmd, VkRenderPass renderPass, VkFramebuffer framebuffer);
 
 }  // namespace skinview::render

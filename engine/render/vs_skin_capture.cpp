@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "engine/gpu/check.hpp"
 #include "engine/gpu/commands.hpp"
 #include "engine/gpu/descriptors.hpp"
 #include "engine/gpu/loader.hpp"
@@ -70,30 +71,39 @@ Result<VsSkinCapture> VsSkinCapture::create(const gpu::Device& device, const vss
   c.commandPool_ = gpu::createCommandPool(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
   c.cmd_ = gpu::allocateCommandBuffer(device, c.commandPool_);
   c.fence_ = gpu::createFence(device);
-  c.records_.resize(c.buffers_.vertexCount());
   return c;
 }
 
-std::span<const CaptureRecord> VsSkinCapture::run(std::span<const glm::mat4> palette,
-                                                  const vsskin::SceneConstants& scene) {
-  // The previous run was waited for: nothing reads the constants or writes
-  // the capture buffer now.
+void VsSkinCapture::record(VkCommandBuffer cmd, std::span<const glm::mat4> palette,
+                           const vsskin::SceneConstants& scene) {
+  // The caller waited for the submission that last read the constants.
   buffers_.writeConstants(palette, scene);
-  beginCapture(cmd_, renderPass_, framebuffer_);
-  vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-  buffers_.bindGeometry(cmd_);
+  beginCapturePass(cmd, renderPass_, framebuffer_);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  buffers_.bindGeometry(cmd);
   // One draw per batch, as VsSkinRenderer::record: gl_VertexIndex is the index
   // value, and batches own disjoint vertices, so the draws write disjoint rows.
   const std::vector<vsskin::SkinBatch>& batches = buffers_.batches();
   for (size_t i = 0; i < batches.size(); ++i) {
     if (batches[i].indexCount == 0) continue;
     const uint32_t offset = buffers_.constantOffset(i);
-    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 1, &offset);
-    vkCmdDrawIndexed(cmd_, batches[i].indexCount, 1, batches[i].firstIndex, 0, 0);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 1, &offset);
+    vkCmdDrawIndexed(cmd, batches[i].indexCount, 1, batches[i].firstIndex, 0, 0);
   }
-  finishCapture(*device_, cmd_, fence_);  // the stores are visible to the host after it
-  std::memcpy(records_.data(), capture_.mapped, records_.size() * sizeof(CaptureRecord));
-  return records_;
+  vkCmdEndRenderPass(cmd);  // its dependency makes the stores visible to the host
+}
+
+std::span<const CaptureRecord> VsSkinCapture::records() const {
+  return {static_cast<const CaptureRecord*>(capture_.mapped), buffers_.vertexCount()};
+}
+
+std::span<const CaptureRecord> VsSkinCapture::run(std::span<const glm::mat4> palette,
+                                                  const vsskin::SceneConstants& scene) {
+  gpu::beginOneTimeCommands(cmd_);
+  record(cmd_, palette, scene);
+  VK_CHECK(vkEndCommandBuffer(cmd_));
+  gpu::submitAndWait(*device_, cmd_, fence_);
+  return records();
 }
 
 }  // namespace skinview::render

@@ -32,8 +32,7 @@ using CaptureRecord = vsskin::OutputRecord;
 // The capture of one shader over one prepared mesh, made once and run once
 // per frame: pipeline, buffers, descriptor set, command buffer and fence live
 // as long as the object, so a sequence of frames allocates nothing per frame
-// (what `skinview compare` runs for every frame). One capture in flight: each
-// run() is submitted and waited for before it returns.
+// (what `skinview compare` runs for every frame). One capture in flight.
 class VsSkinCapture {
  public:
   // Fails, with the reason, when the device lacks vertexPipelineStoresAndAtomics,
@@ -45,11 +44,21 @@ class VsSkinCapture {
   // Replaces the vertex stream's bytes (see SkinBatchBuffers::writeVertices).
   void setVertices(std::span<const uint8_t> bytes) { buffers_.writeVertices(bytes); }
 
-  // Runs the shader with this frame's `palette` and `scene` constants and
-  // returns record v of batched vertex v (every batched vertex is named by its
-  // own batch's indices, so every record is written). The span stays valid
-  // until the next run() and is overwritten by it. gpu::VulkanError on a
-  // failed Vulkan call or a time-out.
+  // Records the capture into `cmd`, a command buffer the caller has begun
+  // and will end, submit and wait for (outside any render pass): this frame's
+  // `palette` and `scene` constants are written now, so the previous
+  // submission that read them must have completed. After this one has,
+  // records() holds the outputs. Several captures and renders can so share
+  // one submission (render::SkinningCheck records a whole frame at once).
+  void record(VkCommandBuffer cmd, std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene);
+
+  // Record v of batched vertex v of the last completed capture (every batched
+  // vertex is named by its own batch's indices, so every record is written):
+  // a view of the mapped capture buffer, overwritten by the next capture.
+  std::span<const CaptureRecord> records() const;
+
+  // record() into the capture's own command buffer, submitted and waited for:
+  // returns records(). gpu::VulkanError on a failed Vulkan call or a time-out.
   std::span<const CaptureRecord> run(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene);
 
   uint32_t vertexCount() const { return buffers_.vertexCount(); }
@@ -70,7 +79,6 @@ class VsSkinCapture {
   gpu::CommandPool commandPool_;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with commandPool_
   gpu::Fence fence_;
-  std::vector<CaptureRecord> records_;
 };
 
 }  // namespace skinview::render

@@ -3,8 +3,10 @@
 // `skinview compare`'s verdict.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "engine/image/edge_mask.hpp"
@@ -49,6 +51,106 @@ TEST(EdgeMask, ClipsEdgesToTheImageAndSkipsUnusableTriangles) {
   const std::vector<uint8_t> usable = {1, 1, 0, 1};
   EXPECT_EQ(triangleEdgeMask(16, 16, screen, usable, std::vector<uint32_t>{0, 1, 2}, 1).count(), 0u);
   EXPECT_EQ(triangleEdgeMask(0, 0, screen, {}, std::vector<uint32_t>{0, 1, 2}, 1).count(), 0u);
+}
+
+TEST(EdgeMask, CollectsEachSharedEdgeOnceWithTheThirdVertexOfEveryTriangle) {
+  // A quad of two triangles sharing the diagonal 0-2, and a lone repeat of one.
+  const std::vector<uint32_t> indices = {0, 1, 2, 2, 3, 0, 7};
+  const TriangleEdges edges = collectTriangleEdges(indices);
+  ASSERT_EQ(edges.ends.size(), 5u);  // 0-1, 0-2, 0-3, 1-2, 2-3; the trailing index is no triangle
+  ASSERT_EQ(edges.firstOpposite.size(), 6u);
+  const std::array<uint32_t, 2> diagonal{0, 2};
+  for (size_t e = 0; e < edges.ends.size(); ++e) {
+    EXPECT_LT(edges.ends[e][0], edges.ends[e][1]);
+    const uint32_t count = edges.firstOpposite[e + 1] - edges.firstOpposite[e];
+    if (edges.ends[e] == diagonal) {
+      ASSERT_EQ(count, 2u);
+      EXPECT_EQ(edges.opposite[edges.firstOpposite[e]], 1u);
+      EXPECT_EQ(edges.opposite[edges.firstOpposite[e] + 1], 3u);
+    } else {
+      EXPECT_EQ(count, 1u) << edges.ends[e][0] << "-" << edges.ends[e][1];
+    }
+  }
+}
+
+// Whether the segment a-b meets the closed pixel square (x, y), and how long
+// the part inside is: an oracle that knows nothing of grid walking.
+double lengthInPixel(glm::dvec2 a, glm::dvec2 b, int x, int y) {
+  const glm::dvec2 d = b - a;
+  double t0 = 0.0, t1 = 1.0;
+  const double p[4] = {-d.x, d.x, -d.y, d.y};
+  const double q[4] = {a.x - x, x + 1.0 - a.x, a.y - y, y + 1.0 - a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return -1.0;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0.0) t0 = std::max(t0, t); else t1 = std::min(t1, t);
+  }
+  return t0 <= t1 ? (t1 - t0) * glm::length(d) : -1.0;
+}
+
+TEST(EdgeMask, MarksExactlyThePixelsASegmentPassesThrough) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(-6.0, 38.0);  // some ends off the 32x24 image
+  for (int trial = 0; trial < 400; ++trial) {
+    const std::vector<glm::dvec3> screen = {{coordinate(random), coordinate(random), 0},
+                                            {coordinate(random), coordinate(random), 0}};
+    const PixelMask m = triangleEdgeMask(32, 24, screen, {}, std::vector<uint32_t>{0, 1, 1}, 0);
+    for (int y = 0; y < 24; ++y) {
+      for (int x = 0; x < 32; ++x) {
+        const double inside = lengthInPixel(glm::dvec2(screen[0]), glm::dvec2(screen[1]), x, y);
+        const bool marked = m.at(static_cast<uint32_t>(x), static_cast<uint32_t>(y));
+        // Through the pixel: marked. Marked: at least touching it (a walk
+        // through a corner may take either neighbour).
+        if (inside > 1e-9) {
+          EXPECT_TRUE(marked) << "trial " << trial << " pixel " << x << "," << y;
+        }
+        if (marked) {
+          EXPECT_GE(inside, -1e-12) << "trial " << trial << " pixel " << x << "," << y;
+        }
+      }
+    }
+  }
+}
+
+TEST(EdgeMask, AMeshMaskIsTheUnionOfItsTrianglesMasks) {
+  // A jittered 12x9 grid of two triangles per cell; some vertices unusable,
+  // so some shared edges are drawn for one of their triangles only.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> jitter(-1.2, 1.2);
+  std::vector<glm::dvec3> screen;
+  for (int j = 0; j < 9; ++j) {
+    for (int i = 0; i < 12; ++i) screen.push_back({i * 5.3 + jitter(random), j * 5.1 + jitter(random), 0});
+  }
+  std::vector<uint8_t> usable(screen.size(), 1);
+  for (size_t v = 0; v < usable.size(); v += 7) usable[v] = 0;
+  std::vector<uint32_t> indices;
+  for (uint32_t j = 0; j + 1 < 9; ++j) {
+    for (uint32_t i = 0; i + 1 < 12; ++i) {
+      const uint32_t v = j * 12 + i;
+      indices.insert(indices.end(), {v, v + 1, v + 13, v, v + 13, v + 12});
+    }
+  }
+  for (uint32_t radius : {0u, 1u}) {
+    const PixelMask whole = triangleEdgeMask(64, 48, screen, usable, indices, radius);
+    std::vector<uint8_t> joined(whole.bits.size(), 0);
+    for (size_t t = 0; t < indices.size(); t += 3) {
+      const std::vector<uint32_t> one(indices.begin() + static_cast<std::ptrdiff_t>(t),
+                                      indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
+      const PixelMask m = triangleEdgeMask(64, 48, screen, usable, one, radius);
+      for (size_t p = 0; p < joined.size(); ++p) joined[p] |= m.bits[p];
+    }
+    EXPECT_EQ(whole.bits, joined) << "radius " << radius;
+    EXPECT_GT(whole.count(), 0u);
+    // The same edges collected once serve every frame; the output is reused.
+    PixelMask reused;
+    const TriangleEdges edges = collectTriangleEdges(indices);
+    triangleEdgeMaskInto(reused, 64, 48, screen, usable, edges, radius);
+    triangleEdgeMaskInto(reused, 64, 48, screen, usable, edges, radius);
+    EXPECT_EQ(reused.bits, whole.bits);
+  }
 }
 
 Rgba8Image filled(uint32_t w, uint32_t h, uint8_t v) {
