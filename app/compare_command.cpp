@@ -89,11 +89,15 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
     return Outcome::usage(frames.error());
   }
   for (const std::string& warning : frames->warnings) printWarning(warning);
-  Result<vsskin::SkinningShader> shader = loadShaderArgument(a.shader, *runtime);
+  // A vs_1_1 shader blends at most four bones: the check judges the shader
+  // on the runtime it can take, and its reference skins the same influences.
+  const std::optional<VsSkinInfluences> limited = limitForVsSkin(*runtime);
+  const scene::SkinnedRuntime& checked = limited ? limited->runtime : *runtime;
+  Result<vsskin::SkinningShader> shader = loadShaderArgument(a.shader, checked);
   if (!shader) {
     return Outcome::failure(shader.error());
   }
-  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, animation);
+  Result<scene::Bounds> bounds = scene::animationBounds(checked, animation);
   if (!bounds) {
     return Outcome::failure(bounds.error());
   }
@@ -112,7 +116,7 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   render::SkinningCheckOptions options;
   options.size = VkExtent2D{a.size.width, a.size.height};
   options.pictures = !a.noImages;
-  Result<render::SkinningCheck> created = render::SkinningCheck::create(device, *shader, *runtime, *bounds, options);
+  Result<render::SkinningCheck> created = render::SkinningCheck::create(device, *shader, checked, *bounds, options);
   if (!created) {
     return finish(*context, Outcome::failure(created.error()));
   }
@@ -125,6 +129,7 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
              check.batchCount() == 1 ? "" : "es", frames->frames.size());
   fmt::print("checks, each with its tolerance:\n");
   for (const std::string& line : describeChecks(check)) fmt::print("{}\n", line);
+  if (limited) fmt::print("influences: {}; the reference skins those four too\n", limited->note);
 
   const auto start = std::chrono::steady_clock::now();
   double worstMax = 0.0, worstRms = 0.0, worstScreen = 0.0, worstOutput = 0.0;
@@ -133,11 +138,11 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   std::vector<std::pair<std::string, size_t>> failedIn;  // check -> frames it failed in, in order of first failure
   for (const PlannedFrame& frame : frames->frames) {
     const float t = frame.seconds;  // clamped to the animation's end
-    Result<std::vector<glm::mat4>> palette = scene::samplePalette(*runtime, animation, t);
+    Result<std::vector<glm::mat4>> palette = scene::samplePalette(checked, animation, t);
     if (!palette) {
       return finish(*context, Outcome::failure(palette.error()));
     }
-    Result<scene::PosedMesh> reference = scene::poseShaderReference(*runtime, *palette);
+    Result<scene::PosedMesh> reference = scene::poseShaderReference(checked, *palette);
     if (!reference) {
       return finish(*context, Outcome::failure(reference.error()));
     }

@@ -56,13 +56,15 @@ void printMesh(const scene::SkinnedMesh& mesh) {
   fmt::print("triangles: {}\n", mesh.indices.size() / 3);
   // Influences = slots with a non-zero weight; 0 is listed only when present.
   std::array<size_t, scene::kMaxInfluences + 1> histogram{};
-  for (const scene::SkinnedVertex& v : mesh.vertices) {
+  for (size_t v = 0; v < mesh.vertices.size(); ++v) {
     size_t used = 0;
-    for (float w : v.weights) used += w != 0.0f ? 1u : 0u;
+    for (float w : mesh.weightsOf(v)) used += w != 0.0f ? 1u : 0u;
     ++histogram[used];
   }
   std::string line;
-  for (size_t n = histogram[0] ? 0 : 1; n < histogram.size(); ++n) {
+  size_t last = histogram.size() - 1;
+  while (last > 1 && histogram[last] == 0) --last;
+  for (size_t n = histogram[0] ? 0 : 1; n <= last; ++n) {
     line += fmt::format("{}{}: {}", line.empty() ? "" : ", ", n, histogram[n]);
   }
   fmt::print("influences per vertex: {}\n", line);
@@ -106,7 +108,10 @@ void printDrawData(const scene::SkinnedModel& model, const scene::SkinnedRuntime
 }
 
 // How the model fits a vs_1_1 shader's constant budget.
-Outcome printShaderFit(const ShaderArguments& args, const scene::SkinnedRuntime& runtime) {
+Outcome printShaderFit(const ShaderArguments& args, const scene::SkinnedRuntime& model) {
+  const std::optional<VsSkinInfluences> limited = limitForVsSkin(model);
+  if (limited) fmt::print("vs_1_1 path: {}\n", limited->note);
+  const scene::SkinnedRuntime& runtime = limited ? limited->runtime : model;
   Result<vsskin::SkinningShader> shader = loadShaderArgument(args, runtime);
   if (!shader) {
     return Outcome::failure(shader.error());

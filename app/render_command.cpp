@@ -145,8 +145,16 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   render::SceneRendererDesc desc;
   desc.skinning = settings->gpuSkinning ? render::SkinningPath::Gpu : render::SkinningPath::Cpu;
   desc.look = look;
+  // The runtime the scene renderer draws: on the vs_1_1 path, one whose
+  // vertices have at most four influences.
+  std::optional<VsSkinInfluences> limited;
   if (settings->gpuSkinning) {
-    Result<vsskin::SkinningShader> shader = loadShaderArgument(args.shader, *runtime);
+    limited = limitForVsSkin(*runtime);
+    if (limited) printNote(fmt::format("{}: {}", source->label, limited->note));
+  }
+  const scene::SkinnedRuntime& drawn = limited ? limited->runtime : *runtime;
+  if (settings->gpuSkinning) {
+    Result<vsskin::SkinningShader> shader = loadShaderArgument(args.shader, drawn);
     if (!shader) {
       return Outcome::failure(shader.error());
     }
@@ -178,7 +186,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     return finish(*gpuContext, Outcome::failure(target.error()));
   }
   desc.pass = target->target().passInfo();
-  Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, *runtime, desc);
+  Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, drawn, desc);
   if (!scene) {
     return finish(*gpuContext, Outcome::failure(scene.error()));
   }

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <optional>
 
+#include <fmt/core.h>
+
 #include "engine/vsskin/builtin_shaders.hpp"
 
 namespace skinview::app {
@@ -29,6 +31,18 @@ void addShaderArguments(CLI::App& cmd, ShaderArguments& args) {
   cmd.add_option("--constants", args.constants, "Size of the vs_1_1 constant file: 96 (DX8 era) up to 256")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
+}
+
+std::optional<VsSkinInfluences> limitForVsSkin(const scene::SkinnedRuntime& runtime) {
+  if (runtime.influences <= 4) return std::nullopt;
+  scene::LimitedInfluences limited = scene::limitInfluences(runtime, 4);
+  if (limited.reducedVertices == 0) return std::nullopt;
+  VsSkinInfluences out;
+  out.note = fmt::format("{} vertices have more than four influences (up to {}); the vs_1_1 path keeps the four "
+                         "largest of each, renormalised (the CPU path keeps them all)",
+                         limited.reducedVertices, limited.mostBefore);
+  out.runtime = std::move(limited.runtime);
+  return out;
 }
 
 Result<vsskin::SkinningShader> loadShaderArgument(const ShaderArguments& args, const scene::SkinnedRuntime& runtime) {

@@ -3,6 +3,7 @@
 // a vs_1_1 skinning shader (info, render, compare), and the choice of one of
 // our own shaders (shaders/skin) when none is named.
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -23,8 +24,19 @@ struct ShaderArguments {
 
 void addShaderArguments(CLI::App& cmd, ShaderArguments& args);
 
+// What the vs_1_1 path skins. A shader blends at most four bones, so for a
+// model with vertices of more influences that path alone gets each vertex's
+// four largest, renormalised (scene::limitInfluences), and the note says so;
+// the CPU path keeps every influence. Empty when no vertex has more than four.
+struct VsSkinInfluences {
+  scene::SkinnedRuntime runtime;  // the limited runtime
+  std::string note;               // "N vertices have more than four influences ..."
+};
+std::optional<VsSkinInfluences> limitForVsSkin(const scene::SkinnedRuntime& runtime);
+
 // Loads the named shader, or our DX9 shader for `runtime`'s influence count
-// (built in: vsskin/builtin_shaders.hpp).
+// (built in: vsskin/builtin_shaders.hpp). `runtime` is the one the vs_1_1
+// path skins (limitForVsSkin's, when there is one).
 Result<vsskin::SkinningShader> loadShaderArgument(const ShaderArguments& args, const scene::SkinnedRuntime& runtime);
 
 }  // namespace skinview::app

@@ -24,6 +24,7 @@ add_library(engine_core STATIC
   skin/skinning_avx2.cpp
   skin/skinning_avx512.cpp
   scene/mesh.cpp
+  scene/skinned_model.cpp
   scene/skinned_runtime.cpp
   scene/arm.cpp
   scene/chain_rig.cpp

@@ -42,6 +42,10 @@ constexpr float kFovYDegrees = 40.0f;
 struct LoadedModel {
   std::string label;
   std::unique_ptr<scene::SkinnedRuntime> runtime;  // stable address: SceneRenderer copies, PoseSampler points
+  // What the vs_1_1 path draws when a vertex has more than four influences
+  // (app::limitForVsSkin); null: `runtime` itself.
+  std::unique_ptr<scene::SkinnedRuntime> vsRuntime;
+  const scene::SkinnedRuntime& vsSide() const { return vsRuntime ? *vsRuntime : *runtime; }
   std::optional<vsskin::SkinningShader> shader;   // empty: no GPU skinning for this model
   std::optional<vsskin::PreparedMesh> prepared;   // the shader's stream and batches, for the error figure
   std::string shaderProblem;                       // why, when empty
@@ -57,9 +61,13 @@ Result<LoadedModel> loadModel(const app::ModelArguments& arguments, const app::S
   LoadedModel m;
   m.label = source->label;
   m.runtime = std::make_unique<scene::SkinnedRuntime>(std::move(runtime).value());
-  Result<vsskin::SkinningShader> shader = app::loadShaderArgument(shaderArguments, *m.runtime);
+  if (std::optional<app::VsSkinInfluences> limited = app::limitForVsSkin(*m.runtime)) {
+    app::printNote(m.label + ": " + limited->note);
+    m.vsRuntime = std::make_unique<scene::SkinnedRuntime>(std::move(limited->runtime));
+  }
+  Result<vsskin::SkinningShader> shader = app::loadShaderArgument(shaderArguments, m.vsSide());
   if (shader) {
-    Result<vsskin::PreparedMesh> prepared = vsskin::prepareMesh(*shader, *m.runtime);
+    Result<vsskin::PreparedMesh> prepared = vsskin::prepareMesh(*shader, m.vsSide());
     if (prepared) {
       m.shader = std::move(shader).value();
       m.prepared = std::move(prepared).value();
@@ -233,7 +241,9 @@ Result<void> Viewer::buildRenderer() {
   desc.look = lookFor(state_, options_.background);
   desc.bounds = bounds_;
   desc.overlaysSwitchable = true;
-  Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, *model_->runtime, desc);
+  const scene::SkinnedRuntime& drawn =
+      desc.skinning == render::SkinningPath::Gpu ? model_->vsSide() : *model_->runtime;
+  Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, drawn, desc);
   if (!scene) return scene.failure();
   scene_.emplace(std::move(scene).value());
   built_ = state_;

@@ -1,5 +1,6 @@
 #include "engine/model/native_format.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cfloat>
 #include <cmath>
@@ -82,6 +83,16 @@ void readVertices(const Json& root, const Path& rootPath, const NativeLimits& li
   const Path at = rootPath.dot("vertices");
   const Json& vertices = requireArray(field(root, rootPath, "vertices"), at, limits.maxVertices, "vertices");
   mesh.vertices.resize(vertices.size());
+  // Four influence slots per vertex, or as many as the longest list (checked below).
+  uint32_t slots = 4;
+  for (const Json& j : vertices) {
+    if (j.is_object() && j.contains("joints") && j["joints"].is_array() && j["joints"].size() <= scene::kMaxInfluences) {
+      slots = std::max(slots, static_cast<uint32_t>(j["joints"].size()));
+    }
+  }
+  mesh.influences = slots;
+  mesh.joints.assign(vertices.size() * slots, 0);
+  mesh.weights.assign(vertices.size() * slots, 0.0f);
   for (size_t i = 0; i < vertices.size(); ++i) {
     const Path v = at[i];
     const Json& j = vertices[i];
@@ -104,8 +115,8 @@ void readVertices(const Json& root, const Path& rootPath, const NativeLimits& li
     }
     for (size_t k = 0; k < joints.size(); ++k) {
       if (boneCount == 0) fail(jp[k], "a joint, but the model has no bones");
-      vertex.joints[k] = static_cast<uint16_t>(readInteger(joints[k], jp[k], 0, static_cast<int64_t>(boneCount) - 1));
-      vertex.weights[k] = readNonNegative(weights[k], wp[k]);
+      mesh.jointsOf(i)[k] = static_cast<uint16_t>(readInteger(joints[k], jp[k], 0, static_cast<int64_t>(boneCount) - 1));
+      mesh.weightsOf(i)[k] = readNonNegative(weights[k], wp[k]);
     }
   }
 }
@@ -329,13 +340,14 @@ void writeMesh(Writer& w, const scene::SkinnedMesh& mesh) {
              w.vec<2>(v.texcoord, "texcoord");
              // Slots up to the last one holding anything, so that the file keeps the
              // data exactly (a zero-weight slot with a joint included).
-             size_t used = scene::kMaxInfluences;
-             while (used > 0 && v.joints[used - 1] == 0 && std::bit_cast<uint32_t>(v.weights[used - 1]) == 0) --used;
+             const std::span<const uint16_t> joints = mesh.jointsOf(i);
+             const std::span<const float> weights = mesh.weightsOf(i);
+             size_t used = joints.size();
+             while (used > 0 && joints[used - 1] == 0 && std::bit_cast<uint32_t>(weights[used - 1]) == 0) --used;
              w.out += ", \"joints\": [";
-             w.list(std::span(v.joints).first(used),
-                    [&](uint16_t j) { fmt::format_to(std::back_inserter(w.out), "{}", j); });
+             w.list(joints.first(used), [&](uint16_t j) { fmt::format_to(std::back_inserter(w.out), "{}", j); });
              w.out += "], \"weights\": [";
-             w.list(std::span(v.weights).first(used), [&](float x) { w.number(x, "weight"); });
+             w.list(weights.first(used), [&](float x) { w.number(x, "weight"); });
              w.out += "]}";
            });
   }

@@ -25,9 +25,9 @@ scene::SkinnedRuntime preskinnedRuntime(const scene::SkinnedRuntime& runtime, co
   r.positions = posed.positions;
   if (posed.normals.size() == r.normals.size()) r.normals = posed.normals;
   const size_t n = r.vertexCount();
-  r.joints.assign(n * scene::kMaxInfluences, 0);
-  r.weights.assign(n * scene::kMaxInfluences, 0.0f);
-  for (size_t v = 0; v < n; ++v) r.weights[v * scene::kMaxInfluences] = 1.0f;
+  r.influences = 1;
+  r.joints.assign(n, 0);
+  r.weights.assign(n, 1.0f);
   r.paletteBones = {0};
   r.paletteInverseBind = {glm::mat4(1.0f)};
   return r;

@@ -36,17 +36,17 @@ struct Joint {
   float x;
   float halfWidth;
 };
-void jointWeights(float x, const std::vector<uint16_t>& bones, const std::vector<Joint>& joints, SkinnedVertex& v) {
+// Appends `v` to `mesh` with its weights.
+void addWeighted(SkinnedMesh& mesh, float x, const std::vector<uint16_t>& bones, const std::vector<Joint>& joints,
+                 const SkinnedVertex& v) {
   // bones.size() == joints.size() + 1; at most two bones influence a vertex here.
   size_t k = 0;
   while (k < joints.size() && x > joints[k].x + joints[k].halfWidth) ++k;
   if (k < joints.size() && x >= joints[k].x - joints[k].halfWidth) {
     const float t = smoothstep(joints[k].x - joints[k].halfWidth, joints[k].x + joints[k].halfWidth, x);
-    v.joints = {bones[k], bones[k + 1], 0, 0};
-    v.weights = {1.0f - t, t, 0.0f, 0.0f};
+    mesh.addVertex(v, {bones[k], bones[k + 1], 0, 0}, {1.0f - t, t, 0.0f, 0.0f});
   } else {
-    v.joints = {bones[k], 0, 0, 0};
-    v.weights = {1.0f, 0.0f, 0.0f, 0.0f};
+    mesh.addVertex(v, {bones[k], 0, 0, 0}, {1.0f, 0.0f, 0.0f, 0.0f});
   }
 }
 
@@ -81,8 +81,7 @@ void addPart(SkinnedMesh& mesh, float zc, const std::vector<RingSpec>& body, uin
     v.position = p;
     v.normal = glm::normalize(n);
     v.texcoord = {(p.x - first.x) / (last.x - first.x + 1e-6f), 0.0f};
-    jointWeights(p.x, bones, joints, v);
-    mesh.vertices.push_back(v);
+    addWeighted(mesh, p.x, bones, joints, v);
   };
   vertexAt({first.x - first.ry, 0.0f, zc}, {-1.0f, 0.0f, 0.0f});
   for (size_t r = 0; r < rings.size(); ++r) {

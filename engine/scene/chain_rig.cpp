@@ -54,10 +54,8 @@ SkinnedModel makeChainRig(uint32_t bones, uint32_t ringsPerBone, uint32_t sides)
       v.normal = glm::vec3(std::cos(a), 0.0f, std::sin(a));
       v.position = glm::vec3(kRadius * v.normal.x, y, kRadius * v.normal.z);
       v.texcoord = glm::vec2(static_cast<float>(s) / static_cast<float>(sides), u / static_cast<float>(bones));
-      v.joints = {static_cast<uint16_t>(bone), other, 0, 0};
-      v.weights = {1.0f - share, share, 0.0f, 0.0f};
-      if (share == 0.0f) v.joints[1] = 0;
-      m.mesh.vertices.push_back(v);
+      m.mesh.addVertex(v, {static_cast<uint16_t>(bone), share == 0.0f ? uint16_t{0} : other, 0, 0},
+                       {1.0f - share, share, 0.0f, 0.0f});
     }
   }
   for (uint32_t r = 0; r + 1 < rings; ++r) {

@@ -9,7 +9,7 @@
 namespace skinview::scene {
 
 skin::SkinningInput SkinnedRuntime::skinningInput() const {
-  return skin::SkinningInput{kMaxInfluences, joints, weights, positions, normals};
+  return skin::SkinningInput{influences, joints, weights, positions, normals};
 }
 
 namespace {
@@ -95,6 +95,16 @@ Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
     }
   }
   if (auto ok = validateVertices(mesh); !ok) return ok.failure();
+  if (mesh.influences < 1 || mesh.influences > kMaxInfluences) {
+    return makeError("mesh: " + std::to_string(mesh.influences) + " influence slots per vertex; 1 to " +
+                     std::to_string(kMaxInfluences) + " are supported");
+  }
+  if (mesh.joints.size() != mesh.vertices.size() * mesh.influences ||
+      mesh.weights.size() != mesh.vertices.size() * mesh.influences) {
+    return makeError("mesh: " + std::to_string(mesh.joints.size()) + " joints and " +
+                     std::to_string(mesh.weights.size()) + " weights for " + std::to_string(mesh.vertices.size()) +
+                     " vertices of " + std::to_string(mesh.influences) + " influence slots");
+  }
   if (auto ok = validateSubmeshes(mesh, model.materials); !ok) return ok.failure();
   if (model.palette.empty()) {
     for (uint32_t b = 0; b < r.skeleton.boneCount(); ++b) r.paletteBones.push_back(b);
@@ -119,16 +129,15 @@ Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
   r.positions.reserve(n);
   r.normals.reserve(n);
   r.texcoords.reserve(n);
-  r.joints.reserve(n * kMaxInfluences);
-  r.weights.reserve(n * kMaxInfluences);
   for (const SkinnedVertex& v : mesh.vertices) {
     r.positions.push_back(v.position);
     r.normals.push_back(v.normal);
     r.texcoords.push_back(v.texcoord);
     r.colors.push_back(v.color);
-    r.joints.insert(r.joints.end(), v.joints.begin(), v.joints.end());
-    r.weights.insert(r.weights.end(), v.weights.begin(), v.weights.end());
   }
+  r.influences = mesh.influences;
+  r.joints = mesh.joints;
+  r.weights = mesh.weights;
   if (auto ok = skin::validateInfluences(r.skinningInput(), r.paletteSize()); !ok) {
     return makeError("mesh: " + ok.error());
   }
@@ -136,6 +145,47 @@ Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
   r.submeshes = mesh.submeshes;
   r.materials = std::make_shared<const MaterialLibrary>(model.materials);
   return r;
+}
+
+LimitedInfluences limitInfluences(const SkinnedRuntime& runtime, uint32_t most) {
+  LimitedInfluences out;
+  out.runtime = runtime;
+  most = std::max(most, 1u);
+  const uint32_t slots = runtime.influences;
+  const size_t n = runtime.vertexCount();
+  std::vector<std::pair<float, uint16_t>> influences;
+  for (size_t v = 0; v < n; ++v) {
+    uint32_t used = 0;
+    for (uint32_t k = 0; k < slots; ++k) used += runtime.weights[v * slots + k] != 0.0f ? 1u : 0u;
+    out.mostBefore = std::max(out.mostBefore, used);
+  }
+  if (slots <= most) return out;
+  SkinnedRuntime& r = out.runtime;
+  r.influences = most;
+  r.joints.assign(n * most, 0);
+  r.weights.assign(n * most, 0.0f);
+  for (size_t v = 0; v < n; ++v) {
+    influences.clear();
+    double sum = 0.0;
+    for (uint32_t k = 0; k < slots; ++k) {
+      const float w = runtime.weights[v * slots + k];
+      if (w == 0.0f) continue;
+      influences.emplace_back(w, runtime.joints[v * slots + k]);
+      sum += static_cast<double>(w);
+    }
+    std::stable_sort(influences.begin(), influences.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    const size_t kept = std::min<size_t>(influences.size(), most);
+    double keptSum = 0.0;
+    for (size_t i = 0; i < kept; ++i) keptSum += static_cast<double>(influences[i].first);
+    const bool reduced = kept < influences.size();
+    if (reduced) ++out.reducedVertices;
+    for (size_t i = 0; i < kept; ++i) {
+      r.joints[v * most + i] = influences[i].second;
+      r.weights[v * most + i] = reduced ? static_cast<float>(static_cast<double>(influences[i].first) * sum / keptSum)
+                                        : influences[i].first;
+    }
+  }
+  return out;
 }
 
 Result<std::vector<glm::mat4>> sampleModelPose(const SkinnedRuntime& runtime, std::optional<size_t> animation,
@@ -248,7 +298,7 @@ Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size
   // a render samples hundreds of poses before its first frame.
   PoseSampler sampler(runtime);
   std::vector<glm::vec3> positions(runtime.vertexCount());
-  const skin::SkinningInput input{kMaxInfluences, runtime.joints, runtime.weights, runtime.positions, {}};
+  const skin::SkinningInput input{runtime.influences, runtime.joints, runtime.weights, runtime.positions, {}};
   std::optional<Bounds> all;
   for (uint32_t i = 0; i < count; ++i) {
     const float t = count == 1 ? 0.0f : duration * static_cast<float>(i) / static_cast<float>(count - 1);

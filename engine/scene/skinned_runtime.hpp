@@ -25,8 +25,9 @@ struct SkinnedRuntime {
   std::vector<glm::vec3> normals;
   std::vector<glm::vec2> texcoords;
   std::vector<glm::vec4> colors;
-  std::vector<uint16_t> joints;      // kMaxInfluences per vertex, indices into the palette
-  std::vector<float> weights;        // kMaxInfluences per vertex
+  uint32_t influences = 4;           // slots per vertex in joints and weights (SkinnedMesh's layout)
+  std::vector<uint16_t> joints;      // influences per vertex, indices into the palette
+  std::vector<float> weights;        // influences per vertex
   std::vector<uint32_t> indices;
   std::vector<Submesh> submeshes;    // empty: one range, default look
   std::shared_ptr<const MaterialLibrary> materials;  // never null
@@ -46,6 +47,17 @@ struct SkinnedRuntime {
 // indices and naming materials and textures that exist) and builds the
 // runtime form. The message names the model element at fault.
 Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model);
+
+// A runtime whose vertices have at most `most` influences (a vs_1_1 shader
+// blends at most four): each vertex keeps its `most` largest, largest first,
+// scaled so that they sum to what all of them summed to (1 for weights that
+// did). A runtime already within `most` slots comes back as it is.
+struct LimitedInfluences {
+  SkinnedRuntime runtime;
+  size_t reducedVertices = 0;  // vertices that lost an influence with a non-zero weight
+  uint32_t mostBefore = 0;     // the most non-zero influences a vertex had
+};
+LimitedInfluences limitInfluences(const SkinnedRuntime& runtime, uint32_t most);
 
 struct PosedMesh {
   std::vector<glm::vec3> positions;

@@ -40,8 +40,8 @@ Result<uint32_t> findBoneArgument(const anim::Skeleton& skeleton, const std::str
 std::vector<float> boneWeights(const SkinnedRuntime& runtime, uint32_t bone) {
   std::vector<float> weights(runtime.vertexCount(), 0.0f);
   for (size_t v = 0; v < weights.size(); ++v) {
-    for (uint32_t i = 0; i < kMaxInfluences; ++i) {
-      const size_t slot = v * kMaxInfluences + i;
+    for (uint32_t i = 0; i < runtime.influences; ++i) {
+      const size_t slot = v * runtime.influences + i;
       if (runtime.paletteBones[runtime.joints[slot]] == bone) weights[v] += runtime.weights[slot];
     }
   }

@@ -7,14 +7,20 @@
 namespace skinview::vsskin {
 namespace {
 
-constexpr uint32_t kSlots = scene::kMaxInfluences;
+// The most influences a vs_1_1 shader blends (four weight and index
+// components; scene::limitInfluences makes a runtime that fits).
+constexpr uint32_t kSlots = 4;
+// A vertex's influences as sortedInfluences gives them: up to every slot the
+// runtime has.
+using Influences = std::array<std::pair<float, uint16_t>, scene::kMaxInfluences>;
 
 // The vertex's influences with non-zero weight, largest first.
-uint32_t sortedInfluences(const scene::SkinnedRuntime& r, uint32_t v, std::array<std::pair<float, uint16_t>, kSlots>& out) {
+uint32_t sortedInfluences(const scene::SkinnedRuntime& r, uint32_t v, Influences& out) {
   uint32_t n = 0;
-  for (uint32_t k = 0; k < kSlots; ++k) {
-    const float w = r.weights[v * kSlots + k];
-    if (w != 0.0f) out[n++] = {w, r.joints[v * kSlots + k]};
+  const size_t slots = r.influences;
+  for (uint32_t k = 0; k < slots && n < out.size(); ++k) {
+    const float w = r.weights[v * slots + k];
+    if (w != 0.0f) out[n++] = {w, r.joints[v * slots + k]};
   }
   std::stable_sort(out.begin(), out.begin() + n, [](const auto& a, const auto& b) { return a.first > b.first; });
   return n;
@@ -24,7 +30,7 @@ uint32_t sortedInfluences(const scene::SkinnedRuntime& r, uint32_t v, std::array
 
 uint32_t maxInfluences(const scene::SkinnedRuntime& runtime) {
   uint32_t most = 0;
-  std::array<std::pair<float, uint16_t>, kSlots> influences{};
+  Influences influences{};
   for (uint32_t v = 0; v < runtime.vertexCount(); ++v) most = std::max(most, sortedInfluences(runtime, v, influences));
   return most;
 }
@@ -35,16 +41,19 @@ Result<BatchedMesh> buildBatches(const scene::SkinnedRuntime& runtime, uint32_t 
   BatchedMesh out;
   out.influences = influences;
   const uint32_t vertexCount = static_cast<uint32_t>(runtime.vertexCount());
-  std::vector<std::array<std::pair<float, uint16_t>, kSlots>> sorted(vertexCount);
+  // Each vertex's influences, largest first, kSlots per vertex.
+  std::vector<std::pair<float, uint16_t>> sorted(size_t{vertexCount} * kSlots);
   std::vector<uint32_t> used(vertexCount);
+  Influences scratch{};
   for (uint32_t v = 0; v < vertexCount; ++v) {
-    used[v] = sortedInfluences(runtime, v, sorted[v]);
+    used[v] = sortedInfluences(runtime, v, scratch);
     if (used[v] > influences) {
       return makeError("vertex " + std::to_string(v) + " has " + std::to_string(used[v]) +
                        " influences; the shader blends " + std::to_string(influences) +
                        " (the model needs a shader for " + std::to_string(maxInfluences(runtime)) + ")");
     }
     if (used[v] == 0) return makeError("vertex " + std::to_string(v) + " has no influence with a non-zero weight");
+    std::copy(scratch.begin(), scratch.begin() + used[v], sorted.begin() + static_cast<std::ptrdiff_t>(size_t{v} * kSlots));
   }
 
   std::vector<scene::Submesh> ranges = runtime.submeshes;
@@ -69,7 +78,7 @@ Result<BatchedMesh> buildBatches(const scene::SkinnedRuntime& runtime, uint32_t 
       for (uint32_t k = 0; k < 3; ++k) {
         const uint32_t v = runtime.indices[t + k];
         for (uint32_t i = 0; i < used[v]; ++i) {
-          const uint32_t entry = sorted[v][i].second;
+          const uint32_t entry = sorted[size_t{v} * kSlots + i].second;
           if (!localBone.count(entry) && std::find(fresh.begin(), fresh.end(), entry) == fresh.end()) fresh.push_back(entry);
         }
       }
@@ -79,7 +88,7 @@ Result<BatchedMesh> buildBatches(const scene::SkinnedRuntime& runtime, uint32_t 
         for (uint32_t k = 0; k < 3; ++k) {
           const uint32_t v = runtime.indices[t + k];
           for (uint32_t i = 0; i < used[v]; ++i) {
-            const uint32_t entry = sorted[v][i].second;
+            const uint32_t entry = sorted[size_t{v} * kSlots + i].second;
             if (std::find(fresh.begin(), fresh.end(), entry) == fresh.end()) fresh.push_back(entry);
           }
         }
@@ -99,9 +108,9 @@ Result<BatchedMesh> buildBatches(const scene::SkinnedRuntime& runtime, uint32_t 
           out.sourceVertex.push_back(v);
           for (uint32_t i = 0; i < influences; ++i) {
             const bool real = i < used[v];
-            const uint32_t entry = real ? sorted[v][i].second : sorted[v][0].second;
+            const uint32_t entry = real ? sorted[size_t{v} * kSlots + i].second : sorted[size_t{v} * kSlots].second;
             out.localJoints.push_back(static_cast<uint8_t>(localBone.at(entry)));
-            out.weights.push_back(real ? sorted[v][i].first : 0.0f);
+            out.weights.push_back(real ? sorted[size_t{v} * kSlots + i].first : 0.0f);
           }
         }
         out.indices.push_back(it->second);

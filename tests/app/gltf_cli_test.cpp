@@ -11,6 +11,7 @@
 
 #include "engine/image/png_io.hpp"
 #include "tests/app/cli_checks.hpp"
+#include "tests/model/gltf_ribbon_model.hpp"
 #include "tests/support/run_process.hpp"
 
 using skinview::testing::freshOutputDir;
@@ -154,6 +155,38 @@ TEST(GltfCli, BrokenFilesFailNamingTheFile) {
     EXPECT_CONTAINS(render.err, fileName);
   }
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
+}
+
+// A ribbon whose 34 vertices have eight influences each (two JOINTS_n sets),
+// as an exporter's "all bone influences" writes them: the CPU path keeps all
+// eight without a word; the vs_1_1 path, whose shaders blend four, keeps the
+// four largest and says so; compare says so too and passes, its reference
+// skinning the same four.
+TEST(GltfCli, EightInfluencesAreKeptOnTheCpuPathAndLimitedWithANoteOnTheVsPath) {
+  const std::string dir = freshOutputDir("gltf_eight_influences_cli");
+  const skinview::testing::gltf::Builder ribbon = skinview::testing::gltf::makeRibbonGltf(8, 17, 20.0f);
+  const std::string model = dir + "/ribbon.gltf";
+  std::ofstream(model) << skinview::testing::gltf::gltfText(ribbon.doc, ribbon.bin);
+  const std::string note = "34 vertices have more than four influences (up to 8); the vs_1_1 path keeps the four largest";
+
+  const ProcessResult info = runSkinview({"info", model});
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  EXPECT_CONTAINS(info.out, "influences per vertex: 1: 0, 2: 0, 3: 0, 4: 0, 5: 0, 6: 0, 7: 0, 8: 34\n");
+  EXPECT_EQ(info.out.find("influences ("), std::string::npos) << info.out;
+
+  const ProcessResult cpu = runSkinview({"render", model, "--time", "1", "--out", dir + "/cpu.png"});
+  ASSERT_EQ(cpu.exitCode, 0) << cpu.err;
+  EXPECT_EQ(cpu.err.find("influences"), std::string::npos) << cpu.err;
+
+  const ProcessResult gpu = runSkinview({"render", model, "--time", "1", "--skinning", "gpu", "--out", dir + "/gpu.png"});
+  ASSERT_EQ(gpu.exitCode, 0) << gpu.err;
+  EXPECT_CONTAINS(gpu.err, "skinview render: note: ");
+  EXPECT_CONTAINS(gpu.err, "ribbon.gltf: " + note);
+
+  const ProcessResult compare = runSkinview({"compare", model});
+  ASSERT_EQ(compare.exitCode, 0) << compare.out << compare.err;
+  EXPECT_CONTAINS(compare.out, "influences: " + note);
+  EXPECT_CONTAINS(compare.out, "PASS: 31 of 31 frames");
 }
 
 }  // namespace

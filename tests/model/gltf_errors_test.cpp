@@ -93,9 +93,9 @@ TEST(GltfBase, LoadsAndSkinsAsWorkedOutByHand) {
   EXPECT_EQ(model->mesh.vertices[2].position, glm::vec3(0.0f, 2.0f, 0.0f));
   // Vertex 1: half root, half tip, through palette entries naming those bones.
   std::map<std::string, float> influences;
-  for (size_t k = 0; k < scene::kMaxInfluences; ++k) {
-    const scene::SkinnedVertex& v = model->mesh.vertices[1];
-    if (v.weights[k] != 0.0f) influences[paletteBoneName(*model, v.joints[k])] += v.weights[k];
+  for (size_t k = 0; k < model->mesh.influences; ++k) {
+    const float w = model->mesh.weightsOf(1)[k];
+    if (w != 0.0f) influences[paletteBoneName(*model, model->mesh.jointsOf(1)[k])] += w;
   }
   EXPECT_EQ(influences, (std::map<std::string, float>{{"root", 0.5f}, {"tip", 0.5f}}));
   ASSERT_EQ(model->materials.materials.size(), 1u);
@@ -176,7 +176,7 @@ TEST(GltfMapping, MeshUsedByTwoNodesIsAppendedTwice) {
   // Each copy's vertices sit at its node's translation plus the mesh positions.
   std::vector<std::string> owners;
   for (size_t v = 0; v < 6; ++v) {
-    const std::string owner = paletteBoneName(*model, model->mesh.vertices[v].joints[0]);
+    const std::string owner = paletteBoneName(*model, model->mesh.jointsOf(v)[0]);
     owners.push_back(owner);
     const double dx = owner == "left" ? -2.0 : 2.0;
     const glm::vec3& p = model->mesh.vertices[v].position;
@@ -186,11 +186,9 @@ TEST(GltfMapping, MeshUsedByTwoNodesIsAppendedTwice) {
   EXPECT_EQ(std::count(owners.begin(), owners.end(), "right"), 3);
 }
 
-// Eight influences (JOINTS_0/1, WEIGHTS_0/1): the four largest are kept and
-// renormalised. Vertex 0 has weights 0.05 0.3 0.02 0.2 | 0.16 0.03 0.1 0.14 on
-// joints j0..j7: kept j1 0.3, j3 0.2, j4 0.16, j7 0.14 (sum 0.8), renormalised
-// 0.375, 0.25, 0.2, 0.175.
-TEST(GltfMapping, KeepsTheFourLargestOfEightInfluences) {
+// Eight influences (JOINTS_0/1, WEIGHTS_0/1) are all kept. Vertex 0 has
+// weights 0.05 0.3 0.02 0.2 | 0.16 0.03 0.1 0.14 on joints j0..j7 (sum 1).
+TEST(GltfMapping, KeepsAllEightInfluences) {
   Builder b;
   b.addUint16({0, 1, 2}, "SCALAR");
   b.addPositions({{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}});
@@ -222,30 +220,30 @@ TEST(GltfMapping, KeepsTheFourLargestOfEightInfluences) {
   ASSERT_TRUE(model) << model.error();
   ASSERT_EQ(model->mesh.vertices.size(), 3u);
   std::map<std::string, double> got;
-  for (size_t k = 0; k < scene::kMaxInfluences; ++k) {
-    const scene::SkinnedVertex& v = model->mesh.vertices[0];
-    if (v.weights[k] != 0.0f) got[paletteBoneName(*model, v.joints[k])] += double{v.weights[k]};
+  for (size_t k = 0; k < model->mesh.influences; ++k) {
+    const float w = model->mesh.weightsOf(0)[k];
+    if (w != 0.0f) got[paletteBoneName(*model, model->mesh.jointsOf(0)[k])] += double{w};
   }
-  const std::map<std::string, double> want{
-      {"j1", 0.3 / 0.8}, {"j3", 0.2 / 0.8}, {"j4", 0.16 / 0.8}, {"j7", 0.14 / 0.8}};
+  const std::map<std::string, double> want{{"j0", 0.05}, {"j1", 0.3},  {"j2", 0.02}, {"j3", 0.2},
+                                           {"j4", 0.16}, {"j5", 0.03}, {"j6", 0.1},  {"j7", 0.14}};
   ASSERT_EQ(got.size(), want.size()) << allNotes(*model);
   for (const auto& [joint, w] : want) {
     ASSERT_TRUE(got.count(joint)) << joint;
-    EXPECT_NEAR(got[joint], w, 1e-6) << joint;
+    EXPECT_NEAR(got[joint], w, 1e-7) << joint;
   }
   // Vertices 1 and 2 follow j0 alone.
   for (size_t v = 1; v < 3; ++v) {
     double sum = 0.0;
-    for (size_t k = 0; k < scene::kMaxInfluences; ++k) {
-      const scene::SkinnedVertex& x = model->mesh.vertices[v];
-      if (x.weights[k] != 0.0f) {
-        EXPECT_EQ(paletteBoneName(*model, x.joints[k]), "j0");
-        sum += double{x.weights[k]};
+    for (size_t k = 0; k < model->mesh.influences; ++k) {
+      const float w = model->mesh.weightsOf(v)[k];
+      if (w != 0.0f) {
+        EXPECT_EQ(paletteBoneName(*model, model->mesh.jointsOf(v)[k]), "j0");
+        sum += double{w};
       }
     }
     EXPECT_NEAR(sum, 1.0, 1e-6);
   }
-  EXPECT_FALSE(model->importNotes.empty()) << "dropping influences is reported";
+  EXPECT_EQ(allNotes(*model).find("influences"), std::string::npos) << "nothing was dropped";
 }
 
 // ---- files that are not glTF at all ----

@@ -1,6 +1,6 @@
 // glTF features the shared models do not exercise, each on a small document
 // built by the test (tests/model/gltf_test_support.hpp): several skins,
-// skins without inverse binds, more than four influences, all-zero weights,
+// skins without inverse binds, any number of influences, all-zero weights,
 // sparse accessors, KHR_mesh_quantization, byte strides, strips and fans,
 // vertex colours, matrix nodes, rigid mesh nodes, ignored mesh-node
 // transforms, morph targets. Expected values come from the numbers written
@@ -15,6 +15,8 @@
 
 #include "engine/model/gltf_loader.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "engine/skin/skinning.hpp"
+#include "tests/model/gltf_ribbon_model.hpp"
 #include "tests/model/gltf_test_support.hpp"
 
 namespace skinview::testing::gltf {
@@ -101,10 +103,10 @@ TEST(GltfFeatures, SkinWithoutInverseBindsUsesIdentityAndJointsWithoutACommonRoo
   EXPECT_LT(maxDiff(p[2], {0.5, 1, 1.5}), 1e-6);
 }
 
-TEST(GltfFeatures, MoreThanFourInfluencesKeepTheLargestRenormalised) {
+TEST(GltfFeatures, EveryInfluenceOfEveryJointsSetIsKept) {
   // Eight influences on vertex 0: weights 0.3 0.05 0.2 0.05 | 0.1 0.15 0.1 0.05
-  // on joints 0..7. The four largest: 0.3 (j0), 0.2 (j2), 0.15 (j5), then 0.1
-  // (j4 and j6 tie: the first read, j4, is kept). Sum 0.75 -> renormalised.
+  // on joints 0..7 (sum 1). All are kept, largest first (ties in the order
+  // read): j0 0.3, j2 0.2, j5 0.15, j4 0.1, j6 0.1, j1 0.05, j3 0.05, j7 0.05.
   Builder b;
   for (int j = 0; j < 8; ++j) b.doc["nodes"].push_back({{"name", "j" + std::to_string(j)}});
   b.doc["skins"] = Json::array({{{"joints", {0, 1, 2, 3, 4, 5, 6, 7}}}});
@@ -119,18 +121,187 @@ TEST(GltfFeatures, MoreThanFourInfluencesKeepTheLargestRenormalised) {
   b.doc["scenes"] = Json::array({{{"nodes", {0, 1, 2, 3, 4, 5, 6, 7, 8}}}});
   auto m = load(b);
   ASSERT_TRUE(m) << m.error();
-  const scene::SkinnedVertex& v = m->mesh.vertices[0];
-  const char* names[4] = {"j0", "j2", "j5", "j4"};
-  const float expected[4] = {0.3f / 0.75f, 0.2f / 0.75f, 0.15f / 0.75f, 0.1f / 0.75f};
-  for (size_t i = 0; i < 4; ++i) {
-    EXPECT_EQ(paletteBoneName(*m, v.joints[i]), names[i]) << i;
-    EXPECT_NEAR(v.weights[i], expected[i], 1e-6) << i;
+  ASSERT_EQ(m->mesh.influences, 8u);
+  const char* names[8] = {"j0", "j2", "j5", "j4", "j6", "j1", "j3", "j7"};
+  const float expected[8] = {0.3f, 0.2f, 0.15f, 0.1f, 0.1f, 0.05f, 0.05f, 0.05f};
+  for (size_t i = 0; i < 8; ++i) {
+    EXPECT_EQ(paletteBoneName(*m, m->mesh.jointsOf(0)[i]), names[i]) << i;
+    EXPECT_EQ(m->mesh.weightsOf(0)[i], expected[i]) << i;
   }
-  EXPECT_CONTAINS(allNotes(*m), "1 vertices had more than four influences");
-  // keepWeights keeps the four largest as they are.
+  // Vertices 1 and 2 have one influence; their other seven slots are empty.
+  for (size_t i = 1; i < 8; ++i) EXPECT_EQ(m->mesh.weightsOf(1)[i], 0.0f);
+  EXPECT_EQ(allNotes(*m).find("influences"), std::string::npos) << allNotes(*m);
+}
+
+// Every joint moved by its own translation, inverse binds the identity: the
+// palette entry of joint j is a translation by t_j, so a vertex goes to
+// p + sum_j w_j t_j. Twelve influences (three sets) of distinct weights on
+// vertex 0, so that the ninth to twelfth change where it goes.
+TEST(GltfFeatures, TwelveInfluencesSkinTheVertexExactlyOnBothCpuSkinners) {
+  Builder b;
+  std::vector<glm::dvec3> offsets;
+  Json joints = Json::array();
+  for (int j = 0; j < 12; ++j) {
+    const glm::dvec3 t(j + 1, 0.5 * j, -0.25 * j * j);
+    offsets.push_back(t);
+    b.doc["nodes"].push_back({{"name", "j" + std::to_string(j)}, {"translation", {t.x, t.y, t.z}}});
+    joints.push_back(j);
+  }
+  b.doc["skins"] = Json::array({{{"joints", joints}}});
+  const size_t pos = b.addPositions(kTriangle);
+  // Vertex 0: weight (j + 1) / 78 on joint j (1 + ... + 12 = 78); vertices 1
+  // and 2 follow j0 and j11 alone.
+  std::vector<float> w[3];
+  std::vector<uint8_t> jt[3];
+  for (int set = 0; set < 3; ++set) {
+    for (int k = 0; k < 4; ++k) {
+      const int j = 4 * set + k;
+      jt[set].push_back(static_cast<uint8_t>(j));
+      w[set].push_back(static_cast<float>(j + 1) / 78.0f);
+    }
+    jt[set].insert(jt[set].end(), {0, 0, 0, 0, 11, 0, 0, 0});
+    const float one = set == 0 ? 1.0f : 0.0f;
+    w[set].insert(w[set].end(), {one, 0, 0, 0, one, 0, 0, 0});
+  }
+  Json attributes = {{"POSITION", pos}};
+  for (int set = 0; set < 3; ++set) {
+    attributes["JOINTS_" + std::to_string(set)] = b.addUint8(jt[set], "VEC4");
+    attributes["WEIGHTS_" + std::to_string(set)] = b.addFloats(w[set], "VEC4");
+  }
+  addMeshNode(b, {{"attributes", attributes}}, {{"skin", 0}});
+  Json roots = Json::array();
+  for (int n = 0; n < 13; ++n) roots.push_back(n);
+  b.doc["scenes"] = Json::array({{{"nodes", roots}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  EXPECT_EQ(m->mesh.influences, 12u);
+  glm::dvec3 want0(kTriangle[0]);
+  double sum = 0.0;
+  for (int j = 0; j < 12; ++j) sum += static_cast<double>(static_cast<float>(j + 1) / 78.0f);
+  for (int j = 0; j < 12; ++j) {
+    // The loader renormalises the float weights' sum (1 within 1e-5: kept as it is).
+    want0 += static_cast<double>(static_cast<float>(j + 1) / 78.0f) * offsets[static_cast<size_t>(j)];
+  }
+  ASSERT_NEAR(sum, 1.0, 1e-5);
+  const std::vector<glm::vec3> p = posedPositions(*m);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_LT(maxDiff(p[0], want0), 1e-5);
+  EXPECT_LT(maxDiff(p[1], glm::dvec3(kTriangle[1]) + offsets[0]), 1e-6);
+  EXPECT_LT(maxDiff(p[2], glm::dvec3(kTriangle[2]) + offsets[11]), 1e-6);
+  // Keeping only four would put vertex 0 visibly elsewhere.
+  auto runtime = scene::buildSkinnedRuntime(*m);
+  ASSERT_TRUE(runtime) << runtime.error();
+  const scene::LimitedInfluences four = scene::limitInfluences(*runtime, 4);
+  EXPECT_EQ(four.reducedVertices, 1u);
+  EXPECT_EQ(four.mostBefore, 12u);
+  auto reduced = scene::poseReference(four.runtime, std::nullopt, 0.0f);
+  ASSERT_TRUE(reduced) << reduced.error();
+  EXPECT_GT(maxDiff(reduced->positions[0], want0), 0.5);
+  // The fast skinner agrees with the reference at twelve influences.
+  std::vector<glm::vec3> fast(runtime->vertexCount());
+  auto palette = scene::samplePalette(*runtime, std::nullopt, 0.0f);
+  ASSERT_TRUE(palette) << palette.error();
+  skin::SkinningInput positionsOnly = runtime->skinningInput();
+  positionsOnly.normals = {};
+  const Result<void> skinned = skin::skinFast(positionsOnly, *palette, false, {fast, {}});
+  ASSERT_TRUE(skinned) << skinned.error();
+  for (size_t v = 0; v < 3; ++v) EXPECT_LT(maxDiff(fast[v], glm::dvec3(p[v])), 1e-5) << v;
+}
+
+// The ribbon (gltf_ribbon_model.hpp) at the end of its bend, eight
+// influences on every vertex: positions derived here from the chain's
+// rotations, sum_j w_j G_j B_j^-1 p in double, against both CPU skinners.
+TEST(GltfFeatures, EightInfluenceRibbonPosesAsTheChainDerivedByHand) {
+  constexpr uint32_t kJoints = 8;
+  const Builder b = makeRibbonGltf(kJoints, 17, 20.0f);
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  EXPECT_EQ(m->mesh.influences, kJoints);
+  auto runtime = scene::buildSkinnedRuntime(*m);
+  ASSERT_TRUE(runtime) << runtime.error();
+  ASSERT_EQ(runtime->animations.size(), 1u);
+  auto posed = scene::poseReference(*runtime, 0, 1.0f);
+  ASSERT_TRUE(posed) << posed.error();
+
+  const double spacing = 1.0 / kJoints;
+  const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), glm::radians(20.0), glm::dvec3(0, 0, 1));
+  std::vector<glm::dmat4> global(kJoints);
+  for (uint32_t j = 0; j < kJoints; ++j) {
+    const glm::dmat4 local = (j == 0 ? glm::dmat4(1.0) : glm::translate(glm::dmat4(1.0), glm::dvec3(0, spacing, 0))) * turn;
+    global[j] = j == 0 ? local : global[j - 1] * local;
+  }
+  size_t checked = 0;
+  for (size_t v = 0; v < m->mesh.vertices.size(); ++v) {
+    const glm::dvec4 p(glm::dvec3(m->mesh.vertices[v].position), 1.0);
+    glm::dvec3 want(0.0);
+    for (uint32_t k = 0; k < m->mesh.influences; ++k) {
+      const double w = static_cast<double>(m->mesh.weightsOf(v)[k]);
+      if (w == 0.0) continue;
+      const uint32_t j = static_cast<uint32_t>(std::stoi(paletteBoneName(*m, m->mesh.jointsOf(v)[k]).substr(1)));
+      const glm::dmat4 inverseBind = glm::translate(glm::dmat4(1.0), glm::dvec3(0, -spacing * j, 0));
+      want += w * glm::dvec3(global[j] * inverseBind * p);
+    }
+    EXPECT_LT(maxDiff(posed->positions[v], want), 1e-6) << "vertex " << v;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 34u);
+  // The top vertex moved far: the bend is real, not the bind pose.
+  EXPECT_GT(glm::length(posed->positions.back() - m->mesh.vertices.back().position), 0.3f);
+  // The fast skinner agrees at eight influences.
+  auto palette = scene::samplePalette(*runtime, 0, 1.0f);
+  ASSERT_TRUE(palette) << palette.error();
+  std::vector<glm::vec3> fast(runtime->vertexCount()), fastNormals(runtime->vertexCount());
+  ASSERT_TRUE(skin::skinFast(runtime->skinningInput(), *palette, false, {fast, fastNormals}));
+  for (size_t v = 0; v < fast.size(); ++v) {
+    EXPECT_LT(glm::length(fast[v] - posed->positions[v]), 1e-5f) << v;
+    EXPECT_LT(glm::length(fastNormals[v] - posed->normals[v]), 1e-5f) << v;
+  }
+}
+
+TEST(GltfFeatures, InfluencesBeyondTheLimitKeepTheLargestRenormalisedWithANote) {
+  // Nine sets: 36 influences on vertex 0, weight (j + 1) / 666 on joint j. The
+  // 32 largest (j4..j35) are kept and renormalised to sum to 1.
+  Builder b;
+  Json joints = Json::array();
+  for (int j = 0; j < 36; ++j) {
+    b.doc["nodes"].push_back({{"name", "j" + std::to_string(j)}});
+    joints.push_back(j);
+  }
+  b.doc["skins"] = Json::array({{{"joints", joints}}});
+  const size_t pos = b.addPositions(kTriangle);
+  Json attributes = {{"POSITION", pos}};
+  for (int set = 0; set < 9; ++set) {
+    std::vector<uint8_t> jt;
+    std::vector<float> w;
+    for (int k = 0; k < 4; ++k) {
+      jt.push_back(static_cast<uint8_t>(4 * set + k));
+      w.push_back(static_cast<float>(4 * set + k + 1) / 666.0f);
+    }
+    const float one = set == 0 ? 1.0f : 0.0f;
+    jt.insert(jt.end(), {0, 0, 0, 0, 0, 0, 0, 0});
+    w.insert(w.end(), {one, 0, 0, 0, one, 0, 0, 0});
+    attributes["JOINTS_" + std::to_string(set)] = b.addUint8(jt, "VEC4");
+    attributes["WEIGHTS_" + std::to_string(set)] = b.addFloats(w, "VEC4");
+  }
+  addMeshNode(b, {{"attributes", attributes}}, {{"skin", 0}});
+  Json roots = Json::array();
+  for (int n = 0; n < 37; ++n) roots.push_back(n);
+  b.doc["scenes"] = Json::array({{{"nodes", roots}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  ASSERT_EQ(m->mesh.influences, scene::kMaxInfluences);
+  double kept = 0.0;
+  for (int j = 4; j < 36; ++j) kept += static_cast<double>(static_cast<float>(j + 1) / 666.0f);
+  for (size_t i = 0; i < scene::kMaxInfluences; ++i) {
+    const int j = 35 - static_cast<int>(i);
+    EXPECT_EQ(paletteBoneName(*m, m->mesh.jointsOf(0)[i]), "j" + std::to_string(j)) << i;
+    EXPECT_NEAR(m->mesh.weightsOf(0)[i], static_cast<double>(static_cast<float>(j + 1) / 666.0f) / kept, 1e-7) << i;
+  }
+  EXPECT_CONTAINS(allNotes(*m), "1 vertices had more than 32 influences (up to 36); the 32 largest were kept and renormalised");
+  // keepWeights keeps the 32 largest as they are.
   auto raw = load(b, {.keepWeights = true});
   ASSERT_TRUE(raw) << raw.error();
-  EXPECT_NEAR(raw->mesh.vertices[0].weights[0], 0.3f, 1e-7);
+  EXPECT_EQ(raw->mesh.weightsOf(0)[0], 36.0f / 666.0f);
 }
 
 TEST(GltfFeatures, AllZeroWeightsFollowTheMeshNode) {

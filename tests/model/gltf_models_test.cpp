@@ -170,9 +170,9 @@ TEST_P(GltfModel, PaletteHoldsSkinJointsWithTheirInverseBindsAndRigidMeshNodes) 
   }
   // Every vertex names palette entries that exist.
   for (size_t v = 0; v < model->mesh.vertices.size(); ++v) {
-    for (size_t k = 0; k < scene::kMaxInfluences; ++k) {
-      if (model->mesh.vertices[v].weights[k] != 0.0f) {
-        ASSERT_LT(model->mesh.vertices[v].joints[k], model->palette.size()) << "vertex " << v;
+    for (size_t k = 0; k < model->mesh.influences; ++k) {
+      if (model->mesh.weightsOf(v)[k] != 0.0f) {
+        ASSERT_LT(model->mesh.jointsOf(v)[k], model->palette.size()) << "vertex " << v;
       }
     }
   }
@@ -295,7 +295,7 @@ TEST(GltfCesiumMan, ReportsTheRenormalisedVertices) {
   })) << notes;
   // Renormalised: every vertex sums to 1.
   for (size_t v = 0; v < model->mesh.vertices.size(); ++v) {
-    const auto& w = model->mesh.vertices[v].weights;
+    const auto w = model->mesh.weightsOf(v);
     EXPECT_NEAR(double{w[0]} + double{w[1]} + double{w[2]} + double{w[3]}, 1.0, 1e-5) << "vertex " << v;
   }
 }
@@ -308,7 +308,7 @@ TEST(GltfCesiumMan, KeepWeightsKeepsTheFileWeights) {
   ASSERT_EQ(model->mesh.vertices.size() * 4, fileWeights.size());
   size_t off = 0;
   for (size_t v = 0; v < model->mesh.vertices.size(); ++v) {
-    const auto& w = model->mesh.vertices[v].weights;
+    const auto w = model->mesh.weightsOf(v);
     const double sum = double{w[0]} + double{w[1]} + double{w[2]} + double{w[3]};
     off += std::fabs(sum - 1.0) > 1e-3 ? 1 : 0;
     // At most four influences in the file: the same weights, maybe reordered.
@@ -455,8 +455,7 @@ glm::dmat4 boxNode2Global(double t) {
 std::vector<size_t> verticesOf(const scene::SkinnedModel& model, const std::string& bone) {
   std::vector<size_t> out;
   for (size_t v = 0; v < model.mesh.vertices.size(); ++v) {
-    const scene::SkinnedVertex& x = model.mesh.vertices[v];
-    if (x.weights[0] == 1.0f && paletteBoneName(model, x.joints[0]) == bone) out.push_back(v);
+    if (model.mesh.weightsOf(v)[0] == 1.0f && paletteBoneName(model, model.mesh.jointsOf(v)[0]) == bone) out.push_back(v);
   }
   return out;
 }

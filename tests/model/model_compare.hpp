@@ -1,6 +1,7 @@
 #pragma once
 // Exact comparison of SkinnedModels for the format tests: every float by its
 // bits (so -0 differs from 0 and a rounding shows), the first difference named.
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <string>
@@ -64,9 +65,12 @@ inline std::string compareModels(const scene::SkinnedModel& a, const scene::Skin
     if (!sameVec<3>(av[i].position, bv[i].position)) return what + ": position differs";
     if (!sameVec<3>(av[i].normal, bv[i].normal)) return what + ": normal differs";
     if (!sameVec<2>(av[i].texcoord, bv[i].texcoord)) return what + ": texcoord differs";
-    if (av[i].joints != bv[i].joints) return what + ": joints differ";
-    for (size_t k = 0; k < scene::kMaxInfluences; ++k) {
-      if (!sameFloat(av[i].weights[k], bv[i].weights[k])) return fmt::format("{}: weight {} differs", what, k);
+    if (a.mesh.influences != b.mesh.influences) {
+      return fmt::format("influence slots: {} vs {}", a.mesh.influences, b.mesh.influences);
+    }
+    if (!std::ranges::equal(a.mesh.jointsOf(i), b.mesh.jointsOf(i))) return what + ": joints differ";
+    for (size_t k = 0; k < a.mesh.influences; ++k) {
+      if (!sameFloat(a.mesh.weightsOf(i)[k], b.mesh.weightsOf(i)[k])) return fmt::format("{}: weight {} differs", what, k);
     }
   }
   if (a.mesh.indices != b.mesh.indices) return "triangle indices differ";

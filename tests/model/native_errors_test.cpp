@@ -119,12 +119,16 @@ INSTANTIATE_TEST_SUITE_P(
                     "-0.25 is negative"},
         BadDocument{"WeightOverFloatRange", [](Json& d) { d["vertices"][1]["weights"][0] = 1e39; },
                     "vertices[1].weights[0]", "out of the float range"},
-        BadDocument{"FiveInfluences",
+        BadDocument{"ThirtyThreeInfluences",
                     [](Json& d) {
-                      d["vertices"][3]["joints"] = {0, 1, 2, 0, 1};
-                      d["vertices"][3]["weights"] = {0.2, 0.2, 0.2, 0.2, 0.2};
+                      d["vertices"][3]["joints"] = Json::array();
+                      d["vertices"][3]["weights"] = Json::array();
+                      for (int k = 0; k < 33; ++k) {
+                        d["vertices"][3]["joints"].push_back(k % 2);
+                        d["vertices"][3]["weights"].push_back(1.0 / 33);
+                      }
                     },
-                    "vertices[3].joints", "5 influences, more than 4"},
+                    "vertices[3].joints", "33 influences, more than 32"},
         BadDocument{"WeightsUnpaired", [](Json& d) { d["vertices"][3]["weights"] = {1}; }, "vertices[3].weights",
                     "1 weights for 4 joints"},
         BadDocument{"TriangleIndexOutOfRange", [](Json& d) { d["triangles"][1][2] = 6; }, "triangles[1][2]",

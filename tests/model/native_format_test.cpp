@@ -1,5 +1,7 @@
 // The native format: exact round trips (a small model, the arm), the
 // committed asset, what the saver refuses, and the loader dispatch.
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -42,6 +44,24 @@ TEST(NativeFormat, SmallModelRoundTripsExactly) {
   Result<std::string> again = formatNativeModel(*back);
   ASSERT_TRUE(again) << again.error();
   EXPECT_EQ(*text, *again);
+}
+
+// More than four influences: the file lists them, and loading gives the
+// mesh as many slots as its longest list.
+TEST(NativeFormat, SixInfluencesRoundTripExactly) {
+  scene::SkinnedModel model = makeSmallModel();
+  model.mesh.setInfluenceSlots(6);
+  const std::array<uint16_t, 6> joints{2, 1, 0, 2, 1, 0};
+  const std::array<float, 6> weights{0.3f, 0.2f, 0.2f, 0.1f, 0.1f, 0.1f};
+  std::copy(joints.begin(), joints.end(), model.mesh.jointsOf(3).begin());
+  std::copy(weights.begin(), weights.end(), model.mesh.weightsOf(3).begin());
+  Result<std::string> text = formatNativeModel(model);
+  ASSERT_TRUE(text) << text.error();
+  EXPECT_NE(text->find("\"joints\": [2, 1, 0, 2, 1, 0]"), std::string::npos) << *text;
+  Result<scene::SkinnedModel> back = parseNativeModel(*text, "six.skv.json");
+  ASSERT_TRUE(back) << back.error();
+  EXPECT_EQ(back->mesh.influences, 6u);
+  EXPECT_EQ(compareModels(model, *back), "");
 }
 
 TEST(NativeFormat, SaveAndLoadThroughAFile) {
@@ -112,8 +132,8 @@ TEST(NativeFormat, HandWrittenMinimalFileLoads) {
   ASSERT_EQ(model->skeleton.bones.size(), 2u);
   // b sits at a's length along +y plus its offset.
   EXPECT_EQ(model->skeleton.bones[1].bind.translation, anim::nativeChildTranslation(2.0f, glm::vec3(0.5f, 0.0f, 0.0f)));
-  EXPECT_EQ(model->mesh.vertices[1].joints, (std::array<uint16_t, 4>{0, 1, 0, 0}));
-  EXPECT_EQ(model->mesh.vertices[1].weights, (std::array<float, 4>{0.5f, 0.5f, 0.0f, 0.0f}));
+  EXPECT_TRUE(std::ranges::equal(model->mesh.jointsOf(1), std::array<uint16_t, 4>{0, 1, 0, 0}));
+  EXPECT_TRUE(std::ranges::equal(model->mesh.weightsOf(1), std::array<float, 4>{0.5f, 0.5f, 0.0f, 0.0f}));
   EXPECT_EQ(model->mesh.indices, (std::vector<uint32_t>{0, 1, 2}));
   EXPECT_TRUE(model->animations.empty());
 }

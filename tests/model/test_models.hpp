@@ -8,14 +8,13 @@
 
 namespace skinview::testing {
 
-inline scene::SkinnedVertex testVertex(glm::vec3 p, std::array<uint16_t, 4> joints, std::array<float, 4> weights) {
+inline void addTestVertex(scene::SkinnedMesh& mesh, glm::vec3 p, std::array<uint16_t, 4> joints,
+                          std::array<float, 4> weights) {
   scene::SkinnedVertex v;
   v.position = p;
   v.normal = glm::normalize(glm::vec3(p.x, 0.25f, p.z + 0.5f));
   v.texcoord = glm::vec2(p.x * 0.5f + 0.5f, p.y / 3.0f);
-  v.joints = joints;
-  v.weights = weights;
-  return v;
+  mesh.addVertex(v, joints, weights);
 }
 
 // Bones root (length 1) -> mid (length 0.75, offset (0.1, 0, 0), bent 30
@@ -33,15 +32,13 @@ inline scene::SkinnedModel makeSmallModel() {
   tip.bind.translation = anim::nativeChildTranslation(0.75f, glm::vec3(0.0f));
   m.skeleton.bones = {root, mid, tip};
 
-  m.mesh.vertices = {
-      testVertex({-0.5f, 0.0f, 0.0f}, {0, 0, 0, 0}, {1.0f, 0.0f, 0.0f, 0.0f}),
-      testVertex({0.5f, 0.0f, 0.0f}, {0, 1, 0, 0}, {0.75f, 0.25f, 0.0f, 0.0f}),
-      testVertex({-0.5f, 1.0f, 1.0f / 7.0f}, {0, 1, 2, 0}, {0.5f, 0.25f, 0.25f, 0.0f}),
-      testVertex({0.5f, 1.0f, 0.0f}, {1, 0, 2, 1}, {0.4f, 0.3f, 0.2f, 0.1f}),
-      testVertex({-0.5f, 2.0f, 0.0f}, {2, 1, 0, 0}, {0.9f, 0.1f, 0.0f, 0.0f}),
-      // A zero-weight slot that still names a joint must survive the file.
-      testVertex({0.5f, 2.0f, -0.0f}, {2, 1, 0, 0}, {1.0f, 0.0f, 0.0f, 0.0f}),
-  };
+  addTestVertex(m.mesh, {-0.5f, 0.0f, 0.0f}, {0, 0, 0, 0}, {1.0f, 0.0f, 0.0f, 0.0f});
+  addTestVertex(m.mesh, {0.5f, 0.0f, 0.0f}, {0, 1, 0, 0}, {0.75f, 0.25f, 0.0f, 0.0f});
+  addTestVertex(m.mesh, {-0.5f, 1.0f, 1.0f / 7.0f}, {0, 1, 2, 0}, {0.5f, 0.25f, 0.25f, 0.0f});
+  addTestVertex(m.mesh, {0.5f, 1.0f, 0.0f}, {1, 0, 2, 1}, {0.4f, 0.3f, 0.2f, 0.1f});
+  addTestVertex(m.mesh, {-0.5f, 2.0f, 0.0f}, {2, 1, 0, 0}, {0.9f, 0.1f, 0.0f, 0.0f});
+  // A zero-weight slot that still names a joint must survive the file.
+  addTestVertex(m.mesh, {0.5f, 2.0f, -0.0f}, {2, 1, 0, 0}, {1.0f, 0.0f, 0.0f, 0.0f});
   m.mesh.indices = {0, 1, 3, 0, 3, 2, 2, 3, 5, 2, 5, 4};
 
   anim::RawAnimation bend;

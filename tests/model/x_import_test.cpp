@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -215,8 +216,9 @@ bool sameModel(const scene::SkinnedModel& a, const scene::SkinnedModel& b) {
   for (size_t v = 0; v < a.mesh.vertices.size(); ++v) {
     const auto& x = a.mesh.vertices[v];
     const auto& y = b.mesh.vertices[v];
-    if (x.position != y.position || x.normal != y.normal || x.texcoord != y.texcoord || x.joints != y.joints ||
-        x.weights != y.weights) {
+    if (x.position != y.position || x.normal != y.normal || x.texcoord != y.texcoord ||
+        !std::ranges::equal(a.mesh.jointsOf(v), b.mesh.jointsOf(v)) ||
+        !std::ranges::equal(a.mesh.weightsOf(v), b.mesh.weightsOf(v))) {
       return false;
     }
   }

@@ -139,12 +139,12 @@ TEST(SkinningCheckInjected, OneWrongBoneIndexOnOneVertexFailsNamingIt) {
   constexpr size_t kVertex = 1000;
   scene::SkinnedRuntime wrong = *runtime;
   size_t heaviest = 0;
-  for (size_t i = 1; i < scene::kMaxInfluences; ++i) {
-    if (wrong.weights[kVertex * scene::kMaxInfluences + i] > wrong.weights[kVertex * scene::kMaxInfluences + heaviest]) {
+  for (size_t i = 1; i < wrong.influences; ++i) {
+    if (wrong.weights[kVertex * wrong.influences + i] > wrong.weights[kVertex * wrong.influences + heaviest]) {
       heaviest = i;
     }
   }
-  uint16_t& joint = wrong.joints[kVertex * scene::kMaxInfluences + heaviest];
+  uint16_t& joint = wrong.joints[kVertex * wrong.influences + heaviest];
   joint = static_cast<uint16_t>((joint + 3) % wrong.paletteSize());
   Result<vsskin::SkinningShader> shader = loadShader("skin4_dx9.vsh");
   ASSERT_TRUE(shader) << shader.error();

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -71,15 +72,19 @@ TEST(Arm, EveryPartIsClosedAndFacesOutward) {
 TEST(Arm, WeightsSumToOneAndTheElbowRingIsHalfAndHalf) {
   scene::SkinnedModel model = scene::makeArmModel();
   int elbowVertices = 0;
-  for (const auto& v : model.mesh.vertices) {
-    float sum = v.weights[0] + v.weights[1] + v.weights[2] + v.weights[3];
+  ASSERT_EQ(model.mesh.influences, 4u);
+  for (size_t i = 0; i < model.mesh.vertices.size(); ++i) {
+    const auto& v = model.mesh.vertices[i];
+    const std::span<const float> weights = model.mesh.weightsOf(i);
+    const std::span<const uint16_t> joints = model.mesh.jointsOf(i);
+    float sum = weights[0] + weights[1] + weights[2] + weights[3];
     ASSERT_NEAR(sum, 1.0f, 1e-6f);
     if (std::abs(v.position.x - 1.0f) < 1e-6f) {
       ++elbowVertices;
-      EXPECT_EQ(v.joints[0], 0);
-      EXPECT_EQ(v.joints[1], 1);
-      EXPECT_NEAR(v.weights[0], 0.5f, 1e-6f);
-      EXPECT_NEAR(v.weights[1], 0.5f, 1e-6f);
+      EXPECT_EQ(joints[0], 0);
+      EXPECT_EQ(joints[1], 1);
+      EXPECT_NEAR(weights[0], 0.5f, 1e-6f);
+      EXPECT_NEAR(weights[1], 0.5f, 1e-6f);
     }
   }
   EXPECT_GT(elbowVertices, 0);

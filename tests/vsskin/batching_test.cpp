@@ -37,9 +37,9 @@ void expectFaithful(const scene::SkinnedRuntime& r, const BatchedMesh& b, uint32
         if (w != 0.0f) got.insert({batch.paletteEntries.at(b.localJoints[v * b.influences + k]), w});
       }
       const uint32_t src = b.sourceVertex[v];
-      for (uint32_t k = 0; k < scene::kMaxInfluences; ++k) {
-        const float w = r.weights[src * 4 + k];
-        if (w != 0.0f) want.insert({r.joints[src * 4 + k], w});
+      for (uint32_t k = 0; k < r.influences; ++k) {
+        const float w = r.weights[src * r.influences + k];
+        if (w != 0.0f) want.insert({r.joints[src * r.influences + k], w});
       }
       EXPECT_EQ(got, want) << "vertex " << src;
     }

@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -20,7 +21,6 @@ namespace skinview::model::gltf {
 namespace {
 
 constexpr double kWeightSumTolerance = 1e-5;  // |sum - 1| beyond this is renormalised
-constexpr size_t kMaxGltfInfluences = 8;      // JOINTS_0/1 and WEIGHTS_0/1
 
 // Palette entries, shared by identical (bone, inverse bind) pairs.
 class PaletteBuilder {
@@ -128,7 +128,8 @@ std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions, co
 }
 
 struct InfluenceCounts {
-  size_t truncated = 0;     // more than four influences
+  size_t truncated = 0;     // more than scene::kMaxInfluences influences
+  size_t mostInfluences = 0;  // the most a vertex had
   size_t renormalised = 0;  // weight sum not 1, renormalised
   size_t unnormalised = 0;  // weight sum not 1, kept (keepWeights)
   size_t unweighted = 0;    // all weights zero: follows the mesh node
@@ -160,7 +161,9 @@ class MeshImporter {
 
   void reportCounts() {
     if (counts_.truncated) {
-      ctx_.note(std::to_string(counts_.truncated) + " vertices had more than four influences; the four largest were kept" +
+      const std::string limit = std::to_string(scene::kMaxInfluences);
+      ctx_.note(std::to_string(counts_.truncated) + " vertices had more than " + limit + " influences (up to " +
+                std::to_string(counts_.mostInfluences) + "); the " + limit + " largest were kept" +
                 (ctx_.options.keepWeights ? "" : " and renormalised"));
     }
     if (counts_.renormalised) {
@@ -259,10 +262,11 @@ class MeshImporter {
       return *rigid;
     };
 
+    // Every JOINTS_n/WEIGHTS_n pair, n = 0, 1, ... as long as the file has them.
     std::vector<std::vector<uint32_t>> jointSets;
     std::vector<FloatArray> weightSets;
     if (skinned) {
-      for (int set = 0; set < 2; ++set) {
+      for (size_t set = 0;; ++set) {
         const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
         const int ja = attribute(jn.c_str()), wa = attribute(wn.c_str());
         if (ja < 0 && wa < 0) break;
@@ -273,8 +277,27 @@ class MeshImporter {
           fail(where + " " + jn + "/" + wn + ": element counts differ from POSITION's " + std::to_string(count));
         }
       }
-      if (prim.attributes.count("JOINTS_2")) ctx_.note(where + ": influences beyond JOINTS_1/WEIGHTS_1 are ignored");
     }
+
+    // The influences first (the mesh's slots widen to the most a vertex
+    // keeps), then the vertices.
+    // At most four per set, and kMaxInfluences (skinVertex keeps the largest).
+    const size_t cap = std::clamp<size_t>(4 * jointSets.size(), 1, scene::kMaxInfluences);
+    std::vector<uint16_t> joints(count * cap, 0);
+    std::vector<float> weights(count * cap, 0.0f);
+    std::vector<uint32_t> kept(count, 1);
+    for (size_t v = 0; v < count; ++v) {
+      const std::span<uint16_t> j(joints.data() + v * cap, cap);
+      const std::span<float> w(weights.data() + v * cap, cap);
+      if (skinned) {
+        kept[v] = skinVertex(v, static_cast<size_t>(node.skin), jointSets, weightSets, rigidEntry, j, w, where);
+      } else {
+        j[0] = rigidEntry();
+        w[0] = 1.0f;
+      }
+    }
+    const uint32_t slots = *std::max_element(kept.begin(), kept.end());
+    if (slots > ctx_.out.mesh.influences) ctx_.out.mesh.setInfluenceSlots(slots);
 
     const uint32_t base = static_cast<uint32_t>(ctx_.out.mesh.vertices.size());
     for (size_t v = 0; v < count; ++v) {
@@ -285,13 +308,8 @@ class MeshImporter {
       if (!color.values.empty()) {
         out.color = {color.at(v, 0), color.at(v, 1), color.at(v, 2), color.components == 4 ? color.at(v, 3) : 1.0f};
       }
-      if (skinned) {
-        skinVertex(v, static_cast<size_t>(node.skin), jointSets, weightSets, rigidEntry, out, where);
-      } else {
-        out.joints[0] = rigidEntry();
-        out.weights[0] = 1.0f;
-      }
-      ctx_.out.mesh.vertices.push_back(out);
+      ctx_.out.mesh.addVertex(out, std::span<const uint16_t>(joints).subspan(v * cap, kept[v]),
+                              std::span<const float>(weights).subspan(v * cap, kept[v]));
     }
     scene::Submesh sub;
     sub.firstIndex = static_cast<uint32_t>(ctx_.out.mesh.indices.size());
@@ -307,13 +325,14 @@ class MeshImporter {
     ctx_.out.mesh.submeshes.push_back(sub);
   }
 
-  void skinVertex(size_t v, size_t skinIndex, const std::vector<std::vector<uint32_t>>& jointSets,
-                  const std::vector<FloatArray>& weightSets, const std::function<uint16_t()>& rigidEntry,
-                  scene::SkinnedVertex& out,
-                  const std::string& where) {
+  // Vertex v's influences into `joints` and `weights` (four slots per set,
+  // at most kMaxInfluences), largest first; returns how many it keeps.
+  uint32_t skinVertex(size_t v, size_t skinIndex, const std::vector<std::vector<uint32_t>>& jointSets,
+                      const std::vector<FloatArray>& weightSets, const std::function<uint16_t()>& rigidEntry,
+                      std::span<uint16_t> joints, std::span<float> weights, const std::string& where) {
     const SkinJoints& skin = skins_[skinIndex];
-    std::array<std::pair<float, uint32_t>, kMaxGltfInfluences> influences{};  // weight, joint
-    size_t used = 0;
+    std::vector<std::pair<float, uint32_t>>& influences = scratch_;  // weight, joint
+    influences.clear();
     for (size_t set = 0; set < jointSets.size(); ++set) {
       for (size_t k = 0; k < 4; ++k) {
         const float w = weightSets[set].at(v, static_cast<uint32_t>(k));
@@ -327,38 +346,39 @@ class MeshImporter {
                std::to_string(j) + "; " + element("skins", skinIndex) + " has " + std::to_string(skin.bones.size()));
         }
         // The same joint twice is one influence.
-        auto same = std::find_if(influences.begin(), influences.begin() + static_cast<std::ptrdiff_t>(used),
-                                 [&](const auto& i) { return i.second == j; });
-        if (same != influences.begin() + static_cast<std::ptrdiff_t>(used)) {
+        auto same = std::find_if(influences.begin(), influences.end(), [&](const auto& i) { return i.second == j; });
+        if (same != influences.end()) {
           same->first += w;
         } else {
-          influences[used++] = {w, j};
+          influences.emplace_back(w, j);
         }
       }
     }
-    if (used == 0) {
+    if (influences.empty()) {
       ++counts_.unweighted;
-      out.joints[0] = rigidEntry();
-      out.weights[0] = 1.0f;
-      return;
+      joints[0] = rigidEntry();
+      weights[0] = 1.0f;
+      return 1;
     }
-    std::stable_sort(influences.begin(), influences.begin() + static_cast<std::ptrdiff_t>(used),
-                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::stable_sort(influences.begin(), influences.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    const size_t used = influences.size();
+    counts_.mostInfluences = std::max(counts_.mostInfluences, used);
     double sum = 0.0;
     for (size_t i = 0; i < used; ++i) sum += static_cast<double>(influences[i].first);
     const bool offOne = std::abs(sum - 1.0) > kWeightSumTolerance;
-    const bool truncated = used > scene::kMaxInfluences;
+    const bool truncated = used > joints.size();
     if (truncated) ++counts_.truncated;
-    const size_t kept = std::min<size_t>(used, scene::kMaxInfluences);
+    const size_t kept = std::min<size_t>(used, joints.size());
     double keptSum = 0.0;
     for (size_t i = 0; i < kept; ++i) keptSum += static_cast<double>(influences[i].first);
     const bool renormalise = !ctx_.options.keepWeights && (offOne || truncated);
     if (offOne) ++(ctx_.options.keepWeights ? counts_.unnormalised : counts_.renormalised);
     for (size_t i = 0; i < kept; ++i) {
       const uint32_t j = influences[i].second;
-      out.joints[i] = palette_.entry(skin.bones[j], skin.inverseBind[j]);
-      out.weights[i] = renormalise ? static_cast<float>(static_cast<double>(influences[i].first) / keptSum) : influences[i].first;
+      joints[i] = palette_.entry(skin.bones[j], skin.inverseBind[j]);
+      weights[i] = renormalise ? static_cast<float>(static_cast<double>(influences[i].first) / keptSum) : influences[i].first;
     }
+    return static_cast<uint32_t>(kept);
   }
 
   ImportContext& ctx_;
@@ -366,6 +386,7 @@ class MeshImporter {
   std::vector<SkinJoints> skins_;
   InfluenceCounts counts_;
   size_t readVertices_ = 0;  // POSITION elements of every primitive read so far
+  std::vector<std::pair<float, uint32_t>> scratch_;  // skinVertex's influences of one vertex
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The model layer of the .x importer (engine/model/x_loader.hpp): data
 // objects (x_document.hpp) to a SkinnedModel.
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <sstream>
 
 #include "engine/anim/transform.hpp"
@@ -411,13 +413,17 @@ class Importer {
       const bool renormalise = !options_.keepWeights && (offOne || truncated);
       if (truncated) ++truncated_;
       if (offOne) ++(options_.keepWeights ? unnormalised_ : renormalised_);
+      std::array<uint16_t, scene::kMaxInfluences> joints{};
+      std::array<float, scene::kMaxInfluences> weights{};
       for (size_t i = 0; i < kept; ++i) {
-        v.joints[i] = in[i].second;
-        v.weights[i] = renormalise ? static_cast<float>(static_cast<double>(in[i].first) / keptSum) : in[i].first;
+        joints[i] = in[i].second;
+        weights[i] = renormalise ? static_cast<float>(static_cast<double>(in[i].first) / keptSum) : in[i].first;
       }
       maxInfluences_ = std::max(maxInfluences_, in.size());
       const auto index = static_cast<uint32_t>(out.vertices.size());
-      out.vertices.push_back(v);
+      // Four slots at least; more when a vertex has more (rare: widening is linear).
+      if (kept > out.influences) out.setInfluenceSlots(static_cast<uint32_t>(kept));
+      out.addVertex(v, std::span<const uint16_t>(joints).first(kept), std::span<const float>(weights).first(kept));
       vertexOf.emplace(key, index);
       return index;
     };
@@ -547,8 +553,10 @@ class Importer {
       n.push_back(file_ + ": templates skipped (not used by skinview): " + list);
     }
     if (truncated_) {
-      n.push_back(file_ + ": " + std::to_string(truncated_) + " vertices had more than four influences (up to " +
-                  std::to_string(maxInfluences_) + "); the four largest were kept" + (options_.keepWeights ? "" : " and renormalised"));
+      n.push_back(file_ + ": " + std::to_string(truncated_) + " vertices had more than " +
+                  std::to_string(scene::kMaxInfluences) + " influences (up to " + std::to_string(maxInfluences_) +
+                  "); the " + std::to_string(scene::kMaxInfluences) + " largest were kept" +
+                  (options_.keepWeights ? "" : " and renormalised"));
     }
     if (renormalised_) n.push_back(file_ + ": " + std::to_string(renormalised_) + " vertices had weights not summing to 1; renormalised");
     model_.renormalisedVertices += renormalised_;
