@@ -130,6 +130,11 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   fmt::print("checks, each with its tolerance:\n");
   for (const std::string& line : describeChecks(check)) fmt::print("{}\n", line);
   if (limited) fmt::print("influences: {}; the reference skins those four too\n", limited->note);
+  if (checked.morphed()) {
+    fmt::print("morph targets: {} in {} set{}; both sides start from the bind pose morphed by the frame's weights "
+               "(the GPU side's vertex stream is rewritten every frame)\n",
+               checked.morphWeightCount(), checked.morphs.size(), checked.morphs.size() == 1 ? "" : "s");
+  }
 
   const auto start = std::chrono::steady_clock::now();
   double worstMax = 0.0, worstRms = 0.0, worstScreen = 0.0, worstOutput = 0.0;
@@ -142,11 +147,15 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
     if (!palette) {
       return finish(*context, Outcome::failure(palette.error()));
     }
-    Result<scene::PosedMesh> reference = scene::poseShaderReference(checked, *palette);
+    Result<std::vector<float>> morphWeights = scene::sampleMorphWeights(checked, animation, t);
+    if (!morphWeights) {
+      return finish(*context, Outcome::failure(morphWeights.error()));
+    }
+    Result<scene::PosedMesh> reference = scene::poseShaderReference(checked, *palette, *morphWeights);
     if (!reference) {
       return finish(*context, Outcome::failure(reference.error()));
     }
-    Result<render::FrameVerdict> verdict = check.check(*palette, *reference);
+    Result<render::FrameVerdict> verdict = check.check(*palette, *reference, *morphWeights);
     if (!verdict) {
       return finish(*context, Outcome::failure(verdict.error()));
     }

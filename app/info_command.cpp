@@ -80,10 +80,39 @@ void printAnimations(const scene::SkinnedRuntime& runtime) {
       translationKeys += t.translation.keyCount();
       scaleKeys += t.scale.keyCount();
     }
-    fmt::print("  {} {}: duration {:g} s, {} tracks, {} keys (rotation {}, translation {}{})\n", a, animation.name,
-               static_cast<double>(animation.duration), animation.tracks.size(),
-               rotationKeys + translationKeys + scaleKeys, rotationKeys, translationKeys,
-               scaleKeys ? fmt::format(", scale {}", scaleKeys) : std::string());
+    size_t morphKeys = 0;
+    for (const anim::MorphTrack& t : animation.morphTracks) morphKeys += t.times.size();
+    fmt::print("  {} {}: duration {:g} s, {} tracks, {} keys (rotation {}, translation {}{}{})\n", a, animation.name,
+               static_cast<double>(animation.duration), animation.tracks.size() + animation.morphTracks.size(),
+               rotationKeys + translationKeys + scaleKeys + morphKeys, rotationKeys, translationKeys,
+               scaleKeys ? fmt::format(", scale {}", scaleKeys) : std::string(),
+               morphKeys ? fmt::format(", morph weights {}", morphKeys) : std::string());
+    for (const anim::MorphTrack& t : animation.morphTracks) {
+      fmt::print("    weights of morph set {} '{}': {} keys, {}\n", t.set, runtime.morphs[t.set].name, t.times.size(),
+                 anim::interpolationName(t.interpolation));
+    }
+  }
+}
+
+// Morph targets: each set (mesh instance), its range of vertices, its
+// targets with their default weights and what they move.
+void printMorphs(const scene::SkinnedRuntime& runtime) {
+  if (!runtime.morphed()) return;
+  fmt::print("morph targets: {} in {} set{}\n", runtime.morphWeightCount(), runtime.morphs.size(),
+             runtime.morphs.size() == 1 ? "" : "s");
+  for (size_t s = 0; s < runtime.morphs.size(); ++s) {
+    const scene::MorphSet& set = runtime.morphs[s];
+    fmt::print("  set {} '{}': vertices {} to {}, {} targets\n", s, set.name, set.firstVertex,
+               set.firstVertex + set.vertexCount - 1, set.targets.size());
+    for (size_t t = 0; t < set.targets.size(); ++t) {
+      const scene::MorphTarget& target = set.targets[t];
+      const char* moves = !target.positions.empty() && !target.normals.empty() ? "positions and normals"
+                          : !target.positions.empty()                          ? "positions"
+                          : !target.normals.empty()                            ? "normals"
+                                                                               : "nothing";
+      fmt::print("    {} '{}': default weight {:g}, moves {}\n", t, target.name, static_cast<double>(set.weights[t]),
+                 moves);
+    }
   }
 }
 
@@ -156,6 +185,7 @@ CommandRunner addInfoCommand(CLI::App& app) {
     printBones(model.skeleton);
     printMesh(model.mesh);
     printDrawData(model, *runtime);
+    printMorphs(*runtime);
     printAnimations(*runtime);
     if (!model.importNotes.empty()) {
       fmt::print("import notes: {}\n", model.importNotes.size());

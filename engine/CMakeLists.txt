@@ -25,6 +25,7 @@ add_library(engine_core STATIC
   skin/skinning_avx512.cpp
   scene/mesh.cpp
   scene/skinned_model.cpp
+  scene/morph.cpp
   scene/skinned_runtime.cpp
   scene/arm.cpp
   scene/chain_rig.cpp
@@ -36,6 +37,7 @@ add_library(engine_core STATIC
   model/gltf/gltf_skeleton.cpp
   model/gltf/gltf_material.cpp
   model/gltf/gltf_mesh.cpp
+  model/gltf/gltf_morph.cpp
   model/gltf/gltf_animation.cpp
   model/gltf/gltf_json_scan.cpp
   model/gltf/gltf_uri.cpp

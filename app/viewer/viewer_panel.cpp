@@ -2,6 +2,9 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <string>
+
 #include <fmt/core.h>
 
 namespace skinview::viewer {
@@ -19,6 +22,24 @@ void drawHelp(ViewerState& state) {
     ImGui::TextUnformatted("Drop a model file on the window to open it.");
   }
   ImGui::End();
+}
+
+// The current morph weights, set by set, as bars (the first kShown).
+void drawMorphWeights(const scene::SkinnedRuntime& runtime, const std::vector<float>& weights) {
+  if (!runtime.morphed() || weights.size() != runtime.morphWeightCount()) return;
+  if (!ImGui::CollapsingHeader("morph weights", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  constexpr size_t kShown = 24;
+  size_t shown = 0;
+  for (size_t s = 0; s < runtime.morphs.size(); ++s) {
+    const scene::MorphSet& set = runtime.morphs[s];
+    ImGui::TextUnformatted(set.name.c_str());
+    for (size_t t = 0; t < set.targets.size() && shown < kShown; ++t, ++shown) {
+      const float w = weights[runtime.morphWeightOffsets[s] + t];
+      const std::string label = fmt::format("{} {:.2f}", set.targets[t].name, static_cast<double>(w));
+      ImGui::ProgressBar(std::clamp(w, 0.0f, 1.0f), ImVec2(-1.0f, 0.0f), label.c_str());
+    }
+  }
+  if (shown < weights.size()) ImGui::TextDisabled("... and %zu more", weights.size() - shown);
 }
 
 }  // namespace
@@ -94,6 +115,7 @@ void drawPanel(ViewerState& state, const SceneFacts& facts, const PanelFigures& 
   } else {
     ImGui::TextDisabled("GPU vs CPU max vertex error: with GPU skinning");
   }
+  drawMorphWeights(runtime, figures.morphWeights);
   ImGui::End();
 }
 

@@ -22,6 +22,9 @@ struct PanelFigures {
   // The largest distance between the GPU-skinned and the CPU reference
   // positions of the current frame (model units), when measured.
   std::optional<double> maxVertexError;
+  // The current frame's morph weights (every set's, concatenated; empty
+  // without morph targets).
+  std::vector<float> morphWeights;
 };
 
 // Builds the panel and the help overlay for this ImGui frame (between

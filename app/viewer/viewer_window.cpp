@@ -370,6 +370,8 @@ bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotP
     state_.quitRequested = true;
     return false;
   }
+  const std::span<const float> weights = scene_->morphWeights();
+  figures_.morphWeights.assign(weights.begin(), weights.end());  // reuses its storage after the first frame
 
   const gpu::AcquiredImage acquired = swapchain_->acquire(sync_.imageAvailable);
   if (!acquired.index) {
@@ -495,6 +497,17 @@ void Viewer::measureSkinningError() {
       return;
     }
     capture_.emplace(std::move(made).value());
+  }
+  // With morph targets the shader is fed the frame's morphed bind pose, as
+  // the scene renderer feeds it.
+  const scene::SkinnedRuntime& vsSide = model_->vsSide();
+  if (vsSide.morphed()) {
+    Result<std::vector<float>> weights = scene::sampleMorphWeights(vsSide, animation, t);
+    scene::MorphedBind bind(vsSide);
+    if (!weights || !bind.apply(*weights)) return;
+    vsskin::VertexStream stream = model_->prepared->stream;
+    if (!vsskin::writeBindVertices(stream, model_->prepared->batched, bind.positions(), bind.normals())) return;
+    capture_->setVertices(stream.bytes);
   }
   const std::span<const render::CaptureRecord> captured = capture_->run(*palette, vsskin::SceneConstants{});
   figures_.maxVertexError = vsskin::checkPositions(captured, model_->prepared->batched.sourceVertex, reference->positions,

@@ -91,10 +91,12 @@ const char* interpolationName(Interpolation interpolation) {
 size_t Animation::keyCount() const {
   size_t n = 0;
   for (const Track& t : tracks) n += t.rotation.keyCount() + t.translation.keyCount() + t.scale.keyCount();
+  for (const MorphTrack& t : morphTracks) n += t.times.size();
   return n;
 }
 
-Result<Animation> buildAnimation(const RawAnimation& raw, const Skeleton& skeleton) {
+Result<Animation> buildAnimation(const RawAnimation& raw, const Skeleton& skeleton,
+                                 std::span<const uint32_t> morphTargets) {
   const std::string label = "animation '" + raw.name + "'";
   if (!std::isfinite(raw.duration) || raw.duration < 0.0f) {
     return makeError(label + ": the duration " + std::to_string(raw.duration) + " is not a finite value >= 0");
@@ -126,8 +128,80 @@ Result<Animation> buildAnimation(const RawAnimation& raw, const Skeleton& skelet
     end = std::max({end, lastTime(track.rotation), lastTime(track.translation), lastTime(track.scale)});
     a.tracks.push_back(std::move(runtime));
   }
+  std::unordered_set<uint32_t> morphed;
+  for (size_t t = 0; t < raw.morphTracks.size(); ++t) {
+    const MorphTrack& track = raw.morphTracks[t];
+    const std::string where = label + ", morph weights track " + std::to_string(t);
+    if (track.set >= morphTargets.size()) {
+      return makeError(where + ": morph set " + std::to_string(track.set) + " does not exist (the model has " +
+                       std::to_string(morphTargets.size()) + ")");
+    }
+    if (!morphed.insert(track.set).second) return makeError(where + ": a second track for morph set " + std::to_string(track.set));
+    if (track.targets != morphTargets[track.set]) {
+      return makeError(where + ": " + std::to_string(track.targets) + " weights per key; morph set " +
+                       std::to_string(track.set) + " has " + std::to_string(morphTargets[track.set]) + " targets");
+    }
+    if (track.times.size() > kMaxKeysPerChannel) {
+      return makeError(where + ": " + std::to_string(track.times.size()) + " keys; at most " +
+                       std::to_string(kMaxKeysPerChannel) + " are supported");
+    }
+    const size_t perKey = size_t{track.targets} * (track.interpolation == Interpolation::CubicSpline ? 3 : 1);
+    if (track.values.size() != track.times.size() * perKey) {
+      return makeError(where + ": " + std::to_string(track.times.size()) + " key times but " +
+                       std::to_string(track.values.size()) + " values (expected " +
+                       std::to_string(track.times.size() * perKey) + ")");
+    }
+    for (size_t k = 0; k < track.times.size(); ++k) {
+      if (!std::isfinite(track.times[k])) return makeError(where + " key " + std::to_string(k) + ": the time is not finite");
+      if (k > 0 && track.times[k] < track.times[k - 1]) {
+        return makeError(where + " key " + std::to_string(k) + ": time " + std::to_string(track.times[k]) +
+                         " is before the previous key's " + std::to_string(track.times[k - 1]) +
+                         " (key times must not decrease)");
+      }
+    }
+    for (size_t v = 0; v < track.values.size(); ++v) {
+      if (!std::isfinite(track.values[v])) {
+        return makeError(where + " key " + std::to_string(v / perKey) + ": a weight is not finite");
+      }
+    }
+    if (!track.times.empty()) end = std::max(end, track.times.back());
+    a.morphTracks.push_back(track);
+  }
   a.duration = raw.duration > 0.0f ? std::max(raw.duration, end) : end;
   return a;
+}
+
+Result<void> sampleMorphWeights(const Animation& animation, float time, SamplingCache& cache,
+                                std::span<const uint32_t> firstWeight, std::span<float> weights) {
+  cache.morphCursors.resize(animation.morphTracks.size(), 0);
+  for (size_t m = 0; m < animation.morphTracks.size(); ++m) {
+    const MorphTrack& track = animation.morphTracks[m];
+    if (track.set >= firstWeight.size() || size_t{firstWeight[track.set]} + track.targets > weights.size()) {
+      return makeError("sampleMorphWeights: morph set " + std::to_string(track.set) + " is outside the weights");
+    }
+    if (track.times.empty()) continue;
+    float* out = weights.data() + firstWeight[track.set];
+    const size_t n = track.targets;
+    const KeyInterval k = findInterval(track.times, time, cache.morphCursors[m]);
+    const bool cubic = track.interpolation == Interpolation::CubicSpline;
+    const auto value = [&](size_t key, size_t i) { return track.values[(cubic ? 3 * key + 1 : key) * n + i]; };
+    if (k.next == k.index || track.interpolation == Interpolation::Step) {
+      for (size_t i = 0; i < n; ++i) out[i] = value(k.index, i);
+    } else if (!cubic) {
+      for (size_t i = 0; i < n; ++i) out[i] = value(k.index, i) + (value(k.next, i) - value(k.index, i)) * k.alpha;
+    } else {
+      const float t = k.alpha, t2 = t * t, t3 = t2 * t;
+      const float dt = track.times[k.next] - track.times[k.index];
+      for (size_t i = 0; i < n; ++i) {
+        const float v0 = value(k.index, i), v1 = value(k.next, i);
+        const float b0 = track.values[(3 * k.index + 2) * n + i];  // out-tangent of key index
+        const float a1 = track.values[(3 * k.next) * n + i];       // in-tangent of key next
+        out[i] = (2.0f * t3 - 3.0f * t2 + 1.0f) * v0 + (t3 - 2.0f * t2 + t) * dt * b0 + (-2.0f * t3 + 3.0f * t2) * v1 +
+                 (t3 - t2) * dt * a1;
+      }
+    }
+  }
+  return {};
 }
 
 KeyInterval findInterval(std::span<const float> times, float time, size_t& cursor) {

@@ -40,10 +40,23 @@ struct RawTrack {
   Channel<glm::vec3> scale;
 };
 
+// The weights of one morph set (scene/morph.hpp: the targets of one mesh
+// instance) over time, glTF's "weights" channel: `targets` values per key, key
+// after key; for CubicSpline three groups of `targets` per key (in-tangents,
+// values, out-tangents), as glTF stores them.
+struct MorphTrack {
+  uint32_t set = 0;      // index of the morph set
+  uint32_t targets = 0;  // weights per key
+  Interpolation interpolation = Interpolation::Linear;
+  std::vector<float> times;
+  std::vector<float> values;
+};
+
 struct RawAnimation {
   std::string name;
   float duration = 0.0f;  // seconds; 0 means the last key time
   std::vector<RawTrack> tracks;
+  std::vector<MorphTrack> morphTracks;
 };
 
 // The runtime animation: one track per animated bone, by index.
@@ -58,6 +71,7 @@ struct Animation {
   std::string name;
   float duration = 0.0f;  // seconds, >= every key time
   std::vector<Track> tracks;
+  std::vector<MorphTrack> morphTracks;  // validated: sets exist, counts match
 
   size_t keyCount() const;
 };
@@ -67,7 +81,11 @@ struct Animation {
 // non-decreasing; value counts match (x3 for CubicSpline); values finite;
 // rotation keys non-zero (they are normalised); at most kMaxKeysPerChannel
 // keys. Messages name the animation, the bone, the channel and the key.
-Result<Animation> buildAnimation(const RawAnimation& raw, const Skeleton& skeleton);
+// `morphTargets` gives each morph set's target count: a morph track must name
+// a set and carry that many weights per key, times as for the other channels,
+// finite values; at most one track per set.
+Result<Animation> buildAnimation(const RawAnimation& raw, const Skeleton& skeleton,
+                                 std::span<const uint32_t> morphTargets = {});
 
 // The key interval holding `time` in non-decreasing `times`: sampling
 // interpolates from key `index` to `index + 1` by `alpha` in [0, 1]. Before
@@ -85,6 +103,7 @@ KeyInterval findInterval(std::span<const float> times, float time, size_t& curso
 // Per-animation sampling state: one cursor per channel of each track.
 struct SamplingCache {
   std::vector<size_t> cursors;  // 3 per track; sized by sampleAnimation
+  std::vector<size_t> morphCursors;  // 1 per morph track; sized by sampleMorphWeights
 };
 
 // The local pose at `time` (seconds, clamped to the keys: before the first and
@@ -92,6 +111,14 @@ struct SamplingCache {
 // without keys, take the skeleton's bind pose. `local` has one entry per bone.
 Result<void> sampleAnimation(const Animation& animation, const Skeleton& skeleton, float time,
                              SamplingCache& cache, std::span<Transform> local);
+
+// The morph weights at `time` (clamped to the keys, as sampleAnimation):
+// each morph track writes its set's weights at weights[firstWeight[set] ...];
+// weights of sets without a track are left as they are (the caller fills in
+// the defaults first). CubicSpline interpolates each weight like a glTF
+// scalar channel (Hermite, tangents scaled by the key interval).
+Result<void> sampleMorphWeights(const Animation& animation, float time, SamplingCache& cache,
+                                std::span<const uint32_t> firstWeight, std::span<float> weights);
 
 enum class PlaybackMode { Loop, Clamp, PingPong };
 

@@ -50,6 +50,7 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
   }
   const scene::SkinnedRuntime& model = *r.runtime_;
   r.sampler_ = std::make_unique<scene::PoseSampler>(model);
+  r.morphed_ = std::make_unique<scene::MorphedBind>(model);
 
   if (desc.skinning == SkinningPath::Gpu) {
     if (!desc.shader) return makeError("GPU skinning needs a vs_1_1 shader");
@@ -66,6 +67,7 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
                                                          r.wireframeBuilt_);
     if (!skin) return skin.failure();
     r.skin_.emplace(std::move(skin).value());
+    if (model.morphed()) r.morphStream_ = std::move(prepared).value();
     r.description_ = "GPU by " + shader.path.string() + " (" + std::to_string(shader.interface.influences) +
                      " influences, " + std::to_string(r.skin_->batchCount()) +
                      (r.skin_->batchCount() == 1 ? " batch" : " batches") + " of at most " +
@@ -97,17 +99,17 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
 Result<void> SceneRenderer::prepareFrame(std::optional<size_t> animation, float seconds, const view::OrbitCamera& camera,
                                          float aspect) {
   if (auto sampled = sampler_->sample(animation, seconds); !sampled) return sampled;
-  return preparePosed(sampler_->palette(), sampler_->modelPose(), camera, aspect);
+  return preparePosed(sampler_->palette(), sampler_->modelPose(), sampler_->morphWeights(), camera, aspect);
 }
 
 Result<void> SceneRenderer::prepareFrame(std::span<const glm::mat4> palette, const view::OrbitCamera& camera,
-                                         float aspect) {
+                                         float aspect, std::span<const float> morphWeights) {
   if (palette.size() != runtime_->paletteSize()) {
     return makeError("a palette of " + std::to_string(palette.size()) + " matrices for a model with " +
                          std::to_string(runtime_->paletteSize()) + " palette entries",
                      ErrorKind::InvalidArgument);
   }
-  return preparePosed(palette, {}, camera, aspect);
+  return preparePosed(palette, {}, morphWeights, camera, aspect);
 }
 
 Result<void> SceneRenderer::setVertexStream(std::span<const uint8_t> bytes) {
@@ -122,15 +124,26 @@ Result<void> SceneRenderer::setVertexStream(std::span<const uint8_t> bytes) {
 }
 
 Result<void> SceneRenderer::preparePosed(std::span<const glm::mat4> palette, std::span<const glm::mat4> modelPose,
-                                         const view::OrbitCamera& view, float aspect) {
+                                         std::span<const float> morphWeights, const view::OrbitCamera& view,
+                                         float aspect) {
   // The grid reaches past the model: keep it between the planes.
   view::OrbitCamera camera = view;
   if (look_.grid) view::includeInDepthRange(camera, grid_.extent);
+  // Morph first, then skin (glTF 2.0, 3.7.2.2).
+  if (auto morphed = morphed_->apply(morphWeights); !morphed) return morphed;
   if (path_ == SkinningPath::Gpu) {
+    if (morphStream_) {
+      if (auto written = vsskin::writeBindVertices(morphStream_->stream, morphStream_->batched, morphed_->positions(),
+                                                   morphed_->normals());
+          !written) {
+        return written;
+      }
+      skin_->setVertices(morphStream_->stream.bytes);
+    }
     skin_->setFrame(palette, vsSkinSceneConstants(camera, aspect));
   } else {
     // Straight into the mapped vertex buffer: no intermediate copy.
-    const skin::SkinningInput input = runtime_->skinningInput();
+    const skin::SkinningInput input = morphed_->skinningInput();
     if (auto skinned = skin::skinFast(input, palette, skin::paletteHasScale(palette),
                                       mesh_->skinningTarget(!input.normals.empty()));
         !skinned) {

@@ -77,10 +77,12 @@ class SceneRenderer {
   Result<void> prepareFrame(std::optional<size_t> animation, float seconds, const view::OrbitCamera& camera, float aspect);
 
   // The same with a palette the caller sampled (one matrix per palette entry
-  // of the runtime, or the one identity of a pre-skinned runtime): `compare`
-  // draws exactly the palette it checks. The skeleton overlay needs a pose
-  // and is not drawn by this form.
-  Result<void> prepareFrame(std::span<const glm::mat4> palette, const view::OrbitCamera& camera, float aspect);
+  // of the runtime, or the one identity of a pre-skinned runtime) and morph
+  // weights (scene::sampleMorphWeights; empty: the defaults): `compare` draws
+  // exactly the pose it checks. The skeleton overlay needs a pose and is not
+  // drawn by this form.
+  Result<void> prepareFrame(std::span<const glm::mat4> palette, const view::OrbitCamera& camera, float aspect,
+                            std::span<const float> morphWeights = {});
 
   // GPU path: replaces the vs_1_1 shader's vertex stream (vsskin::
   // buildVertexStream over this renderer's batches) for the next frames: a
@@ -98,6 +100,9 @@ class SceneRenderer {
   void record(VkCommandBuffer cmd, VkExtent2D extent) const;
 
   const SceneLook& look() const { return look_; }
+  // The morph weights of the last prepareFrame by animation and time (every
+  // set's, concatenated; empty without morph targets).
+  std::span<const float> morphWeights() const { return sampler_->morphWeights(); }
   bool wireframeAvailable() const { return wireframeBuilt_; }
   size_t vertexCount() const { return runtime_->vertexCount(); }
   // How the model is skinned, to follow "skinned on the ": "CPU by skinFast",
@@ -111,13 +116,15 @@ class SceneRenderer {
  private:
   SceneRenderer() = default;
 
-  // Writes what record() reads for `palette`; `modelPose` empty: no skeleton.
+  // Writes what record() reads for `palette` and `morphWeights`; `modelPose`
+  // empty: no skeleton.
   Result<void> preparePosed(std::span<const glm::mat4> palette, std::span<const glm::mat4> modelPose,
-                            const view::OrbitCamera& camera, float aspect);
+                            std::span<const float> morphWeights, const view::OrbitCamera& camera, float aspect);
 
   // unique_ptr: PoseSampler points into the runtime, which must not move.
   std::unique_ptr<scene::SkinnedRuntime> runtime_;
   std::unique_ptr<scene::PoseSampler> sampler_;
+  std::unique_ptr<scene::MorphedBind> morphed_;  // the bind pose the skinning starts from
   SceneLook look_;
   SkinningPath path_ = SkinningPath::Cpu;
   bool wireframeBuilt_ = false;
@@ -128,6 +135,9 @@ class SceneRenderer {
   std::optional<MeshRenderer> mesh_;  // its vertex buffer is the skinner's output
   // GPU path
   std::optional<VsSkinRenderer> skin_;
+  // With morph targets: the shader's stream, its positions and normals
+  // rewritten from the morphed bind pose every frame (what a D3D9 engine did).
+  std::optional<vsskin::PreparedMesh> morphStream_;
   // Overlays
   std::optional<OverlayRenderer> overlay_;
   view::GroundGrid grid_;

@@ -39,6 +39,10 @@ Result<SkinningCheck> SkinningCheck::create(const gpu::Device& device, const vss
   Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(shader, runtime);
   if (!mesh) return mesh.failure();
   c.mesh_ = std::move(mesh).value();
+  if (runtime.morphed()) {
+    c.morphedRuntime_ = std::make_unique<scene::SkinnedRuntime>(runtime);
+    c.morphedBind_ = std::make_unique<scene::MorphedBind>(*c.morphedRuntime_);
+  }
   c.triangles_ = vsskin::checkTriangles(c.mesh_.batched, runtime.indices);
 
   // The CPU-skinned side: the bind pose to begin with, replaced every frame.
@@ -93,7 +97,8 @@ double SkinningCheck::screenTolerance() const {
   return options_.tolerances.screen * std::sqrt(w * w + h * h);
 }
 
-Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, const scene::PosedMesh& reference) {
+Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, const scene::PosedMesh& reference,
+                                          std::span<const float> morphWeights) {
   if (reference.positions.size() != vertexCount_ ||
       (!reference.normals.empty() && reference.normals.size() != passRuntime_.normals.size())) {
     return makeError("the reference has " + std::to_string(reference.positions.size()) + " positions and " +
@@ -114,13 +119,26 @@ Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, co
   // What the pictures read: the palette and camera of each side, the
   // CPU-skinned side's vertices (the previous frame's submission has completed).
   if (gpuTarget_) {
-    if (auto prepared = gpuScene_->prepareFrame(palette, camera_, aspect_); !prepared) return prepared.failure();
+    if (auto prepared = gpuScene_->prepareFrame(palette, camera_, aspect_, morphWeights); !prepared) {
+      return prepared.failure();
+    }
     if (auto replaced = passScene_->setVertexStream(stream->bytes); !replaced) return replaced.failure();
     if (auto prepared = passScene_->prepareFrame(kIdentityPalette, camera_, aspect_); !prepared) {
       return prepared.failure();
     }
   }
   passCapture_->setVertices(stream->bytes);
+  // The GPU side's bind pose, morphed by the frame's weights.
+  if (morphedBind_) {
+    if (auto morphed = morphedBind_->apply(morphWeights); !morphed) return morphed.failure();
+    if (auto written = vsskin::writeBindVertices(mesh_.stream, mesh_.batched, morphedBind_->positions(),
+                                                 morphedBind_->normals());
+        !written) {
+      return written.failure();
+    }
+    modelCapture_->setVertices(mesh_.stream.bytes);
+    litCapture_->setVertices(mesh_.stream.bytes);
+  }
 
   // The frame's GPU work, one submission: the GPU side's model-space
   // positions (identity view and projection) and its outputs through the

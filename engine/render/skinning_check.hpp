@@ -16,6 +16,7 @@
 // captures and two pictures) is one submission: a frame allocates only the
 // vertex stream of the CPU-skinned side.
 #include <array>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -71,8 +72,12 @@ class SkinningCheck {
   // One frame: `palette` is the runtime's palette at this time (what the
   // GPU skins with); `reference` what the shader should compute at the same
   // time (scene::poseShaderReference of the model), one position and normal
-  // per vertex of the runtime. Fails on sizes that do not fit.
-  Result<FrameVerdict> check(std::span<const glm::mat4> palette, const scene::PosedMesh& reference);
+  // per vertex of the runtime; `morphWeights` the frame's morph weights
+  // (scene::sampleMorphWeights; empty: the defaults), with which the GPU side
+  // is fed the morphed bind pose, as a D3D9 engine fed its shader. Fails on
+  // sizes that do not fit.
+  Result<FrameVerdict> check(std::span<const glm::mat4> palette, const scene::PosedMesh& reference,
+                             std::span<const float> morphWeights = {});
 
   const SkinningCheckOptions& options() const { return options_; }
   double diagonal() const { return diagonal_; }  // of the bounds, model units
@@ -97,6 +102,10 @@ class SkinningCheck {
   SkinningCheckOptions options_;
   vsskin::SkinningShader shader_;
   vsskin::PreparedMesh mesh_;           // the GPU side
+  // With morph targets: the runtime and its morphed bind pose, which
+  // rewrites mesh_'s stream every frame. unique_ptr: MorphedBind points in.
+  std::unique_ptr<scene::SkinnedRuntime> morphedRuntime_;
+  std::unique_ptr<scene::MorphedBind> morphedBind_;
   scene::SkinnedRuntime passRuntime_;   // the CPU-skinned side: identity palette
   vsskin::PreparedMesh passMesh_;
   image::TriangleEdges modelEdges_;     // the runtime's triangles' edges, for the edge mask

@@ -28,6 +28,11 @@ scene::SkinnedRuntime preskinnedRuntime(const scene::SkinnedRuntime& runtime, co
   r.influences = 1;
   r.joints.assign(n, 0);
   r.weights.assign(n, 1.0f);
+  // Already morphed: the posed mesh is where the vertices end up.
+  r.morphs.clear();
+  r.morphWeightOffsets = {0};
+  r.defaultMorphWeights.clear();
+  for (anim::Animation& a : r.animations) a.morphTracks.clear();
   r.paletteBones = {0};
   r.paletteInverseBind = {glm::mat4(1.0f)};
   return r;

@@ -15,6 +15,7 @@
 #include "engine/anim/animation.hpp"
 #include "engine/anim/skeleton.hpp"
 #include "engine/scene/material.hpp"
+#include "engine/scene/morph.hpp"
 
 namespace skinview::scene {
 
@@ -86,6 +87,10 @@ struct SkinnedModel {
   // Empty: one entry per bone, with the skeleton's inverse binds (native
   // models). Otherwise vertex joints index this list.
   std::vector<PaletteJoint> palette;
+  // Morph targets, each set over its own range of mesh vertices, applied to
+  // the bind pose before skinning; animations drive their weights
+  // (anim::MorphTrack::set indexes this list).
+  std::vector<MorphSet> morphs;
   MaterialLibrary materials;
   // What an importer changed or ignored, one line each, already phrased for
   // the user ("CesiumMan.gltf: 210 vertices had weights not summing to 1;

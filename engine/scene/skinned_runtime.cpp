@@ -79,8 +79,11 @@ Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
   Result<anim::Skeleton> skeleton = anim::buildSkeleton(model.skeleton);
   if (!skeleton) return makeError("skeleton: " + skeleton.error());
   r.skeleton = std::move(skeleton).value();
+  if (auto ok = validateMorphSets(model.morphs, model.mesh.vertices.size()); !ok) return ok.failure();
+  std::vector<uint32_t> morphTargets;
+  for (const MorphSet& set : model.morphs) morphTargets.push_back(static_cast<uint32_t>(set.targets.size()));
   for (const anim::RawAnimation& raw : model.animations) {
-    Result<anim::Animation> a = anim::buildAnimation(raw, r.skeleton);
+    Result<anim::Animation> a = anim::buildAnimation(raw, r.skeleton, morphTargets);
     if (!a) return a.failure();
     r.animations.push_back(std::move(a).value());
   }
@@ -143,6 +146,9 @@ Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
   }
   r.indices = mesh.indices;
   r.submeshes = mesh.submeshes;
+  r.morphs = model.morphs;
+  r.morphWeightOffsets = morphWeightOffsets(r.morphs);
+  r.defaultMorphWeights = defaultMorphWeights(r.morphs);
   r.materials = std::make_shared<const MaterialLibrary>(model.materials);
   return r;
 }
@@ -220,7 +226,8 @@ PoseSampler::PoseSampler(const SkinnedRuntime& runtime)
     : runtime_(&runtime),
       local_(runtime.skeleton.bindPose),
       model_(runtime.skeleton.boneCount()),
-      palette_(runtime.paletteSize()) {}
+      palette_(runtime.paletteSize()),
+      morphWeights_(runtime.defaultMorphWeights) {}
 
 Result<void> PoseSampler::sample(std::optional<size_t> animation, float time) {
   const SkinnedRuntime& r = *runtime_;
@@ -236,19 +243,97 @@ Result<void> PoseSampler::sample(std::optional<size_t> animation, float time) {
       return ok.failure();
     }
   }
+  std::copy(r.defaultMorphWeights.begin(), r.defaultMorphWeights.end(), morphWeights_.begin());
+  if (animation && r.morphed()) {
+    if (auto ok = anim::sampleMorphWeights(r.animations[*animation], time, cache_, r.morphWeightOffsets, morphWeights_);
+        !ok) {
+      return ok.failure();
+    }
+  }
   if (auto ok = anim::localToModel(r.skeleton.parents, local_, model_); !ok) return ok.failure();
   for (size_t j = 0; j < palette_.size(); ++j) palette_[j] = model_[r.paletteBones[j]] * r.paletteInverseBind[j];
   return {};
 }
 
+Result<std::vector<float>> sampleMorphWeights(const SkinnedRuntime& runtime, std::optional<size_t> animation,
+                                             float time) {
+  std::vector<float> weights = runtime.defaultMorphWeights;
+  if (!animation || !runtime.morphed()) return weights;
+  if (*animation >= runtime.animations.size()) {
+    return makeError("animation " + std::to_string(*animation) + " does not exist (the model has " +
+                     std::to_string(runtime.animations.size()) + ")");
+  }
+  anim::SamplingCache cache;
+  if (auto ok = anim::sampleMorphWeights(runtime.animations[*animation], time, cache, runtime.morphWeightOffsets, weights);
+      !ok) {
+    return ok.failure();
+  }
+  return weights;
+}
+
+MorphedBind::MorphedBind(const SkinnedRuntime& runtime) : runtime_(&runtime) {
+  if (runtime.morphed()) {
+    positions_ = runtime.positions;
+    normals_ = runtime.normals;
+  }
+}
+
+Result<void> MorphedBind::apply(std::span<const float> weights) {
+  const SkinnedRuntime& r = *runtime_;
+  if (!r.morphed()) return {};
+  return applyMorphs(r.morphs, weights.empty() ? std::span<const float>(r.defaultMorphWeights) : weights, r.positions,
+                     r.normals, positions_, normals_);
+}
+
+std::span<const glm::vec3> MorphedBind::positions() const {
+  return runtime_->morphed() ? std::span<const glm::vec3>(positions_) : std::span<const glm::vec3>(runtime_->positions);
+}
+
+std::span<const glm::vec3> MorphedBind::normals() const {
+  return runtime_->morphed() ? std::span<const glm::vec3>(normals_) : std::span<const glm::vec3>(runtime_->normals);
+}
+
+skin::SkinningInput MorphedBind::skinningInput() const {
+  skin::SkinningInput input = runtime_->skinningInput();
+  input.positions = positions();
+  input.normals = normals();
+  return input;
+}
+
+namespace {
+
+// The runtime's bind pose morphed in double precision (applyMorphsReference)
+// into `positions` and `normals`, as the skinning input of the references.
+Result<skin::SkinningInput> referenceInput(const SkinnedRuntime& runtime, std::span<const float> weights,
+                                           std::vector<glm::vec3>& positions, std::vector<glm::vec3>& normals) {
+  skin::SkinningInput input = runtime.skinningInput();
+  if (!runtime.morphed()) return input;
+  positions.resize(runtime.positions.size());
+  normals.resize(runtime.normals.size());
+  if (auto ok = applyMorphsReference(runtime.morphs, weights.empty() ? std::span<const float>(runtime.defaultMorphWeights) : weights,
+                                     runtime.positions, runtime.normals, positions, normals);
+      !ok) {
+    return ok.failure();
+  }
+  input.positions = positions;
+  input.normals = normals;
+  return input;
+}
+
+}  // namespace
+
 Result<PosedMesh> poseReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time) {
   Result<std::vector<glm::mat4>> palette = samplePalette(runtime, animation, time);
   if (!palette) return palette.failure();
+  Result<std::vector<float>> weights = sampleMorphWeights(runtime, animation, time);
+  if (!weights) return weights.failure();
+  std::vector<glm::vec3> morphedPositions, morphedNormals;
+  Result<skin::SkinningInput> input = referenceInput(runtime, *weights, morphedPositions, morphedNormals);
+  if (!input) return input.failure();
   PosedMesh posed;
   posed.positions.resize(runtime.vertexCount());
   posed.normals.resize(runtime.normals.size());
-  if (auto ok = skin::skinReference(runtime.skinningInput(), *palette, skin::paletteHasScale(*palette),
-                                    {posed.positions, posed.normals});
+  if (auto ok = skin::skinReference(*input, *palette, skin::paletteHasScale(*palette), {posed.positions, posed.normals});
       !ok) {
     return ok.failure();
   }
@@ -258,14 +343,20 @@ Result<PosedMesh> poseReference(const SkinnedRuntime& runtime, std::optional<siz
 Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time) {
   Result<std::vector<glm::mat4>> palette = samplePalette(runtime, animation, time);
   if (!palette) return palette.failure();
-  return poseShaderReference(runtime, *palette);
+  Result<std::vector<float>> weights = sampleMorphWeights(runtime, animation, time);
+  if (!weights) return weights.failure();
+  return poseShaderReference(runtime, *palette, *weights);
 }
 
-Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::span<const glm::mat4> palette) {
+Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::span<const glm::mat4> palette,
+                                      std::span<const float> morphWeights) {
   PosedMesh posed;
   posed.positions.resize(runtime.vertexCount());
   posed.normals.resize(runtime.normals.size());
-  const skin::SkinningInput input = runtime.skinningInput();
+  std::vector<glm::vec3> morphedPositions, morphedNormals;
+  Result<skin::SkinningInput> morphed = referenceInput(runtime, morphWeights, morphedPositions, morphedNormals);
+  if (!morphed) return morphed.failure();
+  const skin::SkinningInput input = *morphed;
   // Positions only from the reference skinner (its normals are the renderer's).
   skin::SkinningInput positionsOnly = input;
   positionsOnly.normals = {};
@@ -297,12 +388,15 @@ Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size
   // skinFast into buffers made once: bounds need no double precision, and
   // a render samples hundreds of poses before its first frame.
   PoseSampler sampler(runtime);
+  MorphedBind bind(runtime);
   std::vector<glm::vec3> positions(runtime.vertexCount());
-  const skin::SkinningInput input{runtime.influences, runtime.joints, runtime.weights, runtime.positions, {}};
   std::optional<Bounds> all;
   for (uint32_t i = 0; i < count; ++i) {
     const float t = count == 1 ? 0.0f : duration * static_cast<float>(i) / static_cast<float>(count - 1);
     if (auto ok = sampler.sample(animation, t); !ok) return ok.failure();
+    if (auto ok = bind.apply(sampler.morphWeights()); !ok) return ok.failure();
+    skin::SkinningInput input = bind.skinningInput();
+    input.normals = {};
     if (auto ok = skin::skinFast(input, sampler.palette(), false, {positions, {}}); !ok) return ok.failure();
     for (const glm::vec3& p : positions) {
       if (!all) all = Bounds{p, p};

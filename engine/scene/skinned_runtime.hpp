@@ -35,13 +35,20 @@ struct SkinnedRuntime {
   // A native model has one entry per bone with the skeleton's inverse binds.
   std::vector<uint32_t> paletteBones;
   std::vector<glm::mat4> paletteInverseBind;
+  // Morph targets (validated), where each set's weights start in the
+  // concatenated weights (sets + 1 entries), and the default weights.
+  std::vector<MorphSet> morphs;
+  std::vector<uint32_t> morphWeightOffsets{0};
+  std::vector<float> defaultMorphWeights;
+  bool morphed() const { return !morphs.empty(); }
+  size_t morphWeightCount() const { return defaultMorphWeights.size(); }
 
   skin::SkinningInput skinningInput() const;
   size_t vertexCount() const { return positions.size(); }
   uint32_t paletteSize() const { return static_cast<uint32_t>(paletteBones.size()); }
 };
 
-// Validates everything (skeleton, animations, palette entries naming bones,
+// Validates everything (skeleton, animations, morph sets, palette entries naming bones,
 // finite inverse binds, influences naming palette entries, finite vertex
 // attributes, indices < vertex count, a triangle list, submeshes covering the
 // indices and naming materials and textures that exist) and builds the
@@ -64,6 +71,30 @@ struct PosedMesh {
   std::vector<glm::vec3> normals;
 };
 
+// The morph weights at `time` of `animation` (every set's, concatenated:
+// runtime.morphWeightOffsets): the defaults, with the sets the animation
+// drives sampled. Empty for a runtime without morph targets.
+Result<std::vector<float>> sampleMorphWeights(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time);
+
+// The bind pose morphed by a frame's weights, in buffers sized once (a render
+// loop allocates nothing): positions and normals as the skinners take them.
+// Without morph targets, the runtime's own bind pose with no copy. Keeps a
+// pointer to `runtime`, which must outlive it and not change.
+class MorphedBind {
+ public:
+  explicit MorphedBind(const SkinnedRuntime& runtime);
+  // `weights` empty: the defaults. Fails on a weight count that does not fit.
+  Result<void> apply(std::span<const float> weights);
+  std::span<const glm::vec3> positions() const;
+  std::span<const glm::vec3> normals() const;
+  // runtime.skinningInput() with these positions and normals.
+  skin::SkinningInput skinningInput() const;
+
+ private:
+  const SkinnedRuntime* runtime_;
+  std::vector<glm::vec3> positions_, normals_;  // empty without morph targets
+};
+
 // The mesh skinned by the double-precision reference skinner: at `time`
 // seconds of animation `animation` (clamped to its keys), or in the bind pose
 // when `animation` is empty.
@@ -74,9 +105,11 @@ Result<PosedMesh> poseReference(const SkinnedRuntime& runtime, std::optional<siz
 // blended as the shaders blend them (skin::blendNormalsReference: not
 // inverse-transposed, not renormalised).
 Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::optional<size_t> animation, float time);
-// The same for a palette already sampled (samplePalette), so that a caller
-// that needs the palette too samples it once.
-Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::span<const glm::mat4> palette);
+// The same for a palette already sampled (samplePalette) and morph weights
+// (sampleMorphWeights; empty: the defaults), so that a caller that needs
+// them too samples them once.
+Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::span<const glm::mat4> palette,
+                                      std::span<const float> morphWeights = {});
 
 // The palette (model-space pose * inverse bind, one matrix per palette entry)
 // at `time` of `animation`, or of the bind pose.
@@ -99,15 +132,18 @@ class PoseSampler {
   Result<void> sample(std::optional<size_t> animation, float time);
 
   // Of the last successful sample(): model-space bone matrices (one per
-  // bone) and the palette (one per palette entry).
+  // bone), the palette (one per palette entry) and the morph weights (every
+  // set's, concatenated; empty without morph targets).
   std::span<const glm::mat4> modelPose() const { return model_; }
   std::span<const glm::mat4> palette() const { return palette_; }
+  std::span<const float> morphWeights() const { return morphWeights_; }
 
  private:
   const SkinnedRuntime* runtime_;
   std::vector<anim::Transform> local_;
   std::vector<glm::mat4> model_;
   std::vector<glm::mat4, CacheLineAllocator<glm::mat4>> palette_;  // aligned: skinFast copies nothing
+  std::vector<float> morphWeights_;
   anim::SamplingCache cache_;
   std::optional<size_t> cachedAnimation_;  // whose cursors cache_ holds
 };

@@ -100,6 +100,26 @@ Result<VertexStream> buildVertexStream(const ShaderInterface& shader,
   return s;
 }
 
+Result<void> writeBindVertices(VertexStream& stream, const BatchedMesh& mesh, std::span<const glm::vec3> positions,
+                               std::span<const glm::vec3> normals) {
+  if (mesh.sourceVertex.size() != stream.vertexCount || stream.bytes.size() != size_t{stream.vertexCount} * stream.stride) {
+    return makeError("the vertex stream was not built for these batches");
+  }
+  for (uint32_t v = 0; v < stream.vertexCount; ++v) {
+    const uint32_t src = mesh.sourceVertex[v];
+    uint8_t* base = stream.bytes.data() + size_t{v} * stream.stride;
+    for (const StreamAttribute& a : stream.attributes) {
+      if (a.role == AttributeRole::Position) {
+        if (src >= positions.size()) return makeError("a batched vertex names a position past the bind pose's");
+        putFloats(base + a.offset, {positions[src].x, positions[src].y, positions[src].z});
+      } else if (a.role == AttributeRole::Normal && src < normals.size()) {
+        putFloats(base + a.offset, {normals[src].x, normals[src].y, normals[src].z});
+      }
+    }
+  }
+  return {};
+}
+
 std::vector<vs11::Vec4> interpreterInputs(const VertexStream& stream, uint32_t first, uint32_t count) {
   std::vector<vs11::Vec4> out(size_t{count} * vs11::kInputRegisters, vs11::Vec4{0.0f, 0.0f, 0.0f, 1.0f});
   for (uint32_t i = 0; i < count; ++i) {

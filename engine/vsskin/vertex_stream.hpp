@@ -8,6 +8,7 @@
 // the CPU check sees exactly what the GPU sees.
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "engine/scene/skinned_runtime.hpp"
@@ -53,6 +54,14 @@ struct VertexStream {
 Result<VertexStream> buildVertexStream(const ShaderInterface& shader,
                                        const std::array<vs11::InputBinding, vs11::kInputRegisters>& bindings,
                                        const scene::SkinnedRuntime& runtime, const BatchedMesh& mesh);
+
+// Rewrites the position and normal attributes of `stream` (built by
+// buildVertexStream for `mesh`) from `positions` and `normals`, one per
+// vertex of the runtime the mesh was batched from (normals may be empty when
+// the stream has none): a morphed bind pose, frame after frame, without
+// laying the stream out again. Fails on sizes that do not fit.
+Result<void> writeBindVertices(VertexStream& stream, const BatchedMesh& mesh, std::span<const glm::vec3> positions,
+                               std::span<const glm::vec3> normals);
 
 // Input registers for the interpreter: 16 per vertex for vertices
 // [first, first + count), decoded from the stream's bytes as Vulkan would

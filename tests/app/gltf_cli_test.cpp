@@ -189,4 +189,45 @@ TEST(GltfCli, EightInfluencesAreKeptOnTheCpuPathAndLimitedWithANoteOnTheVsPath) 
   EXPECT_CONTAINS(compare.out, "PASS: 31 of 31 frames");
 }
 
+// The ribbon with two morph targets driven by its animation (a skinned,
+// morphed character in small): info lists the targets and the weights track;
+// render draws it on both paths; compare passes over the whole animation,
+// saying that both sides start from the morphed bind pose.
+TEST(GltfCli, MorphedSkinnedRibbonRendersAndPassesCompare) {
+  const std::string dir = freshOutputDir("gltf_morph_cli");
+  const skinview::testing::gltf::Builder ribbon = skinview::testing::gltf::makeRibbonGltf(4, 33, 25.0f, true);
+  const std::string model = dir + "/ribbon.gltf";
+  std::ofstream(model) << skinview::testing::gltf::gltfText(ribbon.doc, ribbon.bin);
+
+  const ProcessResult info = runSkinview({"info", model});
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  EXPECT_CONTAINS(info.out, "morph targets: 2 in 1 set\n");
+  EXPECT_CONTAINS(info.out, "  set 0 'ribbon': vertices 0 to 65, 2 targets\n");
+  EXPECT_CONTAINS(info.out, "    0 'bulge': default weight 0, moves positions and normals\n");
+  EXPECT_CONTAINS(info.out, "    1 'flare': default weight 1, moves positions\n");
+  EXPECT_CONTAINS(info.out, "morph weights 2)");
+  EXPECT_CONTAINS(info.out, "    weights of morph set 0 'ribbon': 2 keys, LINEAR\n");
+  EXPECT_EQ(info.out.find("morph targets are ignored"), std::string::npos) << info.out;
+
+  // The weights change the picture: at t = 1 the bulge is in and the flare
+  // out; the same bend without them would look otherwise (checked by the
+  // model tests); here the two paths must both draw and differ from t = 0.
+  for (const char* skinning : {"cpu", "gpu"}) {
+    for (const char* t : {"0", "1"}) {
+      const std::string out = dir + "/" + skinning + t + ".png";
+      const ProcessResult r = runSkinview({"render", model, "--skinning", skinning, "--time", t, "--size", "160x120", "--out", out});
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+    auto a = skinview::image::readPng(dir + "/" + skinning + "0.png");
+    auto b = skinview::image::readPng(dir + "/" + skinning + "1.png");
+    ASSERT_TRUE(a && b);
+    EXPECT_NE(a->image.pixels, b->image.pixels) << skinning;
+  }
+
+  const ProcessResult compare = runSkinview({"compare", model});
+  ASSERT_EQ(compare.exitCode, 0) << compare.out << compare.err;
+  EXPECT_CONTAINS(compare.out, "morph targets: 2 in 1 set; both sides start from the bind pose morphed by the frame's weights");
+  EXPECT_CONTAINS(compare.out, "PASS: 31 of 31 frames");
+}
+
 }  // namespace

@@ -17,6 +17,7 @@
 #include "tests/app/cli_checks.hpp"
 #include "tests/app/png_checks.hpp"
 #include "tests/app/xvfb_display.hpp"
+#include "tests/model/gltf_ribbon_model.hpp"
 #include "tests/support/golden.hpp"
 #include "tests/support/run_process.hpp"
 
@@ -85,6 +86,30 @@ TEST_F(ViewerCli, ScreenshotEqualsRenderAtTheSameState) {
   EXPECT_TRUE(samePicture(dir + "/t0.2.png", dir + "/r0.2.png"));
   EXPECT_TRUE(samePicture(dir + "/gpu.png", dir + "/rgpu.png"));
   EXPECT_FALSE(samePicture(dir + "/t0.png", dir + "/t0.2.png"));
+}
+
+// A skinned and morphed model (the ribbon of tests/model/gltf_ribbon_model.hpp,
+// written here): paused mid-animation, the window's CPU and GPU pictures
+// equal `render`'s, and the GPU-vs-CPU error it prints at exit, measured with
+// the morphed bind pose fed to the shader, is a rounding error.
+TEST_F(ViewerCli, MorphedModelMatchesRenderOnBothPaths) {
+  const std::string dir = freshOutputDir("viewer-morph");
+  const auto ribbon = skinview::testing::gltf::makeRibbonGltf(4, 33, 25.0f, true);
+  const std::string model = dir + "/ribbon.gltf";
+  std::ofstream(model) << skinview::testing::gltf::gltfText(ribbon.doc, ribbon.bin);
+  std::ofstream(dir + "/script.txt") << "0.5 key space\n0.5 screenshot cpu.png\n0.6 key c\n0.7 screenshot gpu.png\n"
+                                        "2.2 quit\n";
+  ProcessResult r = runProcess({skinviewPath(), "--validation", "view", model, "--size", "240x180", "--script",
+                                dir + "/script.txt"},
+                               {{"DISPLAY", display_->display()}});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  ASSERT_EQ(render({model, "--size", "240x180", "--time", "0.5", "--out", dir + "/rcpu.png"}).exitCode, 0);
+  ASSERT_EQ(render({model, "--size", "240x180", "--time", "0.5", "--skinning", "gpu", "--out", dir + "/rgpu.png"}).exitCode, 0);
+  EXPECT_TRUE(samePicture(dir + "/cpu.png", dir + "/rcpu.png"));
+  EXPECT_TRUE(samePicture(dir + "/gpu.png", dir + "/rgpu.png"));
+  const size_t at = r.out.find("GPU vs CPU max vertex error ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_LT(std::stod(r.out.substr(at + 28)), 1e-5) << r.out;
 }
 
 // Keys and the mouse, each checked against a golden of its own.

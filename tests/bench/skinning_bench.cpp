@@ -122,7 +122,7 @@ void BM_SampleAnimation_PerBone(benchmark::State& state) {
     raw.bones.push_back({name, i - 1, {}, 1.0f});
   }
   anim::Skeleton skeleton = std::move(anim::buildSkeleton(raw)).value();
-  anim::RawAnimation clip{"clip", 0.0f, {}};
+  anim::RawAnimation clip{"clip", 0.0f, {}, {}};
   for (int i = 0; i < kBones; ++i) {
     anim::RawTrack t;
     t.bone = raw.bones[static_cast<size_t>(i)].name;

@@ -3,7 +3,7 @@
 // skins without inverse binds, any number of influences, all-zero weights,
 // sparse accessors, KHR_mesh_quantization, byte strides, strips and fans,
 // vertex colours, matrix nodes, rigid mesh nodes, ignored mesh-node
-// transforms, morph targets. Expected values come from the numbers written
+// transforms (morph targets: gltf_morph_test.cpp). Expected values come from the numbers written
 // into each document, not from the loader.
 #include <gtest/gtest.h>
 
@@ -17,37 +17,13 @@
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/skin/skinning.hpp"
 #include "tests/model/gltf_ribbon_model.hpp"
+#include "tests/model/gltf_small_documents.hpp"
 #include "tests/model/gltf_test_support.hpp"
 
 namespace skinview::testing::gltf {
 namespace {
 
 using model::loadGltfModel;
-
-// Writes the document as .gltf in a fresh folder and loads it.
-Result<scene::SkinnedModel> load(const Builder& b, const model::GltfLoadOptions& options = {}) {
-  const std::filesystem::path path = freshDir() / "doc.gltf";
-  writeText(path, gltfText(b.doc, b.bin));
-  return loadGltfModel(path, options);
-}
-
-// One triangle in the xy plane, three vertices.
-const std::vector<glm::vec3> kTriangle = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-
-void addMeshNode(Builder& b, Json primitive, Json node = Json::object()) {
-  b.doc["meshes"].push_back({{"primitives", Json::array({primitive})}});
-  node["mesh"] = b.doc["meshes"].size() - 1;
-  b.doc["nodes"].push_back(node);
-}
-
-std::vector<glm::vec3> posedPositions(const scene::SkinnedModel& m, std::optional<size_t> anim = {}, float t = 0) {
-  auto runtime = scene::buildSkinnedRuntime(m);
-  EXPECT_TRUE(runtime) << runtime.error();
-  if (!runtime) return {};
-  auto posed = scene::poseReference(*runtime, anim, t);
-  EXPECT_TRUE(posed) << posed.error();
-  return posed ? posed->positions : std::vector<glm::vec3>{};
-}
 
 TEST(GltfFeatures, TwoSkinsShareAJointWithDifferentInverseBinds) {
   // Node 0 is the joint of both skins, translated by (0, 2, 0). Skin 0's
@@ -447,26 +423,6 @@ TEST(GltfFeatures, ShearedMatrixIsRefused) {
   ASSERT_FALSE(m);
   EXPECT_CONTAINS(m.error(), "nodes[0].matrix");
   EXPECT_CONTAINS(m.error(), "shear");
-}
-
-TEST(GltfFeatures, MorphTargetsAndWeightChannelsAreNotedOnce) {
-  Builder b;
-  const size_t pos = b.addPositions(kTriangle);
-  const size_t delta = b.addPositions({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}});
-  b.doc["meshes"] = Json::array({{{"primitives", Json::array({{{"attributes", {{"POSITION", pos}}},
-                                                                 {"targets", Json::array({{{"POSITION", delta}}})}}})}}});
-  b.doc["nodes"] = Json::array({{{"mesh", 0}}});
-  const size_t times = b.addFloats({0, 1}, "SCALAR");
-  const size_t values = b.addFloats({0, 1}, "SCALAR");
-  b.doc["animations"] = Json::array({{{"name", "morph"},
-                                      {"samplers", Json::array({{{"input", times}, {"output", values}}})},
-                                      {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
-  auto m = load(b);
-  ASSERT_TRUE(m) << m.error();
-  const std::string notes = allNotes(*m);
-  EXPECT_CONTAINS(notes, "morph targets are ignored");
-  EXPECT_CONTAINS(notes, "morph-target weight animation is ignored");
-  EXPECT_EQ(m->animations.size(), 1u) << "the animation keeps its index";
 }
 
 TEST(GltfFeatures, RigidNodeAnimationMovesItsMesh) {

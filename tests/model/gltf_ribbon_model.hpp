@@ -7,6 +7,12 @@
 // sum to 1), so each vertex has `joints` influences, spread over ceil(joints
 // / 4) JOINTS_n/WEIGHTS_n sets. One animation, "bend" (1 s, LINEAR): each
 // joint turns about z from 0 to `bendDegrees`.
+//
+// With `morphs`, the ribbon has two morph targets as a character's corrective
+// shapes would: "bulge" lifts the middle out of the plane (z += 0.15 g(y),
+// g a Gaussian about y = 0.5, its normals tilted by (0, -0.3 g'(y), 0)) and
+// "flare" widens the top (x += 0.25 x y / 0.1); the default weights are
+// (0, 1), and "bend" also takes them from (0, 1) to (1, 0), LINEAR.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -18,7 +24,7 @@
 
 namespace skinview::testing::gltf {
 
-inline Builder makeRibbonGltf(uint32_t joints, uint32_t rows = 33, float bendDegrees = 20.0f) {
+inline Builder makeRibbonGltf(uint32_t joints, uint32_t rows = 33, float bendDegrees = 20.0f, bool morphs = false) {
   Builder b;
   const double spacing = 1.0 / static_cast<double>(joints);
   // Nodes 0..joints-1: the chain; node `joints`: the mesh.
@@ -72,8 +78,24 @@ inline Builder makeRibbonGltf(uint32_t joints, uint32_t rows = 33, float bendDeg
     attributes["JOINTS_" + std::to_string(s)] = b.addUint8(jointSets[s], "VEC4");
     attributes["WEIGHTS_" + std::to_string(s)] = b.addFloats(weightSets[s], "VEC4");
   }
-  b.doc["meshes"] = Json::array(
-      {{{"primitives", Json::array({{{"attributes", attributes}, {"indices", b.addUint16(indices, "SCALAR")}}})}}});
+  Json primitive = {{"attributes", attributes}, {"indices", b.addUint16(indices, "SCALAR")}};
+  if (morphs) {
+    std::vector<float> bulge, bulgeNormals, flare;
+    for (const glm::vec3& p : positions) {
+      const double u = (static_cast<double>(p.y) - 0.5) / 0.2;
+      const double g = std::exp(-u * u), slope = -2.0 * u / 0.2 * g;
+      bulge.insert(bulge.end(), {0.0f, 0.0f, static_cast<float>(0.15 * g)});
+      bulgeNormals.insert(bulgeNormals.end(), {0.0f, static_cast<float>(-0.3 * slope * 0.15), 0.0f});
+      flare.insert(flare.end(), {static_cast<float>(0.25 * static_cast<double>(p.x) * static_cast<double>(p.y) / 0.1), 0.0f, 0.0f});
+    }
+    primitive["targets"] = Json::array({{{"POSITION", b.addFloats(bulge, "VEC3")}, {"NORMAL", b.addFloats(bulgeNormals, "VEC3")}},
+                                        {{"POSITION", b.addFloats(flare, "VEC3")}}});
+  }
+  b.doc["meshes"] = Json::array({{{"primitives", Json::array({primitive})}}});
+  if (morphs) {
+    b.doc["meshes"][0]["weights"] = {0.0, 1.0};
+    b.doc["meshes"][0]["extras"] = {{"targetNames", {"bulge", "flare"}}};
+  }
   b.doc["nodes"].push_back({{"name", "ribbon"}, {"mesh", 0}, {"skin", 0}});
   b.doc["scenes"] = Json::array({{{"nodes", {0, joints}}}});
   b.doc["scene"] = 0;
@@ -84,9 +106,12 @@ inline Builder makeRibbonGltf(uint32_t joints, uint32_t rows = 33, float bendDeg
   const size_t keys = b.addFloats({0, 0, 0, 1, bent.x, bent.y, bent.z, bent.w}, "VEC4");
   Json channels = Json::array();
   for (uint32_t j = 0; j < joints; ++j) channels.push_back({{"sampler", 0}, {"target", {{"node", j}, {"path", "rotation"}}}});
-  b.doc["animations"] = Json::array(
-      {{{"name", "bend"}, {"samplers", Json::array({{{"input", times}, {"output", keys}, {"interpolation", "LINEAR"}}})},
-        {"channels", channels}}});
+  Json samplers = Json::array({{{"input", times}, {"output", keys}, {"interpolation", "LINEAR"}}});
+  if (morphs) {
+    samplers.push_back({{"input", times}, {"output", b.addFloats({0, 1, 1, 0}, "SCALAR")}, {"interpolation", "LINEAR"}});
+    channels.push_back({{"sampler", 1}, {"target", {{"node", joints}, {"path", "weights"}}}});
+  }
+  b.doc["animations"] = Json::array({{{"name", "bend"}, {"samplers", samplers}, {"channels", channels}}});
   return b;
 }
 

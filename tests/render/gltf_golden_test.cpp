@@ -13,6 +13,7 @@
 #include "engine/render/offscreen_render.hpp"
 #include "tests/support/static_mesh_still.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "tests/model/gltf_ribbon_model.hpp"
 #include "tests/render/expect_golden.hpp"
 #include "tests/support/golden.hpp"
 #include "tests/support/gpu_test_context.hpp"
@@ -67,6 +68,49 @@ TEST_P(GltfGolden, MatchesTheGoldenImage) {
 
 INSTANTIATE_TEST_SUITE_P(SharedModels, GltfGolden, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<GoldenCase>& p) {
+                           return skinview::testing::goldenTestName(p.param.golden);
+                         });
+
+// A skinned and morphed model (tests/model/gltf_ribbon_model.hpp: the ribbon
+// with its bulge and flare targets), written by the test: the CPU reference,
+// morph then skin, at the start, the middle and the end of its animation.
+struct MorphGoldenCase {
+  const char* golden;
+  float time;
+};
+
+class MorphSkinGolden : public ::testing::TestWithParam<MorphGoldenCase> {};
+
+TEST_P(MorphSkinGolden, MatchesTheGoldenImage) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  const auto ribbon = skinview::testing::gltf::makeRibbonGltf(4, 33, 25.0f, true);
+  const std::filesystem::path file = std::filesystem::path(SKINVIEW_TEST_OUTPUT_DIR) / "morph_ribbon.gltf";
+  std::filesystem::create_directories(file.parent_path());
+  skinview::testing::gltf::writeText(file, skinview::testing::gltf::gltfText(ribbon.doc, ribbon.bin));
+  Result<scene::SkinnedModel> model = model::loadGltfModel(file);
+  ASSERT_TRUE(model) << model.error();
+  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(*model);
+  ASSERT_TRUE(runtime) << runtime.error();
+  ASSERT_TRUE(runtime->morphed());
+  Result<scene::PosedMesh> posed = scene::poseReference(*runtime, size_t{0}, GetParam().time);
+  ASSERT_TRUE(posed) << posed.error();
+  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, size_t{0});
+  ASSERT_TRUE(bounds) << bounds.error();
+  skinview::testing::StaticStill options;
+  options.size = {240, 180};
+  options.azimuthDegrees = 35.0f;
+  options.elevationDegrees = 20.0f;
+  options.framing = *bounds;
+  auto picture = skinview::testing::renderStaticMesh(ctx->device, scene::toStaticMesh(*runtime, *posed), options);
+  ASSERT_TRUE(picture) << picture.error();
+  skinview::testing::expectMatchesGolden(*picture, ctx->device, GetParam().golden);
+}
+
+INSTANTIATE_TEST_SUITE_P(Ribbon, MorphSkinGolden,
+                         ::testing::Values(MorphGoldenCase{"morph_ribbon_t0", 0.0f},
+                                           MorphGoldenCase{"morph_ribbon_t0.5", 0.5f},
+                                           MorphGoldenCase{"morph_ribbon_t1", 1.0f}),
+                         [](const ::testing::TestParamInfo<MorphGoldenCase>& p) {
                            return skinview::testing::goldenTestName(p.param.golden);
                          });
 

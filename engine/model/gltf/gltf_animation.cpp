@@ -38,6 +38,55 @@ void fillChannel(anim::Channel<T>& channel, anim::Interpolation interpolation, s
   }
 }
 
+// A "weights" channel: the morph weights of the set of its node's mesh.
+void importWeightsChannel(ImportContext& ctx, const tinygltf::Animation& ga, const tinygltf::AnimationChannel& ch,
+                          const std::string& cw, anim::RawAnimation& out) {
+  if (ch.target_node < 0) {
+    ctx.note(cw + " has no target node and is ignored");
+    return;
+  }
+  auto set = ctx.morphSetOfNode.find(ch.target_node);
+  if (set == ctx.morphSetOfNode.end()) {
+    ctx.note(cw + ": node " + std::to_string(ch.target_node) + " has no morph targets in the scene; its weights channel is ignored");
+    return;
+  }
+  if (ch.sampler < 0 || static_cast<size_t>(ch.sampler) >= ga.samplers.size()) {
+    fail(cw + ": sampler " + std::to_string(ch.sampler) + " does not exist (the animation has " +
+         std::to_string(ga.samplers.size()) + ")");
+  }
+  for (const anim::MorphTrack& t : out.morphTracks) {
+    if (t.set == set->second) fail(cw + ": a second weights channel for node " + std::to_string(ch.target_node));
+  }
+  const tinygltf::AnimationSampler& s = ga.samplers[static_cast<size_t>(ch.sampler)];
+  const std::string sw = cw.substr(0, cw.find(".channels")) + ".samplers[" + std::to_string(ch.sampler) + "]";
+  anim::MorphTrack track;
+  track.set = set->second;
+  track.targets = static_cast<uint32_t>(ctx.out.morphs[set->second].targets.size());
+  track.interpolation = interpolationOf(s.interpolation, sw);
+  if (s.input >= 0 && static_cast<size_t>(s.input) < ctx.gltf.accessors.size()) {
+    ctx.animationKeys += ctx.gltf.accessors[static_cast<size_t>(s.input)].count;
+    if (ctx.animationKeys > ctx.limits.maxAnimationKeys) {
+      fail(sw + ".input: the animations would have more than " + std::to_string(ctx.limits.maxAnimationKeys) +
+           " keys in all, the limit");
+    }
+  }
+  FloatArray input = readFloats(ctx, s.input, {sw + ".input", {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}});
+  const FloatArray values = readFloats(ctx, s.output,
+                                       {sw + ".output",
+                                        {TINYGLTF_TYPE_SCALAR},
+                                        {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                                         TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                                         TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}});
+  const size_t perKey = size_t{track.targets} * (track.interpolation == anim::Interpolation::CubicSpline ? 3 : 1);
+  if (values.count != input.count * perKey) {
+    fail(sw + ".output: " + std::to_string(values.count) + " weights for " + std::to_string(input.count) + " keys of " +
+         std::to_string(track.targets) + " morph targets (" + std::to_string(perKey) + " per key)");
+  }
+  track.times = std::move(input.values);
+  track.values = values.values;
+  out.morphTracks.push_back(std::move(track));
+}
+
 }  // namespace
 
 void importAnimations(ImportContext& ctx) {
@@ -60,7 +109,7 @@ void importAnimations(ImportContext& ctx) {
       const tinygltf::AnimationChannel& ch = ga.channels[c];
       const std::string cw = aw + ".channels[" + std::to_string(c) + "]";
       if (ch.target_path == "weights") {
-        ctx.note("morph-target weight animation is ignored (" + aw + " '" + out.name + "' has some)");
+        importWeightsChannel(ctx, ga, ch, cw, out);
         continue;
       }
       if (ch.target_path != "translation" && ch.target_path != "rotation" && ch.target_path != "scale") {
@@ -108,7 +157,7 @@ void importAnimations(ImportContext& ctx) {
       }
     }
     // Kept even when empty, so that animation indices are the file's.
-    if (out.tracks.empty()) ctx.note(aw + " '" + out.name + "' animates nothing this importer reads; it holds the bind pose");
+    if (out.tracks.empty() && out.morphTracks.empty()) ctx.note(aw + " '" + out.name + "' animates nothing this importer reads; it holds the bind pose");
     ctx.out.animations.push_back(std::move(out));
   }
 }

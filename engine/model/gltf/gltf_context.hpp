@@ -46,6 +46,9 @@ struct ImportContext {
   // and animation keys (maxAnimationKeys).
   uint64_t decodedComponents = 0;
   uint64_t animationKeys = 0;
+  // glTF node index -> its morph set in out.morphs (nodes whose mesh has
+  // morph targets), for the animations' weights channels.
+  std::map<int, uint32_t> morphSetOfNode;
 
   void note(const std::string& message) {
     if (noted.insert(message).second) out.importNotes.push_back(message);
@@ -75,6 +78,28 @@ inline void checkName(const ImportContext& ctx, const std::string& name, const s
          std::to_string(ctx.limits.maxNameBytes) + " bytes for names");
   }
 }
+
+// The morph targets of one mesh instance (node `nodeIndex`), gathered
+// primitive by primitive as the mesh importer appends their vertices
+// (gltf_morph.cpp): target names from mesh.extras.targetNames, default
+// weights from node.weights, else mesh.weights, else 0. Every primitive must
+// have the mesh's target count (glTF 2.0, 3.7.2.2).
+class MorphSetBuilder {
+ public:
+  MorphSetBuilder(ImportContext& ctx, size_t nodeIndex);
+  // After primitive `prim`'s `vertexCount` vertices were appended to the
+  // mesh; `where` names the primitive.
+  void addPrimitive(const tinygltf::Primitive& prim, size_t vertexCount, const std::string& where);
+  // Adds the set to ctx.out.morphs (when the mesh has targets and vertices).
+  void finish();
+
+ private:
+  ImportContext& ctx_;
+  size_t node_;
+  size_t targetCount_ = 0;
+  scene::MorphSet set_;
+  std::vector<bool> hasPositions_, hasNormals_;
+};
 
 // Steps of the import, in the order loadGltfModel runs them.
 void importSkeleton(ImportContext& ctx);    // nodes -> bones (fills boneOfNode)

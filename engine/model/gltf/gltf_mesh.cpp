@@ -154,9 +154,14 @@ class MeshImporter {
            std::to_string(skins_.size()) + ")");
     }
     const tinygltf::Mesh& mesh = ctx_.gltf.meshes[static_cast<size_t>(node.mesh)];
+    // The instance's primitives are appended one after the other: its morph
+    // targets cover one range of vertices.
+    MorphSetBuilder morph(ctx_, nodeIndex);
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
-      importPrimitive(nodeIndex, mesh.primitives[p], element("meshes", static_cast<size_t>(node.mesh)) + ".primitives[" + std::to_string(p) + "]");
+      importPrimitive(nodeIndex, mesh.primitives[p],
+                      element("meshes", static_cast<size_t>(node.mesh)) + ".primitives[" + std::to_string(p) + "]", morph);
     }
+    morph.finish();
   }
 
   void reportCounts() {
@@ -179,13 +184,13 @@ class MeshImporter {
   }
 
  private:
-  void importPrimitive(size_t nodeIndex, const tinygltf::Primitive& prim, const std::string& where) {
+  void importPrimitive(size_t nodeIndex, const tinygltf::Primitive& prim, const std::string& where,
+                       MorphSetBuilder& morph) {
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
       ctx_.note(where + ": mode " + std::to_string(mode) + " (points or lines) is not drawn; only triangles are");
       return;
     }
-    if (!prim.targets.empty()) ctx_.note("morph targets are ignored (" + where + " has " + std::to_string(prim.targets.size()) + ")");
     auto attribute = [&](const char* name) {
       auto it = prim.attributes.find(name);
       return it == prim.attributes.end() ? -1 : it->second;
@@ -323,6 +328,7 @@ class MeshImporter {
     }
     for (uint32_t i : triangles) ctx_.out.mesh.indices.push_back(base + i);
     ctx_.out.mesh.submeshes.push_back(sub);
+    morph.addPrimitive(prim, count, where);
   }
 
   // Vertex v's influences into `joints` and `weights` (four slots per set,
