@@ -84,7 +84,9 @@ class MorphSkinGolden : public ::testing::TestWithParam<MorphGoldenCase> {};
 TEST_P(MorphSkinGolden, MatchesTheGoldenImage) {
   SKINVIEW_REQUIRE_GPU(ctx);
   const auto ribbon = skinview::testing::gltf::makeRibbonGltf(4, 33, 25.0f, true);
-  const std::filesystem::path file = std::filesystem::path(SKINVIEW_TEST_OUTPUT_DIR) / "morph_ribbon.gltf";
+  // One file per case: ctest runs the cases as parallel processes.
+  const std::filesystem::path file =
+      std::filesystem::path(SKINVIEW_TEST_OUTPUT_DIR) / (std::string(GetParam().golden) + ".gltf");
   std::filesystem::create_directories(file.parent_path());
   skinview::testing::gltf::writeText(file, skinview::testing::gltf::gltfText(ribbon.doc, ribbon.bin));
   Result<scene::SkinnedModel> model = model::loadGltfModel(file);

@@ -37,8 +37,12 @@ struct ImportContext {
   GltfLoadOptions options;
   const GltfLimits& limits;  // options.limits, for short
   scene::SkinnedModel& out;
-  // glTF node index -> bone index, for nodes in the imported scene.
+  // glTF node index -> bone index, for nodes in the imported scene and the
+  // joints (with their trees) that its skins name outside it.
   std::vector<int32_t> boneOfNode;
+  // Whether node n is in the scene (drawn): false for the trees imported only
+  // because a skin's joints lie in them.
+  std::vector<bool> inScene;
   // Once-per-file notes (a set so each message appears once).
   std::set<std::string> noted;
   // Budgets over the whole import: components decoded by all accessor reads

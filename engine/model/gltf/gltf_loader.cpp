@@ -147,7 +147,7 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
 
   scene::SkinnedModel model;
   model.name = std::filesystem::path(file).stem().string();
-  gltf::ImportContext ctx{gltfModel, options, limits, model, {}, {}, 0, 0, {}};
+  gltf::ImportContext ctx{gltfModel, options, limits, model, {}, {}, {}, 0, 0, {}};
   try {
     for (const std::string& required : gltfModel.extensionsRequired) {
       if (std::find(kSupportedRequiredExtensions.begin(), kSupportedRequiredExtensions.end(), required) ==

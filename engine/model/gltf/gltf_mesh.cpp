@@ -47,15 +47,22 @@ struct SkinJoints {
   std::vector<glm::mat4> inverseBind;
 };
 
-SkinJoints readSkin(ImportContext& ctx, size_t s) {
+// What every skin must be, used or not: some joints, no more than bones.
+void checkSkinShape(const ImportContext& ctx, size_t s) {
   const tinygltf::Skin& skin = ctx.gltf.skins[s];
   const std::string where = element("skins", s);
   if (skin.joints.empty()) fail(where + ": has no joints");
-  // glTF requires distinct joints, each a node of the scene (a bone).
   if (skin.joints.size() > anim::kMaxBones) {
     fail(where + ".joints: " + std::to_string(skin.joints.size()) + " joints is over the limit of " +
          std::to_string(anim::kMaxBones) + " (the bone limit)");
   }
+}
+
+// A skin's joints as bones, with their inverse binds. glTF requires distinct
+// joints; each is a bone (a node of the scene, or of a tree imported for it).
+SkinJoints readSkin(ImportContext& ctx, size_t s) {
+  const tinygltf::Skin& skin = ctx.gltf.skins[s];
+  const std::string where = element("skins", s);
   SkinJoints out;
   for (size_t j = 0; j < skin.joints.size(); ++j) {
     out.bones.push_back(ctx.boneFor(skin.joints[j], where + ".joints[" + std::to_string(j) + "]"));
@@ -138,7 +145,9 @@ struct InfluenceCounts {
 class MeshImporter {
  public:
   explicit MeshImporter(ImportContext& ctx) : ctx_(ctx), palette_(ctx.out.palette) {
-    for (size_t s = 0; s < ctx.gltf.skins.size(); ++s) skins_.push_back(readSkin(ctx, s));
+    // Every skin's shape now; its joints when a mesh uses it (skinJoints).
+    for (size_t s = 0; s < ctx.gltf.skins.size(); ++s) checkSkinShape(ctx, s);
+    skins_.resize(ctx.gltf.skins.size());
   }
 
   void importNode(size_t nodeIndex) {
@@ -336,7 +345,7 @@ class MeshImporter {
   uint32_t skinVertex(size_t v, size_t skinIndex, const std::vector<std::vector<uint32_t>>& jointSets,
                       const std::vector<FloatArray>& weightSets, const std::function<uint16_t()>& rigidEntry,
                       std::span<uint16_t> joints, std::span<float> weights, const std::string& where) {
-    const SkinJoints& skin = skins_[skinIndex];
+    const SkinJoints& skin = skinJoints(skinIndex);
     std::vector<std::pair<float, uint32_t>>& influences = scratch_;  // weight, joint
     influences.clear();
     for (size_t set = 0; set < jointSets.size(); ++set) {
@@ -389,7 +398,13 @@ class MeshImporter {
 
   ImportContext& ctx_;
   PaletteBuilder palette_;
-  std::vector<SkinJoints> skins_;
+  // Read when a mesh node of the scene first uses them: a skin nothing
+  // draws is not read (its joints may lie in another scene).
+  const SkinJoints& skinJoints(size_t s) {
+    if (!skins_[s]) skins_[s] = readSkin(ctx_, s);
+    return *skins_[s];
+  }
+  std::vector<std::optional<SkinJoints>> skins_;
   InfluenceCounts counts_;
   size_t readVertices_ = 0;  // POSITION elements of every primitive read so far
   std::vector<std::pair<float, uint32_t>> scratch_;  // skinVertex's influences of one vertex
@@ -400,7 +415,7 @@ class MeshImporter {
 void importMeshes(ImportContext& ctx) {
   MeshImporter importer(ctx);
   for (size_t n = 0; n < ctx.gltf.nodes.size(); ++n) {
-    if (ctx.boneOfNode[n] >= 0) importer.importNode(n);
+    if (ctx.inScene[n]) importer.importNode(n);
   }
   importer.reportCounts();
   if (ctx.out.mesh.indices.empty()) fail("the scene has no triangles to draw");

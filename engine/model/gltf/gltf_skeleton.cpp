@@ -3,6 +3,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <set>
 #include <string>
 
 #include <glm/gtc/quaternion.hpp>
@@ -113,27 +114,59 @@ void importSkeleton(ImportContext& ctx) {
   // cycle have a parent but are never reached, so they are simply not in the
   // scene; a cycle reachable from a root is impossible with one parent each.
   ctx.boneOfNode.assign(count, -1);
-  std::deque<int> queue(roots.begin(), roots.end());
   std::map<std::string, int> nameUses;
   for (size_t n = 0; n < count; ++n) ++nameUses[g.nodes[n].name.empty() ? "node " + std::to_string(n) : g.nodes[n].name];
-  while (!queue.empty()) {
-    const int n = queue.front();
-    queue.pop_front();
-    if (ctx.boneOfNode[static_cast<size_t>(n)] != -1) continue;
-    const tinygltf::Node& node = g.nodes[static_cast<size_t>(n)];
-    checkName(ctx, node.name, element("nodes", static_cast<size_t>(n)));
-    anim::RawBone bone;
-    bone.name = node.name.empty() ? "node " + std::to_string(n) : node.name;
-    if (nameUses[bone.name] > 1) bone.name += " #" + std::to_string(n);
-    bone.parent = parent[static_cast<size_t>(n)] < 0 ? -1 : ctx.boneOfNode[static_cast<size_t>(parent[static_cast<size_t>(n)])];
-    bone.bind = nodeTransform(node, element("nodes", static_cast<size_t>(n)));
-    if (ctx.out.skeleton.bones.size() >= anim::kMaxBones) {
-      fail("the scene has more than " + std::to_string(anim::kMaxBones) + " nodes, the bone limit");
+  const auto importTrees = [&](const std::vector<int>& from) {
+    std::deque<int> queue(from.begin(), from.end());
+    while (!queue.empty()) {
+      const int n = queue.front();
+      queue.pop_front();
+      if (ctx.boneOfNode[static_cast<size_t>(n)] != -1) continue;
+      const tinygltf::Node& node = g.nodes[static_cast<size_t>(n)];
+      checkName(ctx, node.name, element("nodes", static_cast<size_t>(n)));
+      anim::RawBone bone;
+      bone.name = node.name.empty() ? "node " + std::to_string(n) : node.name;
+      if (nameUses[bone.name] > 1) bone.name += " #" + std::to_string(n);
+      bone.parent = parent[static_cast<size_t>(n)] < 0 ? -1 : ctx.boneOfNode[static_cast<size_t>(parent[static_cast<size_t>(n)])];
+      bone.bind = nodeTransform(node, element("nodes", static_cast<size_t>(n)));
+      if (ctx.out.skeleton.bones.size() >= anim::kMaxBones) {
+        fail("the scene has more than " + std::to_string(anim::kMaxBones) + " nodes, the bone limit");
+      }
+      ctx.boneOfNode[static_cast<size_t>(n)] = static_cast<int32_t>(ctx.out.skeleton.bones.size());
+      ctx.out.skeleton.bones.push_back(std::move(bone));
+      for (int child : node.children) queue.push_back(child);
     }
-    ctx.boneOfNode[static_cast<size_t>(n)] = static_cast<int32_t>(ctx.out.skeleton.bones.size());
-    ctx.out.skeleton.bones.push_back(std::move(bone));
-    for (int child : node.children) queue.push_back(child);
+  };
+  importTrees(roots);
+  ctx.inScene.assign(count, false);
+  for (size_t n = 0; n < count; ++n) ctx.inScene[n] = ctx.boneOfNode[n] >= 0;
+
+  // Joints outside the scene: a skin of a mesh node in the scene may name
+  // nodes the scene does not reach (glTF does not forbid it). Their transforms
+  // skin the mesh, so their trees become bones too, never drawn.
+  std::vector<int> outsideRoots;
+  std::set<size_t> skinsReaching;
+  for (size_t n = 0; n < count; ++n) {
+    const int skin = g.nodes[n].skin;
+    if (!ctx.inScene[n] || g.nodes[n].mesh < 0 || skin < 0 || static_cast<size_t>(skin) >= g.skins.size()) continue;
+    std::string outside;
+    for (const int joint : g.skins[static_cast<size_t>(skin)].joints) {
+      if (joint < 0 || static_cast<size_t>(joint) >= count || ctx.boneOfNode[static_cast<size_t>(joint)] >= 0) continue;
+      // Up to its root; a node in a cycle never gets there.
+      int root = joint;
+      for (size_t steps = 0; parent[static_cast<size_t>(root)] != -1; ++steps) {
+        if (steps > count) fail(element("nodes", static_cast<size_t>(joint)) + ": is in a cycle of children");
+        root = parent[static_cast<size_t>(root)];
+      }
+      outsideRoots.push_back(root);
+      outside += (outside.empty() ? "" : ", ") + std::to_string(joint);
+    }
+    if (!outside.empty() && skinsReaching.insert(static_cast<size_t>(skin)).second) {
+      ctx.note(element("skins", static_cast<size_t>(skin)) + ": joints outside the scene (nodes " + outside +
+               ") are imported to skin with, not drawn");
+    }
   }
+  importTrees(outsideRoots);
 }
 
 }  // namespace skinview::model::gltf
