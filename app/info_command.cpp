@@ -131,8 +131,15 @@ void printDrawData(const scene::SkinnedModel& model, const scene::SkinnedRuntime
       const scene::Texture& t = library.textures[*material.baseColorTexture];
       texture = fmt::format("texture {} '{}' {}x{}", *material.baseColorTexture, t.name, t.width, t.height);
     }
-    fmt::print("  {} {}: base colour ({:g}, {:g}, {:g}, {:g}), {}\n", m, material.name, static_cast<double>(f.r),
-               static_cast<double>(f.g), static_cast<double>(f.b), static_cast<double>(f.a), texture);
+    std::string modes;
+    if (material.alphaMode == scene::AlphaMode::Mask) {
+      modes += fmt::format(", alpha MASK (cutoff {:g})", static_cast<double>(material.alphaCutoff));
+    } else if (material.alphaMode == scene::AlphaMode::Blend) {
+      modes += ", alpha BLEND";
+    }
+    if (material.doubleSided) modes += ", double-sided";
+    fmt::print("  {} {}: base colour ({:g}, {:g}, {:g}, {:g}), {}{}\n", m, material.name, static_cast<double>(f.r),
+               static_cast<double>(f.g), static_cast<double>(f.b), static_cast<double>(f.a), texture, modes);
   }
 }
 

@@ -93,6 +93,7 @@ add_library(engine STATIC
   gpu/swapchain.cpp
   render/material_bindings.cpp
   render/mesh_renderer.cpp
+  render/material_pipelines.cpp
   render/offscreen_render.cpp
   render/vertex_capture.cpp
   render/vs_skin_scene.cpp

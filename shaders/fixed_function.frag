@@ -48,6 +48,12 @@ void main() {
   vec4 factor = (material.flags & MATERIAL_USE_FRAME_BASE_COLOR) != 0u ? vec4(1.0) : material.baseColorFactor;
   vec4 texel = vec4(1.0);
   if ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u) texel = texture(baseColorTexture, oT0.xy);
+  // Alpha as D3D9's default alpha stage: texture times factor (and the
+  // diffuse alpha); glTF's MASK and BLEND act on it as in mesh.frag. The
+  // vertex shader lit the vertices: a double-sided material's back faces are
+  // drawn with the front's lighting, as D3D9 drew them.
+  const float alpha = texel.a * factor.a * clamp(oD0.a, 0.0, 1.0);
+  if ((material.flags & MATERIAL_ALPHA_MASK) != 0u && alpha < material.alphaCutoff) discard;
   vec3 color = (texel * factor).rgb * clamp(oD0.rgb, 0.0, 1.0) + clamp(oD1.rgb, 0.0, 1.0);
-  outColor = vec4(clamp(color, 0.0, 1.0), 1.0);
+  outColor = vec4(clamp(color, 0.0, 1.0), (material.flags & MATERIAL_ALPHA_BLEND) != 0u ? alpha : 1.0);
 }

@@ -31,9 +31,16 @@ void main() {
                                                                         : material.baseColorFactor;
   vec4 texel = vec4(1.0);
   if ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u) texel = texture(baseColorTexture, texcoord);
-  vec3 albedo = (factor * texel * vertexColor).rgb;
+  vec4 base = factor * texel * vertexColor;
+  // glTF alpha modes: MASK keeps the fragment only at alpha >= alphaCutoff;
+  // BLEND hands the alpha to the pipeline's blending; OPAQUE writes 1.
+  if ((material.flags & MATERIAL_ALPHA_MASK) != 0u && base.a < material.alphaCutoff) discard;
+  vec3 albedo = base.rgb;
 
+  // A double-sided material's back faces (drawn: its pipeline culls none)
+  // are lit from their own side.
   vec3 n = normalize(worldNormal);
+  if ((material.flags & MATERIAL_DOUBLE_SIDED) != 0u && !gl_FrontFacing) n = -n;
   vec3 toLight = -frame.lightDirection.xyz;
   vec3 toEye = normalize(frame.cameraPosition.xyz - worldPosition);
   float diffuse = max(dot(n, toLight), 0.0);
@@ -41,5 +48,5 @@ void main() {
   vec3 halfway = normalize(toLight + toEye);
   float specular = diffuse > 0.0 ? pow(max(dot(n, halfway), 0.0), 32.0) * frame.baseColor.a : 0.0;
   vec3 color = albedo * (ambient + frame.lightColor.rgb * diffuse) + frame.lightColor.rgb * specular;
-  outColor = vec4(clamp(color, 0.0, 1.0), 1.0);
+  outColor = vec4(clamp(color, 0.0, 1.0), (material.flags & MATERIAL_ALPHA_BLEND) != 0u ? base.a : 1.0);
 }

@@ -34,6 +34,10 @@ shared::MaterialConstants materialConstants(const scene::Material& material) {
   shared::MaterialConstants c{};
   c.baseColorFactor = material.baseColorFactor;
   c.flags = material.baseColorTexture ? shared::MATERIAL_BASE_COLOR_TEXTURE : 0u;
+  if (material.alphaMode == scene::AlphaMode::Mask) c.flags |= shared::MATERIAL_ALPHA_MASK;
+  if (material.alphaMode == scene::AlphaMode::Blend) c.flags |= shared::MATERIAL_ALPHA_BLEND;
+  if (material.doubleSided) c.flags |= shared::MATERIAL_DOUBLE_SIDED;
+  c.alphaCutoff = material.alphaCutoff;
   return c;
 }
 

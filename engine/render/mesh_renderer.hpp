@@ -21,6 +21,7 @@
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
 #include "engine/render/material_bindings.hpp"  // also declares samplerDesc
+#include "engine/render/material_pipelines.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/skin/skinning.hpp"
 #include "engine/view/camera.hpp"
@@ -58,8 +59,10 @@ class MeshRenderer {
   // reads it is still executing (one frame in flight).
   void setUniforms(const shared::FrameUniforms& uniforms);
 
-  // Records the draws (one per submesh); call inside the render pass the
-  // renderer was made for.
+  // Records the draws (one per submesh): opaque and MASK ones first, then
+  // BLEND ones from the farthest to the nearest the camera of the last
+  // setUniforms (by the centre of each submesh's vertices as create got
+  // them); call inside the render pass the renderer was made for.
   void record(VkCommandBuffer cmd, VkExtent2D extent) const;
 
   // Records the triangle edges in `color` (unlit, display space, blended by its alpha), depth-tested
@@ -95,9 +98,12 @@ class MeshRenderer {
   gpu::DescriptorPool pool_;                   // set 0 only
   VkDescriptorSet frameSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
   gpu::PipelineLayout layout_;
-  gpu::Pipeline pipeline_;
+  MaterialPipelines pipelines_;  // by each draw's alpha mode and sides
   gpu::Pipeline wirePipeline_;  // only with create(..., wireframe = true)
   std::vector<Draw> draws_;
+  std::vector<MaterialState> states_;  // per draw
+  std::vector<glm::vec3> centers_;     // per draw: the centre its BLEND order sorts by
+  std::vector<uint32_t> order_;        // opaque draws, then BLEND ones back to front (setUniforms)
   size_t vertexCount_ = 0;
 };
 

@@ -217,6 +217,26 @@ void SkinBatchBuffers::bindGeometry(VkCommandBuffer cmd) const {
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
 }
 
+namespace {
+
+// The centre of a batch's vertices, read from the stream's position attribute
+// (the bind pose the batch was built with).
+glm::vec3 batchCenter(const vsskin::PreparedMesh& mesh, const vsskin::SkinBatch& batch) {
+  const vsskin::VertexStream& stream = mesh.stream;
+  auto position = std::find_if(stream.attributes.begin(), stream.attributes.end(),
+                               [](const vsskin::StreamAttribute& a) { return a.role == vsskin::AttributeRole::Position; });
+  if (position == stream.attributes.end() || batch.indexCount == 0) return glm::vec3(0.0f);
+  glm::dvec3 sum(0.0);
+  for (uint32_t i = batch.firstIndex; i < batch.firstIndex + batch.indexCount; ++i) {
+    float p[3];
+    std::memcpy(p, stream.bytes.data() + size_t{mesh.batched.indices[i]} * stream.stride + position->offset, sizeof(p));
+    sum += glm::dvec3(p[0], p[1], p[2]);
+  }
+  return glm::vec3(sum / static_cast<double>(batch.indexCount));
+}
+
+}  // namespace
+
 Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRenderPass renderPass,
                                               const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
                                               const scene::MaterialLibrary& materials, const glm::vec4& defaultAlbedo,
@@ -283,6 +303,8 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
     if (batch.indexCount == 0) continue;
     r.draws_.push_back({batch.firstIndex, batch.indexCount, r.buffers_.constantOffset(i),
                         r.materials_.descriptorSet(batch.material), r.materials_.constants(batch.material)});
+    r.states_.push_back(materialState(batch.material, materials));
+    r.centers_.push_back(batchCenter(mesh, batch));
   }
 
   r.layout_ = r.materials_.createPipelineLayout(device, r.constantSetLayout_);
@@ -295,16 +317,23 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   desc.bindings = r.buffers_.vertexInput().bindings;
   desc.attributes = r.buffers_.vertexInput().attributes;
   desc.samples = samples;
-  r.pipeline_ = gpu::createGraphicsPipeline(device, desc);
+  r.pipelines_ = MaterialPipelines::create(device, desc, r.states_);
   if (wireframe) r.wirePipeline_ = gpu::createGraphicsPipeline(device, gpu::wireframeOverlay(desc));
+  drawOrder(r.states_, r.centers_, glm::vec3(0.0f), r.order_);
   return r;
 }
 
 void VsSkinRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  VkPipeline bound = pipelines_.get({});
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
   gpu::setViewportYUp(cmd, extent);
   buffers_.bindGeometry(cmd);
-  for (const Draw& draw : draws_) {
+  for (const uint32_t i : order_) {
+    const Draw& draw = draws_[i];
+    if (VkPipeline p = pipelines_.get(states_[i]); p != bound) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
+      bound = p;
+    }
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &constantSet_, 1, &draw.constantOffset);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(draw.material), &draw.material);

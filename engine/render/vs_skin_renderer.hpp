@@ -25,6 +25,7 @@
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
+#include "engine/render/material_pipelines.hpp"
 #include "engine/render/material_bindings.hpp"
 #include "engine/scene/material.hpp"
 #include "engine/util/result.hpp"
@@ -143,8 +144,11 @@ class VsSkinRenderer {
 
   // Writes this frame's constants (see SkinBatchBuffers::writeConstants): one
   // frame in flight, as MeshRenderer::setUniforms.
+  // Also orders the BLEND batches back to front from the camera of
+  // `scene.view` (by the centre of each batch's bind-pose vertices).
   void setFrame(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene) {
     buffers_.writeConstants(palette, scene);
+    drawOrder(states_, centers_, glm::vec3(glm::inverse(scene.view)[3]), order_);
   }
   // See SkinBatchBuffers::writeVertices.
   void setVertices(std::span<const uint8_t> bytes) { buffers_.writeVertices(bytes); }
@@ -184,9 +188,12 @@ class VsSkinRenderer {
   gpu::DescriptorPool pool_;                      // set 0 only
   VkDescriptorSet constantSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
   gpu::PipelineLayout layout_;
-  gpu::Pipeline pipeline_;
+  MaterialPipelines pipelines_;  // by each batch's alpha mode and sides
   gpu::Pipeline wirePipeline_;  // only with create(..., wireframe = true)
   std::vector<Draw> draws_;
+  std::vector<MaterialState> states_;  // per draw
+  std::vector<glm::vec3> centers_;     // per draw: the centre of its bind-pose vertices, for the BLEND order
+  std::vector<uint32_t> order_;        // opaque draws, then BLEND ones back to front (setFrame)
 };
 
 }  // namespace skinview::render

@@ -37,10 +37,22 @@ struct Texture {
   TextureSampler sampler;
 };
 
+// glTF 2.0, 3.9.4: how the base colour's alpha is used. Opaque ignores it;
+// Mask draws a fragment only where alpha >= alphaCutoff (hair cards,
+// eyelashes); Blend composites it over what is behind (after the opaque
+// draws, back to front).
+enum class AlphaMode { Opaque, Mask, Blend };
+const char* alphaModeName(AlphaMode mode);  // "OPAQUE", "MASK", "BLEND"
+
 struct Material {
   std::string name;
   glm::vec4 baseColorFactor{1.0f};
   std::optional<uint32_t> baseColorTexture;  // index into MaterialLibrary::textures
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;  // Mask only; glTF's default
+  // glTF 2.0, 3.9.5: back faces are drawn too, lit from their own side
+  // (the normal flipped). Otherwise they are culled.
+  bool doubleSided = false;
 };
 
 struct MaterialLibrary {

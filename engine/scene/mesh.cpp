@@ -4,6 +4,15 @@
 
 namespace skinview::scene {
 
+const char* alphaModeName(AlphaMode mode) {
+  switch (mode) {
+    case AlphaMode::Opaque: return "OPAQUE";
+    case AlphaMode::Mask: return "MASK";
+    case AlphaMode::Blend: return "BLEND";
+  }
+  return "?";
+}
+
 Bounds Mesh::bounds() const {
   if (vertices.empty()) return {};
   Bounds b{vertices.front().position, vertices.front().position};

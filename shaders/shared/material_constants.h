@@ -31,11 +31,19 @@ const uint MATERIAL_BASE_COLOR_TEXTURE = 2u;
 // Unlit: the fragment is baseColorFactor as it is, nothing else (wireframe
 // lines over a surface). Overrides the other bits.
 const uint MATERIAL_UNLIT = 4u;
+// glTF alpha modes (Material::alphaMode): MASK discards fragments whose alpha
+// is below alphaCutoff; BLEND writes the alpha for the pipeline to blend
+// with. Neither: alpha 1.
+const uint MATERIAL_ALPHA_MASK = 8u;
+const uint MATERIAL_ALPHA_BLEND = 16u;
+// Back faces are drawn (the pipeline culls none) and lit with the normal
+// flipped toward the viewer.
+const uint MATERIAL_DOUBLE_SIDED = 32u;
 
 struct MaterialConstants {
   vec4 baseColorFactor;  // linear RGBA multiplier (glTF baseColorFactor)
   uint flags;            // MATERIAL_* bits
-  uint reserved0;        // zero; pads the block to 32 bytes
+  float alphaCutoff;     // MATERIAL_ALPHA_MASK only
   uint reserved1;
   uint reserved2;
 };
@@ -44,7 +52,7 @@ struct MaterialConstants {
 static_assert(sizeof(MaterialConstants) == 32, "MaterialConstants must match the std430 push-constant block");
 static_assert(offsetof(MaterialConstants, baseColorFactor) == 0);
 static_assert(offsetof(MaterialConstants, flags) == 16);
-static_assert(offsetof(MaterialConstants, reserved0) == 20);
+static_assert(offsetof(MaterialConstants, alphaCutoff) == 20);
 static_assert(offsetof(MaterialConstants, reserved2) == 28);
 }  // namespace skinview::shared
 #endif

@@ -509,6 +509,35 @@ TEST(GltfFeatures, ExternalPngTextureWithItsSampler) {
 }
 
 // An image that is not a decodable picture is a note, not a failure.
+TEST(GltfFeatures, AlphaModesCutoffAndSidesAreRead) {
+  Builder b;
+  addMeshNode(b, {{"attributes", {{"POSITION", b.addPositions(kTriangle)}}}, {"material", 0}});
+  b.doc["materials"] = Json::array({{{"name", "opaque"}},
+                                    {{"name", "cards"}, {"alphaMode", "MASK"}, {"alphaCutoff", 0.3}, {"doubleSided", true}},
+                                    {{"name", "glass"}, {"alphaMode", "BLEND"}},
+                                    {{"name", "default cutoff"}, {"alphaMode", "MASK"}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  const std::vector<scene::Material>& mats = m->materials.materials;
+  ASSERT_EQ(mats.size(), 4u);
+  EXPECT_EQ(mats[0].alphaMode, scene::AlphaMode::Opaque);
+  EXPECT_FALSE(mats[0].doubleSided);
+  EXPECT_EQ(mats[1].alphaMode, scene::AlphaMode::Mask);
+  EXPECT_FLOAT_EQ(mats[1].alphaCutoff, 0.3f);
+  EXPECT_TRUE(mats[1].doubleSided);
+  EXPECT_EQ(mats[2].alphaMode, scene::AlphaMode::Blend);
+  EXPECT_FLOAT_EQ(mats[3].alphaCutoff, 0.5f) << "glTF's default cutoff";
+  b.doc["materials"][1]["alphaMode"] = "CUTOUT";
+  auto badMode = load(b);
+  ASSERT_FALSE(badMode);
+  EXPECT_CONTAINS(badMode.error(), "materials[1].alphaMode: 'CUTOUT' is not OPAQUE, MASK or BLEND");
+  b.doc["materials"][1]["alphaMode"] = "MASK";
+  b.doc["materials"][1]["alphaCutoff"] = -1;
+  auto badCutoff = load(b);
+  ASSERT_FALSE(badCutoff);
+  EXPECT_CONTAINS(badCutoff.error(), "materials[1].alphaCutoff: -1.000000 is not a finite number >= 0");
+}
+
 TEST(GltfFeatures, UndecodableImageIsANote) {
   const std::filesystem::path dir = freshDir();
   writeText(dir / "broken.png", "not a png at all");

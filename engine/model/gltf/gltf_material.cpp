@@ -2,6 +2,7 @@
 // metallic-roughness model. An image that could not be loaded is a note, not a
 // failure: the material keeps its factor (the glTF samples' own advice for
 // viewers).
+#include <cmath>
 #include <string>
 
 #include "engine/model/gltf/gltf_context.hpp"
@@ -113,6 +114,18 @@ void importMaterials(ImportContext& ctx) {
     if (f.size() != 4) fail(where + ".pbrMetallicRoughness.baseColorFactor: has " + std::to_string(f.size()) + " numbers; expected 4");
     material.baseColorFactor = {static_cast<float>(f[0]), static_cast<float>(f[1]), static_cast<float>(f[2]),
                                 static_cast<float>(f[3])};
+    if (gm.alphaMode == "MASK") {
+      material.alphaMode = scene::AlphaMode::Mask;
+    } else if (gm.alphaMode == "BLEND") {
+      material.alphaMode = scene::AlphaMode::Blend;
+    } else if (!gm.alphaMode.empty() && gm.alphaMode != "OPAQUE") {
+      fail(where + ".alphaMode: '" + gm.alphaMode + "' is not OPAQUE, MASK or BLEND");
+    }
+    if (!std::isfinite(gm.alphaCutoff) || gm.alphaCutoff < 0.0) {
+      fail(where + ".alphaCutoff: " + std::to_string(gm.alphaCutoff) + " is not a finite number >= 0");
+    }
+    material.alphaCutoff = static_cast<float>(gm.alphaCutoff);
+    material.doubleSided = gm.doubleSided;
     const tinygltf::TextureInfo& info = gm.pbrMetallicRoughness.baseColorTexture;
     if (info.index >= 0) {
       const std::string tw = where + ".pbrMetallicRoughness.baseColorTexture";
