@@ -133,6 +133,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   look.background = args.background;
   look.skeleton = args.skeleton;
   look.wireframe = args.wireframe;
+  look.vsLinearLight = args.vsLinearLight;
   look.grid = args.grid;
   if (!args.weights.empty()) {
     Result<uint32_t> bone = scene::findBoneArgument(runtime->skeleton, args.weights);

@@ -53,6 +53,7 @@ struct RenderArgs {
   bool skeleton = false;
   bool wireframe = false;
   bool grid = false;
+  bool vsLinearLight = false;  // --vs-colour linear
   std::string weights;  // a bone name or index
   render::SkinningPath skinning = render::SkinningPath::Cpu;
   ShaderArguments shader;

@@ -16,9 +16,14 @@
 // MATERIAL_USE_FRAME_BASE_COLOR (the default look) it is 1, since the shader's
 // diffuse and ambient constants already carry the colour. The texture is
 // sampled only with MATERIAL_BASE_COLOR_TEXTURE; otherwise it counts as 1.
-// Everything is written to the UNORM target as is (display space), as in D3D9.
+// Colour as D3D9 computed it, in display (gamma) space: the texel as stored
+// (its sRGB bytes: the SRGB image's linear sample encoded back), times the
+// shader's colours, written to the UNORM target as is. With
+// MATERIAL_LINEAR_LIGHT instead, the glTF way: the linear texel times the
+// shader's colours decoded to linear, the sum encoded to sRGB.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/material_constants.h"
+#include "shared/srgb.glsl"
 
 // The material's base colour texture (SRGB image: sampling returns linear
 // values), or a 1x1 white one.
@@ -54,6 +59,16 @@ void main() {
   // drawn with the front's lighting, as D3D9 drew them.
   const float alpha = texel.a * factor.a * clamp(oD0.a, 0.0, 1.0);
   if ((material.flags & MATERIAL_ALPHA_MASK) != 0u && alpha < material.alphaCutoff) discard;
-  vec3 color = (texel * factor).rgb * clamp(oD0.rgb, 0.0, 1.0) + clamp(oD1.rgb, 0.0, 1.0);
-  outColor = vec4(clamp(color, 0.0, 1.0), (material.flags & MATERIAL_ALPHA_BLEND) != 0u ? alpha : 1.0);
+  vec3 color;
+  if ((material.flags & MATERIAL_KHR_UNLIT) != 0u) {  // the base colour alone
+    color = (material.flags & MATERIAL_LINEAR_LIGHT) != 0u
+                ? linearToSrgb((texel * factor).rgb)
+                : ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u ? linearToSrgb(texel.rgb) : vec3(1.0)) * factor.rgb;
+  } else if ((material.flags & MATERIAL_LINEAR_LIGHT) != 0u) {
+    color = linearToSrgb((texel * factor).rgb * srgbToLinear(oD0.rgb) + srgbToLinear(oD1.rgb));
+  } else {
+    const vec3 stored = (material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u ? linearToSrgb(texel.rgb) : vec3(1.0);
+    color = clamp(stored * factor.rgb * clamp(oD0.rgb, 0.0, 1.0) + clamp(oD1.rgb, 0.0, 1.0), 0.0, 1.0);
+  }
+  outColor = vec4(color, (material.flags & MATERIAL_ALPHA_BLEND) != 0u ? alpha : 1.0);
 }

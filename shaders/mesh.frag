@@ -2,11 +2,14 @@
 // The mesh renderer's fragment stage: hemisphere ambient, one directional
 // light (Lambert) and a Blinn-Phong highlight, over a per-draw albedo
 // (shared/material_constants.h says how it is formed). Texture, factor and
-// vertex colour are linear; the result is written to a UNORM target as is, in
-// display space, as D3D9-era fixed function did (see docs/rendering.md).
+// vertex colour are linear, the light is summed in linear space, and the
+// result is encoded to sRGB exactly (shared/srgb.glsl) before the UNORM target
+// stores it: the PNG's bytes are display-encoded, as glTF viewers show them
+// (see docs/rendering.md, "Colour spaces").
 #extension GL_GOOGLE_include_directive : require
 #include "shared/frame_uniforms.h"
 #include "shared/material_constants.h"
+#include "shared/srgb.glsl"
 
 layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms frame; };
 // The material's base colour texture (an SRGB image: sampling returns linear
@@ -27,7 +30,8 @@ void main() {
   }
   // flags come from a push constant, so the branches are uniform per draw and
   // the texture's implicit derivatives stay defined.
-  vec4 factor = (material.flags & MATERIAL_USE_FRAME_BASE_COLOR) != 0u ? vec4(frame.baseColor.rgb, 1.0)
+  // The default look's colour is a display (sRGB) value: linear here.
+  vec4 factor = (material.flags & MATERIAL_USE_FRAME_BASE_COLOR) != 0u ? vec4(srgbToLinear(frame.baseColor.rgb), 1.0)
                                                                         : material.baseColorFactor;
   vec4 texel = vec4(1.0);
   if ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u) texel = texture(baseColorTexture, texcoord);
@@ -36,6 +40,11 @@ void main() {
   // BLEND hands the alpha to the pipeline's blending; OPAQUE writes 1.
   if ((material.flags & MATERIAL_ALPHA_MASK) != 0u && base.a < material.alphaCutoff) discard;
   vec3 albedo = base.rgb;
+  // KHR_materials_unlit: the base colour alone.
+  if ((material.flags & MATERIAL_KHR_UNLIT) != 0u) {
+    outColor = vec4(linearToSrgb(albedo), (material.flags & MATERIAL_ALPHA_BLEND) != 0u ? base.a : 1.0);
+    return;
+  }
 
   // A double-sided material's back faces (drawn: its pipeline culls none)
   // are lit from their own side.
@@ -48,5 +57,5 @@ void main() {
   vec3 halfway = normalize(toLight + toEye);
   float specular = diffuse > 0.0 ? pow(max(dot(n, halfway), 0.0), 32.0) * frame.baseColor.a : 0.0;
   vec3 color = albedo * (ambient + frame.lightColor.rgb * diffuse) + frame.lightColor.rgb * specular;
-  outColor = vec4(clamp(color, 0.0, 1.0), (material.flags & MATERIAL_ALPHA_BLEND) != 0u ? base.a : 1.0);
+  outColor = vec4(linearToSrgb(color), (material.flags & MATERIAL_ALPHA_BLEND) != 0u ? base.a : 1.0);
 }

@@ -107,6 +107,8 @@ bool encodePng(const EncodeJob* job, PngErrorSink* sink) {
   png_set_IHDR(png, info, job->width, job->height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (job->textCount > 0) png_set_text(png, info, job->text, job->textCount);
+  // Every picture skinview writes is display-encoded sRGB (docs/rendering.md).
+  png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
   writeRows(png, job);
   png_write_end(png, nullptr);

@@ -28,6 +28,8 @@ struct PngFile {
 // The file is written to "<path>.tmp" and renamed over `path`, so a failed
 // write never leaves a half file under the final name (concurrent writers of
 // the same path are not supported). Missing parent folders are created.
+// The file has an sRGB chunk (rendering intent perceptual): the pixels are
+// display-encoded sRGB, as every picture skinview writes is.
 // Output is deterministic: the same image and text give identical bytes (no
 // tIME chunk, fixed compression settings) for a given libpng/zlib build.
 //

@@ -37,6 +37,7 @@ shared::MaterialConstants materialConstants(const scene::Material& material) {
   if (material.alphaMode == scene::AlphaMode::Mask) c.flags |= shared::MATERIAL_ALPHA_MASK;
   if (material.alphaMode == scene::AlphaMode::Blend) c.flags |= shared::MATERIAL_ALPHA_BLEND;
   if (material.doubleSided) c.flags |= shared::MATERIAL_DOUBLE_SIDED;
+  if (material.unlit) c.flags |= shared::MATERIAL_KHR_UNLIT;
   c.alphaCutoff = material.alphaCutoff;
   return c;
 }

@@ -64,7 +64,7 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
     }
     Result<VsSkinRenderer> skin = VsSkinRenderer::create(device, desc.pass.renderPass, shader, *prepared,
                                                          *model.materials, defaultAlbedo(), desc.pass.samples,
-                                                         r.wireframeBuilt_);
+                                                         r.wireframeBuilt_, desc.look.vsLinearLight);
     if (!skin) return skin.failure();
     r.skin_.emplace(std::move(skin).value());
     if (model.morphed()) r.morphStream_ = std::move(prepared).value();

@@ -40,6 +40,11 @@ struct SceneLook {
   bool wireframe = false;  // triangle edges over the surface (device feature fillModeNonSolid)
   bool grid = false;       // a ground grid under the model, hidden behind it
   std::optional<uint32_t> weightsBone;  // a heat map of this bone's weights (scene/weight_heat_map.hpp)
+  // The vs_1_1 path's colour arithmetic: D3D9's, in display space (the
+  // default: what the shaders were written for), or the glTF way, the
+  // shader's colours decoded to linear, lit with the linear texel and encoded
+  // (fixed_function.frag, MATERIAL_LINEAR_LIGHT). The CPU path is always linear.
+  bool vsLinearLight = false;
 };
 
 struct SceneRendererDesc {

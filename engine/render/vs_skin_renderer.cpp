@@ -240,7 +240,7 @@ glm::vec3 batchCenter(const vsskin::PreparedMesh& mesh, const vsskin::SkinBatch&
 Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRenderPass renderPass,
                                               const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
                                               const scene::MaterialLibrary& materials, const glm::vec4& defaultAlbedo,
-                                              VkSampleCountFlagBits samples, bool wireframe) {
+                                              VkSampleCountFlagBits samples, bool wireframe, bool linearLight) {
   const std::string where = shader.path.filename().string() + ": ";
   for (size_t i = 0; i < mesh.batched.batches.size(); ++i) {
     const std::optional<uint32_t> m = mesh.batched.batches[i].material;
@@ -303,6 +303,7 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
     if (batch.indexCount == 0) continue;
     r.draws_.push_back({batch.firstIndex, batch.indexCount, r.buffers_.constantOffset(i),
                         r.materials_.descriptorSet(batch.material), r.materials_.constants(batch.material)});
+    if (linearLight) r.draws_.back().material.flags |= shared::MATERIAL_LINEAR_LIGHT;
     r.states_.push_back(materialState(batch.material, materials));
     r.centers_.push_back(batchCenter(mesh, batch));
   }

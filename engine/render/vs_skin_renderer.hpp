@@ -140,7 +140,8 @@ class VsSkinRenderer {
                                        const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
                                        const scene::MaterialLibrary& materials,
                                        const glm::vec4& defaultAlbedo = glm::vec4(1.0f),
-                                       VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false);
+                                       VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false,
+                                       bool linearLight = false);
 
   // Writes this frame's constants (see SkinBatchBuffers::writeConstants): one
   // frame in flight, as MeshRenderer::setUniforms.

@@ -53,6 +53,8 @@ struct Material {
   // glTF 2.0, 3.9.5: back faces are drawn too, lit from their own side
   // (the normal flipped). Otherwise they are culled.
   bool doubleSided = false;
+  // KHR_materials_unlit: the base colour alone, no light.
+  bool unlit = false;
 };
 
 struct MaterialLibrary {

@@ -39,6 +39,12 @@ const uint MATERIAL_ALPHA_BLEND = 16u;
 // Back faces are drawn (the pipeline culls none) and lit with the normal
 // flipped toward the viewer.
 const uint MATERIAL_DOUBLE_SIDED = 32u;
+// KHR_materials_unlit: the fragment is the base colour (factor x texel x
+// vertex colour), encoded to sRGB, with no light.
+const uint MATERIAL_KHR_UNLIT = 64u;
+// fixed_function.frag only: light in linear space and encode the result
+// (the glTF way) instead of D3D9's display-space arithmetic.
+const uint MATERIAL_LINEAR_LIGHT = 128u;
 
 struct MaterialConstants {
   vec4 baseColorFactor;  // linear RGBA multiplier (glTF baseColorFactor)

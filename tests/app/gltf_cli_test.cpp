@@ -2,6 +2,10 @@
 // would: info's counts and notes, --keep-weights, render writing a picture
 // with the model in it, and broken files failing with the file named.
 #include <cctype>
+#include <cstdlib>
+#include <algorithm>
+#include <sstream>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -228,6 +232,79 @@ TEST(GltfCli, MorphedSkinnedRibbonRendersAndPassesCompare) {
   ASSERT_EQ(compare.exitCode, 0) << compare.out << compare.err;
   EXPECT_CONTAINS(compare.out, "morph targets: 2 in 1 set; both sides start from the bind pose morphed by the frame's weights");
   EXPECT_CONTAINS(compare.out, "PASS: 31 of 31 frames");
+}
+
+// The colour pipeline end to end: a quad facing the camera, textured with
+// four sRGB colours (nearest filtering) under KHR_materials_unlit, rendered by
+// `skinview render` from the front. Texels are decoded to linear, the result
+// encoded to sRGB before the PNG: every pixel of the quad is one of the
+// texture's sRGB colours within 2/255, and the PNG says it is sRGB.
+TEST(GltfCli, AnUnlitTextureComesOutAsItsOwnSrgbBytes) {
+  using namespace skinview::testing::gltf;
+  const std::string dir = freshOutputDir("gltf_unlit_srgb_cli");
+  const std::vector<std::array<int, 3>> texels = {{188, 64, 32}, {20, 120, 220}, {250, 250, 250}, {90, 200, 40}};
+  skinview::image::Rgba8Image texture(2, 2);
+  texture.pixels.clear();
+  for (const auto& t : texels) texture.pixels.insert(texture.pixels.end(), {uint8_t(t[0]), uint8_t(t[1]), uint8_t(t[2]), 255});
+  ASSERT_TRUE(skinview::image::writePng(dir + "/tex.png", texture));
+  Builder b;
+  const size_t pos = b.addPositions({{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}});
+  const size_t uv = b.addFloats({0, 1, 1, 1, 1, 0, 0, 0}, "VEC2");
+  const size_t idx = b.addUint16({0, 1, 2, 0, 2, 3}, "SCALAR");
+  b.doc["meshes"] = Json::array({{{"primitives", Json::array({{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}},
+                                                                 {"indices", idx}, {"material", 0}}})}}});
+  b.doc["nodes"] = Json::array({{{"mesh", 0}}});
+  b.doc["images"] = Json::array({{{"uri", "tex.png"}}});
+  b.doc["samplers"] = Json::array({{{"magFilter", 9728}, {"minFilter", 9728}}});
+  b.doc["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}});
+  b.doc["extensionsUsed"] = {"KHR_materials_unlit"};
+  b.doc["materials"] = Json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
+                                     {"extensions", {{"KHR_materials_unlit", Json::object()}}}}});
+  const std::string model = dir + "/quad.gltf";
+  std::ofstream(model) << gltfText(b.doc, b.bin);
+  const ProcessResult r = runSkinview({"render", model, "--view", "front", "--size", "160x160", "--out", dir + "/q.png"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto png = skinview::image::readPng(dir + "/q.png");
+  ASSERT_TRUE(png) << png.error();
+  const skinview::image::Rgba8Image& img = png->image;
+  const uint8_t* corner = img.pixels.data();
+  std::vector<size_t> seen(texels.size(), 0);
+  size_t quad = 0;
+  for (size_t p = 0; p < img.pixels.size(); p += 4) {
+    const uint8_t* px = img.pixels.data() + p;
+    if (std::equal(px, px + 3, corner)) continue;  // the background
+    ++quad;
+    size_t match = texels.size();
+    for (size_t t = 0; t < texels.size(); ++t) {
+      if (std::abs(px[0] - texels[t][0]) <= 2 && std::abs(px[1] - texels[t][1]) <= 2 && std::abs(px[2] - texels[t][2]) <= 2) match = t;
+    }
+    ASSERT_LT(match, texels.size()) << "pixel " << p / 4 << ": " << int(px[0]) << " " << int(px[1]) << " " << int(px[2]);
+    ++seen[match];
+  }
+  EXPECT_GT(quad, img.pixels.size() / 4 / 10) << "the quad covers part of the picture";
+  for (size_t t = 0; t < texels.size(); ++t) EXPECT_GT(seen[t], quad / 8) << "texel " << t;
+  std::stringstream bytes;
+  bytes << std::ifstream(dir + "/q.png", std::ios::binary).rdbuf();
+  EXPECT_NE(bytes.str().find("sRGB"), std::string::npos) << "an sRGB chunk";
+}
+
+// The vs_1_1 path's two colour modes: D3D9's display-space arithmetic by
+// default, or the linear one; both draw CesiumMan, differently where its
+// texture meets the shader's light. A word that is neither is a usage error.
+TEST(GltfCli, VsColourModesBothRenderAndDiffer) {
+  const std::string dir = freshOutputDir("gltf_vs_colour_cli");
+  const std::string model = sharedModel("CesiumMan/CesiumMan.gltf");
+  for (const char* mode : {"d3d9", "linear"}) {
+    const ProcessResult r = runSkinview({"render", model, "--skinning", "gpu", "--vs-colour", mode, "--size", "120x90",
+                                         "--out", dir + "/" + mode + ".png"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  auto d3d9 = skinview::image::readPng(dir + "/d3d9.png"), linear = skinview::image::readPng(dir + "/linear.png");
+  ASSERT_TRUE(d3d9 && linear);
+  EXPECT_NE(d3d9->image.pixels, linear->image.pixels);
+  const ProcessResult bad = runSkinview({"render", model, "--vs-colour", "gamma", "--out", dir + "/x.png"});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_CONTAINS(bad.err, "--vs-colour: gamma not in {d3d9,linear}");
 }
 
 }  // namespace

@@ -190,6 +190,20 @@ TEST(PngIo, WritingIsDeterministic) {
   EXPECT_EQ(first, readBytes(dir / "a.png"));
 }
 
+// The pixels are display-encoded sRGB: the file says so with an sRGB chunk
+// (4 length bytes, "sRGB", one intent byte: 0, perceptual) before the data.
+TEST(PngIo, MarksThePixelsAsSrgb) {
+  const auto dir = freshDir();
+  ASSERT_TRUE(writePng(dir / "a.png", noiseImage(4, 4, 1)).ok());
+  const auto bytes = readBytes(dir / "a.png");
+  const std::string text(bytes.begin(), bytes.end());
+  const size_t chunk = text.find("sRGB");
+  ASSERT_NE(chunk, std::string::npos);
+  EXPECT_LT(chunk, text.find("IDAT"));
+  EXPECT_EQ(text.substr(chunk - 4, 4), std::string("\0\0\0\1", 4)) << "one byte of data";
+  EXPECT_EQ(bytes[chunk + 4], 0) << "rendering intent: perceptual";
+}
+
 TEST(PngIo, OnePixelImage) {
   const auto dir = freshDir();
   Rgba8Image image(1, 1);

@@ -34,13 +34,18 @@ float srgbToLinear(uint8_t value) {
   return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
-// What a UNORM target holds for linear value v (written as is, no encoding).
-int unorm(float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+// What the UNORM target holds for linear value v: mesh.frag encodes it to
+// sRGB exactly (IEC 61966-2-1), the target rounds it to 8 bits.
+int encoded(float v) {
+  const double c = std::clamp(static_cast<double>(v), 0.0, 1.0);
+  const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+  return static_cast<int>(std::lround(s * 255.0));
+}
 
 // The pixel flat light gives for sRGB texel `texel` times linear `factor`.
 glm::ivec3 expectedPixel(Rgba texel, glm::vec3 factor) {
-  return {unorm(srgbToLinear(texel.r) * factor.r), unorm(srgbToLinear(texel.g) * factor.g),
-          unorm(srgbToLinear(texel.b) * factor.b)};
+  return {encoded(srgbToLinear(texel.r) * factor.r), encoded(srgbToLinear(texel.g) * factor.g),
+          encoded(srgbToLinear(texel.b) * factor.b)};
 }
 
 glm::ivec3 pixel(const image::Rgba8Image& img, uint32_t x, uint32_t y) {
@@ -96,9 +101,10 @@ TEST(TexturedMesh, TexelCentresShowTextureTimesFactorTimesVertexColour) {
           << ", expected " << expected.r << " " << expected.g << " " << expected.b;
     }
   }
-  // The orange texel (1, 0) on the left: 188 -> 0.503 linear, written as ~128
-  // (linear, not re-encoded: docs/rendering.md), times 0.6 green from the vertex colour.
-  EXPECT_LE(distance(pixel(img, 24, 8), {128, 8, 0}), 2);
+  // The orange texel (1, 0) on the left: red 188 -> 0.503 linear, encoded
+  // back to 188 (docs/rendering.md, "Colour spaces"); green 64 -> 0.0513
+  // linear, times 0.6 from the vertex colour, 0.0308, encoded as 49.
+  EXPECT_LE(distance(pixel(img, 24, 8), {188, 49, 0}), 2);
   EXPECT_EQ(img.at(24, 8)[3], 255) << "opaque output";
 }
 
@@ -115,9 +121,9 @@ TEST(TexturedMesh, LinearMagnificationBlendsWhereNearestDoesNot) {
   EXPECT_EQ(pixel(nearestImg, 15, 8), glm::ivec3(255));
   EXPECT_EQ(pixel(nearestImg, 16, 8), glm::ivec3(0));
   // LINEAR there: u = 15.5 / 64 = 0.9688 texels, 0.4688 of the way to the
-  // black texel's centre: linear 0.53 -> ~135.
+  // black texel's centre: linear 0.53, encoded to ~192.
   const glm::ivec3 blended = pixel(linearImg, 15, 8);
-  EXPECT_LE(distance(blended, glm::ivec3(135)), 4) << blended.r;
+  EXPECT_LE(distance(blended, glm::ivec3(192)), 4) << blended.r;
   EXPECT_NE(nearestImg.pixels, linearImg.pixels);
 }
 
@@ -158,9 +164,9 @@ TEST(TexturedMesh, RepeatClampAndMirrorDifferOutsideTheUnitSquare) {
 // A one-texel black/white checker of 64x64 seen at 8x8 pixels, shifted by
 // half a texel so that every pixel centre falls on a texel centre. With the
 // mip chain, level 3 (8x8) is sampled: every texel is the average of 8x8 black
-// and white texels, 0.5 in linear light (~128 written), which also shows that
-// the blits averaged decoded values (averaging the sRGB codes would give 0.5
-// encoded, 0.21 linear, ~55). Without mips, even with linear minification,
+// and white texels, 0.5 in linear light (encoded: ~188), which also shows
+// that the blits averaged decoded values (averaging the sRGB codes would give
+// 0.5 encoded, 0.21 linear, ~128 once encoded again). Without mips, even with linear minification,
 // every pixel reads one texel of level 0: black or white.
 TEST(TexturedMesh, MipmapsAverageInLinearLightAndTheirAbsenceAliases) {
   SKINVIEW_REQUIRE_GPU(ctx);
@@ -177,7 +183,7 @@ TEST(TexturedMesh, MipmapsAverageInLinearLightAndTheirAbsenceAliases) {
   ASSERT_EQ(withoutMips.width, 8u);
   for (uint32_t y = 0; y < 8; ++y) {
     for (uint32_t x = 0; x < 8; ++x) {
-      EXPECT_LE(distance(pixel(withMips, x, y), glm::ivec3(128)), 6) << "(" << x << ", " << y << ")";
+      EXPECT_LE(distance(pixel(withMips, x, y), glm::ivec3(188)), 6) << "(" << x << ", " << y << ")";
       const glm::ivec3 p = pixel(withoutMips, x, y);
       EXPECT_TRUE(p == glm::ivec3(0) || p == glm::ivec3(255)) << "(" << x << ", " << y << "): " << p.r;
     }

@@ -26,7 +26,7 @@
 namespace skinview::model {
 namespace {
 
-constexpr std::array<std::string_view, 1> kSupportedRequiredExtensions = {"KHR_mesh_quantization"};
+constexpr std::array<std::string_view, 2> kSupportedRequiredExtensions = {"KHR_mesh_quantization", "KHR_materials_unlit"};
 
 // tinygltf's messages end in newlines and may hold several lines.
 std::string oneLine(std::string text) {

@@ -126,6 +126,7 @@ void importMaterials(ImportContext& ctx) {
     }
     material.alphaCutoff = static_cast<float>(gm.alphaCutoff);
     material.doubleSided = gm.doubleSided;
+    material.unlit = gm.extensions.count("KHR_materials_unlit") > 0;
     const tinygltf::TextureInfo& info = gm.pbrMetallicRoughness.baseColorTexture;
     if (info.index >= 0) {
       const std::string tw = where + ".pbrMetallicRoughness.baseColorTexture";
