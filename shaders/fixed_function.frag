@@ -52,7 +52,10 @@ void main() {
   // texture's implicit derivatives stay defined.
   vec4 factor = (material.flags & MATERIAL_USE_FRAME_BASE_COLOR) != 0u ? vec4(1.0) : material.baseColorFactor;
   vec4 texel = vec4(1.0);
-  if ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u) texel = texture(baseColorTexture, oT0.xy);
+  if ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u) {
+    const vec3 uv1 = vec3(oT0.xy, 1.0);  // KHR_texture_transform, as mesh.frag
+    texel = texture(baseColorTexture, vec2(dot(material.uvRow0.xyz, uv1), dot(material.uvRow1.xyz, uv1)));
+  }
   // Alpha as D3D9's default alpha stage: texture times factor (and the
   // diffuse alpha); glTF's MASK and BLEND act on it as in mesh.frag. The
   // vertex shader lit the vertices: a double-sided material's back faces are

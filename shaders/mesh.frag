@@ -34,7 +34,10 @@ void main() {
   vec4 factor = (material.flags & MATERIAL_USE_FRAME_BASE_COLOR) != 0u ? vec4(srgbToLinear(frame.baseColor.rgb), 1.0)
                                                                         : material.baseColorFactor;
   vec4 texel = vec4(1.0);
-  if ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u) texel = texture(baseColorTexture, texcoord);
+  if ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u) {
+    const vec3 uv1 = vec3(texcoord, 1.0);
+    texel = texture(baseColorTexture, vec2(dot(material.uvRow0.xyz, uv1), dot(material.uvRow1.xyz, uv1)));
+  }
   vec4 base = factor * texel * vertexColor;
   // glTF alpha modes: MASK keeps the fragment only at alpha >= alphaCutoff;
   // BLEND hands the alpha to the pipeline's blending; OPAQUE writes 1.
@@ -56,6 +59,7 @@ void main() {
   vec3 ambient = mix(frame.ambientGround.rgb, frame.ambientSky.rgb, 0.5 * n.y + 0.5);
   vec3 halfway = normalize(toLight + toEye);
   float specular = diffuse > 0.0 ? pow(max(dot(n, halfway), 0.0), 32.0) * frame.baseColor.a : 0.0;
-  vec3 color = albedo * (ambient + frame.lightColor.rgb * diffuse) + frame.lightColor.rgb * specular;
+  vec3 color = albedo * (ambient + frame.lightColor.rgb * diffuse) + frame.lightColor.rgb * specular +
+               material.emissive.rgb;
   outColor = vec4(linearToSrgb(color), (material.flags & MATERIAL_ALPHA_BLEND) != 0u ? base.a : 1.0);
 }

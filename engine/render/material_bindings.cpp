@@ -39,6 +39,10 @@ shared::MaterialConstants materialConstants(const scene::Material& material) {
   if (material.doubleSided) c.flags |= shared::MATERIAL_DOUBLE_SIDED;
   if (material.unlit) c.flags |= shared::MATERIAL_KHR_UNLIT;
   c.alphaCutoff = material.alphaCutoff;
+  const glm::mat3& t = material.baseColorUvTransform;  // column-major: t[column][row]
+  c.uvRow0 = glm::vec4(t[0][0], t[1][0], t[2][0], 0.0f);
+  c.uvRow1 = glm::vec4(t[0][1], t[1][1], t[2][1], 0.0f);
+  c.emissive = glm::vec4(material.emissiveFactor, 0.0f);
   return c;
 }
 

@@ -55,6 +55,10 @@ struct Material {
   bool doubleSided = false;
   // KHR_materials_unlit: the base colour alone, no light.
   bool unlit = false;
+  // KHR_texture_transform of the base colour texture: texture coordinates
+  // are (this * (u, v, 1)).xy, offset * rotation * scale (identity without it).
+  glm::mat3 baseColorUvTransform{1.0f};
+  glm::vec3 emissiveFactor{0.0f};  // linear, added to the lit colour (glTF emissiveFactor)
 };
 
 struct MaterialLibrary {

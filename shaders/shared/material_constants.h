@@ -50,12 +50,21 @@ struct MaterialConstants {
   vec4 baseColorFactor;  // linear RGBA multiplier (glTF baseColorFactor)
   uint flags;            // MATERIAL_* bits
   float alphaCutoff;     // MATERIAL_ALPHA_MASK only
-  uint reserved1;
-  uint reserved2;
+  uint reserved1;        // zero
+  uint reserved2;        // zero
+  // The base colour texture's coordinates (KHR_texture_transform), rows of
+  // an affine 2x3 matrix: u' = dot(uvRow0.xyz, (u, v, 1)), v' the same with
+  // uvRow1. Read only with MATERIAL_BASE_COLOR_TEXTURE; identity otherwise.
+  vec4 uvRow0;
+  vec4 uvRow1;
+  vec4 emissive;  // rgb: glTF emissiveFactor, linear, added to the lit colour; a zero
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(MaterialConstants) == 32, "MaterialConstants must match the std430 push-constant block");
+static_assert(sizeof(MaterialConstants) == 80, "MaterialConstants must match the std430 push-constant block");
+static_assert(offsetof(MaterialConstants, emissive) == 64);
+static_assert(offsetof(MaterialConstants, uvRow0) == 32);
+static_assert(offsetof(MaterialConstants, uvRow1) == 48);
 static_assert(offsetof(MaterialConstants, baseColorFactor) == 0);
 static_assert(offsetof(MaterialConstants, flags) == 16);
 static_assert(offsetof(MaterialConstants, alphaCutoff) == 20);

@@ -513,8 +513,9 @@ TEST(GltfFeatures, AlphaModesCutoffAndSidesAreRead) {
   Builder b;
   addMeshNode(b, {{"attributes", {{"POSITION", b.addPositions(kTriangle)}}}, {"material", 0}});
   b.doc["materials"] = Json::array({{{"name", "opaque"}},
-                                    {{"name", "cards"}, {"alphaMode", "MASK"}, {"alphaCutoff", 0.3}, {"doubleSided", true}},
-                                    {{"name", "glass"}, {"alphaMode", "BLEND"}},
+                                    {{"name", "cards"}, {"alphaMode", "MASK"}, {"alphaCutoff", 0.3}, {"doubleSided", true},
+                                     {"normalTexture", {{"index", 0}}}},
+                                    {{"name", "glass"}, {"alphaMode", "BLEND"}, {"emissiveFactor", {0.25, 0.5, 0}}},
                                     {{"name", "default cutoff"}, {"alphaMode", "MASK"}}});
   auto m = load(b);
   ASSERT_TRUE(m) << m.error();
@@ -527,6 +528,8 @@ TEST(GltfFeatures, AlphaModesCutoffAndSidesAreRead) {
   EXPECT_TRUE(mats[1].doubleSided);
   EXPECT_EQ(mats[2].alphaMode, scene::AlphaMode::Blend);
   EXPECT_FLOAT_EQ(mats[3].alphaCutoff, 0.5f) << "glTF's default cutoff";
+  EXPECT_EQ(mats[2].emissiveFactor, glm::vec3(0.25f, 0.5f, 0.0f));
+  EXPECT_CONTAINS(allNotes(*m), "normalTexture is not drawn: skinview draws the base colour and the emissive factor (materials[1] has one)");
   b.doc["materials"][1]["alphaMode"] = "CUTOUT";
   auto badMode = load(b);
   ASSERT_FALSE(badMode);
@@ -536,6 +539,37 @@ TEST(GltfFeatures, AlphaModesCutoffAndSidesAreRead) {
   auto badCutoff = load(b);
   ASSERT_FALSE(badCutoff);
   EXPECT_CONTAINS(badCutoff.error(), "materials[1].alphaCutoff: -1.000000 is not a finite number >= 0");
+}
+
+TEST(GltfFeatures, TextureTransformIsReadAsOneMatrix) {
+  const std::filesystem::path dir = freshDir();
+  image::Rgba8Image png(1, 1);
+  png.pixels = {255, 255, 255, 255};
+  ASSERT_TRUE(image::writePng(dir / "tex.png", png, {}));
+  Builder b;
+  addMeshNode(b, {{"attributes", {{"POSITION", b.addPositions(kTriangle)}}}, {"material", 0}});
+  b.doc["images"] = Json::array({{{"uri", "tex.png"}}});
+  b.doc["textures"] = Json::array({{{"source", 0}}});
+  const double half = 1.5707963267948966;
+  b.doc["materials"] = Json::array({{{"pbrMetallicRoughness",
+                                      {{"baseColorTexture",
+                                        {{"index", 0},
+                                         {"extensions", {{"KHR_texture_transform",
+                                                          {{"offset", {1, 0}}, {"rotation", half}, {"scale", {2, 3}}, {"texCoord", 1}}}}}}}}}}});
+  writeText(dir / "doc.gltf", gltfText(b.doc, b.bin));
+  auto m = model::loadGltfModel(dir / "doc.gltf");
+  ASSERT_TRUE(m) << m.error();
+  // T(1, 0) R(90) S(2, 3): (u, v) -> (1 - 3 v, 2 u).
+  const glm::mat3& t = m->materials.materials[0].baseColorUvTransform;
+  const glm::vec3 uv = t * glm::vec3(0.25f, 0.5f, 1.0f);
+  EXPECT_NEAR(uv.x, 1.0f - 1.5f, 1e-6f);
+  EXPECT_NEAR(uv.y, 0.5f, 1e-6f);
+  EXPECT_CONTAINS(allNotes(*m), "uses TEXCOORD_1 for its base colour; TEXCOORD_0 is used instead");
+  b.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"]["offset"] = {1};
+  writeText(dir / "bad.gltf", gltfText(b.doc, b.bin));
+  auto bad = model::loadGltfModel(dir / "bad.gltf");
+  ASSERT_FALSE(bad);
+  EXPECT_CONTAINS(bad.error(), "baseColorTexture.extensions.KHR_texture_transform.offset: expected two numbers");
 }
 
 TEST(GltfFeatures, UndecodableImageIsANote) {

@@ -130,6 +130,48 @@ TEST(MaterialModes, BackFacesAreCulledUnlessDoubleSidedAndThenLitFromTheirSide) 
   EXPECT_TRUE(near(at(quad(1, true), 4, 4), {0, 0, 0, 255})) << "a double-sided back face, lit from behind: dark";
 }
 
+// KHR_texture_transform: texture coordinates are (translation * rotation *
+// scale) (u, v, 1). A 4x4 texture with a colour per column; the full-screen
+// quad's pixel (8, 8) of 64x64 has uv (0.133, 0.133).
+TEST(MaterialModes, TextureTransformMovesTheTextureCoordinates) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  scene::Texture columns = checker(4, kWhite, kWhite, nearestSampler());
+  const Rgba colour[4] = {{200, 30, 30, 255}, {30, 200, 30, 255}, {30, 30, 200, 255}, {200, 200, 30, 255}};
+  for (uint32_t j = 0; j < 4; ++j) {
+    for (uint32_t i = 0; i < 4; ++i) setTexel(columns, i, j, colour[i]);
+  }
+  auto sampleAt = [&](const glm::mat3& transform) {
+    scene::Mesh mesh = texturedQuad(columns);
+    auto library = std::make_shared<scene::MaterialLibrary>(*mesh.materials);
+    library->materials[0].baseColorUvTransform = transform;
+    mesh.materials = library;
+    const image::Rgba8Image img = renderFlat(mesh, {64, 64});
+    return at(img, 8, 8);
+  };
+  const auto expectColumn = [&](glm::ivec4 p, uint32_t column) {
+    EXPECT_TRUE(near(p, {colour[column].r, colour[column].g, colour[column].b, 255})) << p.r << " " << p.g << " " << p.b;
+  };
+  expectColumn(sampleAt(glm::mat3(1.0f)), 0);
+  // Offset (0.5, 0), scale 0.5: u' = 0.5 u + 0.5 = 0.566, column 2.
+  expectColumn(sampleAt(glm::mat3(1, 0, 0, 0, 1, 0, 0.5f, 0, 1) * glm::mat3(0.5f, 0, 0, 0, 0.5f, 0, 0, 0, 1)), 2);
+  // Rotation by 90 degrees, then offset (1, 0): (u, v) -> (1 - v, u): u' = 0.867, column 3.
+  expectColumn(sampleAt(glm::mat3(1, 0, 0, 0, 1, 0, 1, 0, 1) * glm::mat3(0, 1, 0, -1, 0, 0, 0, 0, 1)), 3);
+}
+
+// emissiveFactor adds to the lit colour: black under any light, emissive
+// (0.5, 0, 0) linear comes out as sRGB 188 red.
+TEST(MaterialModes, EmissiveFactorAddsLinearLight) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  auto library = std::make_shared<scene::MaterialLibrary>();
+  scene::Material glowing{"glow", {0, 0, 0, 1}, std::nullopt};
+  glowing.emissiveFactor = {0.5f, 0.0f, 0.0f};
+  library->materials.push_back(glowing);
+  scene::Mesh mesh;
+  mesh.materials = library;
+  addQuadAt(mesh, {-1, -1}, {1, 1}, 0.5f, 0u);
+  EXPECT_TRUE(near(at(renderWith(mesh, flatLight(), {8, 8}), 4, 4), {188, 0, 0, 255}));
+}
+
 // A plane in the xy plane facing +z, textured with a checker, seen from
 // behind (azimuth 200 degrees), and a masked one seen from the front.
 scene::Mesh planeMesh(scene::AlphaMode mode, bool doubleSided) {

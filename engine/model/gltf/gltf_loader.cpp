@@ -26,7 +26,8 @@
 namespace skinview::model {
 namespace {
 
-constexpr std::array<std::string_view, 2> kSupportedRequiredExtensions = {"KHR_mesh_quantization", "KHR_materials_unlit"};
+constexpr std::array<std::string_view, 3> kSupportedRequiredExtensions = {"KHR_mesh_quantization", "KHR_materials_unlit",
+                                                                           "KHR_texture_transform"};
 
 // tinygltf's messages end in newlines and may hold several lines.
 std::string oneLine(std::string text) {

@@ -99,6 +99,33 @@ std::optional<scene::Texture> imageOf(ImportContext& ctx, int index, const std::
 
 }  // namespace
 
+namespace {
+
+// KHR_texture_transform: offset, rotation (radians) and scale as the
+// extension's matrix, translation * rotation * scale. Non-finite numbers are
+// an error naming the property.
+glm::mat3 textureTransform(const tinygltf::Value& ext, const std::string& where) {
+  const auto number = [&](const tinygltf::Value& v, const std::string& what) {
+    if (!v.IsNumber() || !std::isfinite(v.GetNumberAsDouble())) fail(where + "." + what + ": not a finite number");
+    return static_cast<float>(v.GetNumberAsDouble());
+  };
+  const auto pair = [&](const char* name, glm::vec2 fallback) {
+    if (!ext.Has(name)) return fallback;
+    const tinygltf::Value& v = ext.Get(name);
+    if (!v.IsArray() || v.ArrayLen() != 2) fail(where + "." + name + ": expected two numbers");
+    return glm::vec2(number(v.Get(0), std::string(name) + "[0]"), number(v.Get(1), std::string(name) + "[1]"));
+  };
+  const glm::vec2 offset = pair("offset", glm::vec2(0.0f)), scale = pair("scale", glm::vec2(1.0f));
+  const float rotation = ext.Has("rotation") ? number(ext.Get("rotation"), "rotation") : 0.0f;
+  const float c = std::cos(rotation), s = std::sin(rotation);
+  const glm::mat3 translate(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
+  const glm::mat3 rotate(c, s, 0, -s, c, 0, 0, 0, 1);
+  const glm::mat3 scaling(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+  return translate * rotate * scaling;
+}
+
+}  // namespace
+
 void importMaterials(ImportContext& ctx) {
   const tinygltf::Model& g = ctx.gltf;
   // glTF texture index -> our texture index (-1: not loaded), filled lazily so
@@ -127,6 +154,25 @@ void importMaterials(ImportContext& ctx) {
     material.alphaCutoff = static_cast<float>(gm.alphaCutoff);
     material.doubleSided = gm.doubleSided;
     material.unlit = gm.extensions.count("KHR_materials_unlit") > 0;
+    if (gm.emissiveFactor.size() == 3) {
+      for (size_t c = 0; c < 3; ++c) {
+        if (!std::isfinite(gm.emissiveFactor[c]) || gm.emissiveFactor[c] < 0.0) {
+          fail(where + ".emissiveFactor[" + std::to_string(c) + "]: not a finite number >= 0");
+        }
+        material.emissiveFactor[static_cast<glm::length_t>(c)] = static_cast<float>(gm.emissiveFactor[c]);
+      }
+    }
+    // What a PBR renderer would draw and this one does not, once each.
+    for (const auto& [texture, name] : {std::pair{gm.emissiveTexture.index, "emissiveTexture"},
+                                        std::pair{gm.normalTexture.index, "normalTexture"},
+                                        std::pair{gm.occlusionTexture.index, "occlusionTexture"},
+                                        std::pair{gm.pbrMetallicRoughness.metallicRoughnessTexture.index,
+                                                  "metallicRoughnessTexture"}}) {
+      if (texture >= 0) {
+        ctx.note(std::string(name) + " is not drawn: skinview draws the base colour and the emissive factor (" +
+                 where + " has one)");
+      }
+    }
     const tinygltf::TextureInfo& info = gm.pbrMetallicRoughness.baseColorTexture;
     if (info.index >= 0) {
       const std::string tw = where + ".pbrMetallicRoughness.baseColorTexture";
@@ -134,8 +180,13 @@ void importMaterials(ImportContext& ctx) {
         fail(tw + ": texture " + std::to_string(info.index) + " does not exist (the file has " +
              std::to_string(g.textures.size()) + ")");
       }
-      if (info.texCoord != 0) {
-        ctx.note(where + " uses TEXCOORD_" + std::to_string(info.texCoord) + " for its base colour; TEXCOORD_0 is used instead");
+      int texCoord = info.texCoord;
+      if (auto ext = info.extensions.find("KHR_texture_transform"); ext != info.extensions.end()) {
+        material.baseColorUvTransform = textureTransform(ext->second, tw + ".extensions.KHR_texture_transform");
+        if (ext->second.Has("texCoord") && ext->second.Get("texCoord").IsInt()) texCoord = ext->second.Get("texCoord").Get<int>();
+      }
+      if (texCoord != 0) {
+        ctx.note(where + " uses TEXCOORD_" + std::to_string(texCoord) + " for its base colour; TEXCOORD_0 is used instead");
       }
       std::optional<int>& ours = textureOf[static_cast<size_t>(info.index)];
       if (!ours) {
