@@ -12,26 +12,35 @@ bool finiteValue(const glm::quat& q) {
   return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
 }
 
-template <typename T>
-Result<void> validateChannel(const Channel<T>& c, const std::string& where) {
-  if (c.times.size() > kMaxKeysPerChannel) {
-    return makeError(where + ": " + std::to_string(c.times.size()) + " keys; at most " +
+// The key count, the value count (`perKey` values per key) and the times
+// (finite, not decreasing) of one channel; `where` names it.
+Result<void> validateKeys(std::span<const float> times, size_t values, size_t perKey, bool cubic,
+                          const std::string& where) {
+  if (times.size() > kMaxKeysPerChannel) {
+    return makeError(where + ": " + std::to_string(times.size()) + " keys; at most " +
                      std::to_string(kMaxKeysPerChannel) + " are supported");
   }
-  const size_t perKey = c.interpolation == Interpolation::CubicSpline ? 3 : 1;
-  if (c.values.size() != c.times.size() * perKey) {
-    return makeError(where + ": " + std::to_string(c.times.size()) + " key times but " +
-                     std::to_string(c.values.size()) + " values (expected " + std::to_string(c.times.size() * perKey) +
-                     (perKey == 3 ? ": in-tangent, value, out-tangent per key)" : ")"));
+  if (values != times.size() * perKey) {
+    return makeError(where + ": " + std::to_string(times.size()) + " key times but " + std::to_string(values) +
+                     " values (expected " + std::to_string(times.size() * perKey) +
+                     (cubic ? ": in-tangent, value, out-tangent per key)" : ")"));
   }
-  for (size_t k = 0; k < c.times.size(); ++k) {
-    if (!std::isfinite(c.times[k])) return makeError(where + " key " + std::to_string(k) + ": the time is not finite");
-    if (k > 0 && c.times[k] < c.times[k - 1]) {
-      return makeError(where + " key " + std::to_string(k) + ": time " + std::to_string(c.times[k]) +
-                       " is before the previous key's " + std::to_string(c.times[k - 1]) +
+  for (size_t k = 0; k < times.size(); ++k) {
+    if (!std::isfinite(times[k])) return makeError(where + " key " + std::to_string(k) + ": the time is not finite");
+    if (k > 0 && times[k] < times[k - 1]) {
+      return makeError(where + " key " + std::to_string(k) + ": time " + std::to_string(times[k]) +
+                       " is before the previous key's " + std::to_string(times[k - 1]) +
                        " (key times must not decrease)");
     }
   }
+  return {};
+}
+
+template <typename T>
+Result<void> validateChannel(const Channel<T>& c, const std::string& where) {
+  const bool cubic = c.interpolation == Interpolation::CubicSpline;
+  const size_t perKey = cubic ? 3 : 1;
+  if (auto ok = validateKeys(c.times, c.values.size(), perKey, cubic, where); !ok) return ok;
   for (size_t v = 0; v < c.values.size(); ++v) {
     if (!finiteValue(c.values[v])) {
       return makeError(where + " key " + std::to_string(v / perKey) + ": a value is not finite");
@@ -141,24 +150,9 @@ Result<Animation> buildAnimation(const RawAnimation& raw, const Skeleton& skelet
       return makeError(where + ": " + std::to_string(track.targets) + " weights per key; morph set " +
                        std::to_string(track.set) + " has " + std::to_string(morphTargets[track.set]) + " targets");
     }
-    if (track.times.size() > kMaxKeysPerChannel) {
-      return makeError(where + ": " + std::to_string(track.times.size()) + " keys; at most " +
-                       std::to_string(kMaxKeysPerChannel) + " are supported");
-    }
-    const size_t perKey = size_t{track.targets} * (track.interpolation == Interpolation::CubicSpline ? 3 : 1);
-    if (track.values.size() != track.times.size() * perKey) {
-      return makeError(where + ": " + std::to_string(track.times.size()) + " key times but " +
-                       std::to_string(track.values.size()) + " values (expected " +
-                       std::to_string(track.times.size() * perKey) + ")");
-    }
-    for (size_t k = 0; k < track.times.size(); ++k) {
-      if (!std::isfinite(track.times[k])) return makeError(where + " key " + std::to_string(k) + ": the time is not finite");
-      if (k > 0 && track.times[k] < track.times[k - 1]) {
-        return makeError(where + " key " + std::to_string(k) + ": time " + std::to_string(track.times[k]) +
-                         " is before the previous key's " + std::to_string(track.times[k - 1]) +
-                         " (key times must not decrease)");
-      }
-    }
+    const bool cubic = track.interpolation == Interpolation::CubicSpline;
+    const size_t perKey = size_t{track.targets} * (cubic ? 3 : 1);
+    if (auto ok = validateKeys(track.times, track.values.size(), perKey, false, where); !ok) return ok.failure();
     for (size_t v = 0; v < track.values.size(); ++v) {
       if (!std::isfinite(track.values[v])) {
         return makeError(where + " key " + std::to_string(v / perKey) + ": a weight is not finite");

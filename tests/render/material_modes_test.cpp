@@ -25,18 +25,8 @@ namespace {
 
 constexpr glm::vec4 kGrey{0.5f, 0.5f, 0.5f, 1.0f};
 
-image::Rgba8Image renderWith(const scene::Mesh& mesh, const shared::FrameUniforms& light, VkExtent2D size,
-                             glm::vec4 clear = kGrey) {
-  gpu::GpuContext* ctx = skinview::testing::gpuContext();
-  if (ctx == nullptr) return {};
-  auto target = render::OffscreenRenderer::create(ctx->device, size);
-  if (!target) {
-    ADD_FAILURE() << target.error();
-    return {};
-  }
-  render::MeshRenderer renderer = render::MeshRenderer::create(ctx->device, target->target().renderPass(), mesh);
-  renderer.setUniforms(light);
-  return target->render(renderer, clear);
+image::Rgba8Image renderWith(const scene::Mesh& mesh, const shared::FrameUniforms& light, VkExtent2D size) {
+  return renderFlat(mesh, size, light, kGrey);
 }
 
 glm::ivec4 at(const image::Rgba8Image& img, uint32_t x, uint32_t y) {

@@ -103,7 +103,10 @@ inline shared::FrameUniforms flatLight() {
   return u;
 }
 
-inline image::Rgba8Image renderFlat(const scene::Mesh& mesh, VkExtent2D size) {
+// `mesh` drawn with `light` (flat light unless told) over `clear`.
+inline image::Rgba8Image renderFlat(const scene::Mesh& mesh, VkExtent2D size,
+                                    const shared::FrameUniforms& light = flatLight(),
+                                    glm::vec4 clear = {0.0f, 0.0f, 0.0f, 1.0f}) {
   gpu::GpuContext* ctx = skinview::testing::gpuContext();
   if (ctx == nullptr) return {};
   auto target = render::OffscreenRenderer::create(ctx->device, size);
@@ -112,8 +115,8 @@ inline image::Rgba8Image renderFlat(const scene::Mesh& mesh, VkExtent2D size) {
     return {};
   }
   render::MeshRenderer renderer = render::MeshRenderer::create(ctx->device, target->target().renderPass(), mesh);
-  renderer.setUniforms(flatLight());
-  return target->render(renderer, {0.0f, 0.0f, 0.0f, 1.0f});
+  renderer.setUniforms(light);
+  return target->render(renderer, clear);
 }
 
 }  // namespace skinview::testing::materials
