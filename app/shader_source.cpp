@@ -6,6 +6,7 @@
 
 #include <fmt/core.h>
 
+#include "engine/vsskin/batching.hpp"
 #include "engine/vsskin/builtin_shaders.hpp"
 
 namespace skinview::app {
@@ -34,8 +35,8 @@ void addShaderArguments(CLI::App& cmd, ShaderArguments& args) {
 }
 
 std::optional<VsSkinInfluences> limitForVsSkin(const scene::SkinnedRuntime& runtime) {
-  if (runtime.influences <= 4) return std::nullopt;
-  scene::LimitedInfluences limited = scene::limitInfluences(runtime, 4);
+  if (runtime.influences <= vsskin::kMaxShaderInfluences) return std::nullopt;
+  scene::LimitedInfluences limited = scene::limitInfluences(runtime, vsskin::kMaxShaderInfluences);
   if (limited.reducedVertices == 0) return std::nullopt;
   VsSkinInfluences out;
   out.note = fmt::format("{} vertices have more than four influences (up to {}); the vs_1_1 path keeps the four "

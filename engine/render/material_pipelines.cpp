@@ -11,10 +11,10 @@ MaterialState materialState(std::optional<uint32_t> material, const scene::Mater
 }
 
 MaterialPipelines MaterialPipelines::create(const gpu::Device& device, const gpu::GraphicsPipelineDesc& base,
-                                            std::span<const MaterialState> used) {
+                                            std::vector<MaterialState> states, std::vector<glm::vec3> centers) {
   MaterialPipelines p;
   std::array<bool, 4> wanted{true, false, false, false};  // the base one, always
-  for (const MaterialState& s : used) wanted[index(s)] = true;
+  for (const MaterialState& s : states) wanted[index(s)] = true;
   for (size_t i = 0; i < 4; ++i) {
     if (!wanted[i]) continue;
     gpu::GraphicsPipelineDesc desc = base;
@@ -25,21 +25,22 @@ MaterialPipelines MaterialPipelines::create(const gpu::Device& device, const gpu
     }
     p.pipelines_[i] = gpu::createGraphicsPipeline(device, desc);
   }
+  p.states_ = std::move(states);
+  p.centers_ = std::move(centers);
+  for (uint32_t i = 0; i < p.states_.size(); ++i) {
+    if (!p.states_[i].blend) p.order_.push_back(i);
+  }
+  for (uint32_t i = 0; i < p.states_.size(); ++i) {
+    if (p.states_[i].blend) p.order_.push_back(i);
+  }
   return p;
 }
 
-void drawOrder(std::span<const MaterialState> states, std::span<const glm::vec3> centers, const glm::vec3& camera,
-               std::vector<uint32_t>& order) {
-  order.clear();
-  for (uint32_t i = 0; i < states.size(); ++i) {
-    if (!states[i].blend) order.push_back(i);
-  }
-  const size_t opaque = order.size();
-  for (uint32_t i = 0; i < states.size(); ++i) {
-    if (states[i].blend) order.push_back(i);
-  }
-  std::stable_sort(order.begin() + static_cast<std::ptrdiff_t>(opaque), order.end(), [&](uint32_t a, uint32_t b) {
-    const glm::vec3 da = centers[a] - camera, db = centers[b] - camera;
+void MaterialPipelines::sortFor(const glm::vec3& camera) {
+  // The BLEND draws are the tail of order_ (create put them there).
+  const auto firstBlend = std::find_if(order_.begin(), order_.end(), [&](uint32_t i) { return states_[i].blend; });
+  std::stable_sort(firstBlend, order_.end(), [&](uint32_t a, uint32_t b) {
+    const glm::vec3 da = centers_[a] - camera, db = centers_[b] - camera;
     return glm::dot(da, da) > glm::dot(db, db);
   });
 }

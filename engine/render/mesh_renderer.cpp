@@ -102,13 +102,15 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
   gpu::writeBufferDescriptor(device, r.frameSet_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, r.uniforms_.buffer,
                              sizeof(shared::FrameUniforms));
 
+  std::vector<MaterialState> states;
+  std::vector<glm::vec3> centers;
   auto draw = [&](uint32_t firstIndex, uint32_t indexCount, std::optional<uint32_t> material) {
     r.draws_.push_back({firstIndex, indexCount, r.materials_.descriptorSet(material), r.materials_.constants(material)});
-    r.states_.push_back(materialState(material, library));
+    states.push_back(materialState(material, library));
     // Where BLEND draws sort from: the centre of the draw's vertices as given.
     glm::dvec3 sum(0.0);
     for (uint32_t i = firstIndex; i < firstIndex + indexCount; ++i) sum += glm::dvec3(mesh.vertices[mesh.indices[i]].position);
-    r.centers_.push_back(glm::vec3(indexCount ? sum / static_cast<double>(indexCount) : sum));
+    centers.push_back(glm::vec3(indexCount ? sum / static_cast<double>(indexCount) : sum));
   };
   if (mesh.submeshes.empty()) draw(0, static_cast<uint32_t>(mesh.indices.size()), std::nullopt);
   for (const scene::Submesh& s : mesh.submeshes) {
@@ -130,9 +132,8 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
       {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::MeshVertex, color)},
   };
   desc.samples = samples;
-  r.pipelines_ = MaterialPipelines::create(device, desc, r.states_);
+  r.pipelines_ = MaterialPipelines::create(device, desc, std::move(states), std::move(centers));
   if (wireframe) r.wirePipeline_ = gpu::createGraphicsPipeline(device, gpu::wireframeOverlay(desc));
-  drawOrder(r.states_, r.centers_, glm::vec3(0.0f), r.order_);
   return r;
 }
 
@@ -146,7 +147,7 @@ skin::SkinningOutput MeshRenderer::skinningTarget(bool withNormals) {
 
 void MeshRenderer::setUniforms(const shared::FrameUniforms& uniforms) {
   std::memcpy(uniforms_.mapped, &uniforms, sizeof(uniforms));
-  drawOrder(states_, centers_, glm::vec3(uniforms.cameraPosition), order_);
+  pipelines_.sortFor(glm::vec3(uniforms.cameraPosition));
 }
 
 void MeshRenderer::bind(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline) const {
@@ -160,18 +161,13 @@ void MeshRenderer::bind(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipel
 }
 
 void MeshRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
-  bind(cmd, extent, pipelines_.get({}));
-  VkPipeline bound = pipelines_.get({});
-  for (const uint32_t i : order_) {
+  bind(cmd, extent, pipelines_.base());
+  pipelines_.record(cmd, [&](uint32_t i) {
     const Draw& draw = draws_[i];
-    if (VkPipeline p = pipelines_.get(states_[i]); p != bound) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
-      bound = p;
-    }
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(draw.constants), &draw.constants);
     vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
-  }
+  });
 }
 
 void MeshRenderer::recordWireframe(VkCommandBuffer cmd, VkExtent2D extent, const glm::vec4& color) const {

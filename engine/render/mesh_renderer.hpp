@@ -98,12 +98,9 @@ class MeshRenderer {
   gpu::DescriptorPool pool_;                   // set 0 only
   VkDescriptorSet frameSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
   gpu::PipelineLayout layout_;
-  MaterialPipelines pipelines_;  // by each draw's alpha mode and sides
+  MaterialPipelines pipelines_;  // by each draw's alpha mode and sides, and the draws' order (setUniforms)
   gpu::Pipeline wirePipeline_;  // only with create(..., wireframe = true)
   std::vector<Draw> draws_;
-  std::vector<MaterialState> states_;  // per draw
-  std::vector<glm::vec3> centers_;     // per draw: the centre its BLEND order sorts by
-  std::vector<uint32_t> order_;        // opaque draws, then BLEND ones back to front (setUniforms)
   size_t vertexCount_ = 0;
 };
 

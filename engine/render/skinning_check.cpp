@@ -30,7 +30,6 @@ Result<SkinningCheck> SkinningCheck::create(const gpu::Device& device, const vss
   if (options.size.width == 0 || options.size.height == 0) return makeError("the check's picture size is empty");
   SkinningCheck c;
   c.options_ = options;
-  c.shader_ = shader;
   c.vertexCount_ = runtime.vertexCount();
   c.diagonal_ = std::max(1e-30, static_cast<double>(glm::length(bounds.max - bounds.min)));
   c.modelEdges_ = image::collectTriangleEdges(runtime.indices);
@@ -48,8 +47,9 @@ Result<SkinningCheck> SkinningCheck::create(const gpu::Device& device, const vss
   // The CPU-skinned side: the bind pose to begin with, replaced every frame.
   Result<scene::PosedMesh> bind = scene::poseShaderReference(runtime, std::nullopt, 0.0f);
   if (!bind) return bind.failure();
-  c.passRuntime_ = preskinnedRuntime(runtime, *bind);
-  Result<vsskin::PreparedMesh> passMesh = vsskin::prepareMesh(shader, c.passRuntime_);
+  const scene::SkinnedRuntime passRuntime = preskinnedRuntime(runtime, *bind);
+  c.normalCount_ = passRuntime.normals.size();
+  Result<vsskin::PreparedMesh> passMesh = vsskin::prepareMesh(shader, passRuntime);
   if (!passMesh) return passMesh.failure();
   c.passMesh_ = std::move(passMesh).value();
 
@@ -81,7 +81,7 @@ Result<SkinningCheck> SkinningCheck::create(const gpu::Device& device, const vss
     Result<SceneRenderer> g = SceneRenderer::create(device, runtime, desc);
     if (!g) return g.failure();
     c.gpuScene_.emplace(std::move(g).value());
-    Result<SceneRenderer> p = SceneRenderer::create(device, c.passRuntime_, desc);
+    Result<SceneRenderer> p = SceneRenderer::create(device, passRuntime, desc);
     if (!p) return p.failure();
     c.passScene_.emplace(std::move(p).value());
   }
@@ -100,7 +100,7 @@ double SkinningCheck::screenTolerance() const {
 Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, const scene::PosedMesh& reference,
                                           std::span<const float> morphWeights) {
   if (reference.positions.size() != vertexCount_ ||
-      (!reference.normals.empty() && reference.normals.size() != passRuntime_.normals.size())) {
+      (!reference.normals.empty() && reference.normals.size() != normalCount_)) {
     return makeError("the reference has " + std::to_string(reference.positions.size()) + " positions and " +
                      std::to_string(reference.normals.size()) + " normals for a model of " +
                      std::to_string(vertexCount_) + " vertices");
@@ -109,12 +109,15 @@ Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, co
   const std::vector<uint32_t>& source = mesh_.batched.sourceVertex;
   FrameVerdict v;
 
-  // The CPU-skinned side's vertex stream, for its capture and its picture.
-  passRuntime_.positions = reference.positions;
-  if (!reference.normals.empty()) passRuntime_.normals = reference.normals;
-  Result<vsskin::VertexStream> stream =
-      vsskin::buildVertexStream(shader_.interface, shader_.bindings, passRuntime_, passMesh_.batched);
-  if (!stream) return stream.failure();
+  // The CPU-skinned side's vertex stream, for its capture and its picture:
+  // its positions and normals are the reference's (without normals, the
+  // last ones stay).
+  if (auto written = vsskin::writeBindVertices(passMesh_.stream, passMesh_.batched, reference.positions,
+                                               reference.normals);
+      !written) {
+    return written.failure();
+  }
+  const std::span<const uint8_t> stream = passMesh_.stream.bytes;
 
   // What the pictures read: the palette and camera of each side, the
   // CPU-skinned side's vertices (the previous frame's submission has completed).
@@ -122,12 +125,12 @@ Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, co
     if (auto prepared = gpuScene_->prepareFrame(palette, camera_, aspect_, morphWeights); !prepared) {
       return prepared.failure();
     }
-    if (auto replaced = passScene_->setVertexStream(stream->bytes); !replaced) return replaced.failure();
+    if (auto replaced = passScene_->setVertexStream(stream); !replaced) return replaced.failure();
     if (auto prepared = passScene_->prepareFrame(kIdentityPalette, camera_, aspect_); !prepared) {
       return prepared.failure();
     }
   }
-  passCapture_->setVertices(stream->bytes);
+  passCapture_->setVertices(stream);
   // The GPU side's bind pose, morphed by the frame's weights.
   if (morphedBind_) {
     if (auto morphed = morphedBind_->apply(morphWeights); !morphed) return morphed.failure();

@@ -13,8 +13,8 @@
 //
 // Everything (captures, renderers, pipelines, buffers, targets) is made once
 // in create() and reused for every frame, and a frame's GPU work (three
-// captures and two pictures) is one submission: a frame allocates only the
-// vertex stream of the CPU-skinned side.
+// captures and two pictures) is one submission; a frame's buffers are reused
+// (it allocates only the screen positions and the verdict).
 #include <array>
 #include <memory>
 #include <optional>
@@ -100,14 +100,15 @@ class SkinningCheck {
   SkinningCheck() = default;
   const gpu::Device* device_ = nullptr;  // not owned; outlives the check
   SkinningCheckOptions options_;
-  vsskin::SkinningShader shader_;
   vsskin::PreparedMesh mesh_;           // the GPU side
   // With morph targets: the runtime and its morphed bind pose, which
   // rewrites mesh_'s stream every frame. unique_ptr: MorphedBind points in.
   std::unique_ptr<scene::SkinnedRuntime> morphedRuntime_;
   std::unique_ptr<scene::MorphedBind> morphedBind_;
-  scene::SkinnedRuntime passRuntime_;   // the CPU-skinned side: identity palette
+  // The CPU-skinned side (identity palette): its stream takes each frame's
+  // reference positions and normals (normalCount_ of them, or none).
   vsskin::PreparedMesh passMesh_;
+  size_t normalCount_ = 0;
   image::TriangleEdges modelEdges_;     // the runtime's triangles' edges, for the edge mask
   size_t vertexCount_ = 0;
   double diagonal_ = 1.0;

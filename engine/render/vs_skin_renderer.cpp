@@ -298,14 +298,16 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
                              r.buffers_.constantBuffer(), r.buffers_.constantRange());
 
   const std::vector<vsskin::SkinBatch>& batches = r.buffers_.batches();
+  std::vector<MaterialState> states;
+  std::vector<glm::vec3> centers;
   for (size_t i = 0; i < batches.size(); ++i) {
     const vsskin::SkinBatch& batch = batches[i];
     if (batch.indexCount == 0) continue;
     r.draws_.push_back({batch.firstIndex, batch.indexCount, r.buffers_.constantOffset(i),
                         r.materials_.descriptorSet(batch.material), r.materials_.constants(batch.material)});
     if (linearLight) r.draws_.back().material.flags |= shared::MATERIAL_LINEAR_LIGHT;
-    r.states_.push_back(materialState(batch.material, materials));
-    r.centers_.push_back(batchCenter(mesh, batch));
+    states.push_back(materialState(batch.material, materials));
+    centers.push_back(batchCenter(mesh, batch));
   }
 
   r.layout_ = r.materials_.createPipelineLayout(device, r.constantSetLayout_);
@@ -318,28 +320,22 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   desc.bindings = r.buffers_.vertexInput().bindings;
   desc.attributes = r.buffers_.vertexInput().attributes;
   desc.samples = samples;
-  r.pipelines_ = MaterialPipelines::create(device, desc, r.states_);
+  r.pipelines_ = MaterialPipelines::create(device, desc, std::move(states), std::move(centers));
   if (wireframe) r.wirePipeline_ = gpu::createGraphicsPipeline(device, gpu::wireframeOverlay(desc));
-  drawOrder(r.states_, r.centers_, glm::vec3(0.0f), r.order_);
   return r;
 }
 
 void VsSkinRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
-  VkPipeline bound = pipelines_.get({});
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.base());
   gpu::setViewportYUp(cmd, extent);
   buffers_.bindGeometry(cmd);
-  for (const uint32_t i : order_) {
+  pipelines_.record(cmd, [&](uint32_t i) {
     const Draw& draw = draws_[i];
-    if (VkPipeline p = pipelines_.get(states_[i]); p != bound) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
-      bound = p;
-    }
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &constantSet_, 1, &draw.constantOffset);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(draw.material), &draw.material);
     vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
-  }
+  });
 }
 
 void VsSkinRenderer::recordWireframe(VkCommandBuffer cmd, VkExtent2D extent, const glm::vec4& color) const {

@@ -149,7 +149,7 @@ class VsSkinRenderer {
   // `scene.view` (by the centre of each batch's bind-pose vertices).
   void setFrame(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene) {
     buffers_.writeConstants(palette, scene);
-    drawOrder(states_, centers_, glm::vec3(glm::inverse(scene.view)[3]), order_);
+    pipelines_.sortFor(glm::vec3(glm::inverse(scene.view)[3]));
   }
   // See SkinBatchBuffers::writeVertices.
   void setVertices(std::span<const uint8_t> bytes) { buffers_.writeVertices(bytes); }
@@ -189,12 +189,9 @@ class VsSkinRenderer {
   gpu::DescriptorPool pool_;                      // set 0 only
   VkDescriptorSet constantSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
   gpu::PipelineLayout layout_;
-  MaterialPipelines pipelines_;  // by each batch's alpha mode and sides
+  MaterialPipelines pipelines_;  // by each batch's alpha mode and sides, and the draws' order (setFrame)
   gpu::Pipeline wirePipeline_;  // only with create(..., wireframe = true)
   std::vector<Draw> draws_;
-  std::vector<MaterialState> states_;  // per draw
-  std::vector<glm::vec3> centers_;     // per draw: the centre of its bind-pose vertices, for the BLEND order
-  std::vector<uint32_t> order_;        // opaque draws, then BLEND ones back to front (setFrame)
 };
 
 }  // namespace skinview::render

@@ -11,9 +11,10 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 Result<void> checkSizes(std::span<const MorphSet> sets, std::span<const float> weights,
                         std::span<const glm::vec3> bindPositions, std::span<const glm::vec3> bindNormals,
                         std::span<glm::vec3> outPositions, std::span<glm::vec3> outNormals) {
-  const std::vector<uint32_t> offsets = morphWeightOffsets(sets);
-  if (weights.size() != offsets.back()) {
-    return makeError("morphing: " + std::to_string(weights.size()) + " weights for " + std::to_string(offsets.back()) +
+  size_t targets = 0;  // counted, not morphWeightOffsets: this runs every frame and allocates nothing
+  for (const MorphSet& set : sets) targets += set.targets.size();
+  if (weights.size() != targets) {
+    return makeError("morphing: " + std::to_string(weights.size()) + " weights for " + std::to_string(targets) +
                      " targets");
   }
   if (outPositions.size() != bindPositions.size() || outNormals.size() != bindNormals.size() ||

@@ -7,9 +7,7 @@
 namespace skinview::vsskin {
 namespace {
 
-// The most influences a vs_1_1 shader blends (four weight and index
-// components; scene::limitInfluences makes a runtime that fits).
-constexpr uint32_t kSlots = 4;
+constexpr uint32_t kSlots = kMaxShaderInfluences;
 // A vertex's influences as sortedInfluences gives them: up to every slot the
 // runtime has.
 using Influences = std::array<std::pair<float, uint16_t>, scene::kMaxInfluences>;

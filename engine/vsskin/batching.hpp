@@ -35,6 +35,10 @@ struct BatchedMesh {
   size_t vertexCount() const { return sourceVertex.size(); }
 };
 
+// The most bones a vs_1_1 skinning shader blends per vertex (four weight and
+// index components); scene::limitInfluences makes a runtime that fits.
+inline constexpr uint32_t kMaxShaderInfluences = 4;
+
 // The most influences (non-zero weights) any vertex of `runtime` has.
 uint32_t maxInfluences(const scene::SkinnedRuntime& runtime);
 
