@@ -80,6 +80,9 @@ find_library(SKINVIEW_STB_LIBRARY stb REQUIRED)
 find_path(SKINVIEW_STB_INCLUDE stb/stb_image.h REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+# Compressed glTF geometry: EXT_meshopt_compression and KHR_draco_mesh_compression.
+find_package(meshoptimizer CONFIG REQUIRED)
+find_package(draco CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 

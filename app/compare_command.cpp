@@ -89,7 +89,7 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
     return Outcome::usage(frames.error());
   }
   for (const std::string& warning : frames->warnings) printWarning(warning);
-  // A vs_1_1 shader blends at most four bones: the check judges the shader
+  // A vs_1_1 shader blends at most eight bones: the check judges the shader
   // on the runtime it can take, and its reference skins the same influences.
   const std::optional<VsSkinInfluences> limited = limitForVsSkin(*runtime);
   const scene::SkinnedRuntime& checked = limited ? limited->runtime : *runtime;

@@ -39,9 +39,10 @@ std::optional<VsSkinInfluences> limitForVsSkin(const scene::SkinnedRuntime& runt
   scene::LimitedInfluences limited = scene::limitInfluences(runtime, vsskin::kMaxShaderInfluences);
   if (limited.reducedVertices == 0) return std::nullopt;
   VsSkinInfluences out;
-  out.note = fmt::format("{} vertices have more than four influences (up to {}); the vs_1_1 path keeps the four "
+  out.note = fmt::format("{} vertices have more than {} influences (up to {}); the vs_1_1 path keeps the {} "
                          "largest of each, renormalised (the CPU path keeps them all)",
-                         limited.reducedVertices, limited.mostBefore);
+                         limited.reducedVertices, vsskin::kMaxShaderInfluences, limited.mostBefore,
+                         vsskin::kMaxShaderInfluences);
   out.runtime = std::move(limited.runtime);
   return out;
 }
@@ -49,8 +50,10 @@ std::optional<VsSkinInfluences> limitForVsSkin(const scene::SkinnedRuntime& runt
 Result<vsskin::SkinningShader> loadShaderArgument(const ShaderArguments& args, const scene::SkinnedRuntime& runtime) {
   std::string path = args.shader;
   if (path.empty()) {
+    // Ours blend 1 to 4 bones, and 8 (two registers of each): a model with
+    // five to seven gets the eight-bone one, its other weights 0.
     const uint32_t influences = std::max(1u, vsskin::maxInfluences(runtime));
-    path = std::string(vsskin::kBuiltinPrefix) + "skin" + std::to_string(influences) + "_dx9.vsh";
+    path = std::string(vsskin::kBuiltinPrefix) + "skin" + std::to_string(influences <= 4 ? influences : 8) + "_dx9.vsh";
   }
   std::optional<std::filesystem::path> sidecar;
   if (!args.binding.empty()) sidecar = args.binding;

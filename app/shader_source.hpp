@@ -24,13 +24,14 @@ struct ShaderArguments {
 
 void addShaderArguments(CLI::App& cmd, ShaderArguments& args);
 
-// What the vs_1_1 path skins. A shader blends at most four bones, so for a
-// model with vertices of more influences that path alone gets each vertex's
-// four largest, renormalised (scene::limitInfluences), and the note says so;
-// the CPU path keeps every influence. Empty when no vertex has more than four.
+// What the vs_1_1 path skins. A shader blends at most eight bones
+// (vsskin::kMaxShaderInfluences), so for a model with vertices of more
+// influences that path alone gets each vertex's eight largest, renormalised
+// (scene::limitInfluences), and the note says so; the CPU path keeps every
+// influence. Empty when no vertex has more than eight.
 struct VsSkinInfluences {
   scene::SkinnedRuntime runtime;  // the limited runtime
-  std::string note;               // "N vertices have more than four influences ..."
+  std::string note;               // "N vertices have more than 8 influences ..."
 };
 std::optional<VsSkinInfluences> limitForVsSkin(const scene::SkinnedRuntime& runtime);
 

@@ -41,6 +41,9 @@ add_library(engine_core STATIC
   model/gltf/gltf_animation.cpp
   model/gltf/gltf_json_scan.cpp
   model/gltf/gltf_uri.cpp
+  model/gltf/gltf_compressed_json.cpp
+  model/gltf/gltf_meshopt.cpp
+  model/gltf/gltf_draco.cpp
   model/x/x_document.cpp
   model/x/x_model.cpp
   model/x/x_texture.cpp
@@ -69,7 +72,8 @@ target_compile_definitions(engine_core PUBLIC
   SKINVIEW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(engine_core
   PUBLIC vs11 glm::glm
-  PRIVATE $<BUILD_INTERFACE:skinview_warnings> TinyGLTF::TinyGLTF ${SKINVIEW_STB_LIBRARY} PNG::PNG ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE $<BUILD_INTERFACE:skinview_warnings> TinyGLTF::TinyGLTF ${SKINVIEW_STB_LIBRARY} PNG::PNG ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json
+          meshoptimizer::meshoptimizer draco::draco Threads::Threads)
 
 # engine: Vulkan rendering and GPU skinning on top of engine_core. The
 # fuzzing tree (SKINVIEW_FUZZ) has no Vulkan parts and leaves it out.

@@ -9,7 +9,9 @@
 // The lowered caps are reached by small inputs, so the refusal paths are
 // fuzzed as well as the import.
 //
-// tinygltf and stb_image are Debian's shared libraries, not instrumented:
+// Compressed meshes are decoded too (seeds: the test character's meshopt and
+// draco forms). tinygltf, stb_image, libmeshoptimizer and libdraco are
+// Debian's shared libraries, not instrumented:
 // libFuzzer's coverage guidance and ASan's checks of their inner accesses
 // stop at their boundary (ASan still checks every allocation and our code).
 //
@@ -83,6 +85,7 @@ skinview::model::GltfLoadOptions fuzzOptions() {
   l.maxImageBytes = 16u << 20;
   l.maxDataUriBytes = 1u << 20;
   l.maxResourceBytes = 4u << 20;
+  l.maxDecompressedBytes = 16u << 20;  // a meshopt view may claim any length its fallback buffer's byteLength allows
   return options;
 }
 

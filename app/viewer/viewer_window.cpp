@@ -42,7 +42,7 @@ constexpr float kFovYDegrees = 40.0f;
 struct LoadedModel {
   std::string label;
   std::unique_ptr<scene::SkinnedRuntime> runtime;  // stable address: SceneRenderer copies, PoseSampler points
-  // What the vs_1_1 path draws when a vertex has more than four influences
+  // What the vs_1_1 path draws when a vertex has more than eight influences
   // (app::limitForVsSkin); null: `runtime` itself.
   std::unique_ptr<scene::SkinnedRuntime> vsRuntime;
   const scene::SkinnedRuntime& vsSide() const { return vsRuntime ? *vsRuntime : *runtime; }

@@ -17,15 +17,21 @@
 //   entries (joint node, inverse bind). Unskinned primitives follow their node
 //   rigidly (one palette entry: node, identity). Skinned vertices whose
 //   weights are all zero follow the mesh node the same way.
-// - Influences: at most 8 (JOINTS_0/1, WEIGHTS_0/1); the four largest are
-//   kept. Weights are renormalised to sum to 1 unless keepWeights is set.
+// - Influences: every JOINTS_n/WEIGHTS_n set, up to scene::kMaxInfluences
+//   per vertex (the largest beyond). Weights are renormalised to sum to 1
+//   unless keepWeights is set.
 //   Both are counted and reported in SkinnedModel::importNotes.
 // - Animations: all of them; translation, rotation and scale channels on any
-//   node; LINEAR, STEP, CUBICSPLINE. Morph-target weight channels are noted
-//   and ignored.
-// - Materials: baseColorFactor and baseColorTexture (PNG or JPEG, embedded or
-//   file) with its sampler; an image that cannot be loaded leaves the factor
-//   alone and a note.
+//   node, and morph weights; LINEAR, STEP, CUBICSPLINE.
+// - Morph targets: POSITION and NORMAL deltas of every mesh instance, applied
+//   before skinning (scene::MorphSet).
+// - Materials: base colour factor and texture (PNG or JPEG, embedded or file)
+//   with its sampler and KHR_texture_transform, alpha modes, doubleSided,
+//   KHR_materials_unlit, the emissive factor; an image that cannot be loaded
+//   leaves the factor alone and a note.
+// - Compressed meshes: EXT_meshopt_compression and KHR_draco_mesh_compression,
+//   decoded with libmeshoptimizer and libdraco (KHR_mesh_quantization's
+//   integer attributes read as any).
 //
 // Files: buffer and image URIs are RFC 3986 references (percent-escapes are
 // decoded) that resolve only inside the model's own folder (after resolving
@@ -71,6 +77,7 @@ struct GltfLimits {
   uint32_t maxNameBytes = 1024;                   // node (bone), animation, material, image names
   uint32_t maxTextureTexels = 1u << 26;           // one image: 8192 x 8192
   uint64_t maxImageBytes = 1ull << 30;            // all decoded images' pixels together: 1 GiB
+  uint64_t maxDecompressedBytes = 1ull << 30;     // all meshopt and draco output together: 1 GiB
 };
 
 struct GltfLoadOptions {

@@ -13,8 +13,9 @@
 //   matrix = inverse bind in the mesh's space) is a palette entry (frame,
 //   offset); the mesh frame's own transform is ignored, as D3DX's skinned mesh
 //   did. A mesh without SkinWeights follows its frame rigidly, and so do the
-//   vertices no SkinWeights names. Vertices keep their four largest
-//   influences, renormalised unless keepWeights (the glTF policy and notes).
+//   vertices no SkinWeights names. Vertices keep every influence up to
+//   scene::kMaxInfluences, renormalised unless keepWeights (the glTF policy
+//   and notes).
 // - Animations: every AnimationSet, selectable by name or index; each
 //   Animation targets a frame by reference ({Name}); AnimationKey types 0
 //   (rotation, stored w x y z), 1 (scale), 2 (position), 4 (matrix, split

@@ -22,7 +22,7 @@ namespace skinview::scene {
 // The most influences (joint, weight pairs) a vertex keeps: importers keep
 // every influence a file gives up to this many, and above it the largest ones
 // with a note (a bound on the memory one bad vertex can make every vertex
-// take). The CPU skinners take any count; a vs_1_1 shader blends at most four
+// take). The CPU skinners take any count; a vs_1_1 shader blends at most eight
 // (scene::limitInfluences makes a runtime such a shader can take).
 inline constexpr uint32_t kMaxInfluences = 32;
 // Vertex joints are 16-bit palette indices.

@@ -56,7 +56,7 @@ struct SkinnedRuntime {
 Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model);
 
 // A runtime whose vertices have at most `most` influences (a vs_1_1 shader
-// blends at most four): each vertex keeps its `most` largest, largest first,
+// blends at most eight): each vertex keeps its `most` largest, largest first,
 // scaled so that they sum to what all of them summed to (1 for weights that
 // did). A runtime already within `most` slots comes back as it is.
 struct LimitedInfluences {

@@ -34,7 +34,9 @@ uint32_t maxInfluences(const scene::SkinnedRuntime& runtime) {
 }
 
 Result<BatchedMesh> buildBatches(const scene::SkinnedRuntime& runtime, uint32_t influences, uint32_t bonesPerBatch) {
-  if (influences < 1 || influences > kSlots) return makeError("a shader blends 1 to 4 bones, not " + std::to_string(influences));
+  if (influences < 1 || influences > kSlots) {
+    return makeError("a shader blends 1 to " + std::to_string(kSlots) + " bones, not " + std::to_string(influences));
+  }
   if (bonesPerBatch < 1) return makeError("the constant file has no room for a single bone");
   BatchedMesh out;
   out.influences = influences;

@@ -11,6 +11,7 @@
 
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/util/result.hpp"
+#include "engine/vsskin/shader_interface.hpp"
 
 namespace skinview::vsskin {
 
@@ -35,14 +36,10 @@ struct BatchedMesh {
   size_t vertexCount() const { return sourceVertex.size(); }
 };
 
-// The most bones a vs_1_1 skinning shader blends per vertex (four weight and
-// index components); scene::limitInfluences makes a runtime that fits.
-inline constexpr uint32_t kMaxShaderInfluences = 4;
-
 // The most influences (non-zero weights) any vertex of `runtime` has.
 uint32_t maxInfluences(const scene::SkinnedRuntime& runtime);
 
-// Builds the batches for a shader blending `influences` bones (1..4) with
+// Builds the batches for a shader blending `influences` bones (1..8) with
 // room for `bonesPerBatch` bones (>= 1). Fails, naming the vertex or the
 // triangle, when a vertex has more influences than the shader blends or one
 // triangle alone needs more bones than a batch holds.

@@ -77,29 +77,42 @@ void expectCount(const std::vector<std::string>& w, size_t min, size_t max, cons
 
 struct Seen {
   bool indices = false, palette = false, transform = false, influences = false, position = false;
+  std::optional<IndexFormat> indices2Format;  // when 'input indices2' names one
 };
+
+IndexFormat indexFormat(const std::string& word) {
+  const std::string f = lower(word);
+  if (f == "d3dcolor") return IndexFormat::D3DColor;
+  if (f == "ubyte4") return IndexFormat::UByte4;
+  if (f == "float") return IndexFormat::Float;
+  throw LineError{"index format '" + word + "' is not d3dcolor, ubyte4 or float"};
+}
 
 void applyLine(const std::vector<std::string>& w, ShaderInterface& s, Seen& seen) {
   const std::string key = lower(w[0]);
   if (key == "input") {
-    expectCount(w, 3, 5, "input position|weights|indices|normal|texcoord vN [d3dcolor|ubyte4|float] [premultiplied]");
+    expectCount(w, 3, 5,
+                "input position|weights|indices|weights2|indices2|normal|texcoord vN [d3dcolor|ubyte4|float] "
+                "[premultiplied]");
     const std::string what = lower(w[1]);
     const uint32_t reg = inputRegister(w[2]);
     if (what == "indices") {
       s.indicesInput = reg;
       seen.indices = true;
-      if (w.size() >= 4) {
-        const std::string f = lower(w[3]);
-        s.indexFormat = f == "d3dcolor" ? IndexFormat::D3DColor
-                        : f == "ubyte4" ? IndexFormat::UByte4
-                        : f == "float"  ? IndexFormat::Float
-                                        : throw LineError{"index format '" + w[3] + "' is not d3dcolor, ubyte4 or float"};
-      }
+      if (w.size() >= 4) s.indexFormat = indexFormat(w[3]);
       if (w.size() == 5) {
         if (lower(w[4]) != "premultiplied") throw LineError{"unexpected '" + w[4] + "' (only 'premultiplied')"};
         if (s.indexFormat != IndexFormat::Float) throw LineError{"only float indices can be premultiplied"};
         s.indicesPremultiplied = true;
       }
+      return;
+    }
+    if (what == "indices2") {
+      // The second register's format is the first's (one vertex declaration
+      // type for both); naming it is allowed, a different one is not.
+      if (w.size() > 4) throw LineError{"unexpected '" + w[4] + "' (indices2 takes the first indices' options)"};
+      s.indicesInput2 = reg;
+      if (w.size() == 4) seen.indices2Format = indexFormat(w[3]);
       return;
     }
     if (w.size() != 3) throw LineError{"unexpected '" + w[3] + "' after the register"};
@@ -108,17 +121,21 @@ void applyLine(const std::vector<std::string>& w, ShaderInterface& s, Seen& seen
       seen.position = true;
     } else if (what == "weights") {
       s.weightsInput = reg;
+    } else if (what == "weights2") {
+      s.weightsInput2 = reg;
     } else if (what == "normal") {
       s.normalInput = reg;
     } else if (what == "texcoord") {
       s.texcoordInput = reg;
     } else {
-      throw LineError{"unknown input '" + w[1] + "' (position, weights, indices, normal, texcoord)"};
+      throw LineError{"unknown input '" + w[1] + "' (position, weights, indices, weights2, indices2, normal, texcoord)"};
     }
   } else if (key == "influences") {
-    expectCount(w, 2, 2, "influences 1..4");
+    expectCount(w, 2, 2, "influences 1..8");
     const float n = number(w[1]);
-    if (n != 1.0f && n != 2.0f && n != 3.0f && n != 4.0f) throw LineError{"influences must be 1, 2, 3 or 4"};
+    if (n < 1.0f || n > static_cast<float>(kMaxShaderInfluences) || n != std::floor(n)) {
+      throw LineError{"influences must be a whole number from 1 to " + std::to_string(kMaxShaderInfluences)};
+    }
     s.influences = static_cast<uint32_t>(n);
     seen.influences = true;
   } else if (key == "palette") {
@@ -169,6 +186,14 @@ Result<void> checkComplete(const ShaderInterface& s, const Seen& seen) {
   if (!seen.transform) return makeError("no 'viewprojection' (or 'projection') entry");
   if (!seen.influences) return makeError("no 'influences' entry");
   if (s.influences > 1 && !s.weightsInput) return makeError("influences > 1 needs an 'input weights' entry");
+  if (s.influences > 4 && !s.indicesInput2) return makeError("influences > 4 needs an 'input indices2' entry");
+  if (s.influences > 5 && !s.weightsInput2) return makeError("influences > 5 needs an 'input weights2' entry");
+  if (s.indicesInput2 && s.influences <= 4) return makeError("'input indices2' is for influences 5 to 8");
+  if (s.weightsInput2 && s.influences <= 5) return makeError("'input weights2' is for influences 6 to 8");
+  if (seen.indices2Format && *seen.indices2Format != s.indexFormat) {
+    return makeError(std::string("indices2 are ") + indexFormatName(*seen.indices2Format) + " but indices " +
+                     indexFormatName(s.indexFormat) + "; both registers have one format");
+  }
   // Fixed registers must not overlap each other.
   std::map<uint32_t, std::string> owner;
   auto claim = [&](uint32_t reg, const std::string& what) -> Result<void> {

@@ -43,6 +43,12 @@ struct Literal {
   glm::vec4 value{0.0f};
 };
 
+// The most bones a vs_1_1 skinning shader blends per vertex: two registers
+// of four blend indices (vs_1_1 has the input registers for more, D3D9's
+// declarations and its drivers stopped at two sets). scene::limitInfluences
+// makes a runtime that fits.
+inline constexpr uint32_t kMaxShaderInfluences = 8;
+
 struct ShaderInterface {
   // Inputs (v register numbers).
   uint32_t positionInput = 0;
@@ -54,9 +60,16 @@ struct ShaderInterface {
   bool indicesPremultiplied = false;
   std::optional<uint32_t> normalInput;
   std::optional<uint32_t> texcoordInput;
-  // Bones per vertex the shader blends; it reads influences - 1 weights and
-  // gives the last bone 1 minus their sum (the SDK convention).
+  // Bones per vertex the shader blends (1..kMaxShaderInfluences); it reads
+  // influences - 1 weights and gives the last bone 1 minus their sum (the SDK
+  // convention). Past four, a second register of each, as a D3D9
+  // declaration's BLENDWEIGHT1 and BLENDINDICES1: weights 0-3 in
+  // weightsInput and 4-6 in weightsInput2 (needed from six influences),
+  // bones 0-3 in indicesInput and 4-7 in indicesInput2 (from five), in
+  // indexFormat as the first.
   uint32_t influences = 4;
+  std::optional<uint32_t> weightsInput2;
+  std::optional<uint32_t> indicesInput2;
 
   // Constants.
   uint32_t paletteFirst = 0;     // first register of bone 0
@@ -80,7 +93,8 @@ struct ShaderInterface {
 // comment text starts with '@') or a sidecar file (`sidecar` true: every
 // non-blank line). Messages name `sourceName` and the line. Checks that
 // registers are in range (c0..c255, v0..v15), that required entries are there
-// (indices, palette, the transform; weights when influences > 1) and that the
+// (indices, palette, the transform; weights when influences > 1, the second
+// indices from 5, the second weights from 6) and that the
 // fixed registers (transform, light, material, literals) do not overlap.
 Result<ShaderInterface> parseShaderInterface(std::string_view text, std::string_view sourceName, bool sidecar);
 

@@ -1,5 +1,6 @@
 #include "engine/vsskin/vertex_stream.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -37,17 +38,30 @@ Result<VertexStream> buildVertexStream(const ShaderInterface& shader,
     s.stride += formatBytes(format);
     return {};
   };
+  // influences - 1 weights: up to four in the first register, the rest in
+  // the second; bones 0-3 in the first index register, 4-7 in the second.
   const uint32_t weightCount = mesh.influences - 1;
+  const uint32_t weights1 = std::min(weightCount, 4u), weights2 = weightCount - weights1;
+  const auto floats = [](uint32_t n) {
+    return n == 1 ? AttributeFormat::Float1 : n == 2 ? AttributeFormat::Float2 : n == 3 ? AttributeFormat::Float3 : AttributeFormat::Float4;
+  };
   if (auto ok = add("position", AttributeRole::Position, shader.positionInput, AttributeFormat::Float3); !ok) return ok.failure();
-  if (weightCount > 0) {
+  if (weights1 > 0) {
     if (!shader.weightsInput) return makeError("the shader blends several bones but names no weights input");
-    const AttributeFormat f = weightCount == 1 ? AttributeFormat::Float1 : weightCount == 2 ? AttributeFormat::Float2 : AttributeFormat::Float3;
-    if (auto ok = add("weights", AttributeRole::Weights, *shader.weightsInput, f); !ok) return ok.failure();
+    if (auto ok = add("weights", AttributeRole::Weights, *shader.weightsInput, floats(weights1)); !ok) return ok.failure();
+  }
+  if (weights2 > 0) {
+    if (!shader.weightsInput2) return makeError("the shader blends more than five bones but names no weights2 input");
+    if (auto ok = add("weights2", AttributeRole::Weights2, *shader.weightsInput2, floats(weights2)); !ok) return ok.failure();
   }
   const AttributeFormat indexFormat = shader.indexFormat == IndexFormat::D3DColor ? AttributeFormat::Bgra8Unorm
                                       : shader.indexFormat == IndexFormat::UByte4 ? AttributeFormat::Rgba8UScaled
                                                                                   : AttributeFormat::Float4;
   if (auto ok = add("indices", AttributeRole::Indices, shader.indicesInput, indexFormat); !ok) return ok.failure();
+  if (mesh.influences > 4) {
+    if (!shader.indicesInput2) return makeError("the shader blends more than four bones but names no indices2 input");
+    if (auto ok = add("indices2", AttributeRole::Indices2, *shader.indicesInput2, indexFormat); !ok) return ok.failure();
+  }
   if (shader.normalInput) {
     if (auto ok = add("normal", AttributeRole::Normal, *shader.normalInput, AttributeFormat::Float3); !ok) return ok.failure();
   }
@@ -80,17 +94,23 @@ Result<VertexStream> buildVertexStream(const ShaderInterface& shader,
           break;
         }
         case AttributeRole::Weights:
-          std::memcpy(at, &mesh.weights[size_t{v} * n], weightCount * sizeof(float));
+          std::memcpy(at, &mesh.weights[size_t{v} * n], weights1 * sizeof(float));
           break;
-        case AttributeRole::Indices: {  // bone k of the vertex in byte k (D3DCOLOR and UBYTE4 alike, see the header)
-          const uint8_t* joints = &mesh.localJoints[size_t{v} * n];
+        case AttributeRole::Weights2:
+          std::memcpy(at, &mesh.weights[size_t{v} * n + 4], weights2 * sizeof(float));
+          break;
+        case AttributeRole::Indices:
+        case AttributeRole::Indices2: {  // bone k of the register in byte k (D3DCOLOR and UBYTE4 alike, see the header)
+          const uint32_t first = a.role == AttributeRole::Indices ? 0 : 4;
+          const uint32_t count = std::min(n - std::min(n, first), 4u);
+          const uint8_t* joints = &mesh.localJoints[size_t{v} * n + first];
           if (a.format == AttributeFormat::Float4) {
             const float scale = shader.indicesPremultiplied ? static_cast<float>(shader.registersPerBone) : 1.0f;
             float f[4] = {0, 0, 0, 0};
-            for (uint32_t k = 0; k < n; ++k) f[k] = static_cast<float>(joints[k]) * scale;
+            for (uint32_t k = 0; k < count; ++k) f[k] = static_cast<float>(joints[k]) * scale;
             std::memcpy(at, f, sizeof(f));
           } else {
-            for (uint32_t k = 0; k < n; ++k) at[k] = joints[k];
+            for (uint32_t k = 0; k < count; ++k) at[k] = joints[k];
           }
           break;
         }

@@ -30,7 +30,9 @@ enum class AttributeFormat {
 };
 
 // What an attribute carries; the fill loop switches on it.
-enum class AttributeRole { Position, Weights, Indices, Normal, Texcoord };
+// Weights2 and Indices2: the second registers of a shader blending more than
+// four bones (ShaderInterface::weightsInput2, indicesInput2).
+enum class AttributeRole { Position, Weights, Indices, Weights2, Indices2, Normal, Texcoord };
 
 struct StreamAttribute {
   const char* what = "";  // "position", "weights", ... for messages

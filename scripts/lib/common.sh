@@ -10,6 +10,7 @@ SKINVIEW_PACKAGES=(
   glslang-dev glslang-tools spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libpng-dev zlib1g-dev libcli11-dev libfmt-dev
+  libmeshoptimizer-dev libdraco-dev
   libimgui-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libmojoshader-dev assimp-testmodels assimp-utils

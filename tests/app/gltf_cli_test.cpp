@@ -139,15 +139,15 @@ TEST(GltfCli, BrokenFilesFailNamingTheFile) {
   std::ofstream(notGltf) << "this is not JSON\n";
   const std::string truncated = dir + "/cut.glb";
   std::ofstream(truncated, std::ios::binary) << std::string("glTF\x02\0\0\0\x40\0\0\0", 12);
-  const std::string draco = dir + "/draco.gltf";
-  std::ofstream(draco) << R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_draco_mesh_compression"],
-                             "extensionsRequired": ["KHR_draco_mesh_compression"], "nodes": [{}]})";
+  const std::string instancing = dir + "/instancing.gltf";
+  std::ofstream(instancing) << R"({"asset": {"version": "2.0"}, "extensionsUsed": ["EXT_mesh_gpu_instancing"],
+                             "extensionsRequired": ["EXT_mesh_gpu_instancing"], "nodes": [{}]})";
   struct Case {
     std::string path;
     std::string fragment;
   };
   for (const Case& c : {Case{dir + "/absent.gltf", "no such file"}, Case{notGltf, "notes.gltf"},
-                        Case{truncated, "cut.glb"}, Case{draco, "KHR_draco_mesh_compression"}}) {
+                        Case{truncated, "cut.glb"}, Case{instancing, "EXT_mesh_gpu_instancing"}}) {
     const std::string fileName = std::filesystem::path(c.path).filename().string();
     const ProcessResult info = runSkinview({"info", c.path});
     EXPECT_EQ(info.exitCode, 1) << c.path << "\n" << info.err;
@@ -161,36 +161,44 @@ TEST(GltfCli, BrokenFilesFailNamingTheFile) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
 }
 
-// A ribbon whose 34 vertices have eight influences each (two JOINTS_n sets),
-// as an exporter's "all bone influences" writes them: the CPU path keeps all
-// eight without a word; the vs_1_1 path, whose shaders blend four, keeps the
-// four largest and says so; compare says so too and passes, its reference
-// skinning the same four.
-TEST(GltfCli, EightInfluencesAreKeptOnTheCpuPathAndLimitedWithANoteOnTheVsPath) {
-  const std::string dir = freshOutputDir("gltf_eight_influences_cli");
-  const skinview::testing::gltf::Builder ribbon = skinview::testing::gltf::makeRibbonGltf(8, 17, 20.0f);
-  const std::string model = dir + "/ribbon.gltf";
-  std::ofstream(model) << skinview::testing::gltf::gltfText(ribbon.doc, ribbon.bin);
-  const std::string note = "34 vertices have more than four influences (up to 8); the vs_1_1 path keeps the four largest";
+// Ribbons with many influences per vertex (JOINTS_n sets), as an exporter's
+// "all bone influences" writes them. Eight: the CPU path keeps all without a
+// word, and so does the vs_1_1 path, on our eight-bone shader (two registers
+// of weights and indices); compare passes skinning all eight. Twelve: the
+// vs_1_1 path keeps the eight largest and says so; compare says so too and
+// passes, its reference skinning the same eight.
+TEST(GltfCli, EveryInfluenceUpToEightReachesTheVsPathAndMoreAreLimitedWithANote) {
+  const std::string dir = freshOutputDir("gltf_many_influences_cli");
+  for (const uint32_t joints : {8u, 12u}) {
+    SCOPED_TRACE(joints);
+    const skinview::testing::gltf::Builder ribbon = skinview::testing::gltf::makeRibbonGltf(joints, 17, 20.0f);
+    const std::string model = dir + "/ribbon" + std::to_string(joints) + ".gltf";
+    std::ofstream(model) << skinview::testing::gltf::gltfText(ribbon.doc, ribbon.bin);
+    const std::string note = "34 vertices have more than 8 influences (up to 12); the vs_1_1 path keeps the 8 largest";
 
-  const ProcessResult info = runSkinview({"info", model});
-  ASSERT_EQ(info.exitCode, 0) << info.err;
-  EXPECT_CONTAINS(info.out, "influences per vertex: 1: 0, 2: 0, 3: 0, 4: 0, 5: 0, 6: 0, 7: 0, 8: 34\n");
-  EXPECT_EQ(info.out.find("influences ("), std::string::npos) << info.out;
+    const ProcessResult info = runSkinview({"info", model});
+    ASSERT_EQ(info.exitCode, 0) << info.err;
+    EXPECT_CONTAINS(info.out, (joints == 8 ? ", 8: 34\n" : ", 12: 34\n"));
 
-  const ProcessResult cpu = runSkinview({"render", model, "--time", "1", "--out", dir + "/cpu.png"});
-  ASSERT_EQ(cpu.exitCode, 0) << cpu.err;
-  EXPECT_EQ(cpu.err.find("influences"), std::string::npos) << cpu.err;
+    const ProcessResult cpu = runSkinview({"render", model, "--time", "1", "--out", dir + "/cpu.png"});
+    ASSERT_EQ(cpu.exitCode, 0) << cpu.err;
+    EXPECT_EQ(cpu.err.find("influences"), std::string::npos) << cpu.err;
 
-  const ProcessResult gpu = runSkinview({"render", model, "--time", "1", "--skinning", "gpu", "--out", dir + "/gpu.png"});
-  ASSERT_EQ(gpu.exitCode, 0) << gpu.err;
-  EXPECT_CONTAINS(gpu.err, "skinview render: note: ");
-  EXPECT_CONTAINS(gpu.err, "ribbon.gltf: " + note);
-
-  const ProcessResult compare = runSkinview({"compare", model});
-  ASSERT_EQ(compare.exitCode, 0) << compare.out << compare.err;
-  EXPECT_CONTAINS(compare.out, "influences: " + note);
-  EXPECT_CONTAINS(compare.out, "PASS: 31 of 31 frames");
+    const ProcessResult gpu = runSkinview({"render", model, "--time", "1", "--skinning", "gpu", "--out", dir + "/gpu.png"});
+    ASSERT_EQ(gpu.exitCode, 0) << gpu.err;
+    const ProcessResult compare = runSkinview({"compare", model});
+    ASSERT_EQ(compare.exitCode, 0) << compare.out << compare.err;
+    EXPECT_CONTAINS(compare.out, "skin8_dx9.vsh");
+    EXPECT_CONTAINS(compare.out, "PASS: 31 of 31 frames");
+    if (joints == 8) {
+      EXPECT_EQ(gpu.err.find("influences"), std::string::npos) << gpu.err;
+      EXPECT_EQ(compare.out.find("influences: "), std::string::npos) << compare.out;
+    } else {
+      EXPECT_CONTAINS(gpu.err, "skinview render: note: ");
+      EXPECT_CONTAINS(gpu.err, "ribbon12.gltf: " + note);
+      EXPECT_CONTAINS(compare.out, "influences: " + note);
+    }
+  }
 }
 
 // The ribbon with two morph targets driven by its animation (a skinned,
@@ -233,6 +241,39 @@ TEST(GltfCli, MorphedSkinnedRibbonRendersAndPassesCompare) {
   EXPECT_CONTAINS(compare.out, "morph targets: 2 in 1 set; both sides start from the bind pose morphed by the frame's weights");
   EXPECT_CONTAINS(compare.out, "PASS: 31 of 31 frames");
 }
+
+// The test character in its compressed forms (tests/data/character), as a
+// user would try it: info tells what it holds, render draws it on both
+// skinning paths, compare passes every frame.
+class CompressedCharacterCli : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CompressedCharacterCli, InfoRenderAndCompareWork) {
+  const std::string model = std::string(SKINVIEW_SOURCE_DIR "/tests/data/character/") + GetParam();
+  const std::string dir = freshOutputDir(std::string("compressed_cli_") + GetParam());
+  const ProcessResult info = runSkinview({"info", model});
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  EXPECT_CONTAINS(info.out, "morph targets: 2 in 1 set\n");
+  EXPECT_CONTAINS(info.out, "alpha MASK (cutoff 0.5), double-sided");
+  EXPECT_CONTAINS(info.out, "weights of morph set 0");
+  EXPECT_EQ(info.out.find("import notes"), std::string::npos) << info.out;
+  for (const char* skinning : {"cpu", "gpu"}) {
+    const ProcessResult r = runSkinview({"render", model, "--skinning", skinning, "--time", "0.35", "--size", "160x120",
+                                         "--out", dir + "/" + skinning + ".png"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  const ProcessResult compare = runSkinview({"compare", model});
+  ASSERT_EQ(compare.exitCode, 0) << compare.out << compare.err;
+  EXPECT_CONTAINS(compare.out, "morph targets: 2 in 1 set; both sides start from the bind pose morphed");
+  EXPECT_CONTAINS(compare.out, "PASS: 61 of 61 frames");
+}
+
+INSTANTIATE_TEST_SUITE_P(Forms, CompressedCharacterCli,
+                         ::testing::Values("character-gltfpack.glb", "character-meshopt.gltf", "character-draco.glb"),
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                           std::string name = p.param;
+                           for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+                           return name;
+                         });
 
 // The colour pipeline end to end: a quad facing the camera, textured with
 // four sRGB colours (nearest filtering) under KHR_materials_unlit, rendered by

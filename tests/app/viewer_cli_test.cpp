@@ -112,6 +112,25 @@ TEST_F(ViewerCli, MorphedModelMatchesRenderOnBothPaths) {
   EXPECT_LT(std::stod(r.out.substr(at + 28)), 1e-5) << r.out;
 }
 
+// The test character with a draco-compressed mesh (skinned, morphed,
+// alpha-masked hair): it plays in the window, and paused, the window's CPU
+// and GPU pictures equal `render`'s.
+TEST_F(ViewerCli, DracoCharacterPlaysAndMatchesRender) {
+  const std::string dir = freshOutputDir("viewer-draco-character");
+  const std::string model = SKINVIEW_SOURCE_DIR "/tests/data/character/character-draco.glb";
+  std::ofstream(dir + "/script.txt") << "0.6 key space\n0.6 screenshot cpu.png\n0.7 key c\n0.8 screenshot gpu.png\n"
+                                        "1.0 quit\n";
+  ProcessResult r = runProcess({skinviewPath(), "--validation", "view", model, "--size", "240x180", "--script",
+                                dir + "/script.txt"},
+                               {{"DISPLAY", display_->display()}});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_CONTAINS(r.out, "frames drawn in");
+  ASSERT_EQ(render({model, "--size", "240x180", "--time", "0.6", "--out", dir + "/rcpu.png"}).exitCode, 0);
+  ASSERT_EQ(render({model, "--size", "240x180", "--time", "0.6", "--skinning", "gpu", "--out", dir + "/rgpu.png"}).exitCode, 0);
+  EXPECT_TRUE(samePicture(dir + "/cpu.png", dir + "/rcpu.png"));
+  EXPECT_TRUE(samePicture(dir + "/gpu.png", dir + "/rgpu.png"));
+}
+
 // Keys and the mouse, each checked against a golden of its own.
 TEST_F(ViewerCli, ControlsMatchTheirGoldens) {
   const std::string dir = freshOutputDir("viewer-controls");

@@ -366,10 +366,10 @@ INSTANTIATE_TEST_SUITE_P(
                    {bracket("skins", 0)}},
         BrokenCase{"RequiredExtension",
                    [](Base& b) {
-                     b.b.doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
-                     b.b.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+                     b.b.doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+                     b.b.doc["extensionsRequired"] = {"EXT_mesh_gpu_instancing"};
                    },
-                   {"KHR_draco_mesh_compression"}},
+                   {"EXT_mesh_gpu_instancing"}},
         // More indices and counts the header promises to check before use.
         BrokenCase{"AccessorBufferViewMissing",
                    [](Base& b) { b.b.doc["accessors"][b.positions]["bufferView"] = 42; },

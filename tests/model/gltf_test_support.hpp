@@ -312,6 +312,30 @@ inline std::vector<uint8_t> glbBytes(Json doc, const std::vector<uint8_t>& bin) 
   return out;
 }
 
+// A .glb taken apart: its JSON and its BIN chunk (empty when it has none).
+struct GlbParts {
+  Json json;
+  std::vector<uint8_t> bin;
+};
+
+inline GlbParts splitGlb(std::span<const uint8_t> glb) {
+  const auto u32 = [&](size_t at) {
+    uint32_t v = 0;
+    std::memcpy(&v, glb.data() + at, 4);
+    return v;
+  };
+  GlbParts parts;
+  const uint32_t jsonLength = u32(12);
+  parts.json = Json::parse(glb.begin() + 20, glb.begin() + 20 + jsonLength);
+  const size_t binAt = 20 + jsonLength;
+  if (binAt + 8 <= glb.size()) {
+    const uint32_t binLength = u32(binAt);
+    parts.bin.assign(glb.begin() + static_cast<std::ptrdiff_t>(binAt + 8),
+                     glb.begin() + static_cast<std::ptrdiff_t>(binAt + 8 + binLength));
+  }
+  return parts;
+}
+
 // ---- reading the loaded model ----
 
 inline std::optional<uint32_t> boneIndex(const scene::SkinnedModel& model, const std::string& name) {

@@ -54,13 +54,14 @@ const std::map<std::string, const char*> kParseRefusals = {
     {"compare/sdk_skinmesh4.vsh", kNoCtab}, {"data/skin2_dx8.vsh", kNoCtab}, {"data/skin2_dx9.vsh", kNoCtab},
     {"skin/skin1_dx9.vsh", kNoCtab},        {"skin/skin2_dx8.vsh", kNoCtab}, {"skin/skin2_dx9.vsh", kNoCtab},
     {"skin/skin3_dx9.vsh", kNoCtab},        {"skin/skin4_dx8.vsh", kNoCtab}, {"skin/skin4_dx9.vsh", kNoCtab},
+    {"skin/skin8_dx9.vsh", kNoCtab},
 };
 const std::map<std::string, const char*> kAssembleFailures = {
     {"compare/sdk_skinmesh4.vsh", kAsmRelative}, {"data/skin2_dx8.vsh", kAsmRelative},
     {"data/skin2_dx9.vsh", kAsmRelative},        {"skin/skin1_dx9.vsh", kAsmRelative},
     {"skin/skin2_dx8.vsh", kAsmRelative},        {"skin/skin2_dx9.vsh", kAsmRelative},
     {"skin/skin3_dx9.vsh", kAsmRelative},        {"skin/skin4_dx8.vsh", kAsmRelative},
-    {"skin/skin4_dx9.vsh", kAsmRelative},
+    {"skin/skin4_dx9.vsh", kAsmRelative},        {"skin/skin8_dx9.vsh", kAsmRelative},
 };
 // Differences between MojoShader and us, none at present: the one there was
 // (a DX8 `oFog.x` written with mask .x by us, .xyzw by MojoShader, Microsoft's

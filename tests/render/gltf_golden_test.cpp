@@ -117,3 +117,43 @@ INSTANTIATE_TEST_SUITE_P(Ribbon, MorphSkinGolden,
                          });
 
 }  // namespace
+
+// The test character (tests/data/character: skinned, morphed, alpha-masked
+// hair cards) in each of its forms, plain and compressed, against one
+// golden: meshopt and draco must draw what the plain file draws. Seen from
+// behind and above so that the masked hair shows, at a time when the head
+// is morphed.
+class CharacterGolden : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CharacterGolden, EveryFormMatchesThePlainCharactersGolden) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  const std::filesystem::path file = std::filesystem::path(SKINVIEW_SOURCE_DIR) / "tests/data/character" / GetParam();
+  Result<scene::SkinnedModel> model = model::loadGltfModel(file);
+  ASSERT_TRUE(model) << model.error();
+  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(*model);
+  ASSERT_TRUE(runtime) << runtime.error();
+  ASSERT_TRUE(runtime->morphed());
+  Result<scene::PosedMesh> posed = scene::poseReference(*runtime, size_t{0}, 0.35f);
+  ASSERT_TRUE(posed) << posed.error();
+  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, size_t{0});
+  ASSERT_TRUE(bounds) << bounds.error();
+  skinview::testing::StaticStill options;
+  options.size = {240, 180};
+  options.azimuthDegrees = 160.0f;
+  options.elevationDegrees = 25.0f;
+  options.framing = *bounds;
+  auto picture = skinview::testing::renderStaticMesh(ctx->device, scene::toStaticMesh(*runtime, *posed), options);
+  ASSERT_TRUE(picture) << picture.error();
+  skinview::testing::expectMatchesGolden(*picture, ctx->device, "character_t0.35");
+}
+
+INSTANTIATE_TEST_SUITE_P(Forms, CharacterGolden,
+                         ::testing::Values("character.glb", "character-gltfpack.glb", "character-meshopt.gltf",
+                                           "character-draco.glb"),
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                           std::string name = p.param;
+                           for (char& c : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return name;
+                         });

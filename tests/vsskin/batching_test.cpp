@@ -77,7 +77,8 @@ TEST(Batching, RefusesTooFewInfluencesAndTooSmallBatches) {
   Result<BatchedMesh> tiny = buildBatches(r, 2, 1);
   ASSERT_FALSE(tiny);
   EXPECT_NE(tiny.error().find("needs 2 bones; a batch holds 1"), std::string::npos) << tiny.error();
-  EXPECT_FALSE(buildBatches(r, 5, 29));
+  EXPECT_FALSE(buildBatches(r, 9, 29));
+  EXPECT_TRUE(buildBatches(r, 8, 29)) << "eight bones: two registers of indices";
   EXPECT_FALSE(buildBatches(r, 2, 0));
   EXPECT_EQ(maxInfluences(r), 2u);
 }

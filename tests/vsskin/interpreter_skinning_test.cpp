@@ -4,6 +4,7 @@
 // 64-bone chain split into batches, and every skinned glTF model; the DX8
 // D3DCOLOR shader and the DX9 UBYTE4 shader give identical outputs.
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include "engine/scene/arm.hpp"
 #include "engine/scene/chain_rig.hpp"
 #include "engine/vsskin/skinning_shader.hpp"
+#include "tests/model/gltf_ribbon_model.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -113,6 +115,85 @@ TEST(InterpreterSkinning, Dx8D3DColorAndDx9UByte4GiveIdenticalOutputs) {
     ASSERT_EQ(o8[v].pos.y, o9[v].pos.y) << v;
     ASSERT_EQ(o8[v].d0.x, o9[v].d0.x) << v;
     ASSERT_EQ(o8[v].t[0].y, o9[v].t[0].y) << v;
+  }
+}
+
+// The ribbon of tests/model/gltf_ribbon_model.hpp with `joints` influences
+// on every vertex (two JOINTS_n/WEIGHTS_n sets from five).
+scene::SkinnedRuntime ribbonRuntime(uint32_t joints) {
+  const testing::gltf::Builder ribbon = testing::gltf::makeRibbonGltf(joints, 17, 20.0f);
+  const std::string text = testing::gltf::gltfText(ribbon.doc, ribbon.bin);
+  Result<scene::SkinnedModel> model = model::parseGltfModel(testing::gltf::asBytes(text), ".", "ribbon.gltf");
+  EXPECT_TRUE(model) << model.error();
+  return runtimeOf(*model);
+}
+
+// Our eight-bone shader, two registers of weights and of indices, skins
+// ribbons of five to eight influences per vertex as the reference does; the
+// four-bone shader refuses them.
+TEST(InterpreterSkinning, EightBoneShaderSkinsEveryInfluence) {
+  const SkinningShader eight = load("skin8_dx9.vsh");
+  ASSERT_EQ(eight.interface.influences, 8u);
+  ASSERT_EQ(eight.interface.weightsInput2, 4u);
+  ASSERT_EQ(eight.interface.indicesInput2, 5u);
+  for (uint32_t joints : {5u, 6u, 8u}) {
+    const scene::SkinnedRuntime r = ribbonRuntime(joints);
+    ASSERT_EQ(maxInfluences(r), joints);
+    EXPECT_FALSE(prepareMesh(load("skin4_dx9.vsh"), r)) << joints;
+    for (float t : {0.0f, 0.5f, 1.0f}) {
+      const Check c = compareWithReference(eight, r, size_t{0}, t);
+      EXPECT_LE(c.maxError, 1e-5 * c.diagonal) << joints << " joints at " << t;
+    }
+  }
+  // A model of fewer bones on the eight-bone shader: the other slots weigh 0.
+  const scene::SkinnedRuntime arm = runtimeOf(scene::makeArmModel());
+  for (float t : {0.0f, 1.3f}) {
+    const Check c = compareWithReference(eight, arm, size_t{0}, t);
+    EXPECT_LE(c.maxError, 1e-5 * c.diagonal) << "arm at " << t;
+  }
+}
+
+// The stream's layout past four bones: four weights in the first register,
+// the rest in the second (none with five), bones 4 to 7 in the second index
+// register, at the locations of BLENDWEIGHT1 and BLENDINDICES1.
+TEST(InterpreterSkinning, SecondRegistersCarryBonesFourToSeven) {
+  SkinningShader five = load("skin8_dx9.vsh");
+  for (uint32_t influences : {5u, 8u}) {
+    SCOPED_TRACE(influences);
+    five.interface.influences = influences;
+    five.interface.weightsInput2 = influences > 5 ? std::optional<uint32_t>(4) : std::nullopt;
+    const scene::SkinnedRuntime r = ribbonRuntime(influences);
+    Result<PreparedMesh> mesh = prepareMesh(five, r);
+    ASSERT_TRUE(mesh) << mesh.error();
+    const auto find = [&](AttributeRole role) -> const StreamAttribute* {
+      for (const StreamAttribute& a : mesh->stream.attributes) {
+        if (a.role == role) return &a;
+      }
+      return nullptr;
+    };
+    ASSERT_NE(find(AttributeRole::Weights), nullptr);
+    EXPECT_EQ(find(AttributeRole::Weights)->format, AttributeFormat::Float4);
+    const StreamAttribute* w2 = find(AttributeRole::Weights2);
+    const StreamAttribute* i2 = find(AttributeRole::Indices2);
+    ASSERT_NE(i2, nullptr);
+    EXPECT_EQ(i2->location, 25u);  // BLENDINDICES1
+    EXPECT_EQ(i2->format, AttributeFormat::Rgba8UScaled);
+    if (influences == 5) {
+      EXPECT_EQ(w2, nullptr);
+    } else {
+      ASSERT_NE(w2, nullptr);
+      EXPECT_EQ(w2->location, 24u);  // BLENDWEIGHT1
+      EXPECT_EQ(w2->format, AttributeFormat::Float3);
+    }
+    // Vertex 0's bones 4.. in the second index register, its weights 4..6 in the second weights.
+    const BatchedMesh& b = mesh->batched;
+    const uint8_t* v0 = mesh->stream.bytes.data();
+    for (uint32_t k = 4; k < influences; ++k) EXPECT_EQ(v0[i2->offset + (k - 4)], b.localJoints[k]) << k;
+    if (w2) {
+      float w[3];
+      std::memcpy(w, v0 + w2->offset, sizeof(w));
+      for (uint32_t k = 4; k < 7; ++k) EXPECT_EQ(w[k - 4], b.weights[k]) << k;
+    }
   }
 }
 

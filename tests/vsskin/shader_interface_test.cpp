@@ -12,7 +12,8 @@ namespace {
 const std::string kShaders = std::string(SKINVIEW_SOURCE_DIR) + "/shaders/skin/";
 
 TEST(ShaderInterface, OurShadersDescribeThemselves) {
-  for (const char* name : {"skin1_dx9.vsh", "skin2_dx9.vsh", "skin3_dx9.vsh", "skin4_dx9.vsh", "skin2_dx8.vsh", "skin4_dx8.vsh"}) {
+  for (const char* name :
+       {"skin1_dx9.vsh", "skin2_dx9.vsh", "skin3_dx9.vsh", "skin4_dx9.vsh", "skin8_dx9.vsh", "skin2_dx8.vsh", "skin4_dx8.vsh"}) {
     Result<ShaderInterface> s = loadShaderInterface(kShaders + name);
     ASSERT_TRUE(s) << s.error();
     EXPECT_EQ(s->paletteFirst, 9u) << name;
@@ -26,6 +27,18 @@ TEST(ShaderInterface, OurShadersDescribeThemselves) {
     const bool dx8 = std::string(name).find("dx8") != std::string::npos;
     EXPECT_EQ(s->indexFormat, dx8 ? IndexFormat::D3DColor : IndexFormat::UByte4) << name;
   }
+}
+
+TEST(ShaderInterface, TheEightBoneShaderNamesItsSecondRegisters) {
+  Result<ShaderInterface> s = loadShaderInterface(kShaders + "skin8_dx9.vsh");
+  ASSERT_TRUE(s) << s.error();
+  EXPECT_EQ(s->influences, 8u);
+  EXPECT_EQ(s->weightsInput, 1u);
+  EXPECT_EQ(s->weightsInput2, 4u);
+  EXPECT_EQ(s->indicesInput, 2u);
+  EXPECT_EQ(s->indicesInput2, 5u);
+  EXPECT_EQ(s->indexFormat, IndexFormat::UByte4);
+  EXPECT_EQ(s->bonesPerBatch(96), 29u);
 }
 
 TEST(ShaderInterface, SidecarFileWithAPaletteBelowOtherConstants) {
@@ -66,7 +79,9 @@ TEST(ShaderInterface, MalformedLinesNameFileAndLine) {
       {"input position v16\n", "bad.binding:1: 'v16' is not a v register"},
       {"input indices v2 bgra\n", "index format 'bgra'"},
       {"input indices v2 ubyte4 premultiplied\n", "only float indices can be premultiplied"},
-      {"influences 5\n", "influences must be 1, 2, 3 or 4"},
+      {"influences 9\n", "influences must be a whole number from 1 to 8"},
+      {"influences 2.5\n", "influences must be a whole number from 1 to 8"},
+      {"input indices2 v5 ubyte4 premultiplied\n", "indices2 takes the first indices' options"},
       {"palette c9 rows=5\n", "rows must be 3 or 4"},
       {"palette c9 colour=red\n", "unknown option 'colour'"},
       {"viewprojection c253\n", "needs four registers"},
@@ -87,6 +102,21 @@ TEST(ShaderInterface, MalformedLinesNameFileAndLine) {
       {"input position v0\ninput indices v2\ninfluences 1\npalette c9\nviewprojection c1\nliteral c3 0 0 0 0\n",
        "c3 is both the transform matrix and a literal"},
       {"", "the interface file is empty"},
+      // Past four bones: the second registers (and only then).
+      {"input position v0\ninput weights v1\ninput indices v2\ninfluences 5\npalette c9\nviewprojection c1\n",
+       "influences > 4 needs an 'input indices2' entry"},
+      {"input position v0\ninput weights v1\ninput indices v2\ninput indices2 v5\ninfluences 6\npalette c9\n"
+       "viewprojection c1\n",
+       "influences > 5 needs an 'input weights2' entry"},
+      {"input position v0\ninput weights v1\ninput indices v2\ninput indices2 v5\ninfluences 4\npalette c9\n"
+       "viewprojection c1\n",
+       "'input indices2' is for influences 5 to 8"},
+      {"input position v0\ninput weights v1\ninput weights2 v4\ninput indices v2\ninput indices2 v5\ninfluences 5\n"
+       "palette c9\nviewprojection c1\n",
+       "'input weights2' is for influences 6 to 8"},
+      {"input position v0\ninput weights v1\ninput weights2 v4\ninput indices v2 d3dcolor\ninput indices2 v5 ubyte4\n"
+       "influences 8\npalette c9\nviewprojection c1\n",
+       "indices2 are UBYTE4 but indices D3DCOLOR; both registers have one format"},
   };
   for (const BadCase& c : whole) {
     Result<ShaderInterface> s = parseShaderInterface(c.text, "bad.binding", true);

@@ -1,5 +1,7 @@
 #include "engine/model/gltf/gltf_accessor.hpp"
 
+#include "engine/model/gltf/gltf_compression.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -7,18 +9,6 @@
 
 namespace skinview::model::gltf {
 namespace {
-
-uint32_t componentBytes(int componentType) {
-  switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
-  }
-}
 
 const char* componentTypeName(int componentType) {
   switch (componentType) {
@@ -91,12 +81,15 @@ struct ByteWindow {
   size_t stride = 0;
 };
 
-ByteWindow viewWindow(const ImportContext& ctx, int viewIndex, size_t byteOffset, size_t count, size_t elementBytes,
+ByteWindow viewWindow(ImportContext& ctx, int viewIndex, size_t byteOffset, size_t count, size_t elementBytes,
                       bool allowStride, const std::string& where) {
   const tinygltf::Model& g = ctx.gltf;
   if (viewIndex < 0 || static_cast<size_t>(viewIndex) >= g.bufferViews.size()) {
     fail(where + ": bufferView " + std::to_string(viewIndex) + " does not exist (the file has " +
          std::to_string(g.bufferViews.size()) + ")");
+  }
+  if (viewIndex == ctx.placeholderView) {
+    fail(where + ": has no bufferView, and no " + kDracoExtension + " data fills it");
   }
   const tinygltf::BufferView& view = g.bufferViews[static_cast<size_t>(viewIndex)];
   const std::string viewName = element("bufferViews", static_cast<size_t>(viewIndex));
@@ -104,11 +97,24 @@ ByteWindow viewWindow(const ImportContext& ctx, int viewIndex, size_t byteOffset
     fail(viewName + ": buffer " + std::to_string(view.buffer) + " does not exist (the file has " +
          std::to_string(g.buffers.size()) + ")");
   }
-  const std::vector<unsigned char>& data = g.buffers[static_cast<size_t>(view.buffer)].data;
-  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) {
+  // A fallback buffer has its declared length but no bytes: its views must
+  // be compressed ones, whose bytes are decoded.
+  const auto fallback = ctx.fallbackBuffers.find(view.buffer);
+  const bool fallbackBuffer = fallback != ctx.fallbackBuffers.end();
+  const uint64_t bufferBytes = fallbackBuffer ? fallback->second : g.buffers[static_cast<size_t>(view.buffer)].data.size();
+  if (view.byteOffset > bufferBytes || view.byteLength > bufferBytes - view.byteOffset) {
     fail(viewName + ": bytes " + std::to_string(view.byteOffset) + ".." +
          std::to_string(view.byteOffset + view.byteLength) + " lie outside buffers[" + std::to_string(view.buffer) +
-         "] (" + std::to_string(data.size()) + " bytes)");
+         "] (" + std::to_string(bufferBytes) + " bytes)");
+  }
+  const unsigned char* viewBytes = nullptr;
+  if (isMeshoptView(view)) {
+    viewBytes = meshoptViewBytes(ctx, viewIndex).data();
+  } else if (fallbackBuffer) {
+    fail(viewName + ": lies in buffers[" + std::to_string(view.buffer) + "], an " + kMeshoptExtension +
+         " fallback buffer, which holds no data, but has no " + kMeshoptExtension + " of its own");
+  } else {
+    viewBytes = g.buffers[static_cast<size_t>(view.buffer)].data.data() + view.byteOffset;
   }
   size_t stride = elementBytes;
   if (view.byteStride != 0) {
@@ -127,7 +133,7 @@ ByteWindow viewWindow(const ImportContext& ctx, int viewIndex, size_t byteOffset
          std::to_string(stride) + ") from byte " + std::to_string(byteOffset) + " do not fit in " + viewName + " (" +
          std::to_string(view.byteLength) + " bytes)");
   }
-  return {data.data() + view.byteOffset + byteOffset, stride};
+  return {viewBytes + byteOffset, stride};
 }
 
 // Decodes accessor `index` into doubles, sparse substitution applied.
@@ -172,7 +178,17 @@ std::vector<double> decodeAccessor(ImportContext& ctx, int index, const Accessor
   const size_t elementBytes = size_t{components} * bytes;
   // Every window is checked before `out` is allocated.
   std::optional<ByteWindow> dense;
-  if (a.bufferView >= 0) dense = viewWindow(ctx, a.bufferView, a.byteOffset, a.count, elementBytes, true, where);
+  if (auto draco = ctx.dracoAccessors.find(index); draco != ctx.dracoAccessors.end()) {
+    // Filled by decodeDracoPrimitive with exactly count elements; a
+    // bufferView the accessor may also name is not read (the extension's rule).
+    if (draco->second.size() != a.count * elementBytes) {
+      fail(where + ": the " + kDracoExtension + " data holds " + std::to_string(draco->second.size() / elementBytes) +
+           " elements, not the accessor's count " + std::to_string(a.count));
+    }
+    dense = ByteWindow{draco->second.data(), elementBytes};
+  } else if (a.bufferView >= 0) {
+    dense = viewWindow(ctx, a.bufferView, a.byteOffset, a.count, elementBytes, true, where);
+  }
   struct Sparse {
     size_t count = 0;
     int indexType = 0;
@@ -227,6 +243,33 @@ std::vector<double> decodeAccessor(ImportContext& ctx, int index, const Accessor
 }
 
 }  // namespace
+
+uint32_t componentBytes(int componentType) {
+  switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    default: return 0;
+  }
+}
+
+std::span<const unsigned char> bufferViewBytes(ImportContext& ctx, int viewIndex, const std::string& where) {
+  const tinygltf::Model& g = ctx.gltf;
+  if (viewIndex >= 0 && static_cast<size_t>(viewIndex) < g.bufferViews.size() &&
+      g.bufferViews[static_cast<size_t>(viewIndex)].byteLength == 0) {
+    fail(where + ": " + element("bufferViews", static_cast<size_t>(viewIndex)) + " has byteLength 0");
+  }
+  // One element as long as the view: viewWindow checks the index, the buffer
+  // and the range (byteLength is 0 above only when the index is invalid).
+  const size_t length = viewIndex >= 0 && static_cast<size_t>(viewIndex) < g.bufferViews.size()
+                            ? g.bufferViews[static_cast<size_t>(viewIndex)].byteLength
+                            : 1;
+  const ByteWindow window = viewWindow(ctx, viewIndex, 0, 1, length, false, where);
+  return {window.base, length};
+}
 
 uint32_t componentCount(int type) {
   switch (type) {

@@ -4,6 +4,7 @@
 // substitution, and normalised integer conversion (glTF 2.0, section 3.11).
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,14 @@ FloatArray readFloats(ImportContext& ctx, int index, const AccessorRequest& requ
 // Reads an integer accessor (indices, joints) as uint32 values.
 std::vector<uint32_t> readUints(ImportContext& ctx, int index, const AccessorRequest& request,
                                 uint32_t* componentsOut = nullptr);
+
+// All bytes of bufferView `viewIndex` (at least one), checked against its
+// buffer, decoded first when the view is meshopt-compressed. `where` names
+// the referring element. The bytes live as long as ctx.
+std::span<const unsigned char> bufferViewBytes(ImportContext& ctx, int viewIndex, const std::string& where);
+
+// The byte size of one component of a glTF componentType (0 when unknown).
+uint32_t componentBytes(int componentType);
 
 // The component count of a glTF type (SCALAR 1 ... MAT4 16).
 uint32_t componentCount(int type);

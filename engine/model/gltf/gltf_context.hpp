@@ -53,6 +53,18 @@ struct ImportContext {
   // glTF node index -> its morph set in out.morphs (nodes whose mesh has
   // morph targets), for the animations' weights channels.
   std::map<int, uint32_t> morphSetOfNode;
+  // Compressed data (gltf_compression.hpp). EXT_meshopt_compression fallback
+  // buffers by index, with their declared byteLength (tinygltf holds one
+  // placeholder byte for each); the placeholder buffer view; buffer views decoded from meshopt, by index,
+  // decoded on first use; accessors filled from KHR_draco_mesh_compression,
+  // by index, as tightly packed elements of the accessor's own type and
+  // componentType; and the bytes both decoders have produced
+  // (GltfLimits::maxDecompressedBytes).
+  std::map<int, uint64_t> fallbackBuffers;
+  int placeholderView = -1;  // the buffer view patchCompressedJson added, or -1
+  std::map<int, std::vector<unsigned char>> meshoptViews;
+  std::map<int, std::vector<unsigned char>> dracoAccessors;
+  uint64_t decompressedBytes = 0;
 
   void note(const std::string& message) {
     if (noted.insert(message).second) out.importNotes.push_back(message);

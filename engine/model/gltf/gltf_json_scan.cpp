@@ -27,6 +27,7 @@ struct Scalar {
   std::optional<uint64_t> unsignedValue;  // a non-negative integer (nlohmann's number_unsigned)
   std::optional<int64_t> integerValue;    // any integer
   std::string* text = nullptr;            // a string
+  std::optional<bool> boolean;            // true or false
 };
 
 class ScanHandler final : public nlohmann::json_sax<Json> {
@@ -36,14 +37,14 @@ class ScanHandler final : public nlohmann::json_sax<Json> {
   const std::string& error() const { return error_; }
 
   bool null() override { return value({}); }
-  bool boolean(bool) override { return value({}); }
-  bool number_integer(number_integer_t v) override { return value({std::nullopt, v, nullptr}); }
+  bool boolean(bool v) override { return value({std::nullopt, std::nullopt, nullptr, v}); }
+  bool number_integer(number_integer_t v) override { return value({std::nullopt, v, nullptr, std::nullopt}); }
   bool number_unsigned(number_unsigned_t v) override {
     // tinygltf reads ints as static_cast<int>(get<int64_t>()): mirror that.
-    return value({v, static_cast<int64_t>(v), nullptr});
+    return value({v, static_cast<int64_t>(v), nullptr, std::nullopt});
   }
   bool number_float(number_float_t, const string_t&) override { return value({}); }
-  bool string(string_t& v) override { return value({std::nullopt, std::nullopt, &v}); }
+  bool string(string_t& v) override { return value({std::nullopt, std::nullopt, &v, std::nullopt}); }
   bool binary(binary_t&) override { return value({}); }
   bool start_object(std::size_t) override { return open(false); }
   bool start_array(std::size_t) override { return open(true); }
@@ -140,6 +141,12 @@ class ScanHandler final : public nlohmann::json_sax<Json> {
     const Position p = position();
     if (p.depth == 1 && !stack_[0].array) clearTable(tableOf(p.key));
     if (p.depth == 2 && stack_[1].table != Table::None) ensureElement(stack_[1].table, p.index);
+    // buffers[e].extensions.EXT_meshopt_compression.fallback
+    if (p.depth == 5 && stack_[1].table == Table::Buffers && !stack_[2].array && !stack_[3].array &&
+        !stack_[4].array && stack_[2].key == "extensions" && stack_[3].key == "EXT_meshopt_compression" &&
+        p.key == "fallback") {
+      scan_.buffers[stack_[2].element].meshoptFallback = v.boolean.value_or(false);
+    }
     if (p.depth != 3 || stack_[1].table == Table::None || stack_[2].array) return true;
     const size_t e = stack_[2].element;
     const auto asInt = [&]() -> std::optional<int> {
@@ -187,8 +194,12 @@ void checkImageViews(const JsonScan& scan) {
     const ScannedBufferView& view = scan.bufferViews[v];
     if (!view.buffer || *view.buffer < 0 || static_cast<size_t>(*view.buffer) >= scan.buffers.size()) continue;
     const ScannedBuffer& buffer = scan.buffers[static_cast<size_t>(*view.buffer)];
-    if (!view.byteLength || !buffer.byteLength) continue;
     const std::string where = element("images", i) + ".bufferView: " + element("bufferViews", v);
+    if (buffer.meshoptFallback) {
+      fail(where + " lies in " + element("buffers", static_cast<size_t>(*view.buffer)) +
+           ", an EXT_meshopt_compression fallback buffer, which holds no data");
+    }
+    if (!view.byteLength || !buffer.byteLength) continue;
     if (*view.byteLength == 0 || *view.byteLength > static_cast<uint64_t>(INT_MAX)) {
       fail(where + " has byteLength " + std::to_string(*view.byteLength) + "; an image needs 1.." +
            std::to_string(INT_MAX) + " bytes");

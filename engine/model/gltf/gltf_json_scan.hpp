@@ -7,6 +7,7 @@
 //
 // - the JSON's size in values and its nesting depth (tinygltf's DOM takes
 //   tens of bytes per value, and it converts "extras" recursively);
+// - which buffers are EXT_meshopt_compression fallback buffers (no data);
 // - every buffers[].uri and images[].uri (data URI lengths, file references:
 //   see gltf_uri.hpp), and the byte lengths that size buffers;
 // - that every image stored in a buffer view lies inside its buffer (tinygltf
@@ -30,6 +31,9 @@ namespace skinview::model::gltf {
 struct ScannedBuffer {
   std::optional<std::string> uri;
   std::optional<uint64_t> byteLength;  // when an unsigned integer
+  // extensions.EXT_meshopt_compression.fallback is true: the buffer holds no
+  // data skinview reads (compressed buffer views decode into it).
+  bool meshoptFallback = false;
 };
 
 struct ScannedBufferView {
@@ -54,7 +58,7 @@ struct JsonScan {
 
 // Scans glTF JSON text (a .gltf file, or a .glb's JSON chunk). Errors (not
 // JSON, over limits.maxJsonDepth or limits.maxJsonValues, an image buffer view
-// outside its buffer, a buffer of byteLength 0) name the element but not the
+// outside its buffer or in a meshopt fallback buffer, a buffer of byteLength 0) name the element but not the
 // file. The URIs it collects are checked by ExternalFiles (gltf_uri.hpp).
 Result<JsonScan> scanGltfJson(std::string_view json, const GltfLimits& limits);
 

@@ -10,6 +10,8 @@
 #include <climits>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <new>
 #include <sstream>
 #include <string>
@@ -18,6 +20,7 @@
 
 #include <stb/stb_image.h>
 
+#include "engine/model/gltf/gltf_compression.hpp"
 #include "engine/model/gltf/gltf_context.hpp"
 #include "engine/model/gltf/gltf_json_scan.hpp"
 #include "engine/model/gltf/gltf_uri.hpp"
@@ -26,8 +29,9 @@
 namespace skinview::model {
 namespace {
 
-constexpr std::array<std::string_view, 3> kSupportedRequiredExtensions = {"KHR_mesh_quantization", "KHR_materials_unlit",
-                                                                           "KHR_texture_transform"};
+constexpr std::array<std::string_view, 5> kSupportedRequiredExtensions = {
+    "KHR_mesh_quantization", "KHR_materials_unlit", "KHR_texture_transform", gltf::kMeshoptExtension,
+    gltf::kDracoExtension};
 
 // tinygltf's messages end in newlines and may hold several lines.
 std::string oneLine(std::string text) {
@@ -96,6 +100,25 @@ Result<std::string_view> glbJsonChunk(std::span<const std::byte> bytes) {
   return std::string_view(reinterpret_cast<const char*>(bytes.data()) + 20, jsonLength);
 }
 
+// The .glb `original` (whose JSON chunk is `oldJsonLength` bytes) with the
+// JSON chunk `json` instead, padded with spaces to 4 bytes; the chunks after
+// it are kept byte for byte.
+std::vector<std::byte> glbWithJson(std::span<const std::byte> original, size_t oldJsonLength, std::string_view json) {
+  uint32_t length = 0;
+  std::memcpy(&length, original.data() + 8, 4);  // glbJsonChunk checked it: 20 + oldJsonLength <= length <= size
+  const size_t tail = length - 20 - oldJsonLength;
+  const size_t padded = (json.size() + 3) / 4 * 4;
+  std::vector<std::byte> out(20 + padded + tail, std::byte{' '});
+  std::memcpy(out.data(), original.data(), 8);  // magic, version
+  const auto total = static_cast<uint32_t>(out.size()), chunk = static_cast<uint32_t>(padded);
+  std::memcpy(out.data() + 8, &total, 4);
+  std::memcpy(out.data() + 12, &chunk, 4);
+  std::memcpy(out.data() + 16, original.data() + 16, 4);  // "JSON"
+  std::memcpy(out.data() + 20, json.data(), json.size());
+  std::memcpy(out.data() + 20 + padded, original.data() + 20 + oldJsonLength, tail);
+  return out;
+}
+
 }  // namespace
 
 Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, const std::filesystem::path& baseDir,
@@ -116,6 +139,24 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
   }
   Result<gltf::JsonScan> scan = gltf::scanGltfJson(json, limits);
   if (!scan) return makeError(file + ": " + scan.error());
+  // Compressed meshes: tinygltf gets the JSON (and for a .glb the container)
+  // with what tinygltf 2.7.0 cannot take replaced by placeholders.
+  gltf::CompressedJsonPatch patch;
+  std::string rewrittenJson;
+  std::vector<std::byte> rewrittenGlb;
+  try {
+    if (std::optional<std::string> text = gltf::patchCompressedJson(json, *scan, patch)) {
+      rewrittenJson = std::move(*text);
+      if (binary) {
+        rewrittenGlb = glbWithJson(bytes, json.size(), rewrittenJson);
+        bytes = rewrittenGlb;
+      } else {
+        bytes = std::as_bytes(std::span<const char>(rewrittenJson));
+      }
+    }
+  } catch (const gltf::GltfError& e) {
+    return makeError(file + ": " + e.what());
+  }
   std::vector<std::string> uriNotes;
   Result<std::unique_ptr<gltf::ExternalFiles>> files = gltf::ExternalFiles::check(*scan, baseDir, options, uriNotes);
   if (!files) return makeError(file + ": " + files.error(), files.errorKind());
@@ -148,7 +189,7 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
 
   scene::SkinnedModel model;
   model.name = std::filesystem::path(file).stem().string();
-  gltf::ImportContext ctx{gltfModel, options, limits, model, {}, {}, {}, 0, 0, {}};
+  gltf::ImportContext ctx{gltfModel, options, limits, model, {}, {}, {}, 0, 0, {}, std::move(patch.fallbackBuffers), patch.placeholderView, {}, {}, 0};
   try {
     for (const std::string& required : gltfModel.extensionsRequired) {
       if (std::find(kSupportedRequiredExtensions.begin(), kSupportedRequiredExtensions.end(), required) ==

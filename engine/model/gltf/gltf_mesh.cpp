@@ -15,6 +15,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "engine/model/gltf/gltf_accessor.hpp"
+#include "engine/model/gltf/gltf_compression.hpp"
 #include "engine/model/gltf/gltf_context.hpp"
 
 namespace skinview::model::gltf {
@@ -206,6 +207,8 @@ class MeshImporter {
     };
     const int positionAccessor = attribute("POSITION");
     if (positionAccessor < 0) fail(where + ": has no POSITION attribute");
+    // Compressed primitives fill their accessors first (then read as any).
+    decodeDracoPrimitive(ctx_, prim, where);
     constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT, kByte = TINYGLTF_COMPONENT_TYPE_BYTE,
                   kUByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, kShort = TINYGLTF_COMPONENT_TYPE_SHORT,
                   kUShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;

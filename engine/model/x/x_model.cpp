@@ -40,7 +40,7 @@ bool typeIs(const XObject& o, std::string_view type) {
   return true;
 }
 
-// A vertex's influences before the four largest are kept.
+// A vertex's influences, before the policy of gltf-import.md keeps them.
 using Influences = std::vector<std::pair<float, uint16_t>>;  // (weight, palette entry)
 
 class Importer {

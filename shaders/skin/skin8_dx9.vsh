@@ -1,0 +1,114 @@
+; Eight-bone matrix-palette skinning with per-vertex lighting, DirectX 9 dialect
+; (dcl): two sets of UBYTE4 blend indices (raw bytes 0..255,
+; VK_FORMAT_R8G8B8A8_USCALED) and two of weights, as a D3D9 declaration with
+; BLENDWEIGHT0/1 and BLENDINDICES0/1 gives them.
+; Inputs: v0 position, v1 weights of bones 0 to 3, v4.xyz weights of bones 4 to
+; 6 (bone 7 gets 1 minus all seven), v2 blend indices of bones 0 to 3, v5 of
+; bones 4 to 7, v3 normal, v7 texture coordinate 0.
+;
+; Constants (the app uploads them; registers as the interface lines say):
+;   c0      literal (0, 1, 0.5, 3)
+;   c1..c4  view-projection matrix, one row per register (m4x4-ready: the
+;           transpose of the column-major matrix)
+;   c5      unit direction toward the light, world space (w unused)
+;   c6      material diffuse * light colour (w: 0)
+;   c7      ambient colour (w: 1, the output alpha)
+;   c9..    bone palette, world space: 3 registers per bone, the rows of the
+;           3x4 matrix model(bone) * inverse bind
+; Outputs: oPos clip space; oD0 = ambient + diffuse * max(N.L, 0) (through
+; lit); oD1 = 0 (no specular); oT0 = the texture coordinate.
+; 94 of vs_1_1's 128 instruction slots, 10 of its 12 temporaries; every
+; instruction reads at most one v register and one constant.
+;
+; @input position v0
+; @input weights v1
+; @input indices v2 ubyte4
+; @input weights2 v4
+; @input indices2 v5 ubyte4
+; @input normal v3
+; @input texcoord v7
+; @influences 8
+; @palette c9 rows=3 space=world
+; @viewprojection c1 layout=rows
+; @light-direction c5 space=world
+; @diffuse c6
+; @ambient c7
+; @literal c0 0 1 0.5 3
+vs_1_1
+dcl_position v0
+dcl_blendweight v1
+dcl_blendindices v2
+dcl_normal v3
+dcl_blendweight1 v4
+dcl_blendindices1 v5
+dcl_texcoord0 v7
+
+mul r1, v2, c0.wwww                   ; UBYTE4 indices of bones 0..3 * 3 registers per bone
+mul r9, v5, c0.wwww                   ; and of bones 4..7
+dp4 r0.x, v1, c0.yyyy                 ; w0 + w1 + w2 + w3
+dp3 r0.y, v4, c0.yyyy                 ; w4 + w5 + w6
+add r0.w, r0.x, r0.y
+add r0.w, c0.y, -r0.w                 ; the last weight: 1 minus the seven
+
+mov a0.x, r1.x
+m4x3 r2.xyz, v0, c[a0.x + 9]
+m3x3 r3.xyz, v3, c[a0.x + 9]
+mul r4.xyz, r2.xyz, v1.xxx
+mul r5.xyz, r3.xyz, v1.xxx
+
+mov a0.x, r1.y
+m4x3 r2.xyz, v0, c[a0.x + 9]
+m3x3 r3.xyz, v3, c[a0.x + 9]
+mad r4.xyz, r2.xyz, v1.yyy, r4.xyz
+mad r5.xyz, r3.xyz, v1.yyy, r5.xyz
+
+mov a0.x, r1.z
+m4x3 r2.xyz, v0, c[a0.x + 9]
+m3x3 r3.xyz, v3, c[a0.x + 9]
+mad r4.xyz, r2.xyz, v1.zzz, r4.xyz
+mad r5.xyz, r3.xyz, v1.zzz, r5.xyz
+
+mov a0.x, r1.w
+m4x3 r2.xyz, v0, c[a0.x + 9]
+m3x3 r3.xyz, v3, c[a0.x + 9]
+mad r4.xyz, r2.xyz, v1.www, r4.xyz
+mad r5.xyz, r3.xyz, v1.www, r5.xyz
+
+mov a0.x, r9.x
+m4x3 r2.xyz, v0, c[a0.x + 9]
+m3x3 r3.xyz, v3, c[a0.x + 9]
+mad r4.xyz, r2.xyz, v4.xxx, r4.xyz
+mad r5.xyz, r3.xyz, v4.xxx, r5.xyz
+
+mov a0.x, r9.y
+m4x3 r2.xyz, v0, c[a0.x + 9]
+m3x3 r3.xyz, v3, c[a0.x + 9]
+mad r4.xyz, r2.xyz, v4.yyy, r4.xyz
+mad r5.xyz, r3.xyz, v4.yyy, r5.xyz
+
+mov a0.x, r9.z
+m4x3 r2.xyz, v0, c[a0.x + 9]
+m3x3 r3.xyz, v3, c[a0.x + 9]
+mad r4.xyz, r2.xyz, v4.zzz, r4.xyz
+mad r5.xyz, r3.xyz, v4.zzz, r5.xyz
+
+mov a0.x, r9.w
+m4x3 r2.xyz, v0, c[a0.x + 9]
+m3x3 r3.xyz, v3, c[a0.x + 9]
+mad r4.xyz, r2.xyz, r0.www, r4.xyz
+mad r5.xyz, r3.xyz, r0.www, r5.xyz
+
+mov r4.w, c0.y
+m4x4 oPos, r4, c1
+
+dp3 r5.w, r5.xyz, r5.xyz                ; normalise the blended normal
+rsq r5.w, r5.w
+mul r5.xyz, r5.xyz, r5.www
+
+dp3 r6.x, r5.xyz, c5.xyz                ; N.L
+mov r6.yzw, c0.xxx                      ; no specular term
+lit r7, r6                              ; r7.y = max(N.L, 0)
+mul r8, r7.yyyy, c6                     ; one constant register per instruction
+add oD0, r8, c7
+mov oD1, c0.xxxx
+mov oT0.xy, v7.xy
