@@ -138,6 +138,17 @@ void printDrawData(const scene::SkinnedModel& model, const scene::SkinnedRuntime
       modes += ", alpha BLEND";
     }
     if (material.doubleSided) modes += ", double-sided";
+    if (material.unlit) modes += ", unlit";
+    const glm::vec3& e = material.emissiveFactor;
+    if (e != glm::vec3(0.0f)) {
+      modes += fmt::format(", emissive ({:g}, {:g}, {:g})", static_cast<double>(e.r), static_cast<double>(e.g),
+                           static_cast<double>(e.b));
+      if (material.emissiveTexture) {
+        const scene::Texture& t = library.textures[*material.emissiveTexture];
+        modes += fmt::format(" x texture {} '{}'", *material.emissiveTexture, t.name);
+      }
+    }
+    if (material.texCoordSet != 0) modes += fmt::format(", TEXCOORD_{}", material.texCoordSet);
     fmt::print("  {} {}: base colour ({:g}, {:g}, {:g}, {:g}), {}{}\n", m, material.name, static_cast<double>(f.r),
                static_cast<double>(f.g), static_cast<double>(f.b), static_cast<double>(f.a), texture, modes);
   }

@@ -170,13 +170,17 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
                     "(--shader and --binding imply gpu)")
       ->group(skinning);
   addShaderArguments(cmd, a.shader);
-  cmd.add_option_function<std::string>(
-         "--vs-colour", [&a](const std::string& v) { a.vsLinearLight = v == "linear"; },
-         "The vs_1_1 path's colour arithmetic: d3d9 (display space, as the shaders were written for; the default) "
-         "or linear (the shader's colours decoded, lit with the linear texel, encoded to sRGB as the CPU path is)")
+  addVsColourOption(cmd, a.vsLinearLight)->group(skinning);
+}
+
+CLI::Option* addVsColourOption(CLI::App& cmd, bool& linear) {
+  return cmd
+      .add_option_function<std::string>(
+          "--vs-colour", [&linear](const std::string& v) { linear = v == "linear"; },
+          "The vs_1_1 path's colour arithmetic: d3d9 (display space, as the shaders were written for; the default) "
+          "or linear (the shader's colours decoded, lit with the linear texel, encoded to sRGB as the CPU path is)")
       ->type_name("d3d9|linear")
-      ->check(CLI::IsMember({"d3d9", "linear"}))
-      ->group(skinning);
+      ->check(CLI::IsMember({"d3d9", "linear"}));
 }
 
 Result<RenderSettings> parseRenderSettings(const RenderArgs& args, const CLI::App& cmd) {

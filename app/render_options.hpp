@@ -68,6 +68,9 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& args);
 // --skinning cpu|gpu (render and view).
 CLI::Option* addSkinningOption(CLI::App& cmd, render::SkinningPath& path, const std::string& help);
 
+// --vs-colour d3d9|linear (render and view): `linear` becomes true for linear.
+CLI::Option* addVsColourOption(CLI::App& cmd, bool& linear);
+
 // What the options say together, before a model is known (what one option
 // alone says stays in RenderArgs: size, background, msaa...).
 struct RenderSettings {

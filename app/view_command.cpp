@@ -45,6 +45,7 @@ CommandRunner addViewCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_flag("--paused", args->options.paused, "Start paused at 0 s");
   addSkinningOption(*cmd, args->skinning, "Start with cpu or gpu skinning (C switches)");
   addShaderArguments(*cmd, args->options.shader);
+  addVsColourOption(*cmd, args->options.vsLinearLight);
   cmd->add_option("--script", args->script,
                   "Replay timed input events and screenshots from FILE on a simulated clock (1/60 s per frame), then "
                   "exit (format: app/viewer/input_script.hpp, docs/viewer.md)");

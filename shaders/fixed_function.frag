@@ -2,7 +2,8 @@
 // The fragment stage of the translated vs_1_1 skinning shaders (engine/render/
 // vs_skin_renderer.*): what Direct3D's default texture stage 0 did with the
 // vertex shader's colours, MODULATE texture by diffuse, then add specular:
-//   colour = texture(oT0.xy) * factor * saturate(oD0) + saturate(oD1), alpha 1.
+//   colour = texture(oT0.xy) * factor * saturate(oD0) + saturate(oD1), alpha 1,
+// plus the glTF material's emission (below).
 // Inputs sit where vs11's GLSL emitter puts its outputs with
 // firstOutputLocation 0: oD0 at 0, oD1 at 1, oT0..oT7 at 2..9, oFog at 10. They
 // are all declared, so that every output of the vertex stage has a consumer;
@@ -28,6 +29,8 @@
 // The material's base colour texture (SRGB image: sampling returns linear
 // values), or a 1x1 white one.
 layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
+// The emissive texture (SRGB), or the white one.
+layout(set = 1, binding = 1) uniform sampler2D emissiveTexture;
 layout(std430, push_constant) uniform MaterialBlock { MaterialConstants material; };
 
 layout(location = 0) in vec4 oD0;
@@ -62,16 +65,26 @@ void main() {
   // drawn with the front's lighting, as D3D9 drew them.
   const float alpha = texel.a * factor.a * clamp(oD0.a, 0.0, 1.0);
   if ((material.flags & MATERIAL_ALPHA_MASK) != 0u && alpha < material.alphaCutoff) discard;
+  // glTF emission (factor times the emissive texel, linear), added after
+  // the texture stage: linear with MATERIAL_LINEAR_LIGHT, as its sRGB value
+  // in D3D9's display-space arithmetic (where a material's emissive colour
+  // was a display value too).
+  vec3 emission = material.emissive.rgb;
+  if ((material.flags & MATERIAL_EMISSIVE_TEXTURE) != 0u) {
+    const vec3 uv1 = vec3(oT0.xy, 1.0);
+    emission *= texture(emissiveTexture, vec2(dot(material.emissiveUvRow0.xyz, uv1), dot(material.emissiveUvRow1.xyz, uv1))).rgb;
+  }
   vec3 color;
   if ((material.flags & MATERIAL_KHR_UNLIT) != 0u) {  // the base colour alone
     color = (material.flags & MATERIAL_LINEAR_LIGHT) != 0u
                 ? linearToSrgb((texel * factor).rgb)
                 : ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u ? linearToSrgb(texel.rgb) : vec3(1.0)) * factor.rgb;
   } else if ((material.flags & MATERIAL_LINEAR_LIGHT) != 0u) {
-    color = linearToSrgb((texel * factor).rgb * srgbToLinear(oD0.rgb) + srgbToLinear(oD1.rgb));
+    color = linearToSrgb((texel * factor).rgb * srgbToLinear(oD0.rgb) + srgbToLinear(oD1.rgb) + emission);
   } else {
     const vec3 stored = (material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u ? linearToSrgb(texel.rgb) : vec3(1.0);
-    color = clamp(stored * factor.rgb * clamp(oD0.rgb, 0.0, 1.0) + clamp(oD1.rgb, 0.0, 1.0), 0.0, 1.0);
+    color = clamp(stored * factor.rgb * clamp(oD0.rgb, 0.0, 1.0) + clamp(oD1.rgb, 0.0, 1.0) + linearToSrgb(emission),
+                  0.0, 1.0);
   }
   outColor = vec4(color, (material.flags & MATERIAL_ALPHA_BLEND) != 0u ? alpha : 1.0);
 }

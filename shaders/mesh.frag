@@ -15,6 +15,8 @@ layout(std140, set = 0, binding = 0) uniform FrameBlock { FrameUniforms frame; }
 // The material's base colour texture (an SRGB image: sampling returns linear
 // values), or a 1x1 white one when the material has none.
 layout(set = 1, binding = 0) uniform sampler2D baseColorTexture;
+// The emissive texture (SRGB, linear when sampled), or the white one.
+layout(set = 1, binding = 1) uniform sampler2D emissiveTexture;
 layout(std430, push_constant) uniform MaterialBlock { MaterialConstants material; };
 
 layout(location = 0) in vec3 worldPosition;
@@ -59,7 +61,11 @@ void main() {
   vec3 ambient = mix(frame.ambientGround.rgb, frame.ambientSky.rgb, 0.5 * n.y + 0.5);
   vec3 halfway = normalize(toLight + toEye);
   float specular = diffuse > 0.0 ? pow(max(dot(n, halfway), 0.0), 32.0) * frame.baseColor.a : 0.0;
-  vec3 color = albedo * (ambient + frame.lightColor.rgb * diffuse) + frame.lightColor.rgb * specular +
-               material.emissive.rgb;
+  vec3 emission = material.emissive.rgb;
+  if ((material.flags & MATERIAL_EMISSIVE_TEXTURE) != 0u) {
+    const vec3 uv1 = vec3(texcoord, 1.0);
+    emission *= texture(emissiveTexture, vec2(dot(material.emissiveUvRow0.xyz, uv1), dot(material.emissiveUvRow1.xyz, uv1))).rgb;
+  }
+  vec3 color = albedo * (ambient + frame.lightColor.rgb * diffuse) + frame.lightColor.rgb * specular + emission;
   outColor = vec4(linearToSrgb(color), (material.flags & MATERIAL_ALPHA_BLEND) != 0u ? base.a : 1.0);
 }

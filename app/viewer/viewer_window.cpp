@@ -239,6 +239,7 @@ Result<void> Viewer::buildRenderer() {
   desc.skinning = skinningFor(state_);
   if (desc.skinning == render::SkinningPath::Gpu) desc.shader = *model_->shader;
   desc.look = lookFor(state_, options_.background);
+  desc.look.vsLinearLight = options_.vsLinearLight;
   desc.bounds = bounds_;
   desc.overlaysSwitchable = true;
   const scene::SkinnedRuntime& drawn =

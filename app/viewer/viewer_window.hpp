@@ -27,6 +27,7 @@ struct ViewerOptions {
   bool vsync = false;
   bool gpuSkinning = false;
   bool paused = false;
+  bool vsLinearLight = false;  // --vs-colour linear: the vs_1_1 path's colour arithmetic (render::SceneLook)
   app::ShaderArguments shader;
   // Replayed on a simulated clock of kScriptFrameSeconds per frame (see
   // input_script.hpp); window input is ignored then, except resizes.

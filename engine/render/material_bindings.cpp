@@ -14,6 +14,8 @@ namespace {
 // The texture of a draw without a base colour texture: one opaque white
 // texel, so that sampling it (were the shader to) multiplies by exactly 1.
 constexpr std::array<uint8_t, 4> kWhiteTexel{255, 255, 255, 255};
+// Set 1: binding 0 the base colour texture, binding 1 the emissive one.
+constexpr uint32_t kTextureBindings = 2;
 constexpr gpu::SamplerDesc kWhiteSampler{VK_FILTER_NEAREST, VK_FILTER_NEAREST, std::nullopt,
                                          VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE};
 
@@ -39,9 +41,14 @@ shared::MaterialConstants materialConstants(const scene::Material& material) {
   if (material.doubleSided) c.flags |= shared::MATERIAL_DOUBLE_SIDED;
   if (material.unlit) c.flags |= shared::MATERIAL_KHR_UNLIT;
   c.alphaCutoff = material.alphaCutoff;
-  const glm::mat3& t = material.baseColorUvTransform;  // column-major: t[column][row]
-  c.uvRow0 = glm::vec4(t[0][0], t[1][0], t[2][0], 0.0f);
-  c.uvRow1 = glm::vec4(t[0][1], t[1][1], t[2][1], 0.0f);
+  if (material.emissiveTexture) c.flags |= shared::MATERIAL_EMISSIVE_TEXTURE;
+  // Affine 2x3 rows of a column-major glm::mat3 (t[column][row]).
+  const auto rows = [](const glm::mat3& t, glm::vec4& row0, glm::vec4& row1) {
+    row0 = glm::vec4(t[0][0], t[1][0], t[2][0], 0.0f);
+    row1 = glm::vec4(t[0][1], t[1][1], t[2][1], 0.0f);
+  };
+  rows(material.baseColorUvTransform, c.uvRow0, c.uvRow1);
+  rows(material.emissiveUvTransform, c.emissiveUvRow0, c.emissiveUvRow1);
   c.emissive = glm::vec4(material.emissiveFactor, 0.0f);
   return c;
 }
@@ -77,30 +84,36 @@ MaterialBindings MaterialBindings::create(const gpu::Device& device, const scene
   }
   const gpu::TextureImage& white = b.textures_.back();
 
-  const VkDescriptorSetLayoutBinding textureBinding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                                    VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  b.setLayout_ = gpu::createDescriptorSetLayout(device, {&textureBinding, 1});
+  const std::array<VkDescriptorSetLayoutBinding, kTextureBindings> textureBindings{{
+      {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}};
+  b.setLayout_ = gpu::createDescriptorSetLayout(device, textureBindings);
   // One set per library material plus the default look's.
   const uint32_t setCount = static_cast<uint32_t>(library.materials.size()) + 1;
-  const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, setCount};
+  const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, setCount * kTextureBindings};
   b.pool_ = gpu::createDescriptorPool(device, {&poolSize, 1}, setCount);
 
+  // Binding `binding` of `set`: texture `texture` of the library, or white.
+  const auto bind = [&](VkDescriptorSet set, uint32_t binding, std::optional<uint32_t> texture) {
+    if (texture) {
+      gpu::writeTextureDescriptor(device, set, binding, b.textures_[*texture],
+                                  b.samplerFor(device, samplerDesc(library.textures[*texture].sampler)));
+    } else {
+      gpu::writeTextureDescriptor(device, set, binding, white, b.samplerFor(device, kWhiteSampler));
+    }
+  };
   b.sets_.reserve(setCount);
   b.constants_.reserve(setCount);
   for (const scene::Material& m : library.materials) {
     const VkDescriptorSet set = gpu::allocateDescriptorSet(device, b.pool_, b.setLayout_);
-    if (m.baseColorTexture) {
-      const uint32_t t = *m.baseColorTexture;
-      gpu::writeTextureDescriptor(device, set, 0, b.textures_[t],
-                                  b.samplerFor(device, samplerDesc(library.textures[t].sampler)));
-    } else {
-      gpu::writeTextureDescriptor(device, set, 0, white, b.samplerFor(device, kWhiteSampler));
-    }
+    bind(set, 0, m.baseColorTexture);
+    bind(set, 1, m.emissiveTexture);
     b.sets_.push_back(set);
     b.constants_.push_back(materialConstants(m));
   }
   const VkDescriptorSet defaultSet = gpu::allocateDescriptorSet(device, b.pool_, b.setLayout_);
-  gpu::writeTextureDescriptor(device, defaultSet, 0, white, b.samplerFor(device, kWhiteSampler));
+  bind(defaultSet, 0, std::nullopt);
+  bind(defaultSet, 1, std::nullopt);
   b.sets_.push_back(defaultSet);
   b.constants_.push_back(defaultLook);
   return b;

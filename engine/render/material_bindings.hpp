@@ -2,7 +2,8 @@
 // MaterialBindings: the GPU side of a scene::MaterialLibrary as the lit
 // renderers bind it (MeshRenderer, VsSkinRenderer; docs/rendering.md). It owns
 // the uploaded textures, one VkSampler per distinct sampler state, the set-1
-// layout (binding 0, combined image sampler, fragment stage), the pool and
+// layout (combined image samplers for the fragment stage: binding 0 the base
+// colour texture, binding 1 the emissive one), the pool and
 // one set-1 descriptor set per library material plus one for draws without a
 // material (a 1x1 white texture), and the shared::MaterialConstants each of
 // those draws pushes. What a material-less draw looks like is the caller's:
@@ -32,7 +33,7 @@ class MaterialBindings {
 
   // Uploads every texture of `library` (once each, plus the white one, in one
   // submission that this call waits for) and writes the descriptor sets.
-  // `library` must be consistent: every material's baseColorTexture names one
+  // `library` must be consistent: every texture a material names is one
   // of its textures (the renderers check that first, with their own
   // messages). `defaultLook` is what constants(nullopt) returns. Throws
   // std::invalid_argument naming a texture of the wrong size or byte count

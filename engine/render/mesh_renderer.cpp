@@ -47,8 +47,8 @@ void validateMesh(const scene::Mesh& mesh) {
   }
   if (library == nullptr) return;
   for (size_t m = 0; m < library->materials.size(); ++m) {
-    const std::optional<uint32_t> texture = library->materials[m].baseColorTexture;
-    if (texture && *texture >= library->textures.size()) {
+    const std::optional<uint32_t> texture = scene::missingTexture(library->materials[m], library->textures.size());
+    if (texture) {
       throw std::invalid_argument("MeshRenderer: material " + std::to_string(m) + " ('" + library->materials[m].name +
                                   "') names texture " + std::to_string(*texture) + " of " +
                                   std::to_string(library->textures.size()));

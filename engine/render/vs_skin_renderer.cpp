@@ -250,8 +250,8 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
     }
   }
   for (size_t m = 0; m < materials.materials.size(); ++m) {
-    const std::optional<uint32_t> t = materials.materials[m].baseColorTexture;
-    if (t && *t >= materials.textures.size()) {
+    const std::optional<uint32_t> t = scene::missingTexture(materials.materials[m], materials.textures.size());
+    if (t) {
       return makeError("material " + std::to_string(m) + " ('" + materials.materials[m].name + "') names texture " +
                        std::to_string(*t) + " of " + std::to_string(materials.textures.size()));
     }

@@ -59,7 +59,25 @@ struct Material {
   // are (this * (u, v, 1)).xy, offset * rotation * scale (identity without it).
   glm::mat3 baseColorUvTransform{1.0f};
   glm::vec3 emissiveFactor{0.0f};  // linear, added to the lit colour (glTF emissiveFactor)
+  // The emissive texture (index into MaterialLibrary::textures; colour
+  // data, decoded from sRGB like the base colour): its texel times
+  // emissiveFactor is added. Its KHR_texture_transform as above.
+  std::optional<uint32_t> emissiveTexture = std::nullopt;
+  glm::mat3 emissiveUvTransform{1.0f};
+  // The TEXCOORD_n set the textures sample (glTF texCoord, or
+  // KHR_texture_transform's): the importer gives each vertex of a submesh
+  // with this material that set as its texture coordinate.
+  uint32_t texCoordSet = 0;
 };
+
+// The first texture `material` names (base colour, then emissive) that a
+// library of `textureCount` textures does not have.
+inline std::optional<uint32_t> missingTexture(const Material& material, size_t textureCount) {
+  for (const std::optional<uint32_t>& t : {material.baseColorTexture, material.emissiveTexture}) {
+    if (t && *t >= textureCount) return t;
+  }
+  return std::nullopt;
+}
 
 struct MaterialLibrary {
   std::vector<Material> materials;

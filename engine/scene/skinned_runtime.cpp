@@ -56,9 +56,12 @@ Result<void> validateSubmeshes(const SkinnedMesh& mesh, const MaterialLibrary& m
   for (size_t m = 0; m < materials.materials.size(); ++m) {
     const Material& material = materials.materials[m];
     if (!finite(material.baseColorFactor)) return makeError("material " + std::to_string(m) + ": non-finite base colour");
-    if (material.baseColorTexture && *material.baseColorTexture >= materials.textures.size()) {
-      return makeError("material " + std::to_string(m) + " names texture " + std::to_string(*material.baseColorTexture) +
-                       "; the model has " + std::to_string(materials.textures.size()));
+    if (const std::optional<uint32_t> t = missingTexture(material, materials.textures.size())) {
+      return makeError("material " + std::to_string(m) + " names texture " + std::to_string(*t) + "; the model has " +
+                       std::to_string(materials.textures.size()));
+    }
+    if (!finite(material.emissiveFactor)) {
+      return makeError("material " + std::to_string(m) + ": non-finite emissive factor");
     }
   }
   for (size_t t = 0; t < materials.textures.size(); ++t) {

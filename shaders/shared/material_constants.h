@@ -7,7 +7,8 @@
 // The albedo mesh.frag lights is
 //   factor * (BASE_COLOR_TEXTURE ? texture(baseColorTexture, uv) : 1) * vertex colour
 // with factor = USE_FRAME_BASE_COLOR ? vec4(FrameUniforms.baseColor.rgb, 1)
-//                                    : baseColorFactor.
+//                                    : baseColorFactor,
+// and it adds emissive.rgb * (EMISSIVE_TEXTURE ? texture(emissiveTexture, uv') : 1).
 // All of it is linear (glTF); see docs/rendering.md for what the output is.
 #ifdef __cplusplus
 #pragma once
@@ -45,6 +46,9 @@ const uint MATERIAL_KHR_UNLIT = 64u;
 // fixed_function.frag only: light in linear space and encode the result
 // (the glTF way) instead of D3D9's display-space arithmetic.
 const uint MATERIAL_LINEAR_LIGHT = 128u;
+// An emissive texture is bound (set 1, binding 1) and sampled: its texel
+// (linear, from an SRGB image) times emissive.rgb is added to the lit colour.
+const uint MATERIAL_EMISSIVE_TEXTURE = 256u;
 
 struct MaterialConstants {
   vec4 baseColorFactor;  // linear RGBA multiplier (glTF baseColorFactor)
@@ -58,10 +62,17 @@ struct MaterialConstants {
   vec4 uvRow0;
   vec4 uvRow1;
   vec4 emissive;  // rgb: glTF emissiveFactor, linear, added to the lit colour; a zero
+  // The emissive texture's coordinates, as uvRow0/uvRow1 for the base colour.
+  // Read only with MATERIAL_EMISSIVE_TEXTURE.
+  vec4 emissiveUvRow0;
+  vec4 emissiveUvRow1;
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(MaterialConstants) == 80, "MaterialConstants must match the std430 push-constant block");
+// 112 bytes: within the 128 bytes of push constants every Vulkan device has.
+static_assert(sizeof(MaterialConstants) == 112, "MaterialConstants must match the std430 push-constant block");
+static_assert(offsetof(MaterialConstants, emissiveUvRow0) == 80);
+static_assert(offsetof(MaterialConstants, emissiveUvRow1) == 96);
 static_assert(offsetof(MaterialConstants, emissive) == 64);
 static_assert(offsetof(MaterialConstants, uvRow0) == 32);
 static_assert(offsetof(MaterialConstants, uvRow1) == 48);

@@ -275,14 +275,14 @@ INSTANTIATE_TEST_SUITE_P(Forms, CompressedCharacterCli,
                            return name;
                          });
 
-// The colour pipeline end to end: a quad facing the camera, textured with
-// four sRGB colours (nearest filtering) under KHR_materials_unlit, rendered by
-// `skinview render` from the front. Texels are decoded to linear, the result
-// encoded to sRGB before the PNG: every pixel of the quad is one of the
-// texture's sRGB colours within 2/255, and the PNG says it is sRGB.
-TEST(GltfCli, AnUnlitTextureComesOutAsItsOwnSrgbBytes) {
+// A quad facing the camera whose material (`material`, glTF JSON) samples a
+// 2x2 texture of four sRGB colours (nearest filtering), rendered by `skinview
+// render` from the front with `extra` arguments: every pixel of the quad
+// must be one of the texture's sRGB colours within 2/255, each covering part
+// of it, and the PNG says it is sRGB.
+void expectQuadShowsItsTexels(const std::string& dir, const nlohmann::json& material,
+                              const std::vector<std::string>& extra = {}) {
   using namespace skinview::testing::gltf;
-  const std::string dir = freshOutputDir("gltf_unlit_srgb_cli");
   const std::vector<std::array<int, 3>> texels = {{188, 64, 32}, {20, 120, 220}, {250, 250, 250}, {90, 200, 40}};
   skinview::image::Rgba8Image texture(2, 2);
   texture.pixels.clear();
@@ -299,11 +299,12 @@ TEST(GltfCli, AnUnlitTextureComesOutAsItsOwnSrgbBytes) {
   b.doc["samplers"] = Json::array({{{"magFilter", 9728}, {"minFilter", 9728}}});
   b.doc["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}});
   b.doc["extensionsUsed"] = {"KHR_materials_unlit"};
-  b.doc["materials"] = Json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
-                                     {"extensions", {{"KHR_materials_unlit", Json::object()}}}}});
+  b.doc["materials"] = Json::array({material});
   const std::string model = dir + "/quad.gltf";
   std::ofstream(model) << gltfText(b.doc, b.bin);
-  const ProcessResult r = runSkinview({"render", model, "--view", "front", "--size", "160x160", "--out", dir + "/q.png"});
+  std::vector<std::string> args = {"render", model, "--view", "front", "--size", "160x160", "--out", dir + "/q.png"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const ProcessResult r = runSkinview(args);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   auto png = skinview::image::readPng(dir + "/q.png");
   ASSERT_TRUE(png) << png.error();
@@ -327,6 +328,33 @@ TEST(GltfCli, AnUnlitTextureComesOutAsItsOwnSrgbBytes) {
   std::stringstream bytes;
   bytes << std::ifstream(dir + "/q.png", std::ios::binary).rdbuf();
   EXPECT_NE(bytes.str().find("sRGB"), std::string::npos) << "an sRGB chunk";
+}
+
+// The colour pipeline end to end, under KHR_materials_unlit: texels are
+// decoded to linear, the result encoded to sRGB before the PNG.
+TEST(GltfCli, AnUnlitTextureComesOutAsItsOwnSrgbBytes) {
+  const nlohmann::json unlit = {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
+                                {"extensions", {{"KHR_materials_unlit", nlohmann::json::object()}}}};
+  expectQuadShowsItsTexels(freshOutputDir("gltf_unlit_srgb_cli"), unlit);
+}
+
+// The emissive texture on the vs_1_1 path: a black base colour (the shader's
+// light multiplies 0) and emissiveFactor 1, so the emission alone shows, in
+// both colour modes (added linear, or as its sRGB value in D3D9's
+// display-space sum: the same bytes either way).
+TEST(GltfCli, AnEmissiveTextureShowsOnTheVsPathInBothColourModes) {
+  const nlohmann::json glowing = {{"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 0, 1}}}},
+                                  {"emissiveFactor", {1, 1, 1}},
+                                  {"emissiveTexture", {{"index", 0}}}};
+  std::string dir;
+  for (const char* mode : {"d3d9", "linear"}) {
+    SCOPED_TRACE(mode);
+    dir = freshOutputDir(std::string("gltf_emissive_vs_") + mode);
+    expectQuadShowsItsTexels(dir, glowing, {"--skinning", "gpu", "--vs-colour", mode});
+  }
+  const ProcessResult info = runSkinview({"info", dir + "/quad.gltf"});
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  EXPECT_CONTAINS(info.out, "base colour (0, 0, 0, 1), no texture, emissive (1, 1, 1) x texture 0 'tex.png'\n");
 }
 
 // The vs_1_1 path's two colour modes: D3D9's display-space arithmetic by

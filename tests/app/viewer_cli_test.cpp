@@ -131,6 +131,26 @@ TEST_F(ViewerCli, DracoCharacterPlaysAndMatchesRender) {
   EXPECT_TRUE(samePicture(dir + "/gpu.png", dir + "/rgpu.png"));
 }
 
+// --vs-colour reaches the window as it reaches render: on the GPU path the
+// window's picture in linear mode equals render's, and differs from D3D9's.
+TEST_F(ViewerCli, VsColourLinearMatchesRender) {
+  const std::string dir = freshOutputDir("viewer-vs-colour");
+  const std::string model = SKINVIEW_SOURCE_DIR "/tests/data/character/character.glb";
+  std::ofstream(dir + "/script.txt") << "0 key space\n0 screenshot linear.png\n0.2 quit\n";
+  ProcessResult r = runProcess({skinviewPath(), "--validation", "view", model, "--size", "240x180", "--skinning", "gpu",
+                                "--vs-colour", "linear", "--script", dir + "/script.txt"},
+                               {{"DISPLAY", display_->display()}});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  for (const char* mode : {"linear", "d3d9"}) {
+    ASSERT_EQ(render({model, "--size", "240x180", "--time", "0", "--skinning", "gpu", "--vs-colour", mode, "--out",
+                      dir + "/r" + mode + ".png"})
+                  .exitCode,
+              0);
+  }
+  EXPECT_TRUE(samePicture(dir + "/linear.png", dir + "/rlinear.png"));
+  EXPECT_FALSE(samePicture(dir + "/linear.png", dir + "/rd3d9.png"));
+}
+
 // Keys and the mouse, each checked against a golden of its own.
 TEST_F(ViewerCli, ControlsMatchTheirGoldens) {
   const std::string dir = freshOutputDir("viewer-controls");

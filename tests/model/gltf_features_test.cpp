@@ -529,7 +529,7 @@ TEST(GltfFeatures, AlphaModesCutoffAndSidesAreRead) {
   EXPECT_EQ(mats[2].alphaMode, scene::AlphaMode::Blend);
   EXPECT_FLOAT_EQ(mats[3].alphaCutoff, 0.5f) << "glTF's default cutoff";
   EXPECT_EQ(mats[2].emissiveFactor, glm::vec3(0.25f, 0.5f, 0.0f));
-  EXPECT_CONTAINS(allNotes(*m), "normalTexture is not drawn: skinview draws the base colour and the emissive factor (materials[1] has one)");
+  EXPECT_CONTAINS(allNotes(*m), "normalTexture is not drawn: skinview draws the base colour and emission (materials[1] has one)");
   b.doc["materials"][1]["alphaMode"] = "CUTOUT";
   auto badMode = load(b);
   ASSERT_FALSE(badMode);
@@ -564,12 +564,74 @@ TEST(GltfFeatures, TextureTransformIsReadAsOneMatrix) {
   const glm::vec3 uv = t * glm::vec3(0.25f, 0.5f, 1.0f);
   EXPECT_NEAR(uv.x, 1.0f - 1.5f, 1e-6f);
   EXPECT_NEAR(uv.y, 0.5f, 1e-6f);
-  EXPECT_CONTAINS(allNotes(*m), "uses TEXCOORD_1 for its base colour; TEXCOORD_0 is used instead");
+  // The transform's texCoord overrides the textureInfo's: the material samples
+  // TEXCOORD_1, which this primitive lacks.
+  EXPECT_EQ(m->materials.materials[0].texCoordSet, 1u);
+  EXPECT_CONTAINS(allNotes(*m), "meshes[0].primitives[0]: its material samples TEXCOORD_1, which the primitive does not "
+                                "have; its texture coordinates are 0");
   b.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"]["offset"] = {1};
   writeText(dir / "bad.gltf", gltfText(b.doc, b.bin));
   auto bad = model::loadGltfModel(dir / "bad.gltf");
   ASSERT_FALSE(bad);
   EXPECT_CONTAINS(bad.error(), "baseColorTexture.extensions.KHR_texture_transform.offset: expected two numbers");
+}
+
+// texCoord: each vertex gets the set its material's textures sample; the
+// emissive texture is read with its own transform, and samples the base
+// colour's set when the two differ (with a note).
+TEST(GltfFeatures, TexCoordSetsAndTheEmissiveTexture) {
+  const std::filesystem::path dir = freshDir();
+  image::Rgba8Image png(1, 1);
+  png.pixels = {255, 128, 0, 255};
+  ASSERT_TRUE(image::writePng(dir / "tex.png", png, {}));
+  Builder b;
+  const size_t pos = b.addPositions(kTriangle);
+  const size_t uv0 = b.addFloats({0, 0, 1, 0, 0, 1}, "VEC2");
+  const size_t uv1 = b.addFloats({0.5, 0.25, 0.75, 0.25, 0.5, 0.75}, "VEC2");
+  Json primitives = Json::array();
+  for (int material = 0; material < 3; ++material) {
+    primitives.push_back({{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv0}, {"TEXCOORD_1", uv1}}}, {"material", material}});
+  }
+  b.doc["meshes"] = Json::array({{{"primitives", primitives}}});
+  b.doc["nodes"] = Json::array({{{"mesh", 0}}});
+  b.doc["images"] = Json::array({{{"uri", "tex.png"}}});
+  b.doc["textures"] = Json::array({{{"source", 0}}});
+  Json base1 = {{"name", "base on set 1"}};
+  base1["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}, {"texCoord", 1}};
+  Json glow1 = {{"name", "glow on set 1"}, {"emissiveFactor", {1, 1, 1}}};
+  glow1["emissiveTexture"] = {{"index", 0}, {"texCoord", 1}};
+  glow1["emissiveTexture"]["extensions"]["KHR_texture_transform"]["offset"] = {0.5, 0};
+  Json twoSets = {{"name", "two sets"}};
+  twoSets["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+  twoSets["emissiveTexture"] = {{"index", 0}, {"texCoord", 1}};
+  b.doc["materials"] = Json::array({base1, glow1, twoSets});
+  writeText(dir / "doc.gltf", gltfText(b.doc, b.bin));
+  auto m = model::loadGltfModel(dir / "doc.gltf");
+  ASSERT_TRUE(m) << m.error();
+  const std::vector<scene::Material>& mats = m->materials.materials;
+  ASSERT_EQ(mats.size(), 3u);
+  EXPECT_EQ(mats[0].texCoordSet, 1u);
+  EXPECT_FALSE(mats[0].emissiveTexture);
+  EXPECT_EQ(mats[1].texCoordSet, 1u);
+  EXPECT_FALSE(mats[1].baseColorTexture);
+  ASSERT_TRUE(mats[1].emissiveTexture);
+  EXPECT_EQ(*mats[1].emissiveTexture, 0u) << "one texture, loaded once";
+  EXPECT_EQ(m->materials.textures.size(), 1u);
+  EXPECT_EQ((mats[1].emissiveUvTransform * glm::vec3(0.25f, 0.5f, 1.0f)), glm::vec3(0.75f, 0.5f, 1.0f));
+  EXPECT_EQ(mats[2].texCoordSet, 0u);
+  EXPECT_TRUE(mats[2].emissiveTexture && mats[2].baseColorTexture);
+  EXPECT_CONTAINS(allNotes(*m), "materials[2]'s emissive texture uses TEXCOORD_1 and its base colour TEXCOORD_0; both "
+                                "sample TEXCOORD_0");
+  // Three primitives of three vertices: sets 1, 1, 0.
+  ASSERT_EQ(m->mesh.vertices.size(), 9u);
+  EXPECT_EQ(m->mesh.vertices[1].texcoord, glm::vec2(0.75f, 0.25f));
+  EXPECT_EQ(m->mesh.vertices[4].texcoord, glm::vec2(0.75f, 0.25f));
+  EXPECT_EQ(m->mesh.vertices[7].texcoord, glm::vec2(1.0f, 0.0f));
+  b.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 40;
+  writeText(dir / "bad.gltf", gltfText(b.doc, b.bin));
+  auto bad = model::loadGltfModel(dir / "bad.gltf");
+  ASSERT_FALSE(bad);
+  EXPECT_CONTAINS(bad.error(), "materials[0].pbrMetallicRoughness.baseColorTexture.texCoord: 40 is not a TEXCOORD_n set (0..31)");
 }
 
 TEST(GltfFeatures, UndecodableImageIsANote) {

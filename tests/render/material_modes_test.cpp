@@ -162,6 +162,42 @@ TEST(MaterialModes, EmissiveFactorAddsLinearLight) {
   EXPECT_TRUE(near(at(renderWith(mesh, flatLight(), {8, 8}), 4, 4), {188, 0, 0, 255}));
 }
 
+// The emissive texture, times emissiveFactor, is added: a black material
+// whose emissive texture has a colour per column comes out as those sRGB
+// colours (decoded, added, encoded) within 2/255, through its own transform.
+TEST(MaterialModes, EmissiveTextureTimesFactorIsAdded) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  scene::Texture columns = checker(4, kWhite, kWhite, nearestSampler());
+  const Rgba colour[4] = {{200, 30, 30, 255}, {30, 200, 30, 255}, {30, 30, 200, 255}, {200, 200, 30, 255}};
+  for (uint32_t j = 0; j < 4; ++j) {
+    for (uint32_t i = 0; i < 4; ++i) setTexel(columns, i, j, colour[i]);
+  }
+  auto library = std::make_shared<scene::MaterialLibrary>();
+  library->textures.push_back(std::move(columns));
+  scene::Material glowing{"glow", {0, 0, 0, 1}, std::nullopt};
+  glowing.emissiveFactor = {1.0f, 1.0f, 1.0f};
+  glowing.emissiveTexture = 0u;
+  library->materials.push_back(glowing);
+  scene::Mesh mesh;
+  mesh.materials = library;
+  addQuad(mesh, {-1, -1}, {1, 1}, {0, 0}, {1, 1}, glm::vec4(1.0f), 0u);
+  const image::Rgba8Image plain = renderWith(mesh, flatLight(), {64, 64});
+  for (uint32_t column = 0; column < 4; ++column) {
+    const glm::ivec4 p = at(plain, 8 + 16 * column, 32);
+    EXPECT_TRUE(near(p, {colour[column].r, colour[column].g, colour[column].b, 255})) << column << ": " << p.r << " " << p.g << " " << p.b;
+  }
+  // Offset (0.5, 0): pixel column 8 (u 0.133) samples u 0.633, texture column 2.
+  library->materials[0].emissiveUvTransform = glm::mat3(1, 0, 0, 0, 1, 0, 0.5f, 0, 1);
+  const glm::ivec4 moved = at(renderWith(mesh, flatLight(), {64, 64}), 8, 32);
+  EXPECT_TRUE(near(moved, {colour[2].r, colour[2].g, colour[2].b, 255})) << moved.r << " " << moved.g << " " << moved.b;
+  // Half the factor: linear half of each texel.
+  library->materials[0].emissiveUvTransform = glm::mat3(1.0f);
+  library->materials[0].emissiveFactor = {0.5f, 0.5f, 0.5f};
+  const glm::ivec4 half = at(renderWith(mesh, flatLight(), {64, 64}), 8, 32);
+  EXPECT_LT(half.r, colour[0].r - 30);
+  EXPECT_GT(half.r, colour[0].r / 2);
+}
+
 // A plane in the xy plane facing +z, textured with a checker, seen from
 // behind (azimuth 200 degrees), and a masked one seen from the front.
 scene::Mesh planeMesh(scene::AlphaMode mode, bool doubleSided) {

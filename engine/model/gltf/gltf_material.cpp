@@ -124,6 +124,52 @@ glm::mat3 textureTransform(const tinygltf::Value& ext, const std::string& where)
   return translate * rotate * scaling;
 }
 
+// A material's use of one texture (baseColorTexture, emissiveTexture).
+struct TextureUse {
+  std::optional<uint32_t> texture;  // ours; nullopt when absent or not loaded
+  glm::mat3 uvTransform{1.0f};
+  int texCoord = 0;
+  bool present = false;  // the material names a texture (loaded or not)
+};
+
+// Reads a textureInfo: its texture (loaded once per glTF texture, into
+// ctx.out.materials.textures; `textureOf` maps glTF index -> ours, -1 for
+// one that could not be loaded), its KHR_texture_transform and texCoord.
+TextureUse readTextureUse(ImportContext& ctx, const tinygltf::TextureInfo& info, const std::string& where,
+                          std::vector<std::optional<int>>& textureOf) {
+  const tinygltf::Model& g = ctx.gltf;
+  TextureUse use;
+  if (info.index < 0) return use;
+  use.present = true;
+  if (static_cast<size_t>(info.index) >= g.textures.size()) {
+    fail(where + ": texture " + std::to_string(info.index) + " does not exist (the file has " +
+         std::to_string(g.textures.size()) + ")");
+  }
+  use.texCoord = info.texCoord;
+  if (auto ext = info.extensions.find("KHR_texture_transform"); ext != info.extensions.end()) {
+    use.uvTransform = textureTransform(ext->second, where + ".extensions.KHR_texture_transform");
+    if (ext->second.Has("texCoord") && ext->second.Get("texCoord").IsInt()) use.texCoord = ext->second.Get("texCoord").Get<int>();
+  }
+  if (use.texCoord < 0 || use.texCoord > 31) {
+    fail(where + ".texCoord: " + std::to_string(use.texCoord) + " is not a TEXCOORD_n set (0..31)");
+  }
+  std::optional<int>& ours = textureOf[static_cast<size_t>(info.index)];
+  if (!ours) {
+    const tinygltf::Texture& gt = g.textures[static_cast<size_t>(info.index)];
+    const std::string gtw = element("textures", static_cast<size_t>(info.index));
+    ours = -1;
+    if (gt.source < 0) {
+      ctx.note(gtw + " has no image; its materials use their factors alone");
+    } else if (std::optional<scene::Texture> t = imageOf(ctx, gt.source, gtw)) {
+      t->sampler = samplerOf(g, gt.sampler, gtw);
+      ours = static_cast<int>(ctx.out.materials.textures.size());
+      ctx.out.materials.textures.push_back(std::move(*t));
+    }
+  }
+  if (*ours >= 0) use.texture = static_cast<uint32_t>(*ours);
+  return use;
+}
+
 }  // namespace
 
 void importMaterials(ImportContext& ctx) {
@@ -163,45 +209,31 @@ void importMaterials(ImportContext& ctx) {
       }
     }
     // What a PBR renderer would draw and this one does not, once each.
-    for (const auto& [texture, name] : {std::pair{gm.emissiveTexture.index, "emissiveTexture"},
-                                        std::pair{gm.normalTexture.index, "normalTexture"},
+    for (const auto& [texture, name] : {std::pair{gm.normalTexture.index, "normalTexture"},
                                         std::pair{gm.occlusionTexture.index, "occlusionTexture"},
                                         std::pair{gm.pbrMetallicRoughness.metallicRoughnessTexture.index,
                                                   "metallicRoughnessTexture"}}) {
       if (texture >= 0) {
-        ctx.note(std::string(name) + " is not drawn: skinview draws the base colour and the emissive factor (" +
-                 where + " has one)");
+        ctx.note(std::string(name) + " is not drawn: skinview draws the base colour and emission (" + where +
+                 " has one)");
       }
     }
-    const tinygltf::TextureInfo& info = gm.pbrMetallicRoughness.baseColorTexture;
-    if (info.index >= 0) {
-      const std::string tw = where + ".pbrMetallicRoughness.baseColorTexture";
-      if (static_cast<size_t>(info.index) >= g.textures.size()) {
-        fail(tw + ": texture " + std::to_string(info.index) + " does not exist (the file has " +
-             std::to_string(g.textures.size()) + ")");
-      }
-      int texCoord = info.texCoord;
-      if (auto ext = info.extensions.find("KHR_texture_transform"); ext != info.extensions.end()) {
-        material.baseColorUvTransform = textureTransform(ext->second, tw + ".extensions.KHR_texture_transform");
-        if (ext->second.Has("texCoord") && ext->second.Get("texCoord").IsInt()) texCoord = ext->second.Get("texCoord").Get<int>();
-      }
-      if (texCoord != 0) {
-        ctx.note(where + " uses TEXCOORD_" + std::to_string(texCoord) + " for its base colour; TEXCOORD_0 is used instead");
-      }
-      std::optional<int>& ours = textureOf[static_cast<size_t>(info.index)];
-      if (!ours) {
-        const tinygltf::Texture& gt = g.textures[static_cast<size_t>(info.index)];
-        const std::string gtw = element("textures", static_cast<size_t>(info.index));
-        ours = -1;
-        if (gt.source < 0) {
-          ctx.note(gtw + " has no image; its materials use their base colour factor alone");
-        } else if (std::optional<scene::Texture> t = imageOf(ctx, gt.source, gtw)) {
-          t->sampler = samplerOf(g, gt.sampler, gtw);
-          ours = static_cast<int>(ctx.out.materials.textures.size());
-          ctx.out.materials.textures.push_back(std::move(*t));
-        }
-      }
-      if (*ours >= 0) material.baseColorTexture = static_cast<uint32_t>(*ours);
+    const TextureUse base =
+        readTextureUse(ctx, gm.pbrMetallicRoughness.baseColorTexture, where + ".pbrMetallicRoughness.baseColorTexture", textureOf);
+    // emissiveTexture is a TextureInfo in glTF; tinygltf 2.7 keeps it as one.
+    const TextureUse emissive = readTextureUse(ctx, gm.emissiveTexture, where + ".emissiveTexture", textureOf);
+    material.baseColorTexture = base.texture;
+    material.baseColorUvTransform = base.uvTransform;
+    material.emissiveTexture = emissive.texture;
+    material.emissiveUvTransform = emissive.uvTransform;
+    // One texture coordinate per vertex: the base colour's set, else the
+    // emissive texture's. Two different sets: the emissive texture samples
+    // the base colour's, and a note says so.
+    material.texCoordSet = static_cast<uint32_t>(base.present ? base.texCoord : emissive.texCoord);
+    if (base.present && emissive.present && base.texCoord != emissive.texCoord) {
+      ctx.note(where + "'s emissive texture uses TEXCOORD_" + std::to_string(emissive.texCoord) +
+               " and its base colour TEXCOORD_" + std::to_string(base.texCoord) + "; both sample TEXCOORD_" +
+               std::to_string(base.texCoord));
     }
     ctx.out.materials.materials.push_back(std::move(material));
   }

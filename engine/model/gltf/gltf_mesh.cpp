@@ -234,7 +234,17 @@ class MeshImporter {
       return values;
     };
     const FloatArray normal = optional("NORMAL", {TINYGLTF_TYPE_VEC3}, {kFloat, kByte, kShort});
-    const FloatArray texcoord = optional("TEXCOORD_0", {TINYGLTF_TYPE_VEC2}, {kFloat, kByte, kUByte, kShort, kUShort});
+    // The texture coordinates are the set the primitive's material samples
+    // (scene::Material::texCoordSet); the material index is checked below.
+    const uint32_t uvSet = prim.material >= 0 && static_cast<size_t>(prim.material) < ctx_.out.materials.materials.size()
+                               ? ctx_.out.materials.materials[static_cast<size_t>(prim.material)].texCoordSet
+                               : 0;
+    const std::string uvName = "TEXCOORD_" + std::to_string(uvSet);
+    if (uvSet != 0 && attribute(uvName.c_str()) < 0) {
+      ctx_.note(where + ": its material samples " + uvName + ", which the primitive does not have; its texture "
+                "coordinates are 0");
+    }
+    const FloatArray texcoord = optional(uvName.c_str(), {TINYGLTF_TYPE_VEC2}, {kFloat, kByte, kUByte, kShort, kUShort});
     const FloatArray color = optional("COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, {kFloat, kUByte, kUShort});
     const std::vector<uint32_t> triangles = triangleList(ctx_, prim, count, where);
     if (triangles.empty()) {
