@@ -634,6 +634,42 @@ TEST(GltfFeatures, TexCoordSetsAndTheEmissiveTexture) {
   EXPECT_CONTAINS(bad.error(), "materials[0].pbrMetallicRoughness.baseColorTexture.texCoord: 40 is not a TEXCOORD_n set (0..31)");
 }
 
+// An extension used but not required is noted when skinview does not read
+// it (what it adds is not drawn), never when it does.
+TEST(GltfFeatures, AnUnsupportedExtensionInUseIsANote) {
+  Builder b;
+  addMeshNode(b, {{"attributes", {{"POSITION", b.addPositions(kTriangle)}}}});
+  b.doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing", "KHR_texture_transform", "KHR_materials_emissive_strength"};
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  EXPECT_CONTAINS(allNotes(*m), "uses the extension EXT_mesh_gpu_instancing, which skinview does not support; what it "
+                                "adds is not drawn");
+  EXPECT_EQ(allNotes(*m).find("KHR_texture_transform"), std::string::npos) << allNotes(*m);
+  EXPECT_EQ(allNotes(*m).find("KHR_materials_emissive_strength"), std::string::npos) << allNotes(*m);
+}
+
+// KHR_materials_emissive_strength scales the emissive factor; numbers must
+// be finite as the 32-bit floats the renderer uses.
+TEST(GltfFeatures, EmissiveStrengthScalesTheFactorAndFloatsMustBeFinite) {
+  Builder b;
+  addMeshNode(b, {{"attributes", {{"POSITION", b.addPositions(kTriangle)}}}, {"material", 0}});
+  b.doc["materials"] = Json::array({{{"emissiveFactor", {0.5, 0.25, 0}},
+                                     {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4}}}}}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  EXPECT_EQ(m->materials.materials[0].emissiveFactor, glm::vec3(2.0f, 1.0f, 0.0f));
+  b.doc["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = -1;
+  auto negative = load(b);
+  ASSERT_FALSE(negative);
+  EXPECT_CONTAINS(negative.error(), "materials[0].extensions.KHR_materials_emissive_strength.emissiveStrength: not a "
+                                    "finite number >= 0");
+  b.doc["materials"][0].erase("extensions");
+  b.doc["materials"][0]["emissiveFactor"] = {1e39, 0, 0};
+  auto huge = load(b);
+  ASSERT_FALSE(huge);
+  EXPECT_CONTAINS(huge.error(), "materials[0].emissiveFactor[0]: not a finite number >= 0 (as a 32-bit float)");
+}
+
 TEST(GltfFeatures, UndecodableImageIsANote) {
   const std::filesystem::path dir = freshDir();
   writeText(dir / "broken.png", "not a png at all");

@@ -29,9 +29,14 @@
 namespace skinview::model {
 namespace {
 
-constexpr std::array<std::string_view, 5> kSupportedRequiredExtensions = {
-    "KHR_mesh_quantization", "KHR_materials_unlit", "KHR_texture_transform", gltf::kMeshoptExtension,
-    gltf::kDracoExtension};
+// Extensions the importer reads: a file may require these.
+constexpr std::array<std::string_view, 6> kSupportedExtensions = {
+    "KHR_mesh_quantization", "KHR_materials_unlit",  "KHR_texture_transform", "KHR_materials_emissive_strength",
+    gltf::kMeshoptExtension, gltf::kDracoExtension};
+
+bool supported(std::string_view extension) {
+  return std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), extension) != kSupportedExtensions.end();
+}
 
 // tinygltf's messages end in newlines and may hold several lines.
 std::string oneLine(std::string text) {
@@ -192,10 +197,12 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
   gltf::ImportContext ctx{gltfModel, options, limits, model, {}, {}, {}, 0, 0, {}, std::move(patch.fallbackBuffers), patch.placeholderView, {}, {}, 0};
   try {
     for (const std::string& required : gltfModel.extensionsRequired) {
-      if (std::find(kSupportedRequiredExtensions.begin(), kSupportedRequiredExtensions.end(), required) ==
-          kSupportedRequiredExtensions.end()) {
-        gltf::fail("requires the extension " + required + ", which skinview does not support");
-      }
+      if (!supported(required)) gltf::fail("requires the extension " + required + ", which skinview does not support");
+    }
+    // An extension used but not required: what it adds is left out, and said
+    // so (EXT_mesh_gpu_instancing, say, would place more copies of a mesh).
+    for (const std::string& used : gltfModel.extensionsUsed) {
+      if (!supported(used)) ctx.note("uses the extension " + used + ", which skinview does not support; what it adds is not drawn");
     }
     for (const std::string& note : uriNotes) ctx.note(note);
     // tinygltf's own warnings, but for images: those are reported below, once.

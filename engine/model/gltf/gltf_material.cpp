@@ -105,9 +105,11 @@ namespace {
 // extension's matrix, translation * rotation * scale. Non-finite numbers are
 // an error naming the property.
 glm::mat3 textureTransform(const tinygltf::Value& ext, const std::string& where) {
+  // Finite as a float: 1e39 is a finite JSON number but not a float.
   const auto number = [&](const tinygltf::Value& v, const std::string& what) {
-    if (!v.IsNumber() || !std::isfinite(v.GetNumberAsDouble())) fail(where + "." + what + ": not a finite number");
-    return static_cast<float>(v.GetNumberAsDouble());
+    const float f = v.IsNumber() ? static_cast<float>(v.GetNumberAsDouble()) : NAN;
+    if (!std::isfinite(f)) fail(where + "." + what + ": not a finite number (as a 32-bit float)");
+    return f;
   };
   const auto pair = [&](const char* name, glm::vec2 fallback) {
     if (!ext.Has(name)) return fallback;
@@ -202,10 +204,25 @@ void importMaterials(ImportContext& ctx) {
     material.unlit = gm.extensions.count("KHR_materials_unlit") > 0;
     if (gm.emissiveFactor.size() == 3) {
       for (size_t c = 0; c < 3; ++c) {
-        if (!std::isfinite(gm.emissiveFactor[c]) || gm.emissiveFactor[c] < 0.0) {
-          fail(where + ".emissiveFactor[" + std::to_string(c) + "]: not a finite number >= 0");
+        const auto value = static_cast<float>(gm.emissiveFactor[c]);
+        if (!std::isfinite(value) || value < 0.0f) {
+          fail(where + ".emissiveFactor[" + std::to_string(c) + "]: not a finite number >= 0 (as a 32-bit float)");
         }
-        material.emissiveFactor[static_cast<glm::length_t>(c)] = static_cast<float>(gm.emissiveFactor[c]);
+        material.emissiveFactor[static_cast<glm::length_t>(c)] = value;
+      }
+    }
+    // KHR_materials_emissive_strength: the factor scaled (HDR emission; the
+    // output clamps as any bright colour does).
+    if (auto ext = gm.extensions.find("KHR_materials_emissive_strength"); ext != gm.extensions.end()) {
+      const std::string sw = where + ".extensions.KHR_materials_emissive_strength.emissiveStrength";
+      if (ext->second.IsObject() && ext->second.Has("emissiveStrength")) {
+        const tinygltf::Value& v = ext->second.Get("emissiveStrength");
+        const float strength = v.IsNumber() ? static_cast<float>(v.GetNumberAsDouble()) : NAN;
+        if (!std::isfinite(strength) || strength < 0.0f) fail(sw + ": not a finite number >= 0 (as a 32-bit float)");
+        material.emissiveFactor *= strength;
+        if (!std::isfinite(material.emissiveFactor.r + material.emissiveFactor.g + material.emissiveFactor.b)) {
+          fail(sw + ": the emissive factor times it is not finite");
+        }
       }
     }
     // What a PBR renderer would draw and this one does not, once each.
