@@ -44,6 +44,9 @@ add_executable(skinview
   compare_report.cpp
   progress_report.cpp
   view_command.cpp
+  diff_command.cpp
+  image_check.cpp
+  json_report.cpp
   viewer/glfw_window.cpp
   viewer/imgui_layer.cpp
   viewer/viewer_input.cpp

@@ -62,5 +62,7 @@ CommandRunner addShaderCommand(CLI::App& app, const GlobalOptions& global);
 CommandRunner addInfoCommand(CLI::App& app);
 CommandRunner addPoseCommand(CLI::App& app);
 CommandRunner addExportNativeCommand(CLI::App& app);
+// Image commands: CPU only.
+CommandRunner addDiffCommand(CLI::App& app);
 
 }  // namespace skinview::app

@@ -1,5 +1,6 @@
 #include "app/frame_plan.hpp"
 
+#include <system_error>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -372,6 +373,101 @@ Result<std::pair<uint32_t, uint32_t>> parseShard(const std::string& text) {
     return makeError("--shard " + text + " is out of range: K/N needs 1 <= K <= N");
   }
   return shard;
+}
+
+Result<ShardOption> parseShardOption(const std::string& text) {
+  ShardOption option;
+  if (text == "auto") {
+    option.fromScheduler = true;
+    return option;
+  }
+  Result<std::pair<uint32_t, uint32_t>> fixed = parseShard(text);
+  if (!fixed) return makeError(fixed.error() + ", or auto (a batch scheduler's index)");
+  option.fixed = *fixed;
+  return option;
+}
+
+namespace {
+
+// A whole number in [min, max] from variable `name`; errors name it.
+Result<uint64_t> schedulerNumber(const EnvironmentLookup& environment, const char* name, uint64_t min, uint64_t max) {
+  const std::optional<std::string> text = environment(name);
+  if (!text) return makeError(fmt::format("--shard auto: {} is not set", name));
+  uint64_t value = 0;
+  const char* end = text->data() + text->size();
+  const auto [ptr, ec] = std::from_chars(text->data(), end, value);
+  if (text->empty() || ec != std::errc() || ptr != end || value < min || value > max) {
+    return makeError(fmt::format("--shard auto: {}='{}' is not a whole number from {} to {}", name, *text, min, max));
+  }
+  return value;
+}
+
+}  // namespace
+
+Result<std::pair<uint32_t, uint32_t>> shardFromScheduler(const EnvironmentLookup& environment,
+                                                         std::optional<uint32_t> shardCount) {
+  constexpr uint64_t kMaxTasks = 1u << 24;  // far more than any array a scheduler runs
+  const auto checked = [&](uint64_t index, uint64_t count, const std::string& source) -> Result<std::pair<uint32_t, uint32_t>> {
+    if (count < 1 || count > kMaxTasks) return makeError(fmt::format("--shard auto: {} gives {} tasks", source, count));
+    if (index >= count) {
+      return makeError(fmt::format("--shard auto: {} gives task {} of {} (counting from 0): past the last", source, index, count));
+    }
+    return std::pair<uint32_t, uint32_t>{static_cast<uint32_t>(index + 1), static_cast<uint32_t>(count)};
+  };
+  if (environment("SLURM_ARRAY_TASK_ID")) {
+    Result<uint64_t> id = schedulerNumber(environment, "SLURM_ARRAY_TASK_ID", 0, UINT32_MAX);
+    if (!id) return id.failure();
+    uint64_t min = 0, step = 1;
+    if (environment("SLURM_ARRAY_TASK_MIN")) {
+      Result<uint64_t> v = schedulerNumber(environment, "SLURM_ARRAY_TASK_MIN", 0, *id);
+      if (!v) return v.failure();
+      min = *v;
+    }
+    if (environment("SLURM_ARRAY_TASK_STEP")) {
+      Result<uint64_t> v = schedulerNumber(environment, "SLURM_ARRAY_TASK_STEP", 1, UINT32_MAX);
+      if (!v) return v.failure();
+      step = *v;
+    }
+    if ((*id - min) % step != 0) {
+      return makeError(fmt::format("--shard auto: SLURM_ARRAY_TASK_ID={} is not MIN {} plus a multiple of STEP {}", *id, min, step));
+    }
+    uint64_t count = 0;
+    if (environment("SLURM_ARRAY_TASK_COUNT")) {
+      Result<uint64_t> v = schedulerNumber(environment, "SLURM_ARRAY_TASK_COUNT", 1, kMaxTasks);
+      if (!v) return v.failure();
+      count = *v;
+    } else if (environment("SLURM_ARRAY_TASK_MAX")) {
+      Result<uint64_t> v = schedulerNumber(environment, "SLURM_ARRAY_TASK_MAX", *id, UINT32_MAX);
+      if (!v) return v.failure();
+      count = (*v - min) / step + 1;
+    } else if (shardCount) {
+      count = *shardCount;
+    } else {
+      return makeError("--shard auto: SLURM_ARRAY_TASK_ID is set but neither SLURM_ARRAY_TASK_COUNT nor "
+                       "SLURM_ARRAY_TASK_MAX (nor --shard-count)");
+    }
+    if (shardCount && *shardCount != count) {
+      return makeError(fmt::format("--shard auto: the Slurm array has {} tasks but --shard-count says {}", count, *shardCount));
+    }
+    return checked((*id - min) / step, count, fmt::format("SLURM_ARRAY_TASK_ID={}", *id));
+  }
+  if (environment("JOB_COMPLETION_INDEX")) {
+    Result<uint64_t> index = schedulerNumber(environment, "JOB_COMPLETION_INDEX", 0, UINT32_MAX);
+    if (!index) return index.failure();
+    if (!shardCount) {
+      return makeError("--shard auto: JOB_COMPLETION_INDEX (a Kubernetes Indexed Job) is set; give the job's "
+                       "completions with --shard-count N");
+    }
+    return checked(*index, *shardCount, fmt::format("JOB_COMPLETION_INDEX={} with --shard-count {}", *index, *shardCount));
+  }
+  if (environment("PARALLEL_SEQ")) {
+    Result<uint64_t> seq = schedulerNumber(environment, "PARALLEL_SEQ", 1, UINT32_MAX);
+    if (!seq) return seq.failure();
+    if (!shardCount) return makeError("--shard auto: PARALLEL_SEQ (GNU parallel) is set; give the job count with --shard-count N");
+    return checked(*seq - 1, *shardCount, fmt::format("PARALLEL_SEQ={} with --shard-count {}", *seq, *shardCount));
+  }
+  return makeError("--shard auto: none of SLURM_ARRAY_TASK_ID (a Slurm job array), JOB_COMPLETION_INDEX (a Kubernetes "
+                   "Indexed Job) or PARALLEL_SEQ (GNU parallel) is set; run it under one of them, or give --shard K/N");
 }
 
 }  // namespace skinview::app

@@ -11,6 +11,7 @@
 //                 a frame's index is its position in it, from 0.
 //   still         a request for one frame (no range, no turntable, no sheet).
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -114,5 +115,30 @@ Result<void> checkFramePattern(const std::string& pattern, bool sequence);
 Result<std::pair<uint32_t, uint32_t>> parseFrameRange(const std::string& text);   // --frames "A:B", A <= B
 Result<std::pair<uint32_t, uint32_t>> parseContactSheet(const std::string& text);  // "COLSxROWS", 1..64 each
 Result<std::pair<uint32_t, uint32_t>> parseShard(const std::string& text);         // "K/N", 1 <= K <= N
+
+// --shard: a block K/N of the sequence, or "auto": the batch scheduler's
+// variables say which (shardFromScheduler).
+struct ShardOption {
+  bool fromScheduler = false;
+  std::pair<uint32_t, uint32_t> fixed{1, 1};  // K/N when not fromScheduler
+};
+Result<ShardOption> parseShardOption(const std::string& text);
+
+// The environment, one variable at a time (nullopt: not set). Tests pass
+// their own.
+using EnvironmentLookup = std::function<std::optional<std::string>(const char* name)>;
+
+// --shard auto: K/N from the first scheduler whose variables are set, in
+// this order (docs/render-command.md, "Batch schedulers"):
+//  - a Slurm job array: SLURM_ARRAY_TASK_ID, with SLURM_ARRAY_TASK_MIN, and
+//    SLURM_ARRAY_TASK_COUNT (else MAX and STEP: (MAX - MIN) / STEP + 1
+//    tasks); K = (ID - MIN) / STEP + 1. `shardCount`, when given, must agree;
+//  - a Kubernetes Indexed Job: JOB_COMPLETION_INDEX (from 0), N from
+//    `shardCount` (the job's completions), which is then required;
+//  - GNU parallel: PARALLEL_SEQ (from 1), N from `shardCount`, required.
+// Errors name the variable and its value, or the option; none set is an
+// error that says what to run it under.
+Result<std::pair<uint32_t, uint32_t>> shardFromScheduler(const EnvironmentLookup& environment,
+                                                         std::optional<uint32_t> shardCount);
 
 }  // namespace skinview::app

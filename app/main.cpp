@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   runners["info"] = addInfoCommand(app);
   runners["pose"] = addPoseCommand(app);
   runners["export-native"] = addExportNativeCommand(app);
+  runners["diff"] = addDiffCommand(app);
   std::string commandList;  // for the message below, from the registrations
   for (const auto& [name, runner] : runners) commandList += (commandList.empty() ? "" : ", ") + name;
 

@@ -114,8 +114,8 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   }
   const uint32_t digits = frameNumberDigits(*plan);
   if (plan->emptyShard()) {
-    fmt::print("shard {}/{} of a {}-frame sequence is empty: nothing to render\n", args.shard->first, args.shard->second,
-               plan->totalFrames);
+    fmt::print("shard {}/{} of a {}-frame sequence is empty: nothing to render\n", settings->frames.shard->first,
+               settings->frames.shard->second, plan->totalFrames);
     return kExitOk;
   }
   // Every output name is formed before any work.
@@ -254,8 +254,9 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
                1000.0 * static_cast<double>(cells.size()) / std::max(renderMs, 1e-3), millisecondsBetween(start, end));
   } else {
     const std::string shardText =
-        args.shard ? fmt::format(" (shard {}/{} of {} frames)", args.shard->first, args.shard->second, plan->totalFrames)
-                   : std::string();
+        settings->frames.shard ? fmt::format(" (shard {}/{} of {} frames)", settings->frames.shard->first,
+                                             settings->frames.shard->second, plan->totalFrames)
+                               : std::string();
     fmt::print("wrote frames {}..{} to {}{} ({}x{}, {}, {}) on {}: set-up {:.0f} ms; {}\n", plan->frames.front().number,
                plan->frames.back().number, args.out, shardText, extent.width, extent.height, source->label, what,
                device.info().name, millisecondsBetween(start, renderStart), progress.summary());

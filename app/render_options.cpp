@@ -1,5 +1,6 @@
 #include "app/render_options.hpp"
 
+#include <cstdlib>
 #include <charconv>
 #include <cmath>
 #include <vector>
@@ -96,10 +97,17 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("--fps", a.fps, "Frames per second of a sequence (0.001 to 1000)")
       ->capture_default_str()
       ->group(timing);
-  addParsedOption(cmd, "--shard", a.shard, parseShard,
+  addParsedOption(cmd, "--shard", a.shard, parseShardOption,
                   "Render only block K of N (K/N, from 1) of a sequence: N processes or machines write every frame "
-                  "once together")
-      ->type_name("K/N")
+                  "once together. auto: K and N from the batch scheduler (a Slurm job array, a Kubernetes Indexed "
+                  "Job, GNU parallel; docs/render-command.md)")
+      ->type_name("K/N|auto")
+      ->group(timing);
+  cmd.add_option("--shard-count", a.shardCount,
+                 "With --shard auto: the number of tasks (required for a Kubernetes Indexed Job's completions and "
+                 "GNU parallel; checked against a Slurm array's)")
+      ->check(CLI::Range(1u, 1u << 24))
+      ->type_name("N")
       ->group(timing);
 
   const std::string output = "Output";
@@ -217,7 +225,21 @@ Result<RenderSettings> parseRenderSettings(const RenderArgs& args, const CLI::Ap
   f.fps = args.fps;
   if (args.turntable > 0) f.turntable = args.turntable;
   f.contactSheet = args.contactSheet;
-  f.shard = args.shard;
+  if (args.shardCount && !(args.shard && args.shard->fromScheduler)) {
+    return makeError("--shard-count goes with --shard auto");
+  }
+  if (args.shard && args.shard->fromScheduler) {
+    Result<std::pair<uint32_t, uint32_t>> shard = shardFromScheduler(
+        [](const char* name) -> std::optional<std::string> {
+          const char* value = std::getenv(name);
+          return value && *value ? std::optional<std::string>(value) : std::nullopt;
+        },
+        args.shardCount);
+    if (!shard) return shard.failure();
+    f.shard = *shard;
+  } else if (args.shard) {
+    f.shard = args.shard->fixed;
+  }
   f.wholeAnimationByDefault = hasFramePlaceholder(args.out);
   return s;
 }

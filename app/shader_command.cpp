@@ -17,6 +17,7 @@
 #include "app/exit_codes.hpp"
 #include "app/option_parsing.hpp"
 #include "app/shader_common.hpp"
+#include "engine/util/atomic_file.hpp"
 #include "engine/util/text_file.hpp"
 #include "vs11/assemble.hpp"
 #include "vs11/glsl_emitter.hpp"
@@ -172,15 +173,12 @@ Result<void> writeShaderOutput(const std::string& out, const char* data, size_t 
   std::error_code ec;
   const fs::path path = out;
   if (fs::is_directory(path, ec)) return Error{fmt::format("-o {}: is a folder", out)};
-  if (path.has_parent_path() && !fs::exists(path.parent_path(), ec)) {
-    fs::create_directories(path.parent_path(), ec);
-    if (ec) return Error{fmt::format("-o {}: cannot create the folder: {}", out, ec.message())};
-  }
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) return Error{fmt::format("-o {}: cannot write: {}", out, std::strerror(errno))};
-  file.write(data, static_cast<std::streamsize>(size));
-  file.close();
-  if (!file) return Error{fmt::format("-o {}: write failed", out)};
+  // Atomically, with ordinary permissions (engine/util/atomic_file.hpp).
+  Result<void> written = writeFileAtomically(path, [&](std::FILE* file) -> Result<void> {
+    if (std::fwrite(data, 1, size, file) != size) return makeError(std::strerror(errno));
+    return {};
+  });
+  if (!written) return Error{fmt::format("-o {}: {}", out, written.error())};
   return Result<void>{};
 }
 

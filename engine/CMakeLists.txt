@@ -49,6 +49,7 @@ add_library(engine_core STATIC
   model/x/x_texture.cpp
   model/obj_writer.cpp
   util/text_file.cpp
+  util/atomic_file.cpp
   util/cache_dir.cpp
   util/cache_file.cpp
   util/sha256.cpp

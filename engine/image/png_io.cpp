@@ -1,5 +1,7 @@
 #include "engine/image/png_io.hpp"
 
+#include "engine/util/atomic_file.hpp"
+
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -278,53 +280,20 @@ Result<void> writePng(const std::filesystem::path& path, const Rgba8Image& image
     }
   }
 
-  const std::filesystem::path parent = path.parent_path();
-  if (!parent.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(parent, ec);
-    if (ec) {
-      return makeError(fmt::format("cannot create folder '{}' for '{}': {}", parent.string(), shown, ec.message()));
-    }
-  }
-
-  // A temporary name of this process's own beside the target, renamed over
-  // it at the end: concurrent writers (shards of one render) never share a
-  // half-written file, and readers see the old picture or the new one.
-  std::string temporary = (parent.empty() ? std::string(".") : parent.string());
-  temporary += "/.";
-  temporary += path.filename().string();
-  temporary += ".tmp-XXXXXX";
-  const int fd = ::mkstemp(temporary.data());
-  if (fd < 0) return makeError(fmt::format("cannot write '{}': {}", shown, errnoText(errno)));
-  FileHandle file(::fdopen(fd, "wb"));
-  if (!file) {
-    const int saved = errno;
-    ::close(fd);
-    std::remove(temporary.c_str());
-    return makeError(fmt::format("cannot write '{}': {}", shown, errnoText(saved)));
-  }
-
-  PngErrorSink sink{};
-  const EncodeJob job{file.get(), image.pixels.data(), image.width, image.height, chunks.data(),
-                      static_cast<int>(chunks.size())};
-  std::string failure;
-  if (!encodePng(&job, &sink)) {
-    // A short fwrite surfaces as libpng's "Write Error"; errno says why.
-    failure = std::ferror(file.get()) != 0 && sink.savedErrno != 0 ? errnoText(sink.savedErrno) : sink.message;
-  }
-  const int closed = std::fclose(file.release());
-  if (failure.empty() && closed != 0) failure = errnoText(errno);
-
-  std::error_code ec;
-  if (failure.empty()) {
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) failure = ec.message();
-  }
-  if (!failure.empty()) {
-    std::filesystem::remove(temporary, ec);
-    return makeError(fmt::format("cannot write '{}': {}", shown, failure));
-  }
-  return {};
+  // Written atomically (engine/util/atomic_file.hpp): concurrent writers
+  // (shards of one render) never share a half-written file, and readers see
+  // the old picture or the new one.
+  return writeFileAtomically(
+      path,
+      [&](std::FILE* file) -> Result<void> {
+        PngErrorSink sink{};
+        const EncodeJob job{file, image.pixels.data(), image.width, image.height, chunks.data(),
+                            static_cast<int>(chunks.size())};
+        if (encodePng(&job, &sink)) return {};
+        // A short fwrite surfaces as libpng's "Write Error"; errno says why.
+        return makeError(std::ferror(file) != 0 && sink.savedErrno != 0 ? errnoText(sink.savedErrno) : sink.message);
+      },
+      shown);
 }
 
 Result<PngFile> readPng(const std::filesystem::path& path) {

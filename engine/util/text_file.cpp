@@ -1,6 +1,12 @@
 #include "engine/util/text_file.hpp"
 
 #include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "engine/util/atomic_file.hpp"
+
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 
@@ -50,12 +56,10 @@ Result<std::string> readFileBounded(const std::filesystem::path& path, uint64_t 
 }
 
 Result<void> writeTextFile(const std::filesystem::path& path, std::string_view text) {
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) return makeError(path.string() + ": cannot open for writing");
-  file.write(text.data(), static_cast<std::streamsize>(text.size()));
-  file.close();
-  if (!file) return makeError(path.string() + ": write failed (disk full?)");
-  return {};
+  return writeFileAtomically(path, [&](std::FILE* file) -> Result<void> {
+    if (std::fwrite(text.data(), 1, text.size(), file) != text.size()) return makeError(std::strerror(errno));
+    return {};
+  });
 }
 
 }  // namespace skinview

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -446,3 +448,82 @@ TEST(FrameOptionParsing, Shards) {
 
 }  // namespace
 }  // namespace skinview::app
+
+// --shard auto: K/N from a batch scheduler's variables, in the order
+// Slurm, Kubernetes, GNU parallel; every bad or missing value named.
+namespace {
+skinview::app::EnvironmentLookup environmentOf(std::map<std::string, std::string> vars) {
+  return [vars = std::move(vars)](const char* name) -> std::optional<std::string> {
+    const auto it = vars.find(name);
+    return it == vars.end() ? std::nullopt : std::optional<std::string>(it->second);
+  };
+}
+}  // namespace
+
+TEST(ShardFromScheduler, SlurmArraysWithCountMaxAndStep) {
+  using skinview::app::shardFromScheduler;
+  using Shard = std::pair<uint32_t, uint32_t>;
+  auto r = shardFromScheduler(environmentOf({{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_MIN", "0"},
+                                             {"SLURM_ARRAY_TASK_MAX", "3"}}),
+                              std::nullopt);
+  ASSERT_TRUE(r) << r.error();
+  EXPECT_EQ(*r, (Shard{3, 4}));
+  // --array=10-40:10: tasks 10, 20, 30, 40.
+  r = shardFromScheduler(environmentOf({{"SLURM_ARRAY_TASK_ID", "30"}, {"SLURM_ARRAY_TASK_MIN", "10"},
+                                        {"SLURM_ARRAY_TASK_MAX", "40"}, {"SLURM_ARRAY_TASK_STEP", "10"}}),
+                         4u);
+  ASSERT_TRUE(r) << r.error();
+  EXPECT_EQ(*r, (Shard{3, 4}));
+  r = shardFromScheduler(environmentOf({{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_COUNT", "8"}}), std::nullopt);
+  ASSERT_TRUE(r) << r.error();
+  EXPECT_EQ(*r, (Shard{2, 8}));
+  // Slurm wins over the others when several are set.
+  r = shardFromScheduler(environmentOf({{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_COUNT", "2"},
+                                        {"JOB_COMPLETION_INDEX", "1"}, {"PARALLEL_SEQ", "2"}}),
+                         2u);
+  ASSERT_TRUE(r) << r.error();
+  EXPECT_EQ(*r, (Shard{1, 2}));
+}
+
+TEST(ShardFromScheduler, KubernetesAndParallelNeedTheCount) {
+  using skinview::app::shardFromScheduler;
+  using Shard = std::pair<uint32_t, uint32_t>;
+  auto r = shardFromScheduler(environmentOf({{"JOB_COMPLETION_INDEX", "0"}}), 4u);
+  ASSERT_TRUE(r) << r.error();
+  EXPECT_EQ(*r, (Shard{1, 4}));
+  r = shardFromScheduler(environmentOf({{"PARALLEL_SEQ", "4"}}), 4u);
+  ASSERT_TRUE(r) << r.error();
+  EXPECT_EQ(*r, (Shard{4, 4}));
+  r = shardFromScheduler(environmentOf({{"JOB_COMPLETION_INDEX", "0"}}), std::nullopt);
+  ASSERT_FALSE(r);
+  EXPECT_CONTAINS(r.error(), "JOB_COMPLETION_INDEX (a Kubernetes Indexed Job) is set; give the job's completions with --shard-count N");
+  r = shardFromScheduler(environmentOf({{"PARALLEL_SEQ", "1"}}), std::nullopt);
+  ASSERT_FALSE(r);
+  EXPECT_CONTAINS(r.error(), "PARALLEL_SEQ (GNU parallel) is set; give the job count with --shard-count N");
+}
+
+TEST(ShardFromScheduler, MissingOrInconsistentVariablesAreNamed) {
+  using skinview::app::shardFromScheduler;
+  const struct {
+    std::map<std::string, std::string> vars;
+    std::optional<uint32_t> count;
+    const char* message;
+  } cases[] = {
+      {{}, std::nullopt, "none of SLURM_ARRAY_TASK_ID (a Slurm job array), JOB_COMPLETION_INDEX (a Kubernetes Indexed Job) or PARALLEL_SEQ (GNU parallel) is set"},
+      {{{"SLURM_ARRAY_TASK_ID", "x1"}}, std::nullopt, "SLURM_ARRAY_TASK_ID='x1' is not a whole number"},
+      {{{"SLURM_ARRAY_TASK_ID", "3"}}, std::nullopt, "neither SLURM_ARRAY_TASK_COUNT nor SLURM_ARRAY_TASK_MAX"},
+      {{{"SLURM_ARRAY_TASK_ID", "5"}, {"SLURM_ARRAY_TASK_COUNT", "4"}}, std::nullopt, "gives task 5 of 4 (counting from 0): past the last"},
+      {{{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_MAX", "3"}}, 8u, "the Slurm array has 4 tasks but --shard-count says 8"},
+      {{{"SLURM_ARRAY_TASK_ID", "15"}, {"SLURM_ARRAY_TASK_MIN", "10"}, {"SLURM_ARRAY_TASK_STEP", "10"}, {"SLURM_ARRAY_TASK_MAX", "40"}},
+       std::nullopt, "SLURM_ARRAY_TASK_ID=15 is not MIN 10 plus a multiple of STEP 10"},
+      {{{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_MIN", "5"}}, std::nullopt, "SLURM_ARRAY_TASK_MIN='5' is not a whole number from 0 to 2"},
+      {{{"JOB_COMPLETION_INDEX", "4"}}, 4u, "JOB_COMPLETION_INDEX=4 with --shard-count 4 gives task 4 of 4"},
+      {{{"PARALLEL_SEQ", "0"}}, 4u, "PARALLEL_SEQ='0' is not a whole number from 1"},
+  };
+  for (const auto& c : cases) {
+    auto r = shardFromScheduler(environmentOf(c.vars), c.count);
+    ASSERT_FALSE(r) << c.message;
+    EXPECT_CONTAINS(r.error(), "--shard auto: ");
+    EXPECT_CONTAINS(r.error(), c.message);
+  }
+}

@@ -168,7 +168,7 @@ TEST(ModelCli, HelpListsTheModelCommandsAndOptions) {
   // The unknown-command message lists the registered commands.
   ProcessResult unknown = runSkinview({"posse"});
   EXPECT_EQ(unknown.exitCode, 2);
-  EXPECT_CONTAINS(unknown.err, "unknown command 'posse' (commands: compare, devices, export-native, info, pose, render, shader, view;");
+  EXPECT_CONTAINS(unknown.err, "unknown command 'posse' (commands: compare, devices, diff, export-native, info, pose, render, shader, view;");
 }
 
 TEST(ModelCliBadFiles, BrokenModelFileAndUnwritableOutput) {

@@ -4,6 +4,8 @@
 // with exit status 2 for every bad option.
 #include <algorithm>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -187,6 +189,65 @@ TEST(RenderShards, TogetherWriteEveryFrameOnceAndTheSamePictures) {
   EXPECT_TRUE(filesIn(empty).empty());
 }
 
+// --shard auto as each scheduler runs it, by its environment variables
+// alone (one shared command line): a Slurm array of 4, a Kubernetes Indexed
+// Job of 3 and GNU parallel's 2 each write every frame of the 24-frame
+// sequence exactly once. Without any of them it is a command-line error.
+TEST(RenderShards, AutoTakesTheIndexFromTheScheduler) {
+  // What the tests' own environment might hold is cleared (empty is unset).
+  const std::map<std::string, std::string> none = {
+      {"SLURM_ARRAY_TASK_ID", ""}, {"SLURM_ARRAY_TASK_MIN", ""}, {"SLURM_ARRAY_TASK_MAX", ""},
+      {"SLURM_ARRAY_TASK_COUNT", ""}, {"SLURM_ARRAY_TASK_STEP", ""}, {"JOB_COMPLETION_INDEX", ""}, {"PARALLEL_SEQ", ""}};
+  struct Scheduler {
+    const char* name;
+    int tasks;
+    std::vector<std::string> extra;  // after the shared arguments
+    std::function<std::map<std::string, std::string>(int)> environment;  // of task i, from 0
+  };
+  const std::vector<Scheduler> schedulers = {
+      {"slurm", 4, {}, [&](int i) {
+         auto e = none;
+         e["SLURM_ARRAY_TASK_ID"] = std::to_string(i);
+         e["SLURM_ARRAY_TASK_MIN"] = "0";
+         e["SLURM_ARRAY_TASK_MAX"] = "3";
+         return e;
+       }},
+      {"kubernetes", 3, {"--shard-count", "3"}, [&](int i) {
+         auto e = none;
+         e["JOB_COMPLETION_INDEX"] = std::to_string(i);
+         return e;
+       }},
+      {"parallel", 2, {"--shard-count", "2"}, [&](int i) {
+         auto e = none;
+         e["PARALLEL_SEQ"] = std::to_string(i + 1);
+         return e;
+       }},
+  };
+  for (const Scheduler& s : schedulers) {
+    SCOPED_TRACE(s.name);
+    const std::string dir = freshOutputDir(std::string("shards-auto-") + s.name);
+    for (int i = 0; i < s.tasks; ++i) {
+      std::vector<std::string> args = {skinviewPath(), "render", "--size", "32x24", "--frames", "0:23", "--shard",
+                                       "auto", "--out", dir + "/{frame}.png"};
+      args.insert(args.end(), s.extra.begin(), s.extra.end());
+      const ProcessResult r = runProcess(args, s.environment(i));
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+    const std::set<std::string> frames = filesIn(dir);
+    EXPECT_EQ(frames.size(), 24u);
+    EXPECT_TRUE(frames.count("0000.png") && frames.count("0023.png"));
+  }
+  const ProcessResult bare = runProcess(
+      {skinviewPath(), "render", "--frames", "0:3", "--shard", "auto", "--out", freshOutputDir("shards-auto-none") + "/{frame}.png"},
+      none);
+  EXPECT_EQ(bare.exitCode, 2);
+  EXPECT_CONTAINS(bare.err, "--shard auto: none of SLURM_ARRAY_TASK_ID");
+  EXPECT_TRUE(filesIn(freshOutputDir("shards-auto-none")).empty());
+  const ProcessResult stray = runSkinview({"render", "--shard-count", "3", "--out", freshOutputDir("shards-count") + "/x.png"});
+  EXPECT_EQ(stray.exitCode, 2);
+  EXPECT_CONTAINS(stray.err, "--shard-count goes with --shard auto");
+}
+
 TEST(RenderTurntable, OrbitsOnceOverNFramesAndMatchesItsGolden) {
   const std::string dir = freshOutputDir("turntable");
   ProcessResult r = runSkinview({"render", "--size", "160x120", "--turntable", "8", "--out", dir + "/t{frame}.png"});
@@ -312,3 +373,32 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadOption>& p) { return p.param.name; });
 
 }  // namespace
+
+// Output files get the permissions open(2) would give (0666 masked by the
+// umask), not mkstemp's private 0600, and are still written atomically (no
+// temporary left beside them): a PNG, a sequence's frames, an OBJ from pose,
+// a SPIR-V module from shader, under two umasks.
+TEST(OutputFiles, HaveOrdinaryPermissionsUnderTheUmask) {
+  const std::string dir = freshOutputDir("output-permissions");
+  for (const char* mask : {"002", "027"}) {
+    SCOPED_TRACE(mask);
+    const std::string sub = dir + "/" + mask;
+    const auto run = [&](std::vector<std::string> args) {
+      args.insert(args.begin(), {"/bin/sh", "-c", std::string("umask ") + mask + " && exec \"$0\" \"$@\"", skinviewPath()});
+      return runProcess(args);
+    };
+    ASSERT_EQ(run({"render", "--size", "32x24", "--out", sub + "/still.png"}).exitCode, 0);
+    ASSERT_EQ(run({"render", "--size", "32x24", "--frames", "0:1", "--out", sub + "/seq/{frame}.png"}).exitCode, 0);
+    ASSERT_EQ(run({"pose", "--bind-pose", "--out", sub + "/arm.obj"}).exitCode, 0);
+    ASSERT_EQ(run({"shader", "spirv", SKINVIEW_SOURCE_DIR "/shaders/skin/skin4_dx9.vsh", "-o", sub + "/s.spv"}).exitCode, 0);
+    const auto expected = static_cast<std::filesystem::perms>(0666 & ~std::stoi(mask, nullptr, 8));
+    size_t files = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(sub)) {
+      if (!entry.is_regular_file()) continue;
+      ++files;
+      EXPECT_EQ(entry.status().permissions() & std::filesystem::perms::all, expected) << entry.path();
+      EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << "a temporary was left: " << entry.path();
+    }
+    EXPECT_EQ(files, 5u);
+  }
+}

@@ -191,9 +191,12 @@ TEST(NativeFormatSave, RefusesWhatTheFormatCannotHold) {
     EXPECT_CONTAINS(text.error(), c.message);
   }
   const std::string dir = freshModelTestDir("native-save-errors");
-  Result<void> saved = saveNativeModel(makeSmallModel(), dir + "/no/such/folder/x.skv.json");
+  // Missing folders are made (as for every output file); a folder that is a
+  // file is an error naming the path.
+  ASSERT_TRUE(saveNativeModel(makeSmallModel(), dir + "/new/folder/x.skv.json"));
+  Result<void> saved = saveNativeModel(makeSmallModel(), dir + "/new/folder/x.skv.json/y.skv.json");
   ASSERT_FALSE(saved);
-  EXPECT_CONTAINS(saved.error(), dir + "/no/such/folder/x.skv.json");
+  EXPECT_CONTAINS(saved.error(), dir + "/new/folder/x.skv.json/y.skv.json");
 }
 
 TEST(ModelLoader, DispatchesByExtensionAndNamesTheSupportedOnes) {

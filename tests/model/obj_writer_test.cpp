@@ -110,9 +110,11 @@ TEST(ObjWriter, WritesAFileAndNamesThePathOnFailure) {
   std::stringstream ss;
   ss << in.rdbuf();
   EXPECT_EQ(ss.str(), *formatObj(m.view(), "test"));
-  Result<void> bad = writeObj(dir + "/missing/mesh.obj", m.view());
+  // A missing folder is made; a folder that is a file is an error naming it.
+  ASSERT_TRUE(writeObj(dir + "/new/mesh.obj", m.view()));
+  Result<void> bad = writeObj(dir + "/mesh.obj/inner.obj", m.view());
   ASSERT_FALSE(bad);
-  EXPECT_CONTAINS(bad.error(), dir + "/missing/mesh.obj: cannot open for writing");
+  EXPECT_CONTAINS(bad.error(), "cannot create folder '" + dir + "/mesh.obj' for '" + dir + "/mesh.obj/inner.obj'");
 }
 
 }  // namespace
