@@ -47,6 +47,7 @@ add_executable(skinview
   diff_command.cpp
   image_check.cpp
   json_report.cpp
+  video_output.cpp
   viewer/glfw_window.cpp
   viewer/imgui_layer.cpp
   viewer/viewer_input.cpp

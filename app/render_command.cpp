@@ -14,6 +14,7 @@
 #include "app/output_path.hpp"
 #include "app/progress_report.hpp"
 #include "app/render_options.hpp"
+#include "app/video_output.hpp"
 #include "engine/gpu/render_pass.hpp"
 #include "engine/image/contact_sheet.hpp"
 #include "engine/image/png_io.hpp"
@@ -109,7 +110,31 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   if (sheet && hasFramePlaceholder(args.out)) {
     return Outcome::usage(fmt::format("--out {}: a contact sheet is one file; drop {{frame}}", args.out));
   }
-  if (auto pattern = checkFramePattern(args.out, sequence); !pattern) {
+  // A video (or animated image) is one file of every planned frame.
+  const std::optional<VideoFormat> video = videoFormatFor(args.out);
+  if (!video) {
+    const std::string extension = std::filesystem::path(args.out).extension().string();
+    if (!extension.empty() && extension != ".png" && extension != ".PNG") {
+      return Outcome::usage(fmt::format("--out {}: skinview writes .png pictures, or a video or animated image: {}",
+                                        args.out, videoExtensions()));
+    }
+  } else {
+    if (hasFramePlaceholder(args.out)) {
+      return Outcome::usage(fmt::format("--out {}: a video is one file of every frame; drop {{frame}}", args.out));
+    }
+    if (sheet) return Outcome::usage(fmt::format("--out {}: a contact sheet is a PNG picture", args.out));
+    if (settings->frames.shard) {
+      return Outcome::usage(fmt::format("--out {}: each --shard writes frames; give --out DIR/{{frame}}.png and join "
+                                        "them (docs/render-command.md, \"Batch schedulers\")",
+                                        args.out));
+    }
+    if (needsEvenSize(*video) && (args.size.width % 2 != 0 || args.size.height % 2 != 0)) {
+      return Outcome::usage(fmt::format("--size {}x{}: {} needs an even width and height (yuv420p); use {}x{}",
+                                        args.size.width, args.size.height, videoFormatDescription(*video),
+                                        args.size.width + args.size.width % 2, args.size.height + args.size.height % 2));
+    }
+  }
+  if (auto pattern = checkFramePattern(args.out, sequence && !video); !pattern) {
     return Outcome::usage(pattern.error());
   }
   const uint32_t digits = frameNumberDigits(*plan);
@@ -118,15 +143,15 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
                settings->frames.shard->second, plan->totalFrames);
     return kExitOk;
   }
-  // Every output name is formed before any work.
+  // Every output name is formed before any work (a video's is the one file).
   std::vector<std::string> outputs;
   for (const PlannedFrame& frame : plan->frames) {
-    Result<std::string> path = frameFileName(args.out, frame.number, digits);
+    Result<std::string> path = video ? Result<std::string>(args.out) : frameFileName(args.out, frame.number, digits);
     if (!path) {
       return Outcome::usage(path.error());
     }
     outputs.push_back(*path);
-    if (sheet) break;
+    if (sheet || video) break;
   }
 
   render::SceneLook look;
@@ -197,6 +222,12 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
   const view::OrbitCamera base = baseCamera(settings->camera, *bounds, aspect, request.turntable);
   const image::TextChunks metadata = render::rendererMetadata(device);
+  std::optional<VideoWriter> videoWriter;
+  if (video) {
+    Result<VideoWriter> opened = VideoWriter::open(args.out, *video, extent.width, extent.height, request.fps);
+    if (!opened) return finish(*gpuContext, Outcome::failure(opened.error()));
+    videoWriter = std::move(opened).value();
+  }
   const auto renderStart = Clock::now();
   ProgressReport progress(static_cast<uint32_t>(plan->frames.size()),
                           sequence ? chooseProgressMode(static_cast<uint32_t>(plan->frames.size()), args.progress)
@@ -219,6 +250,14 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
       labels.push_back(cellLabel(request, frame, base.azimuthDegrees));
       continue;
     }
+    if (videoWriter) {
+      if (auto written = videoWriter->write(picture); !written) {
+        progress.finish();
+        return finish(*gpuContext, Outcome::failure(written.error()));
+      }
+      progress.frameDone(frame, outputs[0]);
+      continue;
+    }
     if (auto written = image::writePng(outputs[i], picture, metadata); !written) {
       progress.finish();
       return finish(*gpuContext, Outcome::failure(written.error()));
@@ -226,6 +265,9 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     progress.frameDone(frame, outputs[i]);
   }
   progress.finish();
+  if (videoWriter) {
+    if (auto done = videoWriter->finish(); !done) return finish(*gpuContext, Outcome::failure(done.error()));
+  }
   if (sheet) {
     Result<image::Rgba8Image> composed = image::composeContactSheet(cells, plan->sheetColumns, plan->sheetRows, labels);
     if (!composed) {
@@ -257,9 +299,11 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
         settings->frames.shard ? fmt::format(" (shard {}/{} of {} frames)", settings->frames.shard->first,
                                              settings->frames.shard->second, plan->totalFrames)
                                : std::string();
-    fmt::print("wrote frames {}..{} to {}{} ({}x{}, {}, {}) on {}: set-up {:.0f} ms; {}\n", plan->frames.front().number,
-               plan->frames.back().number, args.out, shardText, extent.width, extent.height, source->label, what,
-               device.info().name, millisecondsBetween(start, renderStart), progress.summary());
+    const std::string videoText =
+        video ? fmt::format(" as {} at {:g} fps", videoFormatDescription(*video), request.fps) : std::string();
+    fmt::print("wrote frames {}..{} to {}{}{} ({}x{}, {}, {}) on {}: set-up {:.0f} ms; {}\n", plan->frames.front().number,
+               plan->frames.back().number, args.out, videoText, shardText, extent.width, extent.height, source->label,
+               what, device.info().name, millisecondsBetween(start, renderStart), progress.summary());
   }
   return finish(*gpuContext, kExitOk);
 }
@@ -271,7 +315,7 @@ CommandRunner addRenderCommand(CLI::App& app, const GlobalOptions& global) {
   CLI::App* cmd = app.add_subcommand(
       "render",
       "Render a model (default: the built-in arm) headlessly to PNG: a still, a sequence ({frame} in --out), a "
-      "turntable or a contact sheet");
+      "turntable or a contact sheet; or a sequence to one video or animated image (--out NAME.mp4|.mkv|.webm|.gif|.webp)");
   addRenderOptions(*cmd, *args);
   const CLI::App* command = cmd;
   return [args, &global, command]() -> Outcome { return runRender(*args, global, *command); };

@@ -1,5 +1,7 @@
 #include "app/render_options.hpp"
 
+#include "app/video_output.hpp"
+
 #include <cstdlib>
 #include <charconv>
 #include <cmath>
@@ -119,7 +121,8 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
       ->group(output);
   cmd.add_option("--out", a.out,
                  "Output PNG; {frame} (or {frame:W} for W digits) is replaced by the frame number, which a sequence "
-                 "needs; missing folders are created")
+                 "of PNGs needs; or one video or animated image of every frame: .mp4 or .mkv (H.264), .webm (VP9), "
+                 ".gif, .webp (through the ffmpeg program); missing folders are created")
       ->capture_default_str()
       ->group(output);
   addParsedOption(cmd, "--contact-sheet", a.contactSheet, parseContactSheet,
@@ -240,7 +243,8 @@ Result<RenderSettings> parseRenderSettings(const RenderArgs& args, const CLI::Ap
   } else if (args.shard) {
     f.shard = args.shard->fixed;
   }
-  f.wholeAnimationByDefault = hasFramePlaceholder(args.out);
+  // A numbered sequence or a video plays the whole animation unless told otherwise.
+  f.wholeAnimationByDefault = hasFramePlaceholder(args.out) || videoFormatFor(args.out).has_value();
   return s;
 }
 

@@ -65,5 +65,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 # The shared libraries the binary links (dpkg-shlibdeps), and what it opens at run time.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libvulkan1, mesa-vulkan-drivers")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "vulkan-validationlayers")
+# --validation needs the layers; render --out NAME.mp4 (and the other videos)
+# runs the ffmpeg program.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "vulkan-validationlayers, ffmpeg")
 include(CPack)

@@ -14,6 +14,7 @@ SKINVIEW_PACKAGES=(
   libimgui-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libmojoshader-dev assimp-testmodels assimp-utils
+  ffmpeg
   xvfb xauth
   help2man dpkg-dev
 )

@@ -1,0 +1,74 @@
+#pragma once
+// Videos and animated images of a rendered sequence, through the `ffmpeg`
+// program (Debian's ffmpeg) fed raw RGBA frames on a pipe. Why a pipe and not
+// the libraries: docs/render-command.md, "Videos and animated images".
+//
+// The container comes from the file name: .mp4 and .mkv H.264 (libx264,
+// yuv420p), .webm VP9 (libvpx-vp9, yuv420p), .gif with a palette generated
+// from every frame (palettegen, paletteuse) and looping, .webp animated and
+// looping (libwebp_anim). Exactly the frames written, at `fps`, no frame
+// dropped or repeated (-fps_mode passthrough). The file is written to a
+// temporary beside the target and renamed into place at finish(), with the
+// permissions of every output file (engine/util/atomic_file.hpp): nothing
+// half-written is left on failure.
+#include <sys/types.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "engine/image/image.hpp"
+#include "engine/util/result.hpp"
+
+namespace skinview::app {
+
+enum class VideoFormat { Mp4, Mkv, Webm, Gif, Webp };
+
+// The format `path` names by its extension (case-insensitive), or nullopt.
+std::optional<VideoFormat> videoFormatFor(std::string_view path);
+
+// "H.264 in MP4", ...: for messages and the summary.
+const char* videoFormatDescription(VideoFormat format);
+
+// The extensions --out takes for a video, for messages: ".mp4, .mkv, .webm, .gif, .webp".
+const char* videoExtensions();
+
+// Whether `format` needs even frame sizes (yuv420p: the H.264 and VP9 ones).
+bool needsEvenSize(VideoFormat format);
+
+class VideoWriter {
+ public:
+  VideoWriter() = default;
+  VideoWriter(VideoWriter&& other) noexcept;
+  VideoWriter& operator=(VideoWriter&& other) noexcept;
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+  // Unfinished: stops ffmpeg and removes the temporary.
+  ~VideoWriter();
+
+  // Checks that ffmpeg is there and has the format's encoder (errors name
+  // both and say what to install), then starts it writing `path`.
+  static Result<VideoWriter> open(const std::string& path, VideoFormat format, uint32_t width, uint32_t height,
+                                  double fps);
+
+  // Hands one frame (width x height RGBA) to the encoder.
+  Result<void> write(const image::Rgba8Image& frame);
+
+  // Ends the stream, waits for ffmpeg and renames the file into place. An
+  // encoder failure is an error with the end of ffmpeg's messages.
+  Result<void> finish();
+
+  uint32_t framesWritten() const { return frames_; }
+
+ private:
+  void abandon();
+  std::string failure(const std::string& what);
+
+  std::string path_, temporary_, errorLog_;
+  uint32_t width_ = 0, height_ = 0, frames_ = 0;
+  int pipe_ = -1;
+  pid_t child_ = -1;
+};
+
+}  // namespace skinview::app
