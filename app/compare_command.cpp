@@ -16,9 +16,11 @@
 #include <vector>
 
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "app/compare_report.hpp"
+#include "app/json_report.hpp"
 #include "app/exit_codes.hpp"
 #include "app/model_source.hpp"
 #include "app/option_parsing.hpp"
@@ -42,8 +44,16 @@ struct CompareArgs {
   float fps = 30.0f;
   ImageSize size{320, 240};
   bool noImages = false;
+  bool json = false;   // --json: the report as JSON on stdout
   std::string outDir;  // where to write the images of failing frames
 };
+
+// One check's figures (docs/json.md, "a finding").
+nlohmann::json findingJson(const vsskin::Finding& f) {
+  return {{"name", f.name}, {"max", std::isfinite(f.max) ? nlohmann::json(f.max) : nlohmann::json(nullptr)},
+          {"rms", f.rms}, {"tolerance", f.tolerance}, {"checked", f.checked}, {"failing", f.failing},
+          {"firstFailing", f.first < 0 ? nlohmann::json(nullptr) : nlohmann::json(f.first)}};
+}
 
 // --time, --frames and --fps as a frame plan (app/frame_plan.hpp);
 // without --time or --frames, every frame of the animation at --fps.
@@ -123,14 +133,33 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   render::SkinningCheck& check = *created;
   const double diagonal = check.diagonal();
 
-  fmt::print("compare {} ({}): {} on {}, {} influences, {} batch{}, {} frames\n", source->label,
-             animation ? "'" + runtime->animations[*animation].name + "'" : std::string("bind pose"),
-             shader->path.filename().string(), device.info().name, shader->interface.influences, check.batchCount(),
-             check.batchCount() == 1 ? "" : "es", frames->frames.size());
-  fmt::print("checks, each with its tolerance:\n");
-  for (const std::string& line : describeChecks(check)) fmt::print("{}\n", line);
-  if (limited) fmt::print("influences: {}; the reference skins those four too\n", limited->note);
-  if (checked.morphed()) {
+  // Text on stdout, or one JSON report at the end (--json).
+  const bool text = !a.json;
+  nlohmann::json report = jsonReport("compare");
+  nlohmann::json frameReports = nlohmann::json::array();
+  if (a.json) {
+    report["model"] = source->label;
+    report["animation"] = animation ? nlohmann::json(runtime->animations[*animation].name) : nlohmann::json(nullptr);
+    report["shader"] = shader->path.string();
+    report["device"] = device.info().name;
+    report["influences"] = shader->interface.influences;
+    report["batches"] = check.batchCount();
+    report["checks"] = describeChecks(check);
+    report["influenceNote"] = limited ? nlohmann::json(limited->note) : nlohmann::json(nullptr);
+    report["morphTargets"] = checked.morphWeightCount();
+  }
+  if (text) {
+    fmt::print("compare {} ({}): {} on {}, {} influences, {} batch{}, {} frames\n", source->label,
+               animation ? "'" + runtime->animations[*animation].name + "'" : std::string("bind pose"),
+               shader->path.filename().string(), device.info().name, shader->interface.influences, check.batchCount(),
+               check.batchCount() == 1 ? "" : "es", frames->frames.size());
+    fmt::print("checks, each with its tolerance:\n");
+    for (const std::string& line : describeChecks(check)) fmt::print("{}\n", line);
+    if (limited) {
+      fmt::print("influences: {}; the reference skins those {} too\n", limited->note, vsskin::kMaxShaderInfluences);
+    }
+  }
+  if (text && checked.morphed()) {
     fmt::print("morph targets: {} in {} set{}; both sides start from the bind pose morphed by the frame's weights "
                "(the GPU side's vertex stream is rewritten every frame)\n",
                checked.morphWeightCount(), checked.morphs.size(), checked.morphs.size() == 1 ? "" : "s");
@@ -168,8 +197,25 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
       worstPixels = std::max(worstPixels, verdict->picture->differingOffMask);
       worstForgiven = std::max(worstForgiven, verdict->picture->forgivenPixels);
     }
-    fmt::print("frame {:4} t={:7.3f} s: {}{}\n", frame.number, static_cast<double>(frame.requestedSeconds),
-               frameFigures(*verdict, diagonal), ok ? "" : "  FAIL");
+    if (text) {
+      fmt::print("frame {:4} t={:7.3f} s: {}{}\n", frame.number, static_cast<double>(frame.requestedSeconds),
+                 frameFigures(*verdict, diagonal), ok ? "" : "  FAIL");
+    } else {
+      nlohmann::json f = {{"number", frame.number}, {"time", frame.requestedSeconds}, {"pass", ok},
+                          {"positions", findingJson(verdict->positions)}, {"screen", findingJson(verdict->screen)},
+                          {"depth", findingJson(verdict->depth)}};
+      nlohmann::json outputs = nlohmann::json::array();
+      for (const vsskin::Finding& o : verdict->outputs) outputs.push_back(findingJson(o));
+      f["outputs"] = outputs;
+      f["picture"] = verdict->picture ? nlohmann::json({{"pass", verdict->picture->pass},
+                                                         {"differingOffEdges", verdict->picture->differingOffMask},
+                                                         {"unmatchedOffEdges", verdict->picture->unmatchedOffMask},
+                                                         {"forgivenOnEdges", verdict->picture->forgivenPixels}})
+                                      : nlohmann::json(nullptr);
+      f["failed"] = failedChecks(*verdict);
+      f["failures"] = ok ? std::vector<std::string>{} : frameFailures(*verdict, check);
+      frameReports.push_back(f);
+    }
     if (ok) continue;
     ++failures;
     for (const std::string& name : failedChecks(*verdict)) {
@@ -180,7 +226,9 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
         ++it->second;
       }
     }
-    for (const std::string& line : frameFailures(*verdict, check)) fmt::print("  frame {} FAIL {}\n", frame.number, line);
+    if (text) {
+      for (const std::string& line : frameFailures(*verdict, check)) fmt::print("  frame {} FAIL {}\n", frame.number, line);
+    }
     if (!a.outDir.empty() && verdict->picture) {
       const std::filesystem::path dir(a.outDir);
       const std::string stem = fmt::format("frame{:05}", frame.number);
@@ -196,6 +244,27 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
     failedText += fmt::format("{}{} in {} frame{}", failedText.empty() ? "" : ", ", name, count, count == 1 ? "" : "s");
   }
   if (!trianglesOk) failedText += std::string(failedText.empty() ? "" : ", ") + "the batched triangles";
+  if (a.json) {
+    nlohmann::json failed = nlohmann::json::object();
+    for (const auto& [name, count] : failedIn) failed[name] = count;
+    report["frames"] = frameReports;
+    report["triangles"] = findingJson(check.triangles());
+    report["summary"] = {{"pass", failures == 0 && trianglesOk},
+                         {"framesPassed", frames->frames.size() - failures},
+                         {"frames", frames->frames.size()},
+                         {"failedChecks", failed},
+                         {"worstPositionError", worstMax},
+                         {"worstPositionErrorOfDiagonal", worstMax / diagonal},
+                         {"worstRms", worstRms},
+                         {"worstScreenErrorPixels", worstScreen},
+                         {"worstOutputDifference", worstOutput},
+                         {"worstPictureOffEdges", options.pictures ? nlohmann::json(worstPixels) : nlohmann::json(nullptr)},
+                         {"worstPictureOnEdges", options.pictures ? nlohmann::json(worstForgiven) : nlohmann::json(nullptr)},
+                         {"seconds", seconds},
+                         {"framesPerSecond", static_cast<double>(frames->frames.size()) / std::max(seconds, 1e-9)}};
+    printJson(report);
+    return finish(*context, failures || !trianglesOk ? kExitFailure : kExitOk);
+  }
   fmt::print("{}: {} of {} frames within tolerance{}; worst position error {:.3e} ({:.2e} of diagonal), worst rms {:.3e}, "
              "worst screen error {:.2e} px, worst output difference {:.2e}",
              failures || !trianglesOk ? "FAIL" : "PASS", frames->frames.size() - failures, frames->frames.size(),
@@ -230,6 +299,7 @@ CommandRunner addCompareCommand(CLI::App& app, const GlobalOptions& global) {
       ->type_name("WxH")
       ->default_str(formatImageSize(args->size));
   cmd->add_flag("--no-images", args->noImages, "Compare positions only (no renders)");
+  cmd->add_flag("--json", args->json, "Print the report as JSON on standard output (docs/json.md) instead of text");
   cmd->add_option("--out-dir", args->outDir,
                   "Write -gpu, -cpu and -diff PNGs of failing frames here (diff: red fails, yellow differs but "
                   "matches nearby, blue on a triangle edge, forgiven)");

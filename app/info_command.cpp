@@ -7,9 +7,11 @@
 #include <vector>
 
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/json_report.hpp"
 #include "app/model_source.hpp"
 #include "app/shader_source.hpp"
 #include "engine/model/model_loader.hpp"
@@ -21,7 +23,38 @@ namespace {
 struct InfoArgs {
   ModelArguments model;
   ShaderArguments shader;
+  bool json = false;
 };
+
+// Keys of one animation, by channel kind.
+struct KeyCounts {
+  size_t rotation = 0, translation = 0, scale = 0, morphWeights = 0;
+  size_t total() const { return rotation + translation + scale + morphWeights; }
+};
+
+KeyCounts keyCounts(const anim::Animation& animation) {
+  KeyCounts k;
+  for (const anim::Track& t : animation.tracks) {
+    k.rotation += t.rotation.keyCount();
+    k.translation += t.translation.keyCount();
+    k.scale += t.scale.keyCount();
+  }
+  for (const anim::MorphTrack& t : animation.morphTracks) k.morphWeights += t.times.size();
+  return k;
+}
+
+// Vertices by their number of influences (non-zero weights): index n holds
+// the vertices with n.
+std::array<size_t, scene::kMaxInfluences + 1> influenceHistogram(const scene::SkinnedMesh& mesh) {
+  std::array<size_t, scene::kMaxInfluences + 1> histogram{};
+  for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+    size_t used = 0;
+    for (float w : mesh.weightsOf(v)) used += w != 0.0f ? 1u : 0u;
+    ++histogram[used];
+  }
+  return histogram;
+}
+
 
 // The bone tree, depth first from each root, children in index order,
 // indented two spaces per level.
@@ -55,12 +88,7 @@ void printMesh(const scene::SkinnedMesh& mesh) {
   fmt::print("vertices: {}\n", mesh.vertices.size());
   fmt::print("triangles: {}\n", mesh.indices.size() / 3);
   // Influences = slots with a non-zero weight; 0 is listed only when present.
-  std::array<size_t, scene::kMaxInfluences + 1> histogram{};
-  for (size_t v = 0; v < mesh.vertices.size(); ++v) {
-    size_t used = 0;
-    for (float w : mesh.weightsOf(v)) used += w != 0.0f ? 1u : 0u;
-    ++histogram[used];
-  }
+  const std::array<size_t, scene::kMaxInfluences + 1> histogram = influenceHistogram(mesh);
   std::string line;
   size_t last = histogram.size() - 1;
   while (last > 1 && histogram[last] == 0) --last;
@@ -74,19 +102,11 @@ void printAnimations(const scene::SkinnedRuntime& runtime) {
   fmt::print("animations: {}\n", runtime.animations.size());
   for (size_t a = 0; a < runtime.animations.size(); ++a) {
     const anim::Animation& animation = runtime.animations[a];
-    size_t rotationKeys = 0, translationKeys = 0, scaleKeys = 0;
-    for (const anim::Track& t : animation.tracks) {
-      rotationKeys += t.rotation.keyCount();
-      translationKeys += t.translation.keyCount();
-      scaleKeys += t.scale.keyCount();
-    }
-    size_t morphKeys = 0;
-    for (const anim::MorphTrack& t : animation.morphTracks) morphKeys += t.times.size();
+    const KeyCounts k = keyCounts(animation);
     fmt::print("  {} {}: duration {:g} s, {} tracks, {} keys (rotation {}, translation {}{}{})\n", a, animation.name,
                static_cast<double>(animation.duration), animation.tracks.size() + animation.morphTracks.size(),
-               rotationKeys + translationKeys + scaleKeys + morphKeys, rotationKeys, translationKeys,
-               scaleKeys ? fmt::format(", scale {}", scaleKeys) : std::string(),
-               morphKeys ? fmt::format(", morph weights {}", morphKeys) : std::string());
+               k.total(), k.rotation, k.translation, k.scale ? fmt::format(", scale {}", k.scale) : std::string(),
+               k.morphWeights ? fmt::format(", morph weights {}", k.morphWeights) : std::string());
     for (const anim::MorphTrack& t : animation.morphTracks) {
       fmt::print("    weights of morph set {} '{}': {} keys, {}\n", t.set, runtime.morphs[t.set].name, t.times.size(),
                  anim::interpolationName(t.interpolation));
@@ -177,6 +197,97 @@ Outcome printShaderFit(const ShaderArguments& args, const scene::SkinnedRuntime&
   return kExitOk;
 }
 
+// The whole of `info` as JSON (docs/json.md, skinview.info/1).
+nlohmann::json infoJson(const ModelSource& source, const scene::SkinnedRuntime& runtime) {
+  const scene::SkinnedModel& model = source.model;
+  nlohmann::json j = jsonReport("info");
+  j["model"] = {{"name", model.name}, {"path", source.path.empty() ? nlohmann::json(nullptr) : nlohmann::json(source.path)},
+                {"builtIn", source.path.empty()}};
+  nlohmann::json bones = nlohmann::json::array();
+  for (size_t b = 0; b < model.skeleton.bones.size(); ++b) {
+    const anim::RawBone& bone = model.skeleton.bones[b];
+    bones.push_back({{"index", b}, {"name", bone.name},
+                     {"parent", bone.parent < 0 ? nlohmann::json(nullptr) : nlohmann::json(bone.parent)},
+                     {"length", bone.length}});
+  }
+  j["bones"] = bones;
+  nlohmann::json histogram = nlohmann::json::object();
+  const auto counts = influenceHistogram(model.mesh);
+  for (size_t n = 0; n < counts.size(); ++n) {
+    if (counts[n] != 0) histogram[std::to_string(n)] = counts[n];
+  }
+  j["mesh"] = {{"vertices", model.mesh.vertices.size()}, {"triangles", model.mesh.indices.size() / 3},
+               {"influencesPerVertex", histogram}, {"submeshes", std::max<size_t>(model.mesh.submeshes.size(), 1)}};
+  j["palette"] = {{"matrices", runtime.paletteSize()}, {"imported", !model.palette.empty()}};
+  const scene::MaterialLibrary& library = model.materials;
+  const auto texture = [&](const std::optional<uint32_t>& t) -> nlohmann::json {
+    if (!t) return nullptr;
+    const scene::Texture& tex = library.textures[*t];
+    return {{"index", *t}, {"name", tex.name}, {"width", tex.width}, {"height", tex.height}};
+  };
+  nlohmann::json materials = nlohmann::json::array();
+  for (const scene::Material& m : library.materials) {
+    const glm::vec4& f = m.baseColorFactor;
+    const glm::vec3& e = m.emissiveFactor;
+    materials.push_back({{"name", m.name}, {"baseColorFactor", {f.r, f.g, f.b, f.a}},
+                         {"baseColorTexture", texture(m.baseColorTexture)}, {"alphaMode", scene::alphaModeName(m.alphaMode)},
+                         {"alphaCutoff", m.alphaCutoff}, {"doubleSided", m.doubleSided}, {"unlit", m.unlit},
+                         {"emissiveFactor", {e.r, e.g, e.b}}, {"emissiveTexture", texture(m.emissiveTexture)},
+                         {"texCoordSet", m.texCoordSet}});
+  }
+  j["materials"] = materials;
+  nlohmann::json morphs = nlohmann::json::array();
+  for (const scene::MorphSet& set : runtime.morphs) {
+    nlohmann::json targets = nlohmann::json::array();
+    for (size_t t = 0; t < set.targets.size(); ++t) {
+      targets.push_back({{"name", set.targets[t].name}, {"defaultWeight", set.weights[t]},
+                         {"movesPositions", !set.targets[t].positions.empty()},
+                         {"movesNormals", !set.targets[t].normals.empty()}});
+    }
+    morphs.push_back({{"name", set.name}, {"firstVertex", set.firstVertex}, {"vertexCount", set.vertexCount},
+                      {"targets", targets}});
+  }
+  j["morphSets"] = morphs;
+  nlohmann::json animations = nlohmann::json::array();
+  for (const anim::Animation& a : runtime.animations) {
+    const KeyCounts k = keyCounts(a);
+    nlohmann::json weights = nlohmann::json::array();
+    for (const anim::MorphTrack& t : a.morphTracks) {
+      weights.push_back({{"set", t.set}, {"keys", t.times.size()}, {"interpolation", anim::interpolationName(t.interpolation)}});
+    }
+    animations.push_back({{"name", a.name}, {"duration", a.duration}, {"tracks", a.tracks.size() + a.morphTracks.size()},
+                          {"keys", {{"rotation", k.rotation}, {"translation", k.translation}, {"scale", k.scale},
+                                    {"morphWeights", k.morphWeights}, {"total", k.total()}}},
+                          {"morphWeightTracks", weights}});
+  }
+  j["animations"] = animations;
+  j["importNotes"] = model.importNotes;
+  return j;
+}
+
+// --shader with --json: the fit, added to the report.
+Outcome addShaderFit(nlohmann::json& report, const ShaderArguments& args, const scene::SkinnedRuntime& model) {
+  const std::optional<VsSkinInfluences> limited = limitForVsSkin(model);
+  const scene::SkinnedRuntime& runtime = limited ? limited->runtime : model;
+  Result<vsskin::SkinningShader> shader = loadShaderArgument(args, runtime);
+  if (!shader) return Outcome::failure(shader.error());
+  Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(*shader, runtime);
+  if (!mesh) return Outcome::failure(mesh.error());
+  const vsskin::ShaderInterface& i = shader->interface;
+  report["shader"] = {{"path", shader->path.string()},
+                      {"influences", i.influences},
+                      {"indexFormat", vsskin::indexFormatName(i.indexFormat)},
+                      {"paletteFirst", i.paletteFirst},
+                      {"registersPerBone", i.registersPerBone},
+                      {"paletteSpace", i.paletteSpace == vsskin::PaletteSpace::World ? "world" : "view"},
+                      {"constants", shader->constantCount},
+                      {"bonesPerBatch", shader->bonesPerBatch()},
+                      {"batches", mesh->batched.batches.size()},
+                      {"batchedVertices", mesh->batched.vertexCount()},
+                      {"influenceNote", limited ? nlohmann::json(limited->note) : nlohmann::json(nullptr)}};
+  return kExitOk;
+}
+
 }  // namespace
 
 CommandRunner addInfoCommand(CLI::App& app) {
@@ -184,6 +295,7 @@ CommandRunner addInfoCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("info", "Describe a model: bone tree, mesh counts, influences, animations");
   addModelArguments(*cmd, args->model);
   addShaderArguments(*cmd, args->shader);
+  cmd->add_flag("--json", args->json, "Print the report as JSON on standard output (docs/json.md) instead of text");
   const CLI::App* command = cmd;
 
   return [args, command]() -> Outcome {
@@ -196,6 +308,15 @@ CommandRunner addInfoCommand(CLI::App& app) {
     Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
     if (!runtime) {
       return Outcome::failure(fmt::format("{}: {}", source->label, runtime.error()));
+    }
+    const bool shaderFit = command->count("--shader") || command->count("--binding") || command->count("--constants");
+    if (args->json) {
+      nlohmann::json report = infoJson(*source, *runtime);
+      if (shaderFit) {
+        if (Outcome fit = addShaderFit(report, args->shader, *runtime); !fit.ok()) return fit;
+      }
+      printJson(report);
+      return kExitOk;
     }
     const scene::SkinnedModel& model = source->model;
     fmt::print("model: {}{}\n", model.name.empty() ? "(unnamed)" : model.name,
@@ -210,7 +331,7 @@ CommandRunner addInfoCommand(CLI::App& app) {
       for (const std::string& note : model.importNotes) fmt::print("  {}\n", note);
       if (model.renormalisedVertices > 0) fmt::print("  ({})\n", kKeepWeightsHint);
     }
-    if (command->count("--shader") || command->count("--binding") || command->count("--constants")) {
+    if (shaderFit) {
       return printShaderFit(args->shader, *runtime);
     }
     return kExitOk;

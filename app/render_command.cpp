@@ -8,9 +8,11 @@
 #include <vector>
 
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/json_report.hpp"
 #include "app/output_path.hpp"
 #include "app/progress_report.hpp"
 #include "app/render_options.hpp"
@@ -139,6 +141,16 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   }
   const uint32_t digits = frameNumberDigits(*plan);
   if (plan->emptyShard()) {
+    if (args.json) {
+      nlohmann::json report = jsonReport("render");
+      report["kind"] = "sequence";
+      report["outputs"] = nlohmann::json::array();
+      report["frames"] = 0;
+      report["totalFrames"] = plan->totalFrames;
+      report["shard"] = {settings->frames.shard->first, settings->frames.shard->second};
+      printJson(report);
+      return kExitOk;
+    }
     fmt::print("shard {}/{} of a {}-frame sequence is empty: nothing to render\n", settings->frames.shard->first,
                settings->frames.shard->second, plan->totalFrames);
     return kExitOk;
@@ -217,7 +229,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     return finish(*gpuContext, Outcome::failure(scene.error()));
   }
   for (const std::string& note : scene->notes()) printNote(note);
-  if (settings->gpuSkinning) fmt::print("skinned on the {}\n", scene->skinningDescription());
+  if (settings->gpuSkinning && !args.json) fmt::print("skinned on the {}\n", scene->skinningDescription());
 
   const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
   const view::OrbitCamera base = baseCamera(settings->camera, *bounds, aspect, request.turntable);
@@ -230,8 +242,9 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   }
   const auto renderStart = Clock::now();
   ProgressReport progress(static_cast<uint32_t>(plan->frames.size()),
-                          sequence ? chooseProgressMode(static_cast<uint32_t>(plan->frames.size()), args.progress)
-                                   : ProgressMode::None);
+                          sequence && !args.json
+                              ? chooseProgressMode(static_cast<uint32_t>(plan->frames.size()), args.progress)
+                              : ProgressMode::None);
   image::Rgba8Image picture;  // reused by every frame of a sequence
   std::vector<image::Rgba8Image> cells;
   std::vector<std::string> labels;
@@ -279,6 +292,32 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   }
   const auto end = Clock::now();
 
+  if (args.json) {
+    const double renderMs = millisecondsBetween(renderStart, end);
+    const size_t frames = sheet ? cells.size() : plan->frames.size();
+    nlohmann::json report = jsonReport("render");
+    report["kind"] = sheet ? "contactSheet" : plan->kind == PlanKind::Still ? "still" : "sequence";
+    report["outputs"] = video || sheet ? std::vector<std::string>{outputs[0]} : outputs;
+    report["format"] = video ? nlohmann::json(videoFormatDescription(*video)) : nlohmann::json("PNG");
+    report["frames"] = frames;
+    report["frameNumbers"] = {plan->frames.front().number, plan->frames.back().number};
+    report["totalFrames"] = plan->totalFrames;
+    report["shard"] = settings->frames.shard ? nlohmann::json({settings->frames.shard->first, settings->frames.shard->second})
+                                             : nlohmann::json(nullptr);
+    report["fps"] = plan->kind == PlanKind::Still ? nlohmann::json(nullptr) : nlohmann::json(request.fps);
+    report["width"] = extent.width;
+    report["height"] = extent.height;
+    report["model"] = source->label;
+    report["animation"] = animation ? nlohmann::json(runtime->animations[*animation].name) : nlohmann::json(nullptr);
+    report["skinning"] = settings->gpuSkinning ? scene->skinningDescription() : std::string("CPU");
+    report["device"] = device.info().name;
+    report["setupMs"] = millisecondsBetween(start, renderStart);
+    report["renderMs"] = renderMs;
+    report["totalMs"] = millisecondsBetween(start, end);
+    report["framesPerSecond"] = 1000.0 * static_cast<double>(frames) / std::max(renderMs, 1e-3);
+    printJson(report);
+    return finish(*gpuContext, kExitOk);
+  }
   const std::string what =
       animation ? fmt::format("'{}'", runtime->animations[*animation].name) : std::string("bind pose");
   if (plan->kind == PlanKind::Still) {

@@ -119,6 +119,9 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
       ->type_name("WxH")
       ->default_str(formatImageSize(a.size))
       ->group(output);
+  cmd.add_flag("--json", a.json,
+               "Print the summary as JSON on standard output (docs/json.md) instead of text; no per-frame lines")
+      ->group(output);
   cmd.add_option("--out", a.out,
                  "Output PNG; {frame} (or {frame:W} for W digits) is replaced by the frame number, which a sequence "
                  "of PNGs needs; or one video or animated image of every frame: .mp4 or .mkv (H.264), .webm (VP9), "
