@@ -1,6 +1,10 @@
 // The image check shared by `diff` and `render --reference`.
 #include "app/image_check.hpp"
 
+#include <filesystem>
+
+#include "engine/image/png_io.hpp"
+
 namespace skinview::app {
 
 nlohmann::json compareJson(const image::CompareResult& r, const image::CompareThresholds& t) {
@@ -25,6 +29,7 @@ nlohmann::json compareJson(const image::CompareResult& r, const image::CompareTh
 }
 
 void addThresholdOptions(CLI::App& cmd, image::CompareThresholds& t) {
+  // render shows them with --reference; diff with its two images.
   cmd.add_option("--tolerance", t.channelTolerance,
                  "A channel differs when the two values are more than this apart (0 to 255)")
       ->check(CLI::Range(0, 255))
@@ -41,6 +46,31 @@ void addThresholdOptions(CLI::App& cmd, image::CompareThresholds& t) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str()
       ->group("Tolerances");
+}
+
+Result<ReferenceCheck> checkAgainstReference(const image::Rgba8Image& picture, const std::string& output,
+                                             const std::string& reference, const image::CompareThresholds& t) {
+  Result<image::PngFile> expected = image::readPng(reference);
+  if (!expected) return makeError("--reference: " + expected.error());
+  ReferenceCheck c;
+  c.output = output;
+  c.reference = reference;
+  c.result = image::compareImages(picture, expected->image, t);
+  if (c.result.pass) return c;
+  const std::filesystem::path out(output);
+  const std::string stem = (out.parent_path() / out.stem()).string();
+  c.actualImage = stem + "-actual.png";
+  c.diffImage = stem + "-diff.png";
+  if (Result<void> w = image::writePng(c.actualImage, picture); !w) return w.failure();
+  if (Result<void> w = image::writePng(c.diffImage, image::makeDiffImage(picture, expected->image, t)); !w) return w.failure();
+  return c;
+}
+
+nlohmann::json referenceJson(const ReferenceCheck& c, const image::CompareThresholds& t) {
+  nlohmann::json j = {{"output", c.output}, {"reference", c.reference}, {"comparison", compareJson(c.result, t)}};
+  j["actualImage"] = c.actualImage.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.actualImage);
+  j["diffImage"] = c.diffImage.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.diffImage);
+  return j;
 }
 
 }  // namespace skinview::app

@@ -12,6 +12,7 @@
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/image_check.hpp"
 #include "app/json_report.hpp"
 #include "app/output_path.hpp"
 #include "app/progress_report.hpp"
@@ -166,6 +167,36 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     if (sheet || video) break;
   }
 
+  // --reference: the PNG each output is checked against, found before any work.
+  std::vector<std::string> references;
+  if (!args.reference.empty()) {
+    if (video) return Outcome::usage(fmt::format("--reference checks PNG pictures, not a video ({})", args.out));
+    std::error_code ec;
+    const bool folder = std::filesystem::is_directory(args.reference, ec);
+    if (!folder && outputs.size() > 1) {
+      return Outcome::usage(fmt::format("--reference {}: a sequence is checked against a folder of PNGs named as its "
+                                        "frames",
+                                        args.reference));
+    }
+    for (const std::string& out : outputs) {
+      const std::string ref =
+          folder ? (std::filesystem::path(args.reference) / std::filesystem::path(out).filename()).string() : args.reference;
+      if (!std::filesystem::is_regular_file(ref, ec)) {
+        return Outcome::failure(fmt::format("--reference: {} does not exist (the reference of {})", ref, out));
+      }
+      references.push_back(ref);
+    }
+  }
+  std::vector<ReferenceCheck> checks;
+  // Checks picture `i` against its reference, when there is one.
+  const auto checkReference = [&](const image::Rgba8Image& picture, size_t i) -> Result<void> {
+    if (references.empty()) return {};
+    Result<ReferenceCheck> c = checkAgainstReference(picture, outputs[i], references[i], args.referenceThresholds);
+    if (!c) return c.failure();
+    checks.push_back(std::move(*c));
+    return {};
+  };
+
   render::SceneLook look;
   look.background = args.background;
   look.skeleton = args.skeleton;
@@ -275,6 +306,10 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
       progress.finish();
       return finish(*gpuContext, Outcome::failure(written.error()));
     }
+    if (auto checked = checkReference(picture, i); !checked) {
+      progress.finish();
+      return finish(*gpuContext, Outcome::failure(checked.error()));
+    }
     progress.frameDone(frame, outputs[i]);
   }
   progress.finish();
@@ -289,7 +324,11 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     if (auto written = image::writePng(outputs[0], *composed, metadata); !written) {
       return finish(*gpuContext, Outcome::failure(written.error()));
     }
+    if (auto checked = checkReference(*composed, 0); !checked) return finish(*gpuContext, Outcome::failure(checked.error()));
   }
+  const size_t mismatches = static_cast<size_t>(
+      std::count_if(checks.begin(), checks.end(), [](const ReferenceCheck& c) { return !c.result.pass; }));
+  const ExitCode verdict = mismatches == 0 ? kExitOk : kExitFailure;
   const auto end = Clock::now();
 
   if (args.json) {
@@ -315,8 +354,16 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     report["renderMs"] = renderMs;
     report["totalMs"] = millisecondsBetween(start, end);
     report["framesPerSecond"] = 1000.0 * static_cast<double>(frames) / std::max(renderMs, 1e-3);
+    if (!references.empty()) {
+      nlohmann::json results = nlohmann::json::array();
+      for (const ReferenceCheck& c : checks) results.push_back(referenceJson(c, args.referenceThresholds));
+      report["reference"] = {{"path", args.reference}, {"pictures", checks.size()},
+                             {"matching", checks.size() - mismatches}, {"pass", mismatches == 0}, {"results", results}};
+    } else {
+      report["reference"] = nullptr;
+    }
     printJson(report);
-    return finish(*gpuContext, kExitOk);
+    return finish(*gpuContext, verdict);
   }
   const std::string what =
       animation ? fmt::format("'{}'", runtime->animations[*animation].name) : std::string("bind pose");
@@ -344,7 +391,23 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
                plan->frames.back().number, args.out, videoText, shardText, extent.width, extent.height, source->label,
                what, device.info().name, millisecondsBetween(start, renderStart), progress.summary());
   }
-  return finish(*gpuContext, kExitOk);
+  if (!references.empty()) {
+    for (const ReferenceCheck& c : checks) {
+      if (c.result.pass) continue;
+      fmt::print("reference: {} against {}: {}; wrote {} and {}\n", c.output, c.reference, c.result.summary(),
+                 c.actualImage, c.diffImage);
+    }
+    double worstShare = 0.0;
+    int worstChannel = 0;
+    for (const ReferenceCheck& c : checks) {
+      worstShare = std::max(worstShare, c.result.differingFraction);
+      worstChannel = std::max(worstChannel, c.result.maxChannelDifference);
+    }
+    fmt::print("reference {}: {}, {} of {} {}; worst differing share {:.3g} %, max channel difference {}\n",
+               args.reference, mismatches == 0 ? "PASS" : "FAIL", checks.size() - mismatches, checks.size(),
+               checks.size() == 1 ? "picture matches" : "pictures match", 100.0 * worstShare, worstChannel);
+  }
+  return finish(*gpuContext, verdict);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "app/render_options.hpp"
 
+#include "app/image_check.hpp"
 #include "app/video_output.hpp"
 
 #include <cstdlib>
@@ -119,6 +120,13 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
       ->type_name("WxH")
       ->default_str(formatImageSize(a.size))
       ->group(output);
+  cmd.add_option("--reference", a.reference,
+                 "Check each picture against a reference: a PNG for a still or a contact sheet, a folder of PNGs named "
+                 "as the frames for a sequence; a failing frame gets NAME-actual.png and NAME-diff.png beside it, and "
+                 "the exit status is 1 (the metric of skinview diff)")
+      ->type_name("REF.png|DIR")
+      ->group(output);
+  addThresholdOptions(cmd, a.referenceThresholds);
   cmd.add_flag("--json", a.json,
                "Print the summary as JSON on standard output (docs/json.md) instead of text; no per-frame lines")
       ->group(output);

@@ -14,6 +14,7 @@
 #include "app/option_parsing.hpp"
 #include "app/shader_source.hpp"
 #include "app/frame_plan.hpp"
+#include "engine/image/image_compare.hpp"
 #include "app/progress_report.hpp"
 #include "engine/render/scene_renderer.hpp"
 #include "engine/util/result.hpp"
@@ -44,6 +45,10 @@ struct RenderArgs {
   float fps = 30.0f;
   ImageSize size{640, 480};
   std::string out = "render.png";
+  // --reference: a PNG (a still, a contact sheet) or a folder of PNGs named as
+  // the frames (a sequence) that each output must match (app/image_check.hpp).
+  std::string reference;
+  image::CompareThresholds referenceThresholds;
   glm::vec4 background = view::kDefaultBackground;
   std::optional<CameraRequest> camera;        // --camera AZIMUTH,ELEVATION[,DISTANCE] (its fov unused)
   std::optional<view::CameraPreset> preset;   // --view NAME

@@ -114,3 +114,66 @@ TEST(DiffCli, SizesFilesAndOptionsAreCheckedWithMessages) {
   EXPECT_CONTAINS(badTolerance.err, "--tolerance");
   EXPECT_EQ(runSkinview({"diff", dir + "/a.png"}).exitCode, 2);
 }
+
+// render --reference: the same check in one go. A baseline render passes
+// against itself; after --camera changes it fails (exit 1) with an -actual
+// and a -diff picture beside the output; a sequence is checked frame by frame
+// against a folder; what cannot be checked is refused before any work.
+TEST(ReferenceCli, PassesOnItsBaselineAndFailsWithADiffAfterTheCameraMoves) {
+  const std::string dir = freshOutputDir("reference-still");
+  ASSERT_EQ(runSkinview({"render", "--size", "160x120", "--out", dir + "/base.png"}).exitCode, 0);
+  const ProcessResult same = runSkinview({"render", "--size", "160x120", "--out", dir + "/again.png", "--reference", dir + "/base.png"});
+  EXPECT_EQ(same.exitCode, 0) << same.out << same.err;
+  EXPECT_CONTAINS(same.out, "reference " + dir + "/base.png: PASS, 1 of 1 picture matches");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/again-diff.png"));
+  const ProcessResult moved = runSkinview({"render", "--size", "160x120", "--camera", "60,20", "--out", dir + "/moved.png",
+                                           "--reference", dir + "/base.png", "--json"});
+  EXPECT_EQ(moved.exitCode, 1) << moved.err;
+  const nlohmann::json report = nlohmann::json::parse(moved.out);
+  const nlohmann::json& ref = report.at("reference");
+  EXPECT_EQ(ref.at("pass"), false);
+  EXPECT_EQ(ref.at("matching"), 0);
+  const nlohmann::json& result = ref.at("results").at(0);
+  EXPECT_EQ(result.at("diffImage"), dir + "/moved-diff.png");
+  EXPECT_GT(result.at("comparison").at("unmatchedPixels").get<int>(), 100);
+  auto diff = skinview::image::readPng(dir + "/moved-diff.png");
+  ASSERT_TRUE(diff) << diff.error();
+  size_t red = 0;
+  for (size_t i = 0; i < diff->image.pixels.size(); i += 4) red += diff->image.pixels[i] == 255 && diff->image.pixels[i + 1] == 0;
+  EXPECT_GT(red, 100u);
+  auto actual = skinview::image::readPng(dir + "/moved-actual.png");
+  auto out = skinview::image::readPng(dir + "/moved.png");
+  ASSERT_TRUE(actual && out);
+  EXPECT_EQ(actual->image.pixels, out->image.pixels);
+  // Looser tolerances forgive it.
+  EXPECT_EQ(runSkinview({"render", "--size", "160x120", "--camera", "60,20", "--out", dir + "/loose.png", "--reference",
+                         dir + "/base.png", "--tolerance", "255", "--max-differing", "1"})
+                .exitCode,
+            0);
+  // Another size fails, saying so.
+  const ProcessResult small = runSkinview({"render", "--size", "80x60", "--out", dir + "/small.png", "--reference", dir + "/base.png"});
+  EXPECT_EQ(small.exitCode, 1);
+  EXPECT_CONTAINS(small.out, "FAIL");
+}
+
+TEST(ReferenceCli, SequencesAreCheckedAgainstAFolderAndBadReferencesAreRefused) {
+  const std::string dir = freshOutputDir("reference-sequence");
+  ASSERT_EQ(runSkinview({"render", "--frames", "0:3", "--size", "96x72", "--out", dir + "/base/{frame}.png"}).exitCode, 0);
+  const ProcessResult same = runSkinview({"render", "--frames", "0:3", "--size", "96x72", "--out", dir + "/now/{frame}.png",
+                                          "--reference", dir + "/base"});
+  EXPECT_EQ(same.exitCode, 0) << same.out << same.err;
+  EXPECT_CONTAINS(same.out, "PASS, 4 of 4 pictures match");
+  const ProcessResult longer = runSkinview({"render", "--frames", "0:4", "--size", "96x72", "--out", dir + "/more/{frame}.png",
+                                            "--reference", dir + "/base"});
+  EXPECT_EQ(longer.exitCode, 1);
+  EXPECT_CONTAINS(longer.err, "--reference: " + dir + "/base/0004.png does not exist");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/more")) << "refused before any frame";
+  const ProcessResult file = runSkinview({"render", "--frames", "0:3", "--size", "96x72", "--out", dir + "/f/{frame}.png",
+                                          "--reference", dir + "/base/0000.png"});
+  EXPECT_EQ(file.exitCode, 2);
+  EXPECT_CONTAINS(file.err, "a sequence is checked against a folder of PNGs named as its frames");
+  const ProcessResult video = runSkinview({"render", "--frames", "0:3", "--size", "96x72", "--out", dir + "/v.mp4",
+                                           "--reference", dir + "/base"});
+  EXPECT_EQ(video.exitCode, 2);
+  EXPECT_CONTAINS(video.err, "--reference checks PNG pictures, not a video");
+}
