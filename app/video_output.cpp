@@ -144,6 +144,15 @@ std::optional<VideoFormat> videoFormatFor(std::string_view path) {
 
 const char* videoFormatDescription(VideoFormat format) { return info(format).description; }
 
+const char* videoFileExtension(VideoFormat format) { return info(format).extension; }
+
+std::optional<VideoFormat> videoFormatNamed(std::string_view name) {
+  for (const FormatInfo& i : formats()) {
+    if (name == std::string_view(i.extension).substr(1)) return i.format;
+  }
+  return std::nullopt;
+}
+
 const char* videoExtensions() { return ".mp4, .mkv, .webm, .gif, .webp"; }
 
 bool needsEvenSize(VideoFormat format) {
@@ -194,6 +203,12 @@ Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat forma
     return makeError(fmt::format("cannot write '{}': {} needs the ffmpeg program, which is not on the PATH (Debian: "
                                  "apt install ffmpeg); or write PNG frames with --out DIR/{{frame}}.png",
                                  path, f.extension));
+  }
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);
+    if (ec) return makeError(fmt::format("cannot create folder '{}' for '{}': {}", parent.string(), path, ec.message()));
   }
   // The encoder, asked for before any frame is rendered.
   const std::string listing = temporaryPath(path, ".encoders-");

@@ -31,6 +31,12 @@ std::optional<VideoFormat> videoFormatFor(std::string_view path);
 // "H.264 in MP4", ...: for messages and the summary.
 const char* videoFormatDescription(VideoFormat format);
 
+// The file extension of `format`, with its dot: ".mp4".
+const char* videoFileExtension(VideoFormat format);
+
+// The format named "mp4", "gif", ... (no dot), or nullopt.
+std::optional<VideoFormat> videoFormatNamed(std::string_view name);
+
 // The extensions --out takes for a video, for messages: ".mp4, .mkv, .webm, .gif, .webp".
 const char* videoExtensions();
 

@@ -8,6 +8,7 @@
 #include "app/option_parsing.hpp"
 #include "app/render_options.hpp"
 #include "app/viewer/input_script.hpp"
+#include "app/video_output.hpp"
 #include "app/viewer/viewer_window.hpp"
 #include "engine/gpu/offscreen_target.hpp"
 
@@ -49,7 +50,17 @@ CommandRunner addViewCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--script", args->script,
                   "Replay timed input events and screenshots from FILE on a simulated clock (1/60 s per frame), then "
                   "exit (format: app/viewer/input_script.hpp, docs/viewer.md)");
-  cmd->add_option("--screenshots", args->screenshots, "Folder for F12 screenshots (skinview-NNN.png)")
+  cmd->add_option("--screenshots", args->screenshots,
+                  "Folder for F12 screenshots (skinview-NNN.png) and F9 recordings (skinview-rec-NNN.EXT)")
+      ->capture_default_str();
+  cmd->add_option_function<std::string>(
+         "--record-format",
+         [args](const std::string& name) { args->options.recordFormat = *app::videoFormatNamed(name); },
+         "What F9 records: mp4 or mkv (H.264), webm (VP9), gif, webp (through the ffmpeg program); default mp4")
+      ->check(CLI::IsMember({"mp4", "mkv", "webm", "gif", "webp"}))
+      ->type_name("FORMAT");
+  cmd->add_option("--record-fps", args->options.recordFps, "Frames per second of an F9 recording (1 to 120)")
+      ->check(CLI::Range(1.0, 120.0))
       ->capture_default_str();
   const CLI::App* command = cmd;
   return [args, &global, command]() -> Outcome {

@@ -51,6 +51,7 @@ constexpr KeyBinding kBindings[] = {
     {"H", "Shift", "weights heat map: previous bone", Action::PreviousWeightsBone, Key::H, std::nullopt, true},
     {"C", "", "CPU / GPU skinning (if a shader can)", Action::ToggleSkinning, Key::C, std::nullopt, false},
     {"F12", "", "screenshot (PNG)", Action::Screenshot, Key::F12, std::nullopt, false},
+    {"F9", "", "record a video: start / stop (--record-format)", Action::ToggleRecording, Key::F9, std::nullopt, false},
     {"F1", "", "this help", Action::ToggleHelp, Key::F1, std::nullopt, false},
     {"Tab", "", "the panel", Action::TogglePanel, Key::Tab, std::nullopt, false},
     {"Escape or Q", "", "quit", Action::Quit, Key::Escape, Key::Q, false},
@@ -262,6 +263,7 @@ void applyAction(ViewerState& state, Action action, const SceneFacts& facts) {
     case Action::PreviousWeightsBone: cycleWeightsBone(state, -1, facts); break;
     case Action::ToggleSkinning: state.gpuSkinning = facts.gpuSkinningAvailable && !state.gpuSkinning; break;
     case Action::Screenshot: state.screenshotRequested = true; break;
+    case Action::ToggleRecording: state.recordingToggleRequested = true; break;
     case Action::ToggleHelp: state.helpVisible = !state.helpVisible; break;
     case Action::TogglePanel: state.panelVisible = !state.panelVisible; break;
     case Action::Quit: state.quitRequested = true; break;

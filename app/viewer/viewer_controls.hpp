@@ -101,6 +101,8 @@ struct ViewerState {
   bool panelVisible = true;
   // Requests the window acts on, then clears.
   bool screenshotRequested = false;
+  bool recordingToggleRequested = false;  // F9: start or stop a recording
+  bool recording = false;                 // a recording is running (the viewer sets it)
   bool quitRequested = false;
   std::optional<std::filesystem::path> reloadModel;  // a dropped file
   // Exact comparison: the window redraws a paused view only when it changed.
@@ -123,7 +125,7 @@ enum class Action {
   TogglePlay, StepBack, StepForward, SpeedUp, SpeedDown, PreviousAnimation, NextAnimation, Rewind,
   FrontView, SideView, TopView, ThreeQuarterView, ResetCamera, ZoomIn, ZoomOut,
   ToggleSkeleton, ToggleWireframe, ToggleGrid, ToggleBindPose, NextWeightsBone, PreviousWeightsBone,
-  ToggleSkinning, Screenshot, ToggleHelp, TogglePanel, Quit,
+  ToggleSkinning, Screenshot, ToggleRecording, ToggleHelp, TogglePanel, Quit,
 };
 struct KeyBinding {
   std::string_view keys;      // as printed: "Space", "0 or R"

@@ -105,6 +105,8 @@ void drawPanel(ViewerState& state, const SceneFacts& facts, const PanelFigures& 
     ImGui::TextDisabled("GPU skinning: no shader fits this model");
   }
   if (ImGui::Button("screenshot (F12)")) state.screenshotRequested = true;
+  ImGui::SameLine();
+  if (ImGui::Button("record (F9)")) state.recordingToggleRequested = true;
   // Live figures.
   ImGui::Separator();
   ImGui::Text("%.1f frames/s, %.2f ms per frame", figures.framesPerSecond, figures.frameMilliseconds);

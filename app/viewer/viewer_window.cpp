@@ -1,5 +1,6 @@
 #include "app/viewer/viewer_window.hpp"
 
+#include <cmath>
 #include <algorithm>
 #include <limits>
 #include <chrono>
@@ -121,8 +122,17 @@ class Viewer {
   // Recomputes bounds_ for the current animation; true when they changed.
   Result<bool> updateFraming();
   bool drawFrame(bool screenshot, const std::filesystem::path& screenshotPath);
+  // The frame drawFrame copied (waits for its submission): RGBA, opaque.
+  image::Rgba8Image readBackFrame(VkExtent2D extent);
   Result<void> writeScreenshot(const std::filesystem::path& path, VkExtent2D extent);
   std::filesystem::path nextScreenshotPath();
+  // F9: starts a recording into the screenshot folder, or finishes the one
+  // running (printing what it wrote).
+  void toggleRecording();
+  void stopRecording(const std::string& why = {});
+  // After a drawn frame: hands the recording as many copies of it as the
+  // recording's clock (recordFps, advanced by `seconds`) has frames due.
+  void recordFrame(VkExtent2D extent, double seconds);
 
   const ViewerOptions& options_;
   const app::GlobalOptions& global_;
@@ -153,6 +163,13 @@ class Viewer {
   std::filesystem::path screenshotPath_;
   std::optional<std::filesystem::path> scriptScreenshotPath_;
   int screenshotCounter_ = 0;
+  // The recording (F9): its writer, file, counter and clock.
+  std::optional<app::VideoWriter> recorder_;
+  std::filesystem::path recordPath_;
+  int recordCounter_ = 0;
+  double recordClock_ = 0.0;   // seconds since the recording started
+  uint64_t recordDue_ = 0;     // frames the clock has reached so far
+  VkExtent2D recordExtent_{};
   bool resizePending_ = false;
   // kExitFailure once a reported error (a frame, a screenshot) failed the run.
   app::ExitCode exitCode_ = app::kExitOk;
@@ -381,7 +398,10 @@ bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotP
   }
   const uint32_t index = *acquired.index;
 
-  const bool withPanel = !screenshot && state_.panelVisible;
+  // Screenshots and recordings hold the scene alone: while recording the
+  // panel and the help are hidden.
+  const bool capture = screenshot || recorder_.has_value();
+  const bool withPanel = !capture && state_.panelVisible;
   imgui_->beginFrame();
   drawPanel(state_, model_->facts, figures_, *model_->runtime);
   VkCommandBufferBeginInfo begin{};
@@ -401,13 +421,13 @@ bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotP
   pass.pClearValues = clears;
   vkCmdBeginRenderPass(sync_.cmd, &pass, VK_SUBPASS_CONTENTS_INLINE);
   scene_->record(sync_.cmd, extent);
-  if (withPanel || (!screenshot && state_.helpVisible)) {
+  if (withPanel || (!capture && state_.helpVisible)) {
     imgui_->render(sync_.cmd);
   } else {
     imgui_->discardFrame();
   }
   vkCmdEndRenderPass(sync_.cmd);
-  const bool copy = screenshot && swapchain_->copyable();
+  const bool copy = capture && swapchain_->copyable();
   if (copy) {
     const VkDeviceSize bytes = VkDeviceSize{extent.width} * extent.height * 4;
     if (readback_.size < bytes) {
@@ -459,7 +479,7 @@ bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotP
   return true;
 }
 
-Result<void> Viewer::writeScreenshot(const std::filesystem::path& path, VkExtent2D extent) {
+image::Rgba8Image Viewer::readBackFrame(VkExtent2D extent) {
   const gpu::Device& device = gpu_->device;
   const VkFence fence = sync_.fence;
   VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, gpu::kSubmitTimeoutNs));
@@ -468,13 +488,88 @@ Result<void> Viewer::writeScreenshot(const std::filesystem::path& path, VkExtent
   if (swapchain_->format() == VK_FORMAT_B8G8R8A8_UNORM || swapchain_->format() == VK_FORMAT_B8G8R8A8_SRGB) {
     for (size_t p = 0; p < picture.pixelCount(); ++p) std::swap(picture.pixels[p * 4], picture.pixels[p * 4 + 2]);
   }
-  // Presentation ignores alpha (opaque compositing); so does the PNG.
+  // Presentation ignores alpha (opaque compositing); so do the files.
   for (size_t p = 0; p < picture.pixelCount(); ++p) picture.pixels[p * 4 + 3] = 255;
-  if (!path.parent_path().empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(path.parent_path(), ec);
+  return picture;
+}
+
+Result<void> Viewer::writeScreenshot(const std::filesystem::path& path, VkExtent2D extent) {
+  const image::Rgba8Image picture = readBackFrame(extent);
+  return image::writePng(path, picture, render::rendererMetadata(gpu_->device));
+}
+
+void Viewer::toggleRecording() {
+  if (recorder_) {
+    stopRecording();
+    return;
   }
-  return image::writePng(path, picture, render::rendererMetadata(device));
+  if (!swapchain_->ready() || !swapchain_->copyable()) {
+    app::printMessage(app::MessageLevel::Error, "this surface's images cannot be copied: no recording");
+    return;
+  }
+  const VkExtent2D extent = swapchain_->extent();
+  const app::VideoFormat format = options_.recordFormat;
+  if (app::needsEvenSize(format) && (extent.width % 2 != 0 || extent.height % 2 != 0)) {
+    app::printMessage(app::MessageLevel::Error,
+                      fmt::format("the window is {}x{}: {} needs an even width and height; resize it, or record "
+                                  "with --record-format gif or webp",
+                                  extent.width, extent.height, app::videoFormatDescription(format)));
+    return;
+  }
+  recordPath_ = options_.screenshotFolder /
+                fmt::format("skinview-rec-{:03}{}", ++recordCounter_, app::videoFileExtension(format));
+  Result<app::VideoWriter> writer =
+      app::VideoWriter::open(recordPath_.string(), format, extent.width, extent.height, options_.recordFps);
+  if (!writer) {
+    app::printMessage(app::MessageLevel::Error, writer.error());
+    exitCode_ = app::kExitFailure;
+    return;
+  }
+  recorder_ = std::move(writer).value();
+  recordClock_ = 0.0;
+  recordDue_ = 0;
+  recordExtent_ = extent;
+  state_.recording = true;
+  fmt::print("recording {} ({}x{}, {} at {:g} fps; F9 stops)\n", recordPath_.string(), extent.width, extent.height,
+             app::videoFormatDescription(format), options_.recordFps);
+}
+
+void Viewer::stopRecording(const std::string& why) {
+  if (!recorder_) return;
+  const uint32_t frames = recorder_->framesWritten();
+  Result<void> done = recorder_->finish();
+  recorder_.reset();
+  state_.recording = false;
+  if (!done) {
+    app::printMessage(app::MessageLevel::Error, done.error());
+    exitCode_ = app::kExitFailure;
+    return;
+  }
+  fmt::print("recorded {} frames ({:.2f} s) to {}{}\n", frames, frames / options_.recordFps, recordPath_.string(),
+             why.empty() ? "" : " (" + why + ")");
+}
+
+void Viewer::recordFrame(VkExtent2D extent, double seconds) {
+  if (!recorder_) return;
+  if (extent.width != recordExtent_.width || extent.height != recordExtent_.height) {
+    stopRecording("the window changed size");
+    return;
+  }
+  // Frame k of the video shows what the window showed at k / fps seconds
+  // into the recording: the frame drawn then is written once per frame due.
+  const uint64_t due = static_cast<uint64_t>(std::floor(recordClock_ * options_.recordFps)) + 1;
+  recordClock_ += seconds;
+  if (due <= recordDue_) return;
+  const image::Rgba8Image picture = readBackFrame(extent);
+  for (; recordDue_ < due; ++recordDue_) {
+    if (Result<void> written = recorder_->write(picture); !written) {
+      recorder_.reset();
+      state_.recording = false;
+      app::printMessage(app::MessageLevel::Error, written.error());
+      exitCode_ = app::kExitFailure;
+      return;
+    }
+  }
 }
 
 // The panel's GPU-vs-CPU figure: the vs_1_1 shader's positions, captured on
@@ -543,6 +638,10 @@ app::Outcome Viewer::run() {
       exitCode_ = app::kExitFailure;
       break;
     }
+    if (state_.recordingToggleRequested) {
+      state_.recordingToggleRequested = false;
+      toggleRecording();
+    }
     const bool screenshot = state_.screenshotRequested;
     // A script's screenshot names its file; F12 (or the panel) numbers them.
     if (screenshot) screenshotPath_ = scriptScreenshotPath_ ? *scriptScreenshotPath_ : nextScreenshotPath();
@@ -551,6 +650,8 @@ app::Outcome Viewer::run() {
     const auto frameStart = Clock::now();
     if (drawFrame(screenshot, screenshotPath_)) {
       ++drawn;
+      // The recording's clock: the script's simulated one, else the wall.
+      recordFrame(swapchain_->extent(), player ? kScriptFrameSeconds : wall);
       frameSecondsSum += std::chrono::duration<double>(Clock::now() - frameStart).count();
     } else if (!player) {
       glfwWaitEventsTimeout(0.05);  // minimised: do not spin
@@ -562,6 +663,7 @@ app::Outcome Viewer::run() {
     if (player && player->finished() && !state_.screenshotRequested) state_.quitRequested = true;
   }
   VK_CHECK(vkDeviceWaitIdle(gpu_->device));
+  stopRecording("the viewer closed");
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   fmt::print("viewer: {} frames drawn in {:.2f} s ({:.1f} frames/s, {:.2f} ms of CPU per frame) at {}x{} on {}{}\n",
              drawn, seconds, static_cast<double>(drawn) / std::max(seconds, 1e-9), figures_.frameMilliseconds,

@@ -13,6 +13,7 @@
 #include "app/commands.hpp"
 #include "app/model_source.hpp"
 #include "app/shader_source.hpp"
+#include "app/video_output.hpp"
 #include "app/viewer/input_script.hpp"
 #include "engine/view/defaults.hpp"
 
@@ -32,7 +33,9 @@ struct ViewerOptions {
   // Replayed on a simulated clock of kScriptFrameSeconds per frame (see
   // input_script.hpp); window input is ignored then, except resizes.
   std::optional<InputScript> script;
-  std::filesystem::path screenshotFolder = ".";  // where F12 writes skinview-<n>.png
+  std::filesystem::path screenshotFolder = ".";  // where F12 writes skinview-<n>.png, F9 skinview-rec-<n>.EXT
+  app::VideoFormat recordFormat = app::VideoFormat::Mp4;  // --record-format
+  double recordFps = 30.0;                                // --record-fps: frames per second of a recording
 };
 
 // Opens the window and runs until it is closed, Escape/Q, or the script

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/image/image_compare.hpp"
 #include "engine/image/png_io.hpp"
 #include "tests/app/cli_checks.hpp"
 #include "tests/app/png_checks.hpp"
@@ -149,6 +150,39 @@ TEST_F(ViewerCli, VsColourLinearMatchesRender) {
   }
   EXPECT_TRUE(samePicture(dir + "/linear.png", dir + "/rlinear.png"));
   EXPECT_FALSE(samePicture(dir + "/linear.png", dir + "/rd3d9.png"));
+}
+
+// F9 starts and stops a recording: a video of what the window shows (the
+// scene, without the panel) at --record-fps on the window's clock (the
+// script's here): one second at 30 fps is 30 frames, and its first frame is
+// `render --time 0`'s picture within what H.264 keeps. --record-format gif
+// records a GIF; an odd window size refuses H.264 with a message.
+TEST_F(ViewerCli, F9RecordsAVideoOfTheWindow) {
+  const std::string dir = freshOutputDir("viewer-record");
+  ProcessResult r = view(dir, "0 key space\n0 key f9\n1 key f9\n1.2 quit\n",
+                         {"--size", "320x240", "--screenshots", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_CONTAINS(r.out, "recording " + dir + "/skinview-rec-001.mp4 (320x240, H.264 in MP4 at 30 fps; F9 stops)");
+  EXPECT_CONTAINS(r.out, "recorded 30 frames (1.00 s) to " + dir + "/skinview-rec-001.mp4");
+  const ProcessResult probe = runProcess({"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                                          "stream=nb_read_frames,r_frame_rate", "-of", "csv=p=0", dir + "/skinview-rec-001.mp4"});
+  ASSERT_EQ(probe.exitCode, 0) << probe.err;
+  EXPECT_EQ(probe.out, "30/1,30\n");
+  ASSERT_EQ(runProcess({"ffmpeg", "-v", "error", "-i", dir + "/skinview-rec-001.mp4", "-frames:v", "1", dir + "/first.png"}).exitCode, 0);
+  ASSERT_EQ(render({"--size", "320x240", "--time", "0", "--out", dir + "/r0.png"}).exitCode, 0);
+  auto first = skinview::image::readPng(dir + "/first.png");
+  auto rendered = skinview::image::readPng(dir + "/r0.png");
+  ASSERT_TRUE(first && rendered);
+  EXPECT_LT(skinview::image::compareImages(first->image, rendered->image).meanAbsoluteDifference, 3.0);
+
+  r = view(dir, "0 key f9\n0.5 key f9\n0.6 quit\n",
+           {"--size", "160x120", "--screenshots", dir + "/gif", "--record-format", "gif", "--record-fps", "10"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_CONTAINS(r.out, "recorded 5 frames (0.50 s) to " + dir + "/gif/skinview-rec-001.gif");
+  r = view(dir, "0 key f9\n0.2 quit\n", {"--size", "161x120", "--screenshots", dir + "/odd"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_CONTAINS(r.err, "the window is 161x120: H.264 in MP4 needs an even width and height");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/odd/skinview-rec-001.mp4"));
 }
 
 // Keys and the mouse, each checked against a golden of its own.
