@@ -53,6 +53,7 @@ add_executable(skinview
   viewer/viewer_input.cpp
   viewer/viewer_panel.cpp
   viewer/viewer_window.cpp
+  viewer/window_recording.cpp
 )
 target_link_libraries(skinview PRIVATE skinview_app_logic skinview_viewer_logic engine skinview_imgui_vulkan glfw CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json skinview_warnings)

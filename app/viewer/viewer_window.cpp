@@ -1,5 +1,7 @@
 #include "app/viewer/viewer_window.hpp"
 
+#include "app/viewer/window_recording.hpp"
+
 #include <cmath>
 #include <algorithm>
 #include <limits>
@@ -126,13 +128,10 @@ class Viewer {
   image::Rgba8Image readBackFrame(VkExtent2D extent);
   Result<void> writeScreenshot(const std::filesystem::path& path, VkExtent2D extent);
   std::filesystem::path nextScreenshotPath();
-  // F9: starts a recording into the screenshot folder, or finishes the one
-  // running (printing what it wrote).
+  // F9: starts a recording, or finishes the one running; prints what it did.
   void toggleRecording();
   void stopRecording(const std::string& why = {});
-  // After a drawn frame: hands the recording as many copies of it as the
-  // recording's clock (recordFps, advanced by `seconds`) has frames due.
-  void recordFrame(VkExtent2D extent, double seconds);
+  void printRecordingResult(const Result<std::string>& line);
 
   const ViewerOptions& options_;
   const app::GlobalOptions& global_;
@@ -163,13 +162,7 @@ class Viewer {
   std::filesystem::path screenshotPath_;
   std::optional<std::filesystem::path> scriptScreenshotPath_;
   int screenshotCounter_ = 0;
-  // The recording (F9): its writer, file, counter and clock.
-  std::optional<app::VideoWriter> recorder_;
-  std::filesystem::path recordPath_;
-  int recordCounter_ = 0;
-  double recordClock_ = 0.0;   // seconds since the recording started
-  uint64_t recordDue_ = 0;     // frames the clock has reached so far
-  VkExtent2D recordExtent_{};
+  WindowRecording recording_{options_.screenshotFolder, options_.recordFormat, options_.recordFps};  // F9
   bool resizePending_ = false;
   // kExitFailure once a reported error (a frame, a screenshot) failed the run.
   app::ExitCode exitCode_ = app::kExitOk;
@@ -400,7 +393,7 @@ bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotP
 
   // Screenshots and recordings hold the scene alone: while recording the
   // panel and the help are hidden.
-  const bool capture = screenshot || recorder_.has_value();
+  const bool capture = screenshot || recording_.running();
   const bool withPanel = !capture && state_.panelVisible;
   imgui_->beginFrame();
   drawPanel(state_, model_->facts, figures_, *model_->runtime);
@@ -499,7 +492,7 @@ Result<void> Viewer::writeScreenshot(const std::filesystem::path& path, VkExtent
 }
 
 void Viewer::toggleRecording() {
-  if (recorder_) {
+  if (recording_.running()) {
     stopRecording();
     return;
   }
@@ -508,69 +501,27 @@ void Viewer::toggleRecording() {
     return;
   }
   const VkExtent2D extent = swapchain_->extent();
-  const app::VideoFormat format = options_.recordFormat;
-  if (app::needsEvenSize(format) && (extent.width % 2 != 0 || extent.height % 2 != 0)) {
-    app::printMessage(app::MessageLevel::Error,
-                      fmt::format("the window is {}x{}: {} needs an even width and height; resize it, or record "
-                                  "with --record-format gif or webp",
-                                  extent.width, extent.height, app::videoFormatDescription(format)));
+  Result<std::filesystem::path> started = recording_.start(extent);
+  if (!started) {
+    app::printMessage(app::MessageLevel::Error, started.error());
     return;
   }
-  recordPath_ = options_.screenshotFolder /
-                fmt::format("skinview-rec-{:03}{}", ++recordCounter_, app::videoFileExtension(format));
-  Result<app::VideoWriter> writer =
-      app::VideoWriter::open(recordPath_.string(), format, extent.width, extent.height, options_.recordFps);
-  if (!writer) {
-    app::printMessage(app::MessageLevel::Error, writer.error());
-    exitCode_ = app::kExitFailure;
-    return;
-  }
-  recorder_ = std::move(writer).value();
-  recordClock_ = 0.0;
-  recordDue_ = 0;
-  recordExtent_ = extent;
   state_.recording = true;
-  fmt::print("recording {} ({}x{}, {} at {:g} fps; F9 stops)\n", recordPath_.string(), extent.width, extent.height,
-             app::videoFormatDescription(format), options_.recordFps);
+  fmt::print("recording {} ({}x{}, {} at {:g} fps; F9 stops)\n", started->string(), extent.width, extent.height,
+             app::videoFormatDescription(options_.recordFormat), options_.recordFps);
 }
 
-void Viewer::stopRecording(const std::string& why) {
-  if (!recorder_) return;
-  const uint32_t frames = recorder_->framesWritten();
-  Result<void> done = recorder_->finish();
-  recorder_.reset();
-  state_.recording = false;
-  if (!done) {
-    app::printMessage(app::MessageLevel::Error, done.error());
+void Viewer::printRecordingResult(const Result<std::string>& line) {
+  state_.recording = recording_.running();
+  if (!line) {
+    app::printMessage(app::MessageLevel::Error, line.error());
     exitCode_ = app::kExitFailure;
-    return;
+  } else if (!line->empty()) {
+    fmt::print("{}\n", *line);
   }
-  fmt::print("recorded {} frames ({:.2f} s) to {}{}\n", frames, frames / options_.recordFps, recordPath_.string(),
-             why.empty() ? "" : " (" + why + ")");
 }
 
-void Viewer::recordFrame(VkExtent2D extent, double seconds) {
-  if (!recorder_) return;
-  if (extent.width != recordExtent_.width || extent.height != recordExtent_.height) {
-    stopRecording("the window changed size");
-    return;
-  }
-  // Frame k of the video shows what the window showed at k / fps seconds
-  // into the recording: the frame drawn then is written once per frame due.
-  const uint64_t due = static_cast<uint64_t>(std::floor(recordClock_ * options_.recordFps)) + 1;
-  recordClock_ += seconds;
-  if (due <= recordDue_) return;
-  const image::Rgba8Image picture = readBackFrame(extent);
-  for (; recordDue_ < due; ++recordDue_) {
-    if (Result<void> written = recorder_->write(picture); !written) {
-      recorder_.reset();
-      state_.recording = false;
-      app::printMessage(app::MessageLevel::Error, written.error());
-      exitCode_ = app::kExitFailure;
-      return;
-    }
-  }
-}
+void Viewer::stopRecording(const std::string& why) { printRecordingResult(recording_.stop(why)); }
 
 // The panel's GPU-vs-CPU figure: the vs_1_1 shader's positions, captured on
 // the GPU, against the double-precision reference skinner, for the current
@@ -651,7 +602,14 @@ app::Outcome Viewer::run() {
     if (drawFrame(screenshot, screenshotPath_)) {
       ++drawn;
       // The recording's clock: the script's simulated one, else the wall.
-      recordFrame(swapchain_->extent(), player ? kScriptFrameSeconds : wall);
+      const VkExtent2D extent = swapchain_->extent();
+      Result<std::optional<std::string>> recorded =
+          recording_.frame(extent, player ? kScriptFrameSeconds : wall, [&] { return readBackFrame(extent); });
+      if (!recorded) {
+        printRecordingResult(recorded.failure());
+      } else if (*recorded) {
+        printRecordingResult(**recorded);
+      }
       frameSecondsSum += std::chrono::duration<double>(Clock::now() - frameStart).count();
     } else if (!player) {
       glfwWaitEventsTimeout(0.05);  // minimised: do not spin
