@@ -42,6 +42,25 @@ const GoldenCase kCases[] = {
     {"SimpleSkin/SimpleSkin.gltf", "simple_skin_t3.5", 3.5f},
 };
 
+// Poses `runtime` with the reference skinner at `time` of animation 0 and
+// renders it framed on that animation from (azimuth, elevation) at 240x180,
+// checked against golden `golden`.
+void expectPoseMatchesGolden(const gpu::Device& device, const scene::SkinnedRuntime& runtime, float time,
+                             float azimuth, float elevation, const char* golden) {
+  Result<scene::PosedMesh> posed = scene::poseReference(runtime, size_t{0}, time);
+  ASSERT_TRUE(posed) << posed.error();
+  Result<scene::Bounds> bounds = scene::animationBounds(runtime, size_t{0});
+  ASSERT_TRUE(bounds) << bounds.error();
+  skinview::testing::StaticStill options;
+  options.size = {240, 180};
+  options.azimuthDegrees = azimuth;
+  options.elevationDegrees = elevation;
+  options.framing = *bounds;
+  auto picture = skinview::testing::renderStaticMesh(device, scene::toStaticMesh(runtime, *posed), options);
+  ASSERT_TRUE(picture) << picture.error();
+  skinview::testing::expectMatchesGolden(*picture, device, golden);
+}
+
 class GltfGolden : public ::testing::TestWithParam<GoldenCase> {};
 
 TEST_P(GltfGolden, MatchesTheGoldenImage) {
@@ -52,18 +71,7 @@ TEST_P(GltfGolden, MatchesTheGoldenImage) {
   ASSERT_TRUE(model) << model.error();
   Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(*model);
   ASSERT_TRUE(runtime) << runtime.error();
-  Result<scene::PosedMesh> posed = scene::poseReference(*runtime, size_t{0}, c.time);
-  ASSERT_TRUE(posed) << posed.error();
-  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, size_t{0});
-  ASSERT_TRUE(bounds) << bounds.error();
-  skinview::testing::StaticStill options;
-  options.size = {240, 180};
-  options.azimuthDegrees = 30.0f;
-  options.elevationDegrees = 15.0f;
-  options.framing = *bounds;
-  auto picture = skinview::testing::renderStaticMesh(ctx->device, scene::toStaticMesh(*runtime, *posed), options);
-  ASSERT_TRUE(picture) << picture.error();
-  skinview::testing::expectMatchesGolden(*picture, ctx->device, c.golden);
+  expectPoseMatchesGolden(ctx->device, *runtime, c.time, 30.0f, 15.0f, c.golden);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedModels, GltfGolden, ::testing::ValuesIn(kCases),
@@ -94,18 +102,7 @@ TEST_P(MorphSkinGolden, MatchesTheGoldenImage) {
   Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(*model);
   ASSERT_TRUE(runtime) << runtime.error();
   ASSERT_TRUE(runtime->morphed());
-  Result<scene::PosedMesh> posed = scene::poseReference(*runtime, size_t{0}, GetParam().time);
-  ASSERT_TRUE(posed) << posed.error();
-  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, size_t{0});
-  ASSERT_TRUE(bounds) << bounds.error();
-  skinview::testing::StaticStill options;
-  options.size = {240, 180};
-  options.azimuthDegrees = 35.0f;
-  options.elevationDegrees = 20.0f;
-  options.framing = *bounds;
-  auto picture = skinview::testing::renderStaticMesh(ctx->device, scene::toStaticMesh(*runtime, *posed), options);
-  ASSERT_TRUE(picture) << picture.error();
-  skinview::testing::expectMatchesGolden(*picture, ctx->device, GetParam().golden);
+  expectPoseMatchesGolden(ctx->device, *runtime, GetParam().time, 35.0f, 20.0f, GetParam().golden);
 }
 
 INSTANTIATE_TEST_SUITE_P(Ribbon, MorphSkinGolden,
@@ -133,18 +130,7 @@ TEST_P(CharacterGolden, EveryFormMatchesThePlainCharactersGolden) {
   Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(*model);
   ASSERT_TRUE(runtime) << runtime.error();
   ASSERT_TRUE(runtime->morphed());
-  Result<scene::PosedMesh> posed = scene::poseReference(*runtime, size_t{0}, 0.35f);
-  ASSERT_TRUE(posed) << posed.error();
-  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, size_t{0});
-  ASSERT_TRUE(bounds) << bounds.error();
-  skinview::testing::StaticStill options;
-  options.size = {240, 180};
-  options.azimuthDegrees = 160.0f;
-  options.elevationDegrees = 25.0f;
-  options.framing = *bounds;
-  auto picture = skinview::testing::renderStaticMesh(ctx->device, scene::toStaticMesh(*runtime, *posed), options);
-  ASSERT_TRUE(picture) << picture.error();
-  skinview::testing::expectMatchesGolden(*picture, ctx->device, "character_t0.35");
+  expectPoseMatchesGolden(ctx->device, *runtime, 0.35f, 160.0f, 25.0f, "character_t0.35");
 }
 
 INSTANTIATE_TEST_SUITE_P(Forms, CharacterGolden,

@@ -5,6 +5,7 @@
 // masked quad and of a double-sided plane seen from behind.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -39,6 +40,17 @@ bool near(glm::ivec4 a, glm::ivec4 b, int tolerance = 2) {
     if (std::abs(a[i] - b[i]) > tolerance) return false;
   }
   return true;
+}
+
+// A 4x4 nearest-filtered texture with one colour per column.
+const std::array<Rgba, 4> kColumnColours = {
+    Rgba{200, 30, 30, 255}, Rgba{30, 200, 30, 255}, Rgba{30, 30, 200, 255}, Rgba{200, 200, 30, 255}};
+scene::Texture columnTexture() {
+  scene::Texture columns = checker(4, kWhite, kWhite, nearestSampler());
+  for (uint32_t j = 0; j < 4; ++j) {
+    for (uint32_t i = 0; i < 4; ++i) setTexel(columns, i, j, kColumnColours[i]);
+  }
+  return columns;
 }
 
 // A quad at depth z (clip space, identity transforms) with one material.
@@ -125,11 +137,8 @@ TEST(MaterialModes, BackFacesAreCulledUnlessDoubleSidedAndThenLitFromTheirSide) 
 // quad's pixel (8, 8) of 64x64 has uv (0.133, 0.133).
 TEST(MaterialModes, TextureTransformMovesTheTextureCoordinates) {
   SKINVIEW_REQUIRE_GPU(ctx);
-  scene::Texture columns = checker(4, kWhite, kWhite, nearestSampler());
-  const Rgba colour[4] = {{200, 30, 30, 255}, {30, 200, 30, 255}, {30, 30, 200, 255}, {200, 200, 30, 255}};
-  for (uint32_t j = 0; j < 4; ++j) {
-    for (uint32_t i = 0; i < 4; ++i) setTexel(columns, i, j, colour[i]);
-  }
+  const scene::Texture columns = columnTexture();
+  const std::array<Rgba, 4>& colour = kColumnColours;
   auto sampleAt = [&](const glm::mat3& transform) {
     scene::Mesh mesh = texturedQuad(columns);
     auto library = std::make_shared<scene::MaterialLibrary>(*mesh.materials);
@@ -167,13 +176,10 @@ TEST(MaterialModes, EmissiveFactorAddsLinearLight) {
 // colours (decoded, added, encoded) within 2/255, through its own transform.
 TEST(MaterialModes, EmissiveTextureTimesFactorIsAdded) {
   SKINVIEW_REQUIRE_GPU(ctx);
-  scene::Texture columns = checker(4, kWhite, kWhite, nearestSampler());
-  const Rgba colour[4] = {{200, 30, 30, 255}, {30, 200, 30, 255}, {30, 30, 200, 255}, {200, 200, 30, 255}};
-  for (uint32_t j = 0; j < 4; ++j) {
-    for (uint32_t i = 0; i < 4; ++i) setTexel(columns, i, j, colour[i]);
-  }
+  const scene::Texture columns = columnTexture();
+  const std::array<Rgba, 4>& colour = kColumnColours;
   auto library = std::make_shared<scene::MaterialLibrary>();
-  library->textures.push_back(std::move(columns));
+  library->textures.push_back(columns);
   scene::Material glowing{"glow", {0, 0, 0, 1}, std::nullopt};
   glowing.emissiveFactor = {1.0f, 1.0f, 1.0f};
   glowing.emissiveTexture = 0u;
