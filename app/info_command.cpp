@@ -175,25 +175,38 @@ void printDrawData(const scene::SkinnedModel& model, const scene::SkinnedRuntime
 }
 
 // How the model fits a vs_1_1 shader's constant budget.
+// How the model fits a vs_1_1 shader: what the shader path skins, the
+// shader, and its batches (or why the shader cannot take the model).
+struct ShaderFit {
+  std::optional<VsSkinInfluences> limited;  // the vs_1_1 path's runtime, when it keeps fewer influences
+  Result<vsskin::SkinningShader> shader = makeError("not loaded");
+  Result<vsskin::PreparedMesh> mesh = makeError("not prepared");  // prepared when the shader loaded
+  size_t modelVertices = 0;
+};
+
+ShaderFit fitShader(const ShaderArguments& args, const scene::SkinnedRuntime& model) {
+  ShaderFit fit;
+  fit.limited = limitForVsSkin(model);
+  const scene::SkinnedRuntime& runtime = fit.limited ? fit.limited->runtime : model;
+  fit.modelVertices = runtime.vertexCount();
+  fit.shader = loadShaderArgument(args, runtime);
+  if (fit.shader) fit.mesh = vsskin::prepareMesh(*fit.shader, runtime);
+  return fit;
+}
+
 Outcome printShaderFit(const ShaderArguments& args, const scene::SkinnedRuntime& model) {
-  const std::optional<VsSkinInfluences> limited = limitForVsSkin(model);
-  if (limited) fmt::print("vs_1_1 path: {}\n", limited->note);
-  const scene::SkinnedRuntime& runtime = limited ? limited->runtime : model;
-  Result<vsskin::SkinningShader> shader = loadShaderArgument(args, runtime);
-  if (!shader) {
-    return Outcome::failure(shader.error());
-  }
-  const vsskin::ShaderInterface& i = shader->interface;
+  const ShaderFit fit = fitShader(args, model);
+  if (fit.limited) fmt::print("vs_1_1 path: {}\n", fit.limited->note);
+  if (!fit.shader) return Outcome::failure(fit.shader.error());
+  const vsskin::SkinningShader& shader = *fit.shader;
+  const vsskin::ShaderInterface& i = shader.interface;
   fmt::print("shader: {} ({} influences, {} indices, palette from c{}, {} registers per bone, {} space)\n",
-             shader->path.string(), i.influences, vsskin::indexFormatName(i.indexFormat), i.paletteFirst,
+             shader.path.string(), i.influences, vsskin::indexFormatName(i.indexFormat), i.paletteFirst,
              i.registersPerBone, i.paletteSpace == vsskin::PaletteSpace::World ? "world" : "view");
-  fmt::print("constants: {} registers, {} bones per batch\n", shader->constantCount, shader->bonesPerBatch());
-  Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(*shader, runtime);
-  if (!mesh) {
-    return Outcome::failure(mesh.error());
-  }
+  fmt::print("constants: {} registers, {} bones per batch\n", shader.constantCount, shader.bonesPerBatch());
+  if (!fit.mesh) return Outcome::failure(fit.mesh.error());
   fmt::print("batches: {} ({} vertices after duplication at batch seams, {} in the model)\n",
-             mesh->batched.batches.size(), mesh->batched.vertexCount(), runtime.vertexCount());
+             fit.mesh->batched.batches.size(), fit.mesh->batched.vertexCount(), fit.modelVertices);
   return kExitOk;
 }
 
@@ -267,24 +280,22 @@ nlohmann::json infoJson(const ModelSource& source, const scene::SkinnedRuntime& 
 
 // --shader with --json: the fit, added to the report.
 Outcome addShaderFit(nlohmann::json& report, const ShaderArguments& args, const scene::SkinnedRuntime& model) {
-  const std::optional<VsSkinInfluences> limited = limitForVsSkin(model);
-  const scene::SkinnedRuntime& runtime = limited ? limited->runtime : model;
-  Result<vsskin::SkinningShader> shader = loadShaderArgument(args, runtime);
-  if (!shader) return Outcome::failure(shader.error());
-  Result<vsskin::PreparedMesh> mesh = vsskin::prepareMesh(*shader, runtime);
-  if (!mesh) return Outcome::failure(mesh.error());
-  const vsskin::ShaderInterface& i = shader->interface;
-  report["shader"] = {{"path", shader->path.string()},
+  const ShaderFit fit = fitShader(args, model);
+  if (!fit.shader) return Outcome::failure(fit.shader.error());
+  if (!fit.mesh) return Outcome::failure(fit.mesh.error());
+  const vsskin::SkinningShader& shader = *fit.shader;
+  const vsskin::ShaderInterface& i = shader.interface;
+  report["shader"] = {{"path", shader.path.string()},
                       {"influences", i.influences},
                       {"indexFormat", vsskin::indexFormatName(i.indexFormat)},
                       {"paletteFirst", i.paletteFirst},
                       {"registersPerBone", i.registersPerBone},
                       {"paletteSpace", i.paletteSpace == vsskin::PaletteSpace::World ? "world" : "view"},
-                      {"constants", shader->constantCount},
-                      {"bonesPerBatch", shader->bonesPerBatch()},
-                      {"batches", mesh->batched.batches.size()},
-                      {"batchedVertices", mesh->batched.vertexCount()},
-                      {"influenceNote", limited ? nlohmann::json(limited->note) : nlohmann::json(nullptr)}};
+                      {"constants", shader.constantCount},
+                      {"bonesPerBatch", shader.bonesPerBatch()},
+                      {"batches", fit.mesh->batched.batches.size()},
+                      {"batchedVertices", fit.mesh->batched.vertexCount()},
+                      {"influenceNote", fit.limited ? nlohmann::json(fit.limited->note) : nlohmann::json(nullptr)}};
   return kExitOk;
 }
 

@@ -12,7 +12,6 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -20,6 +19,7 @@
 #include <fmt/core.h>
 
 #include "engine/util/atomic_file.hpp"
+#include "engine/util/text_file.hpp"
 
 extern char** environ;
 
@@ -71,18 +71,13 @@ std::string findFfmpeg() {
   return {};
 }
 
-// Runs `argv` with stdout to a file, stdin from `stdinFd` (or /dev/null),
-// stderr to `stderrPath`; returns the child's pid.
-Result<pid_t> spawn(const std::vector<std::string>& argv, int stdinFd, const std::string& stdoutPath,
-                    const std::string& stderrPath) {
+// Runs `argv` with stdin from `stdinFd`, stdout to `stdoutFd` and stderr to
+// the file `stderrPath`; returns the child's pid.
+Result<pid_t> spawn(const std::vector<std::string>& argv, int stdinFd, int stdoutFd, const std::string& stderrPath) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  if (stdinFd >= 0) {
-    posix_spawn_file_actions_adddup2(&actions, stdinFd, 0);
-  } else {
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  }
-  posix_spawn_file_actions_addopen(&actions, 1, stdoutPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_adddup2(&actions, stdinFd, 0);
+  posix_spawn_file_actions_adddup2(&actions, stdoutFd, 1);
   posix_spawn_file_actions_addopen(&actions, 2, stderrPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
@@ -101,11 +96,32 @@ int waitFor(pid_t pid) {
   return status;
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+// Everything a pipe's other end writes, up to `maxBytes`.
+std::string readAll(int fd, size_t maxBytes) {
+  std::string text;
+  char chunk[4096];
+  for (;;) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    if (text.size() < maxBytes) text.append(chunk, static_cast<size_t>(n));
+  }
+  return text;
+}
+
+// ffmpeg's encoder list (`ffmpeg -encoders`), empty when it cannot be run.
+std::string encoderList(const std::string& ffmpeg) {
+  int out[2];
+  if (::pipe2(out, O_CLOEXEC) != 0) return {};
+  const int devNull = ::open("/dev/null", O_RDWR | O_CLOEXEC);
+  Result<pid_t> child = devNull < 0 ? Result<pid_t>(makeError("no /dev/null"))
+                                    : spawn({ffmpeg, "-hide_banner", "-encoders"}, devNull, out[1], "/dev/null");
+  ::close(out[1]);
+  if (devNull >= 0) ::close(devNull);
+  std::string list = child ? readAll(out[0], 1u << 20) : std::string();
+  ::close(out[0]);
+  if (child) waitFor(*child);
+  return list;
 }
 
 // The last lines of ffmpeg's messages, on one line.
@@ -120,10 +136,10 @@ std::string lastLines(const std::string& text, size_t lines = 3) {
   return out.empty() ? "no message" : out;
 }
 
-std::string temporaryPath(const std::string& target, const char* suffix) {
-  const std::filesystem::path p(target);
-  const std::string dir = p.has_parent_path() ? p.parent_path().string() : ".";
-  std::string name = dir + "/." + p.filename().string() + suffix + "XXXXXX";
+// A private file in the temporary folder for ffmpeg's messages, or empty.
+std::string logFile() {
+  std::error_code ec;
+  std::string name = (std::filesystem::temp_directory_path(ec) / "skinview-ffmpeg-XXXXXX").string();
   const int fd = ::mkstemp(name.data());
   if (fd < 0) return {};
   ::close(fd);
@@ -190,7 +206,9 @@ void VideoWriter::abandon() {
 }
 
 std::string VideoWriter::failure(const std::string& what) {
-  const std::string messages = errorLog_.empty() ? std::string() : lastLines(readText(errorLog_));
+  Result<std::string> log = errorLog_.empty() ? Result<std::string>(std::string())
+                                              : readFileBounded(errorLog_, 1u << 20, "ffmpeg's messages");
+  const std::string messages = log && !log->empty() ? lastLines(*log) : std::string();
   abandon();
   return fmt::format("cannot write '{}': {}{}", path_, what, messages.empty() ? "" : " (ffmpeg: " + messages + ")");
 }
@@ -204,22 +222,8 @@ Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat forma
                                  "apt install ffmpeg); or write PNG frames with --out DIR/{{frame}}.png",
                                  path, f.extension));
   }
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(parent, ec);
-    if (ec) return makeError(fmt::format("cannot create folder '{}' for '{}': {}", parent.string(), path, ec.message()));
-  }
   // The encoder, asked for before any frame is rendered.
-  const std::string listing = temporaryPath(path, ".encoders-");
-  const std::string listingErrors = temporaryPath(path, ".encoders-err-");
-  if (listing.empty() || listingErrors.empty()) return makeError(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
-  Result<pid_t> probe = spawn({ffmpeg, "-hide_banner", "-encoders"}, -1, listing, listingErrors);
-  const std::string encoders = probe ? (waitFor(*probe), readText(listing)) : std::string();
-  std::error_code ec;
-  std::filesystem::remove(listing, ec);
-  std::filesystem::remove(listingErrors, ec);
-  if (!probe) return makeError(fmt::format("cannot write '{}': {}", path, probe.error()));
+  const std::string encoders = encoderList(ffmpeg);
   if (encoders.find(std::string(" ") + f.encoder + " ") == std::string::npos) {
     return makeError(fmt::format("cannot write '{}': the system's ffmpeg ({}) has no {} encoder, which {} needs", path,
                                  ffmpeg, f.encoder, f.extension));
@@ -229,11 +233,21 @@ Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat forma
   w.path_ = path;
   w.width_ = width;
   w.height_ = height;
-  w.temporary_ = temporaryPath(path, ".tmp-");
-  w.errorLog_ = temporaryPath(path, ".ffmpeg-log-");
-  if (w.temporary_.empty() || w.errorLog_.empty()) return makeError(w.failure(std::strerror(errno)));
+  // The video goes to a temporary beside the target (engine/util/atomic_file).
+  Result<std::string> temporary = createTemporaryBeside(path);
+  if (!temporary) return temporary.failure();
+  w.temporary_ = std::move(*temporary);
+  w.errorLog_ = logFile();
+  if (w.errorLog_.empty()) return makeError(w.failure(std::strerror(errno)));
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) return makeError(w.failure(std::strerror(errno)));
+  const int devNull = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (devNull < 0) {
+    const int saved = errno;
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return makeError(w.failure(std::strerror(saved)));
+  }
   // A dead encoder makes write() fail with EPIPE, which is reported, rather
   // than kill the process.
   ::signal(SIGPIPE, SIG_IGN);
@@ -242,8 +256,9 @@ Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat forma
                                    "-framerate", fmt::format("{}", fps), "-i", "pipe:0", "-fps_mode", "passthrough"};
   argv.insert(argv.end(), f.outputArguments.begin(), f.outputArguments.end());
   argv.push_back(w.temporary_);
-  Result<pid_t> child = spawn(argv, fds[0], "/dev/null", w.errorLog_);
+  Result<pid_t> child = spawn(argv, fds[0], devNull, w.errorLog_);
   ::close(fds[0]);
+  ::close(devNull);
   if (!child) {
     ::close(fds[1]);
     return makeError(w.failure(child.error()));
@@ -279,11 +294,11 @@ Result<void> VideoWriter::finish() {
     return makeError(failure(WIFEXITED(status) ? fmt::format("ffmpeg exited with status {}", WEXITSTATUS(status))
                                                : std::string("ffmpeg was killed")));
   }
-  if (::chmod(temporary_.c_str(), ordinaryFileMode()) != 0) return makeError(failure(std::strerror(errno)));
+  if (Result<void> published = publishTemporary(std::exchange(temporary_, {}), path_); !published) {
+    abandon();
+    return published;
+  }
   std::error_code ec;
-  std::filesystem::rename(temporary_, path_, ec);
-  if (ec) return makeError(failure(ec.message()));
-  temporary_.clear();
   std::filesystem::remove(std::exchange(errorLog_, {}), ec);
   return {};
 }

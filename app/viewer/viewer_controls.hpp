@@ -102,7 +102,6 @@ struct ViewerState {
   // Requests the window acts on, then clears.
   bool screenshotRequested = false;
   bool recordingToggleRequested = false;  // F9: start or stop a recording
-  bool recording = false;                 // a recording is running (the viewer sets it)
   bool quitRequested = false;
   std::optional<std::filesystem::path> reloadModel;  // a dropped file
   // Exact comparison: the window redraws a paused view only when it changed.

@@ -2,7 +2,6 @@
 
 #include "app/viewer/window_recording.hpp"
 
-#include <cmath>
 #include <algorithm>
 #include <limits>
 #include <chrono>
@@ -506,13 +505,11 @@ void Viewer::toggleRecording() {
     app::printMessage(app::MessageLevel::Error, started.error());
     return;
   }
-  state_.recording = true;
   fmt::print("recording {} ({}x{}, {} at {:g} fps; F9 stops)\n", started->string(), extent.width, extent.height,
              app::videoFormatDescription(options_.recordFormat), options_.recordFps);
 }
 
 void Viewer::printRecordingResult(const Result<std::string>& line) {
-  state_.recording = recording_.running();
   if (!line) {
     app::printMessage(app::MessageLevel::Error, line.error());
     exitCode_ = app::kExitFailure;

@@ -2,9 +2,6 @@
 
 #include "engine/util/atomic_file.hpp"
 
-#include <stdlib.h>
-#include <unistd.h>
-
 #include <png.h>
 
 #include <cerrno>

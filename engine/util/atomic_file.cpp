@@ -45,48 +45,66 @@ mode_t ordinaryFileMode() {
   return mode;
 }
 
-Result<void> writeFileAtomically(const std::filesystem::path& path, const std::function<Result<void>(std::FILE*)>& fill,
-                                 std::string_view shownName) {
-  const std::string shown = shownName.empty() ? path.string() : std::string(shownName);
-  const auto failed = [&](const std::string& why) { return makeError("cannot write '" + shown + "': " + why); };
-  const std::filesystem::path parent = path.parent_path();
+namespace {
+
+// "cannot write 'SHOWN': WHY".
+Error writeError(const std::filesystem::path& path, std::string_view shown, const std::string& why) {
+  return makeError("cannot write '" + (shown.empty() ? path.string() : std::string(shown)) + "': " + why);
+}
+
+}  // namespace
+
+Result<std::string> createTemporaryBeside(const std::filesystem::path& target, std::string_view shown) {
+  const std::filesystem::path parent = target.parent_path();
   if (!parent.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(parent, ec);
-    if (ec) return makeError("cannot create folder '" + parent.string() + "' for '" + shown + "': " + ec.message());
+    if (ec) {
+      return makeError("cannot create folder '" + parent.string() + "' for '" +
+                       (shown.empty() ? target.string() : std::string(shown)) + "': " + ec.message());
+    }
   }
-  std::string temporary = (parent.empty() ? std::string(".") : parent.string()) + "/." + path.filename().string() +
+  std::string temporary = (parent.empty() ? std::string(".") : parent.string()) + "/." + target.filename().string() +
                           ".tmp-XXXXXX";
   const int fd = ::mkstemp(temporary.data());
-  if (fd < 0) return failed(errnoText(errno));
-  if (::fchmod(fd, ordinaryFileMode()) != 0) {
-    const int saved = errno;
-    ::close(fd);
+  if (fd < 0) return writeError(target, shown, errnoText(errno));
+  const int chmodded = ::fchmod(fd, ordinaryFileMode());
+  const int saved = errno;
+  ::close(fd);
+  if (chmodded != 0) {
     std::remove(temporary.c_str());
-    return failed(errnoText(saved));
+    return writeError(target, shown, errnoText(saved));
   }
-  std::FILE* file = ::fdopen(fd, "wb");
-  if (file == nullptr) {
-    const int saved = errno;
-    ::close(fd);
-    std::remove(temporary.c_str());
-    return failed(errnoText(saved));
-  }
-  std::string failure;
-  if (Result<void> filled = fill(file); !filled) failure = filled.error();
-  if (failure.empty() && std::ferror(file) != 0) failure = errnoText(errno);
-  const int closed = std::fclose(file);
-  if (failure.empty() && closed != 0) failure = errnoText(errno);
+  return temporary;
+}
+
+Result<void> publishTemporary(const std::string& temporary, const std::filesystem::path& target, std::string_view shown) {
   std::error_code ec;
-  if (failure.empty()) {
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) failure = ec.message();
+  std::filesystem::rename(temporary, target, ec);
+  if (!ec) return {};
+  std::error_code ignored;
+  std::filesystem::remove(temporary, ignored);
+  return writeError(target, shown, ec.message());
+}
+
+Result<void> writeFileAtomically(const std::filesystem::path& path, const std::function<Result<void>(std::FILE*)>& fill,
+                                 std::string_view shown) {
+  Result<std::string> temporary = createTemporaryBeside(path, shown);
+  if (!temporary) return temporary.failure();
+  std::FILE* file = std::fopen(temporary->c_str(), "wb");
+  std::string failure = file == nullptr ? errnoText(errno) : std::string();
+  if (file != nullptr) {
+    if (Result<void> filled = fill(file); !filled) failure = filled.error();
+    if (failure.empty() && std::ferror(file) != 0) failure = errnoText(errno);
+    const int closed = std::fclose(file);
+    if (failure.empty() && closed != 0) failure = errnoText(errno);
   }
   if (!failure.empty()) {
-    std::filesystem::remove(temporary, ec);
-    return failed(failure);
+    std::error_code ec;
+    std::filesystem::remove(*temporary, ec);
+    return writeError(path, shown, failure);
   }
-  return {};
+  return publishTemporary(*temporary, path, shown);
 }
 
 }  // namespace skinview

@@ -23,6 +23,16 @@ namespace skinview {
 // the kernel has it, else by setting and restoring the umask).
 mode_t ordinaryFileMode();
 
+// The two halves of the scheme, for a writer that fills the file by other
+// means (another process, over time). createTemporaryBeside makes the folder
+// of `target` when missing and an empty ".NAME.tmp-XXXXXX" of this process
+// beside it, with the ordinary permissions; publishTemporary renames it over
+// `target` (removing it when that fails). `shown` names the target in
+// messages (empty: the path), as below.
+Result<std::string> createTemporaryBeside(const std::filesystem::path& target, std::string_view shown = {});
+Result<void> publishTemporary(const std::string& temporary, const std::filesystem::path& target,
+                              std::string_view shown = {});
+
 // Creates the folder of `path` when missing, writes the file through `fill`
 // (which writes to the open stream and returns an error of its own, or
 // success), and renames it into place. Error messages start with "cannot

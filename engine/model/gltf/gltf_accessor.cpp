@@ -258,15 +258,13 @@ uint32_t componentBytes(int componentType) {
 
 std::span<const unsigned char> bufferViewBytes(ImportContext& ctx, int viewIndex, const std::string& where) {
   const tinygltf::Model& g = ctx.gltf;
-  if (viewIndex >= 0 && static_cast<size_t>(viewIndex) < g.bufferViews.size() &&
-      g.bufferViews[static_cast<size_t>(viewIndex)].byteLength == 0) {
-    fail(where + ": " + element("bufferViews", static_cast<size_t>(viewIndex)) + " has byteLength 0");
+  if (viewIndex < 0 || static_cast<size_t>(viewIndex) >= g.bufferViews.size()) {
+    fail(where + ": bufferView " + std::to_string(viewIndex) + " does not exist (the file has " +
+         std::to_string(g.bufferViews.size()) + ")");
   }
-  // One element as long as the view: viewWindow checks the index, the buffer
-  // and the range (byteLength is 0 above only when the index is invalid).
-  const size_t length = viewIndex >= 0 && static_cast<size_t>(viewIndex) < g.bufferViews.size()
-                            ? g.bufferViews[static_cast<size_t>(viewIndex)].byteLength
-                            : 1;
+  const size_t length = g.bufferViews[static_cast<size_t>(viewIndex)].byteLength;
+  if (length == 0) fail(where + ": " + element("bufferViews", static_cast<size_t>(viewIndex)) + " has byteLength 0");
+  // One element as long as the view: viewWindow checks the buffer and the range.
   const ByteWindow window = viewWindow(ctx, viewIndex, 0, 1, length, false, where);
   return {window.base, length};
 }

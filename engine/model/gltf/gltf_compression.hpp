@@ -55,6 +55,11 @@ struct CompressedJsonPatch {
 // Throws GltfError (a fallback buffer without an unsigned byteLength).
 std::optional<std::string> patchCompressedJson(std::string_view json, JsonScan& scan, CompressedJsonPatch& patch);
 
+// Charges `bytes` of decoder output to ctx.decompressedBytes before they are
+// allocated; over GltfLimits::maxDecompressedBytes is a GltfError naming
+// `where`.
+void chargeDecompressed(ImportContext& ctx, uint64_t bytes, const std::string& where);
+
 // Whether bufferView `view` has EXT_meshopt_compression.
 bool isMeshoptView(const tinygltf::BufferView& view);
 

@@ -32,16 +32,6 @@ const char* dracoTypeName(draco::DataType t) {
 
 bool isFloatType(draco::DataType t) { return t == draco::DT_FLOAT32 || t == draco::DT_FLOAT64; }
 
-// Charges `bytes` of decoded output to the import's budget before it is
-// allocated.
-void charge(ImportContext& ctx, uint64_t bytes, const std::string& where) {
-  if (bytes > ctx.limits.maxDecompressedBytes - std::min(ctx.decompressedBytes, ctx.limits.maxDecompressedBytes)) {
-    fail(where + ": decoding " + std::to_string(bytes) + " bytes would take the decompressed data past " +
-         bytesText(ctx.limits.maxDecompressedBytes) + ", the limit");
-  }
-  ctx.decompressedBytes += bytes;
-}
-
 // Each point's value of `att` as `components` values of T, packed. Integer
 // accessors take only integer attributes (libdraco range-checks integer to
 // integer conversions; a float to integer one could be undefined).
@@ -177,7 +167,7 @@ void decodeDracoPrimitive(ImportContext& ctx, const tinygltf::Primitive& prim, c
     }
     const draco::PointAttribute* att = mesh->GetAttributeByUniqueId(static_cast<uint32_t>(t.dracoId));
     if (att == nullptr) fail(tw + ": the draco mesh has no attribute with id " + std::to_string(t.dracoId));
-    charge(ctx, uint64_t{points} * componentCount(a.type) * componentBytes(a.componentType), tw);
+    chargeDecompressed(ctx, uint64_t{points} * componentCount(a.type) * componentBytes(a.componentType), tw);
     ctx.dracoAccessors[t.accessor] = convertAttribute(*att, a, points, tw);
   }
   {
@@ -193,7 +183,7 @@ void decodeDracoPrimitive(ImportContext& ctx, const tinygltf::Primitive& prim, c
                                           a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
       fail(iw + ": " + element("accessors", static_cast<size_t>(prim.indices)) + " is not a SCALAR of an unsigned integer type");
     }
-    charge(ctx, indexCount * componentBytes(a.componentType), iw);
+    chargeDecompressed(ctx, indexCount * componentBytes(a.componentType), iw);
     ctx.dracoAccessors[prim.indices] = packIndices(*mesh, a.componentType, iw);
   }
 }

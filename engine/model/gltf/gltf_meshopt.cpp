@@ -2,6 +2,8 @@
 // with libmeshoptimizer.
 #include <meshoptimizer.h>
 
+#include <algorithm>
+
 #include "engine/model/gltf/gltf_compression.hpp"
 
 namespace skinview::model::gltf {
@@ -109,6 +111,14 @@ void checkShape(const MeshoptView& m, const tinygltf::BufferView& view, const st
 
 }  // namespace
 
+void chargeDecompressed(ImportContext& ctx, uint64_t bytes, const std::string& where) {
+  if (bytes > ctx.limits.maxDecompressedBytes - std::min(ctx.decompressedBytes, ctx.limits.maxDecompressedBytes)) {
+    fail(where + ": decoding " + std::to_string(bytes) + " bytes would take the decompressed data past " +
+         bytesText(ctx.limits.maxDecompressedBytes) + ", the limit");
+  }
+  ctx.decompressedBytes += bytes;
+}
+
 bool isMeshoptView(const tinygltf::BufferView& view) { return view.extensions.count(kMeshoptExtension) != 0; }
 
 const std::vector<unsigned char>& meshoptViewBytes(ImportContext& ctx, int viewIndex) {
@@ -132,11 +142,7 @@ const std::vector<unsigned char>& meshoptViewBytes(ImportContext& ctx, int viewI
          " lie outside buffers[" + std::to_string(m.buffer) + "] (" + std::to_string(source.size()) + " bytes)");
   }
   const uint64_t outBytes = view.byteLength;
-  if (outBytes > ctx.limits.maxDecompressedBytes - std::min(ctx.decompressedBytes, ctx.limits.maxDecompressedBytes)) {
-    fail(where + ": decoding " + std::to_string(outBytes) + " bytes would take the decompressed data past " +
-         bytesText(ctx.limits.maxDecompressedBytes) + ", the limit");
-  }
-  ctx.decompressedBytes += outBytes;
+  chargeDecompressed(ctx, outBytes, where);
   std::vector<unsigned char> out(static_cast<size_t>(outBytes));
   const unsigned char* src = source.data() + m.byteOffset;
   const auto count = static_cast<size_t>(m.count), stride = static_cast<size_t>(m.byteStride),
