@@ -78,6 +78,10 @@ find_package(ZLIB REQUIRED)
 # library, which tinygltf's shared library already decodes images with.
 find_library(SKINVIEW_STB_LIBRARY stb REQUIRED)
 find_path(SKINVIEW_STB_INCLUDE stb/stb_image.h REQUIRED)
+# libdeflate (libdeflate-dev) ships no CMake package in Debian 12: the PNG
+# encoder's deflate (engine/image/png_encode.hpp).
+find_library(SKINVIEW_DEFLATE_LIBRARY deflate REQUIRED)
+find_path(SKINVIEW_DEFLATE_INCLUDE libdeflate.h REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 # Compressed glTF geometry: EXT_meshopt_compression and KHR_draco_mesh_compression.

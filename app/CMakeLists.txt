@@ -48,6 +48,8 @@ add_executable(skinview
   image_check.cpp
   json_report.cpp
   video_output.cpp
+  pipe_feed.cpp
+  startup_timings.cpp
   viewer/glfw_window.cpp
   viewer/imgui_layer.cpp
   viewer/viewer_input.cpp

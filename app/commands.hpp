@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "app/messages.hpp"
 #include "engine/gpu/device.hpp"
 #include "engine/util/result.hpp"
+#include "engine/util/stage_times.hpp"
 
 namespace skinview::app {
 
@@ -38,6 +40,28 @@ Error deviceError(const GlobalOptions& global, const Error& error);
 Result<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features,
                                 const std::vector<std::string>& instanceExtensions,
                                 const std::vector<std::string>& deviceExtensions);
+
+// openGpu on a thread of its own, started at once, so that a command loads
+// its model while Vulkan starts (render's start-up). take() waits for it and
+// prints the notes openGpu would have printed, in the caller's thread. The
+// destructor waits too: a command that fails before take() still ends the
+// start-up cleanly.
+class GpuStartup {
+ public:
+  // `times`, when given, gets the stage "Vulkan instance and device".
+  GpuStartup(const GlobalOptions& global, const gpu::FeatureRequirements& features, StageTimes* times = nullptr);
+  ~GpuStartup();
+  GpuStartup(const GpuStartup&) = delete;
+  GpuStartup& operator=(const GpuStartup&) = delete;
+  Result<gpu::GpuContext> take();
+
+ private:
+  struct Started {
+    Result<gpu::GpuContext> context;
+    std::vector<std::string> notes;
+  };
+  std::future<Started> started_;
+};
 
 // The outcome after the work, with one more error line and kExitValidation
 // when the validation layer reported messages. The context form, when the

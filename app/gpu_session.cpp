@@ -44,9 +44,13 @@ Result<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureR
   return openGpu(global, features, {}, {});
 }
 
-Result<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features,
-                                const std::vector<std::string>& instanceExtensions,
-                                const std::vector<std::string>& deviceExtensions) {
+namespace {
+
+// openGpu with its notes collected instead of printed.
+Result<gpu::GpuContext> openGpuCollectingNotes(const GlobalOptions& global, const gpu::FeatureRequirements& features,
+                                               const std::vector<std::string>& instanceExtensions,
+                                               const std::vector<std::string>& deviceExtensions,
+                                               std::vector<std::string>& notes) {
   gpu::GpuContextOptions options;
   options.instance.validation = global.validation;
   options.instance.extensions = instanceExtensions;
@@ -57,10 +61,40 @@ Result<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureR
   if (!context) return deviceError(global, context.failure());
   if (const std::optional<std::filesystem::path> file = pipelineCacheFile(context->device)) {
     if (Result<void> loaded = gpu::loadPipelineCacheFile(context->device, *file); !loaded) {
-      printNote(fmt::format("ignoring the pipeline cache: {}", loaded.error()));
+      notes.push_back(fmt::format("ignoring the pipeline cache: {}", loaded.error()));
     }
   }
   return context;
+}
+
+}  // namespace
+
+Result<gpu::GpuContext> openGpu(const GlobalOptions& global, const gpu::FeatureRequirements& features,
+                                const std::vector<std::string>& instanceExtensions,
+                                const std::vector<std::string>& deviceExtensions) {
+  std::vector<std::string> notes;
+  Result<gpu::GpuContext> context =
+      openGpuCollectingNotes(global, features, instanceExtensions, deviceExtensions, notes);
+  for (const std::string& note : notes) printNote(note);
+  return context;
+}
+
+GpuStartup::GpuStartup(const GlobalOptions& global, const gpu::FeatureRequirements& features, StageTimes* times)
+    : started_(std::async(std::launch::async, [&global, features, times] {
+        const StageTimer timer(times, "Vulkan instance and device");
+        Started s{makeError("the GPU start-up did not run"), {}};
+        s.context = openGpuCollectingNotes(global, features, {}, {}, s.notes);
+        return s;
+      })) {}
+
+GpuStartup::~GpuStartup() {
+  if (started_.valid()) started_.wait();
+}
+
+Result<gpu::GpuContext> GpuStartup::take() {
+  Started s = started_.get();
+  for (const std::string& note : s.notes) printNote(note);
+  return std::move(s.context);
 }
 
 Outcome finish(const gpu::Instance& instance, Outcome outcome) { return reportValidation(instance, std::move(outcome)); }

@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+
 #include "app/messages.hpp"
 #include "engine/model/model_loader.hpp"
 #include "engine/scene/arm.hpp"
@@ -25,7 +26,8 @@ void addGlobalModelOptions(CLI::App& app) {
 void addModelArguments(CLI::App& cmd, ModelArguments& args) {
   cmd.add_option("model", args.path,
                  "Model file (" + model::supportedModelExtensions() +
-                     "), or builtin:arm, builtin:chainN (a chain of N bones, 2..1024); default: the built-in arm");
+                     "), or builtin:arm, builtin:chainN (a chain of N bones, 2..1024), builtin:chainN:V (the chain with about V "
+                     "vertices, for scaling tests); default: the built-in arm");
   cmd.add_flag("--keep-weights", args.keepWeights,
                "glTF: keep skin weights that do not sum to 1 as they are (default: renormalise them)");
   cmd.add_flag("--allow-external-files", args.allowExternalFiles, kAllowExternalFilesHelp);
@@ -35,15 +37,28 @@ Result<ModelSource> loadModelArgument(const ModelArguments& args) {
   const std::string& path = args.path;
   if (path.empty() || path == "builtin:arm") return ModelSource{scene::makeArmModel(), "the built-in arm", ""};
   if (path.rfind("builtin:", 0) == 0) {
+    // builtin:chainN or builtin:chainN:V (N bones, about V vertices).
     const std::string name = path.substr(8);
+    const char* const last = name.data() + name.size();
     uint32_t bones = 0;
-    auto [end, ec] = std::from_chars(name.data() + std::min<size_t>(5, name.size()), name.data() + name.size(), bones);
-    if (name.rfind("chain", 0) == 0 && ec == std::errc() && end == name.data() + name.size() && bones >= 2 &&
-        bones <= anim::kMaxBones) {
-      return ModelSource{scene::makeChainRig(bones), "the built-in " + std::to_string(bones) + "-bone chain", ""};
+    size_t vertices = 0;
+    auto [end, ec] = std::from_chars(name.data() + std::min<size_t>(5, name.size()), last, bones);
+    if (ec == std::errc() && end != last && *end == ':') {
+      auto [vend, vec] = std::from_chars(end + 1, last, vertices);
+      if (vec != std::errc() || vertices == 0 || vertices > scene::kMaxChainVertices) vend = nullptr;
+      end = vend;
+    }
+    if (name.rfind("chain", 0) == 0 && ec == std::errc() && end == last && bones >= 2 && bones <= anim::kMaxBones) {
+      if (vertices == 0) {
+        return ModelSource{scene::makeChainRig(bones), "the built-in " + std::to_string(bones) + "-bone chain", ""};
+      }
+      scene::SkinnedModel chain = scene::makeChainRigWithVertices(bones, vertices);
+      const std::string label = fmt::format("the built-in {}-bone chain of {} vertices", bones, chain.mesh.vertices.size());
+      return ModelSource{std::move(chain), label, ""};
     }
     return makeError("'" + path + "': no such built-in model (builtin:arm, builtin:chainN with N from 2 to " +
-                     std::to_string(anim::kMaxBones) + ")");
+                     std::to_string(anim::kMaxBones) + ", builtin:chainN:V with V vertices from 1 to " +
+                     std::to_string(scene::kMaxChainVertices) + ")");
   }
   model::ModelLoadOptions options;
   options.keepWeights = args.keepWeights;

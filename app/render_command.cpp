@@ -17,14 +17,17 @@
 #include "app/output_path.hpp"
 #include "app/progress_report.hpp"
 #include "app/render_options.hpp"
+#include "app/startup_timings.hpp"
 #include "app/video_output.hpp"
 #include "engine/gpu/render_pass.hpp"
 #include "engine/image/contact_sheet.hpp"
 #include "engine/image/png_io.hpp"
+#include "engine/image/png_write_queue.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "engine/render/scene_renderer.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/scene/weight_heat_map.hpp"
+#include "engine/util/worker_pool.hpp"
 #include "engine/view/camera.hpp"
 
 namespace skinview::app {
@@ -67,17 +70,30 @@ std::string cellLabel(const FrameRequest& request, const PlannedFrame& frame, fl
 
 Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::App& cmd) {
   const auto start = Clock::now();
+  StageTimes times(start);  // printed by --timings
   Result<RenderSettings> settings = parseRenderSettings(args, cmd);
   if (!settings) {
     return Outcome::usage(settings.error());
   }
+  render::SceneLook look;
+  look.background = args.background;
+  look.skeleton = args.skeleton;
+  look.wireframe = args.wireframe;
+  look.vsLinearLight = args.vsLinearLight;
+  look.grid = args.grid;
+  // Vulkan starts on its own thread while the model and its images load.
+  GpuStartup gpuStartup(global, render::sceneFeatures(look), &times);
 
+  StageTimer loadTime(&times, "model load and image decode");
   Result<ModelSource> source = loadModelArgument(args.model);
+  loadTime.stop();
   if (source) printImportNotes(*source);
   if (!source) {
     return Outcome::failure(source.error());
   }
+  StageTimer runtimeTime(&times, "runtime (influences, animations)");
   Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
+  runtimeTime.stop();
   if (!runtime) {
     return Outcome::failure(fmt::format("{}: {}", source->label, runtime.error()));
   }
@@ -197,12 +213,6 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     return {};
   };
 
-  render::SceneLook look;
-  look.background = args.background;
-  look.skeleton = args.skeleton;
-  look.wireframe = args.wireframe;
-  look.vsLinearLight = args.vsLinearLight;
-  look.grid = args.grid;
   if (!args.weights.empty()) {
     Result<uint32_t> bone = scene::findBoneArgument(runtime->skeleton, args.weights);
     if (!bone) {
@@ -223,19 +233,24 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   }
   const scene::SkinnedRuntime& drawn = limited ? limited->runtime : *runtime;
   if (settings->gpuSkinning) {
+    const StageTimer shaderTime(&times, "vs_1_1 shader (read, assemble, check)");
     Result<vsskin::SkinningShader> shader = loadShaderArgument(args.shader, drawn);
     if (!shader) {
       return Outcome::failure(shader.error());
     }
     desc.shader = std::move(shader).value();
   }
+  StageTimer boundsTime(&times, "framing bounds (every frame of the animation)");
   Result<scene::Bounds> bounds = scene::framingBounds(*runtime, animation);
+  boundsTime.stop();
   if (!bounds) {
     return Outcome::failure(bounds.error());
   }
   desc.bounds = *bounds;
 
-  Result<gpu::GpuContext> gpuContext = openGpu(global, render::sceneFeatures(look));
+  StageTimer waitTime(&times, "waiting for Vulkan");
+  Result<gpu::GpuContext> gpuContext = gpuStartup.take();
+  waitTime.stop();
   if (!gpuContext) return Outcome::failure(gpuContext.error());
   const gpu::Device& device = gpuContext->device;
   Result<VkSampleCountFlagBits> samples = gpu::sampleCountFlag(device, args.msaa);
@@ -250,11 +265,14 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     }
   }
   const VkExtent2D extent{args.size.width, args.size.height};
+  StageTimer targetTime(&times, "offscreen target");
   Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(device, extent, *samples);
+  targetTime.stop();
   if (!target) {
     return finish(*gpuContext, Outcome::failure(target.error()));
   }
   desc.pass = target->target().passInfo();
+  desc.times = &times;
   Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, drawn, desc);
   if (!scene) {
     return finish(*gpuContext, Outcome::failure(scene.error()));
@@ -277,41 +295,62 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
                               ? chooseProgressMode(static_cast<uint32_t>(plan->frames.size()), args.progress)
                               : ProgressMode::None);
   image::Rgba8Image picture;  // reused by every frame of a sequence
+  // PNG frames are written by one thread per core, at most one more picture
+  // than threads in memory.
+  const unsigned writers = WorkerPool::availableCores();
+  image::PngWriteQueue pngQueue(writers, writers + 1, metadata, &times);
+  size_t reported = 0;  // frames whose progress is shown
+  const auto reportWritten = [&](size_t written) {
+    for (; reported < written; ++reported) progress.frameDone(plan->frames[reported], outputs[reported]);
+  };
   std::vector<image::Rgba8Image> cells;
   std::vector<std::string> labels;
   for (size_t i = 0; i < plan->frames.size(); ++i) {
     const PlannedFrame& frame = plan->frames[i];
     view::OrbitCamera camera = base;
     camera.azimuthDegrees = base.azimuthDegrees + frame.azimuthOffsetDegrees;
-    if (auto prepared = scene->prepareFrame(animation, frame.seconds, camera, aspect); !prepared) {
+    StageTimer poseTime(i == 0 ? &times : nullptr, "pose (sample, skin) of the first frame");
+    Result<void> prepared = scene->prepareFrame(animation, frame.seconds, camera, aspect);
+    poseTime.stop();
+    if (!prepared) {
       progress.finish();
       return finish(*gpuContext, Outcome::failure(fmt::format("frame {}: {}", frame.number, prepared.error())));
     }
     target->renderInto([&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); },
-                       look.background, picture);
+                       look.background, picture, i == 0 ? &times : nullptr);
     if (sheet) {
       cells.push_back(picture);
       labels.push_back(cellLabel(request, frame, base.azimuthDegrees));
       continue;
     }
     if (videoWriter) {
-      if (auto written = videoWriter->write(picture); !written) {
+      Result<image::Rgba8Image> spare = videoWriter->write(std::move(picture));
+      if (!spare) {
         progress.finish();
-        return finish(*gpuContext, Outcome::failure(written.error()));
+        return finish(*gpuContext, Outcome::failure(spare.error()));
       }
+      picture = std::move(spare).value();
       progress.frameDone(frame, outputs[0]);
       continue;
-    }
-    if (auto written = image::writePng(outputs[i], picture, metadata); !written) {
-      progress.finish();
-      return finish(*gpuContext, Outcome::failure(written.error()));
     }
     if (auto checked = checkReference(picture, i); !checked) {
       progress.finish();
       return finish(*gpuContext, Outcome::failure(checked.error()));
     }
-    progress.frameDone(frame, outputs[i]);
+    // Encoded and written on the queue's threads while the next frame renders.
+    Result<image::Rgba8Image> spare = pngQueue.submit(std::move(picture), outputs[i]);
+    if (!spare) {
+      progress.finish();
+      return finish(*gpuContext, Outcome::failure(spare.error()));
+    }
+    picture = std::move(spare).value();
+    reportWritten(pngQueue.written());
   }
+  if (auto written = pngQueue.finish(); !written) {
+    progress.finish();
+    return finish(*gpuContext, Outcome::failure(written.error()));
+  }
+  reportWritten(pngQueue.written());
   progress.finish();
   if (videoWriter) {
     if (auto done = videoWriter->finish(); !done) return finish(*gpuContext, Outcome::failure(done.error()));
@@ -362,6 +401,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     } else {
       report["reference"] = nullptr;
     }
+    if (args.timings) report["timings"] = timingsJson(times, millisecondsBetween(start, end));
     printJson(report);
     return finish(*gpuContext, verdict);
   }
@@ -391,6 +431,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
                plan->frames.back().number, args.out, videoText, shardText, extent.width, extent.height, source->label,
                what, device.info().name, millisecondsBetween(start, renderStart), progress.summary());
   }
+  if (args.timings) fmt::print("{}", formatTimings(times, millisecondsBetween(start, end)));
   if (!references.empty()) {
     for (const ReferenceCheck& c : checks) {
       if (c.result.pass) continue;

@@ -127,6 +127,10 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
       ->type_name("REF.png|DIR")
       ->group(output);
   addThresholdOptions(cmd, a.referenceThresholds);
+  cmd.add_flag("--timings", a.timings,
+               "Print where the time from process start to the first picture went (model, Vulkan, textures, "
+               "pipelines, draw, readback, PNG) and the peak memory; with --json, in the report")
+      ->group(output);
   cmd.add_flag("--json", a.json,
                "Print the summary as JSON on standard output (docs/json.md) instead of text; no per-frame lines")
       ->group(output);

@@ -64,6 +64,7 @@ struct RenderArgs {
   ShaderArguments shader;
   std::optional<std::pair<uint32_t, uint32_t>> contactSheet;  // --contact-sheet COLSxROWS
   bool json = false;                       // --json: the summary as JSON on stdout
+  bool timings = false;                    // --timings: where the time to the first picture went
   std::optional<ShardOption> shard;        // --shard K/N|auto
   std::optional<uint32_t> shardCount;      // --shard-count N (with --shard auto)
   std::optional<ProgressMode> progress;                       // --progress, or SKINVIEW_PROGRESS

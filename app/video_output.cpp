@@ -26,6 +26,8 @@ extern char** environ;
 namespace skinview::app {
 namespace {
 
+constexpr int kPipeBytes = 1 << 20;  // Linux's default pipe-max-size
+
 struct FormatInfo {
   VideoFormat format;
   const char* extension;
@@ -188,6 +190,7 @@ VideoWriter& VideoWriter::operator=(VideoWriter&& other) noexcept {
     frames_ = other.frames_;
     pipe_ = std::exchange(other.pipe_, -1);
     child_ = std::exchange(other.child_, -1);
+    feed_ = std::move(other.feed_);
   }
   return *this;
 }
@@ -195,11 +198,12 @@ VideoWriter& VideoWriter::operator=(VideoWriter&& other) noexcept {
 VideoWriter::~VideoWriter() { abandon(); }
 
 void VideoWriter::abandon() {
+  // The encoder goes first: a feed blocked in write() then fails with EPIPE
+  // and can be joined before its pipe is closed.
+  if (child_ > 0) ::kill(child_, SIGTERM);
+  feed_.reset();
   if (pipe_ >= 0) ::close(std::exchange(pipe_, -1));
-  if (child_ > 0) {
-    ::kill(child_, SIGTERM);
-    waitFor(std::exchange(child_, -1));
-  }
+  if (child_ > 0) waitFor(std::exchange(child_, -1));
   std::error_code ec;
   if (!temporary_.empty()) std::filesystem::remove(std::exchange(temporary_, {}), ec);
   if (!errorLog_.empty()) std::filesystem::remove(std::exchange(errorLog_, {}), ec);
@@ -241,6 +245,10 @@ Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat forma
   if (w.errorLog_.empty()) return makeError(w.failure(std::strerror(errno)));
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) return makeError(w.failure(std::strerror(errno)));
+  // A pipe holds 64 KiB by default: a 3.7 MB frame would cross it in about 60
+  // turns of the two processes. Asking for more (up to the system's
+  // pipe-max-size) only saves time; without it the frames still go through.
+  (void)::fcntl(fds[1], F_SETPIPE_SZ, kPipeBytes);
   const int devNull = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   if (devNull < 0) {
     const int saved = errno;
@@ -265,29 +273,26 @@ Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat forma
   }
   w.child_ = *child;
   w.pipe_ = fds[1];
+  // Two frames may wait while ffmpeg takes in a third.
+  w.feed_ = std::make_unique<PipeFeed>(w.pipe_, 2);
   return w;
 }
 
-Result<void> VideoWriter::write(const image::Rgba8Image& frame) {
+Result<image::Rgba8Image> VideoWriter::write(image::Rgba8Image frame) {
   if (pipe_ < 0) return makeError(fmt::format("cannot write '{}': the video is closed", path_));
   if (frame.width != width_ || frame.height != height_ || frame.pixels.size() != size_t{width_} * height_ * 4) {
     return makeError(failure(fmt::format("a frame of {}x{} in a {}x{} video", frame.width, frame.height, width_, height_)));
   }
-  const uint8_t* at = frame.pixels.data();
-  size_t left = frame.pixels.size();
-  while (left > 0) {
-    const ssize_t n = ::write(pipe_, at, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return makeError(failure("the encoder stopped"));
-    at += n;
-    left -= static_cast<size_t>(n);
-  }
+  Result<image::Rgba8Image> spare = feed_->push(std::move(frame));
+  if (!spare) return makeError(failure("the encoder stopped"));
   ++frames_;
-  return {};
+  return spare;
 }
 
 Result<void> VideoWriter::finish() {
   if (pipe_ < 0 || child_ < 0) return makeError(fmt::format("cannot write '{}': the video is closed", path_));
+  if (Result<void> sent = feed_->drain(); !sent) return makeError(failure("the encoder stopped"));
+  feed_.reset();
   ::close(std::exchange(pipe_, -1));
   const int status = waitFor(std::exchange(child_, -1));
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {

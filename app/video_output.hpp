@@ -14,10 +14,12 @@
 #include <sys/types.h>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "app/pipe_feed.hpp"
 #include "engine/image/image.hpp"
 #include "engine/util/result.hpp"
 
@@ -58,8 +60,10 @@ class VideoWriter {
   static Result<VideoWriter> open(const std::string& path, VideoFormat format, uint32_t width, uint32_t height,
                                   double fps);
 
-  // Hands one frame (width x height RGBA) to the encoder.
-  Result<void> write(const image::Rgba8Image& frame);
+  // Hands one frame (width x height RGBA) to the encoder; it is written to
+  // ffmpeg while the caller goes on (app/pipe_feed.hpp). Returns the buffer
+  // of an earlier frame to reuse (empty when none is free yet).
+  Result<image::Rgba8Image> write(image::Rgba8Image frame);
 
   // Ends the stream, waits for ffmpeg and renames the file into place. An
   // encoder failure is an error with the end of ffmpeg's messages.
@@ -75,6 +79,7 @@ class VideoWriter {
   uint32_t width_ = 0, height_ = 0, frames_ = 0;
   int pipe_ = -1;
   pid_t child_ = -1;
+  std::unique_ptr<PipeFeed> feed_;  // writes pipe_ from its own thread
 };
 
 }  // namespace skinview::app

@@ -11,6 +11,9 @@
 # sanitizer build of the CPU tests link this alone.
 add_library(engine_core STATIC
   image/png_io.cpp
+  image/png_encode.cpp
+  image/png_write_queue.cpp
+  image/mip_chain.cpp
   image/image_compare.cpp
   image/text_label.cpp
   image/contact_sheet.cpp
@@ -53,6 +56,8 @@ add_library(engine_core STATIC
   util/cache_dir.cpp
   util/cache_file.cpp
   util/sha256.cpp
+  util/worker_pool.cpp
+  util/stage_times.cpp
   vsskin/shader_interface.cpp
   vsskin/batching.cpp
   vsskin/constant_file.cpp
@@ -73,8 +78,8 @@ target_compile_definitions(engine_core PUBLIC
   SKINVIEW_VERSION="${PROJECT_VERSION}")
 target_link_libraries(engine_core
   PUBLIC vs11 glm::glm
-  PRIVATE $<BUILD_INTERFACE:skinview_warnings> TinyGLTF::TinyGLTF ${SKINVIEW_STB_LIBRARY} PNG::PNG ZLIB::ZLIB fmt::fmt nlohmann_json::nlohmann_json
-          meshoptimizer::meshoptimizer draco::draco Threads::Threads)
+  PRIVATE $<BUILD_INTERFACE:skinview_warnings> TinyGLTF::TinyGLTF ${SKINVIEW_STB_LIBRARY} PNG::PNG ZLIB::ZLIB ${SKINVIEW_DEFLATE_LIBRARY} fmt::fmt
+          nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco Threads::Threads)
 
 # engine: Vulkan rendering and GPU skinning on top of engine_core. The
 # fuzzing tree (SKINVIEW_FUZZ) has no Vulkan parts and leaves it out.

@@ -1,7 +1,6 @@
 #include "engine/gpu/texture.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstring>
 #include <stdexcept>
 
@@ -9,6 +8,7 @@
 #include "engine/gpu/commands.hpp"
 #include "engine/gpu/loader.hpp"
 #include "engine/gpu/memory.hpp"
+#include "engine/image/mip_chain.hpp"
 
 namespace skinview::gpu {
 namespace {
@@ -46,9 +46,7 @@ TextureImage createTextureImage(const Device& device, VkExtent2D extent, uint32_
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
-  // TRANSFER_SRC only when levels are blitted from their predecessors.
   info.usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
-  if (levels > 1) info.usage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   VkImage image = VK_NULL_HANDLE;
@@ -101,67 +99,41 @@ void transition(VkCommandBuffer cmd, VkImage image, uint32_t firstLevel, uint32_
   vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
 }
 
-int32_t levelSide(uint32_t side, uint32_t level) { return static_cast<int32_t>(std::max(side >> level, 1u)); }
-
-// Records the copy of `offset` in `staging` into level 0 of `t`, the blits of
-// the further levels, and the transitions that leave every level in
+// Records the copies of every level of `t` from `levels` (offsets from
+// `offset` in `staging`) and the transitions that leave them in
 // SHADER_READ_ONLY_OPTIMAL for the fragment stage.
-void recordUpload(VkCommandBuffer cmd, VkBuffer staging, VkDeviceSize offset, const TextureImage& t) {
+void recordUpload(VkCommandBuffer cmd, VkBuffer staging, VkDeviceSize offset, const TextureImage& t,
+                  std::span<const image::MipLevel> levels) {
   const VkPipelineStageFlags transfer = VK_PIPELINE_STAGE_TRANSFER_BIT;
-  const VkPipelineStageFlags fragment = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
   transition(cmd, t.image, 0, t.mipLevels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
              VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, transfer, VK_ACCESS_TRANSFER_WRITE_BIT);
-
-  VkBufferImageCopy copy{};
-  copy.bufferOffset = offset;
-  copy.bufferRowLength = 0;  // tightly packed rows
-  copy.bufferImageHeight = 0;
-  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  copy.imageExtent = {t.extent.width, t.extent.height, 1};
-  vkCmdCopyBufferToImage(cmd, staging, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
-
-  // Level i is blitted from level i - 1, which turns source first and is
-  // released to the shader right after.
-  for (uint32_t level = 1; level < t.mipLevels; ++level) {
-    transition(cmd, t.image, level - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-               transfer, VK_ACCESS_TRANSFER_WRITE_BIT, transfer, VK_ACCESS_TRANSFER_READ_BIT);
-    VkImageBlit blit{};
-    blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
-    blit.srcOffsets[1] = {levelSide(t.extent.width, level - 1), levelSide(t.extent.height, level - 1), 1};
-    blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-    blit.dstOffsets[1] = {levelSide(t.extent.width, level), levelSide(t.extent.height, level), 1};
-    vkCmdBlitImage(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.image,
-                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
-    // The blit only read level - 1: an execution dependency orders the
-    // transition after it, no memory to make available.
-    transition(cmd, t.image, level - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, transfer, 0, fragment, VK_ACCESS_SHADER_READ_BIT);
+  std::vector<VkBufferImageCopy> copies(t.mipLevels);
+  for (uint32_t level = 0; level < t.mipLevels; ++level) {
+    VkBufferImageCopy& copy = copies[level];
+    copy = VkBufferImageCopy{};
+    copy.bufferOffset = offset + levels[level].offset;
+    copy.bufferRowLength = 0;  // tightly packed rows
+    copy.bufferImageHeight = 0;
+    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    copy.imageExtent = {levels[level].width, levels[level].height, 1};
   }
-  transition(cmd, t.image, t.mipLevels - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, transfer, VK_ACCESS_TRANSFER_WRITE_BIT, fragment,
-             VK_ACCESS_SHADER_READ_BIT);
+  vkCmdCopyBufferToImage(cmd, staging, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         static_cast<uint32_t>(copies.size()), copies.data());
+  transition(cmd, t.image, 0, t.mipLevels, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, transfer, VK_ACCESS_TRANSFER_WRITE_BIT,
+             VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
 }
 
 }  // namespace
 
 uint32_t fullMipLevelCount(VkExtent2D extent) {
-  const uint32_t side = std::max({extent.width, extent.height, 1u});
-  return static_cast<uint32_t>(std::bit_width(side));
+  return static_cast<uint32_t>(image::mipLevels(extent.width, extent.height).size());
 }
 
 std::optional<std::string> mipChainUnsupportedReason(VkFormatFeatureFlags features) {
-  std::string missing;
-  auto need = [&](VkFormatFeatureFlags bit, const char* name) {
-    if ((features & bit) != 0) return;
-    missing += missing.empty() ? "" : ", ";
-    missing += name;
-  };
-  need(VK_FORMAT_FEATURE_BLIT_SRC_BIT, "BLIT_SRC");
-  need(VK_FORMAT_FEATURE_BLIT_DST_BIT, "BLIT_DST");
-  need(VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT, "SAMPLED_IMAGE_FILTER_LINEAR");
-  if (missing.empty()) return std::nullopt;
-  return "no mipmaps: the device cannot blit VK_FORMAT_R8G8B8A8_SRGB with linear filtering (optimal tiling lacks " +
-         missing + ")";
+  if ((features & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT) != 0) return std::nullopt;
+  return std::string("no mipmaps: the device cannot filter VK_FORMAT_R8G8B8A8_SRGB linearly (optimal tiling lacks "
+                     "SAMPLED_IMAGE_FILTER_LINEAR)");
 }
 
 std::vector<TextureImage> uploadTextures(const Device& device, std::span<const TextureSource> sources) {
@@ -173,10 +145,15 @@ std::vector<TextureImage> uploadTextures(const Device& device, std::span<const T
   vkGetPhysicalDeviceFormatProperties(device.physical(), kTextureFormat, &properties);
   const std::optional<std::string> noMips = mipChainUnsupportedReason(properties.optimalTilingFeatures);
 
-  // One staging buffer for all sources; every size is a multiple of 4 bytes,
-  // so each offset satisfies vkCmdCopyBufferToImage's alignment (texel size 4).
+  // The levels of every source, made on the CPU (image/mip_chain.hpp says
+  // why), packed into one staging buffer; every size is a multiple of 4
+  // bytes, so each offset satisfies vkCmdCopyBufferToImage's alignment.
+  std::vector<std::vector<image::MipLevel>> levels;
   VkDeviceSize stagingBytes = 0;
-  for (const TextureSource& source : sources) stagingBytes += source.rgba.size();
+  for (const TextureSource& source : sources) {
+    levels.push_back(image::mipLevels(source.extent.width, source.extent.height, source.mipmapped && !noMips));
+    stagingBytes += image::mipChainBytes(levels.back());
+  }
   BufferResource staging = createBuffer(device, stagingBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
 
   CommandPool pool = createCommandPool(device, VK_COMMAND_POOL_CREATE_TRANSIENT_BIT);
@@ -188,14 +165,25 @@ std::vector<TextureImage> uploadTextures(const Device& device, std::span<const T
 
   result.reserve(sources.size());
   VkDeviceSize offset = 0;
-  for (const TextureSource& source : sources) {
-    // Host-coherent staging memory: no flush needed before the submission.
-    std::memcpy(static_cast<uint8_t*>(staging.mapped) + offset, source.rgba.data(), source.rgba.size());
-    const bool mips = source.mipmapped && !noMips;
-    TextureImage t = createTextureImage(device, source.extent, mips ? fullMipLevelCount(source.extent) : 1u);
+  std::vector<uint8_t> chain;  // made in ordinary memory: staging memory may be slow to read back
+  for (size_t i = 0; i < sources.size(); ++i) {
+    const TextureSource& source = sources[i];
+    const std::vector<image::MipLevel>& chainLevels = levels[i];
+    const size_t bytes = image::mipChainBytes(chainLevels);
+    auto* to = static_cast<uint8_t*>(staging.mapped) + offset;
+    if (chainLevels.size() == 1) {
+      std::memcpy(to, source.rgba.data(), source.rgba.size());
+    } else {
+      chain.resize(bytes);
+      std::memcpy(chain.data(), source.rgba.data(), source.rgba.size());
+      image::buildSrgbMipChain(chain, chainLevels);
+      // Host-coherent staging memory: no flush needed before the submission.
+      std::memcpy(to, chain.data(), bytes);
+    }
+    TextureImage t = createTextureImage(device, source.extent, static_cast<uint32_t>(chainLevels.size()));
     if (source.mipmapped && noMips) t.mipFallbackReason = describe(source) + ": " + *noMips;
-    recordUpload(cmd, staging.buffer, offset, t);
-    offset += source.rgba.size();
+    recordUpload(cmd, staging.buffer, offset, t, chainLevels);
+    offset += bytes;
     result.push_back(std::move(t));
   }
   VK_CHECK(vkEndCommandBuffer(cmd));

@@ -1,7 +1,8 @@
 #pragma once
 // Sampled textures: 8-bit RGBA images uploaded through a staging buffer into
 // device-local VK_FORMAT_R8G8B8A8_SRGB images (so that shaders read linear
-// values), optionally with a full mip chain made by vkCmdBlitImage, and the
+// values), optionally with a full mip chain (made on the CPU as a linear blit
+// would make it: engine/image/mip_chain.hpp), and the
 // samplers that read them. Host-side data only comes in as spans; this layer
 // knows nothing of scene materials (render/mesh_renderer.cpp translates them).
 #include <vulkan/vulkan.h>
@@ -19,7 +20,7 @@
 namespace skinview::gpu {
 
 // Texel data is sRGB-encoded (as glTF images are); the SRGB format decodes it
-// when sampling (and when blitting, so mip levels are averaged in linear).
+// when sampling (and the mip levels are averaged in linear light).
 inline constexpr VkFormat kTextureFormat = VK_FORMAT_R8G8B8A8_SRGB;
 
 
@@ -45,9 +46,8 @@ struct TextureImage {
 // floor(log2(max(width, height))) + 1: the levels down to 1x1.
 uint32_t fullMipLevelCount(VkExtent2D extent);
 
-// Why a mip chain cannot be blitted for an image whose optimal-tiling format
-// features are `features` (missing BLIT_SRC, BLIT_DST or linear filtering,
-// named); nullopt when it can.
+// Why a mip chain cannot be sampled from an image whose optimal-tiling format
+// features are `features` (no linear filtering, named); nullopt when it can.
 std::optional<std::string> mipChainUnsupportedReason(VkFormatFeatureFlags features);
 
 // Uploads every source in one submission and waits for it; each image ends in

@@ -1,5 +1,6 @@
 #include "engine/image/png_io.hpp"
 
+#include "engine/image/png_encode.hpp"
 #include "engine/util/atomic_file.hpp"
 
 #include <png.h>
@@ -18,7 +19,7 @@ namespace {
 
 // libpng reports errors by calling onPngError, which longjmps back to the
 // setjmp of the calling helper below. Rules that keep this well-defined:
-//  - every function that calls setjmp (encodePng, decodeHeader, decodeRows)
+//  - every function that calls setjmp (decodeHeader, decodeRows)
 //    has only trivially destructible locals and takes its state by pointer,
 //    so a longjmp never skips a destructor or reads a clobbered local;
 //  - the jump only crosses libpng's C frames and onPngError;
@@ -26,13 +27,9 @@ namespace {
 //    never call setjmp, and own the cleanup.
 
 constexpr int kSignatureBytes = 8;
-// zlib level 6 is zlib's default; spelled out so that a libpng build with a
-// different default cannot change the bytes of committed golden images.
-constexpr int kCompressionLevel = 6;
 // Refuses absurd headers (corrupt or hostile files) before allocating: 1 GiB
 // of RGBA is 16k x 16k, far beyond anything Skinview renders.
 constexpr uint64_t kMaxDecodedBytes = uint64_t{1} << 30;
-constexpr size_t kMaxKeyLength = 79;  // PNG specification, section 11.3.4
 
 // Filled by the libpng callbacks. Trivially destructible: it lives in frames
 // that longjmp crosses.
@@ -53,88 +50,12 @@ struct PngErrorSink {
 // must not clutter test output, so they are dropped.
 void onPngWarning(png_structp /*png*/, png_const_charp /*message*/) {}
 
-void setMessage(PngErrorSink* sink, const char* message) {
-  std::snprintf(sink->message, sizeof sink->message, "%s", message);
-}
-
 std::string errnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
 
 struct FileCloser {
   void operator()(std::FILE* file) const { std::fclose(file); }
 };
 using FileHandle = std::unique_ptr<std::FILE, FileCloser>;
-
-// ---- writing ---------------------------------------------------------------
-
-struct EncodeJob {
-  std::FILE* file;
-  const uint8_t* pixels;  // width * height * 4 bytes, borrowed
-  uint32_t width;
-  uint32_t height;
-  png_text* text;  // borrowed; libpng copies it in png_set_text
-  int textCount;
-};
-
-void writeRows(png_structp png, const EncodeJob* job) {
-  const size_t stride = size_t{job->width} * 4;
-  for (uint32_t y = 0; y < job->height; ++y) png_write_row(png, job->pixels + size_t{y} * stride);
-}
-
-// Returns false with sink->message set; always releases the libpng structs.
-bool encodePng(const EncodeJob* job, PngErrorSink* sink) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, onPngError, onPngWarning);
-  if (png == nullptr) {
-    setMessage(sink, "libpng could not allocate its write state");
-    return false;
-  }
-  png_infop info = png_create_info_struct(png);
-  if (info == nullptr) {
-    png_destroy_write_struct(&png, nullptr);
-    setMessage(sink, "libpng could not allocate its info state");
-    return false;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_init_io(png, job->file);
-  png_set_compression_level(png, kCompressionLevel);
-  // One filter (Sub) instead of libpng's per-row adaptive choice: that choice
-  // was half the time of a rendered frame (1280x720: 49 -> 25 ms per image,
-  // files about 30 % larger). Lossless either way: the pixels are the same.
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_IHDR(png, info, job->width, job->height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  if (job->textCount > 0) png_set_text(png, info, job->text, job->textCount);
-  // Every picture skinview writes is display-encoded sRGB (docs/rendering.md).
-  png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-  png_write_info(png, info);
-  writeRows(png, job);
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
-}
-
-// Why a key is not a valid PNG keyword, or nothing when it is. Stricter than
-// the specification (ASCII only) so that libpng never rewrites a key behind
-// our back, which would break a read-back by key.
-std::optional<std::string> keyProblem(const std::string& key) {
-  if (key.empty()) return "is empty";
-  if (key.size() > kMaxKeyLength) return fmt::format("is longer than {} characters", kMaxKeyLength);
-  for (const char c : key) {
-    if (c < 0x20 || c > 0x7e) return std::string("contains a character that is not printable ASCII");
-  }
-  if (key.front() == ' ' || key.back() == ' ') return std::string("starts or ends with a space");
-  if (key.find("  ") != std::string::npos) return std::string("contains two spaces in a row");
-  return std::nullopt;
-}
-
-bool isAscii(const std::string& s) {
-  for (const char c : s) {
-    if (static_cast<unsigned char>(c) >= 0x80) return false;
-  }
-  return true;
-}
 
 // ---- reading ---------------------------------------------------------------
 
@@ -237,58 +158,23 @@ TextChunks collectText(png_structp png, png_infop info) {
 }  // namespace
 
 Result<void> writePng(const std::filesystem::path& path, const Rgba8Image& image, const TextChunks& text) {
+  PngEncoder encoder;
+  return writePng(path, image, text, encoder);
+}
+
+Result<void> writePng(const std::filesystem::path& path, const Rgba8Image& image, const TextChunks& text,
+                      PngEncoder& encoder) {
   const std::string shown = path.string();
-  if (image.width == 0 || image.height == 0) {
-    return makeError(fmt::format("cannot write '{}': the image is empty ({}x{})", shown, image.width, image.height));
-  }
-  if (image.pixels.size() != image.pixelCount() * 4) {
-    return makeError(fmt::format("cannot write '{}': a {}x{} image needs {} bytes of pixels, it holds {}", shown,
-                                 image.width, image.height, image.pixelCount() * 4, image.pixels.size()));
-  }
-
-  // png_text wants mutable char pointers, hence the copies. Filled completely
-  // before pointers into them are taken.
-  std::vector<std::string> keys;
-  std::vector<std::string> values;
-  keys.reserve(text.size());
-  values.reserve(text.size());
-  for (const auto& [key, value] : text) {
-    if (auto problem = keyProblem(key)) {
-      return makeError(fmt::format("cannot write '{}': text key '{}' {}", shown, key, *problem));
-    }
-    if (value.find('\0') != std::string::npos) {
-      return makeError(fmt::format("cannot write '{}': the value of text key '{}' contains a NUL byte", shown, key));
-    }
-    keys.push_back(key);
-    values.push_back(value);
-  }
-  std::vector<png_text> chunks(text.size());
-  for (size_t i = 0; i < chunks.size(); ++i) {
-    png_text& chunk = chunks[i];
-    chunk = png_text{};
-    chunk.key = keys[i].data();
-    chunk.text = values[i].data();
-    if (isAscii(values[i])) {
-      chunk.compression = PNG_TEXT_COMPRESSION_NONE;
-      chunk.text_length = values[i].size();
-    } else {
-      chunk.compression = PNG_ITXT_COMPRESSION_NONE;
-      chunk.itxt_length = values[i].size();
-    }
-  }
-
+  Result<std::span<const uint8_t>> bytes = encoder.encode(image, text);
+  if (!bytes) return makeError(fmt::format("cannot write '{}': {}", shown, bytes.error()), bytes.failure().kind);
   // Written atomically (engine/util/atomic_file.hpp): concurrent writers
   // (shards of one render) never share a half-written file, and readers see
   // the old picture or the new one.
   return writeFileAtomically(
       path,
       [&](std::FILE* file) -> Result<void> {
-        PngErrorSink sink{};
-        const EncodeJob job{file, image.pixels.data(), image.width, image.height, chunks.data(),
-                            static_cast<int>(chunks.size())};
-        if (encodePng(&job, &sink)) return {};
-        // A short fwrite surfaces as libpng's "Write Error"; errno says why.
-        return makeError(std::ferror(file) != 0 && sink.savedErrno != 0 ? errnoText(sink.savedErrno) : sink.message);
+        if (std::fwrite(bytes->data(), 1, bytes->size(), file) != bytes->size()) return makeError(errnoText(errno));
+        return {};
       },
       shown);
 }

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "engine/image/image.hpp"
+#include "engine/image/png_encode.hpp"
 #include "engine/util/result.hpp"
 
 namespace skinview::image {
@@ -18,26 +19,24 @@ struct PngFile {
 };
 
 // Writes `image` as an 8-bit RGBA, non-interlaced PNG with `text` as text
-// chunks, in the given order.
+// chunks, in the given order (the encoder and its rules for keys and values:
+// png_encode.hpp).
 //
-// Keys must be 1..79 printable ASCII characters without leading, trailing or
-// doubled spaces (the PNG keyword rules, minus Latin-1, which libpng would
-// otherwise silently rewrite). A pure-ASCII value is written as tEXt, anything
-// else as uncompressed iTXt so UTF-8 survives; values may not contain NUL.
-//
-// The file is written to "<path>.tmp" and renamed over `path`, so a failed
-// write never leaves a half file under the final name (concurrent writers of
-// the same path are not supported). Missing parent folders are created.
-// The file has an sRGB chunk (rendering intent perceptual): the pixels are
-// display-encoded sRGB, as every picture skinview writes is.
+// The file is written atomically (engine/util/atomic_file.hpp): a failed
+// write never leaves a half file under the final name. Missing parent folders
+// are created. The file has an sRGB chunk (rendering intent perceptual): the
+// pixels are display-encoded sRGB, as every picture skinview writes is.
 // Output is deterministic: the same image and text give identical bytes (no
-// tIME chunk, fixed compression settings) for a given libpng/zlib build.
+// tIME chunk, fixed compression settings) for a given libdeflate build.
 //
 // Errors name the path and the reason, e.g. "cannot write 'x/y.png':
 // Permission denied" or "cannot create folder 'a/b' for 'a/b/c.png': Not a
 // directory". The image must be non-empty with pixels.size() == w * h * 4.
 Result<void> writePng(const std::filesystem::path& path, const Rgba8Image& image,
                       const TextChunks& text = {});
+// The same through `encoder` (a thread's own, reused from file to file).
+Result<void> writePng(const std::filesystem::path& path, const Rgba8Image& image, const TextChunks& text,
+                      PngEncoder& encoder);
 
 // Reads any PNG (palette, gray, RGB, 1..16 bits, with or without alpha or
 // tRNS, interlaced or not) converted to 8-bit RGBA: gray is replicated into

@@ -73,8 +73,9 @@ shared::FrameUniforms litFrameUniforms(const view::OrbitCamera& camera, float as
 }
 
 MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh,
-                                  VkSampleCountFlagBits samples, bool wireframe) {
+                                  VkSampleCountFlagBits samples, bool wireframe, StageTimes* times) {
   validateMesh(mesh);
+  StageTimer buffersTime(times, "vertex and index buffers");
   MeshRenderer r;
   r.vertexCount_ = mesh.vertices.size();
   const VkDeviceSize vertexBytes = mesh.vertices.size() * sizeof(scene::MeshVertex);
@@ -91,7 +92,10 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
   // Set 1 and the push constants of every draw; see MaterialBindings.
   static const scene::MaterialLibrary kNoLibrary;
   const scene::MaterialLibrary& library = mesh.materials ? *mesh.materials : kNoLibrary;
+  buffersTime.stop();
+  StageTimer texturesTime(times, "textures (upload, mips)");
   r.materials_ = MaterialBindings::create(device, library, defaultLookConstants());
+  texturesTime.stop();
 
   const VkDescriptorSetLayoutBinding frameBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
                                                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
@@ -132,6 +136,7 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
       {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::MeshVertex, color)},
   };
   desc.samples = samples;
+  const StageTimer pipelinesTime(times, "pipelines");
   r.pipelines_ = MaterialPipelines::create(device, desc, std::move(states), std::move(centers));
   if (wireframe) r.wirePipeline_ = gpu::createGraphicsPipeline(device, gpu::wireframeOverlay(desc));
   return r;

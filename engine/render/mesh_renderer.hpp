@@ -25,6 +25,7 @@
 #include "engine/scene/mesh.hpp"
 #include "engine/skin/skinning.hpp"
 #include "engine/view/camera.hpp"
+#include "engine/util/stage_times.hpp"
 #include "shaders/shared/frame_uniforms.h"
 #include "shaders/shared/material_constants.h"
 
@@ -45,8 +46,11 @@ class MeshRenderer {
   // `samples` is the pass's rasterization sample count (gpu::PassInfo).
   // With `wireframe`, a second pipeline (polygon mode LINE, which needs the
   // device feature fillModeNonSolid) is built for recordWireframe.
+  // `times`, when given, gets the stages "vertex and index buffers",
+  // "textures (upload, mips)" and "pipelines".
   static MeshRenderer create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh,
-                             VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false);
+                             VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false,
+                             StageTimes* times = nullptr);
 
   // The positions and normals of the vertex buffer itself (mapped, coherent)
   // as a skinning output: the CPU skinner writes a frame's vertices there

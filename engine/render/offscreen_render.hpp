@@ -15,6 +15,7 @@
 #include "engine/render/scene_renderer.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/util/result.hpp"
+#include "engine/util/stage_times.hpp"
 #include "engine/view/defaults.hpp"
 
 namespace skinview::render {
@@ -51,7 +52,10 @@ class OffscreenRenderer {
   // VsSkinRenderer, say): `record` is called inside the render pass.
   image::Rgba8Image render(const DrawRecorder& record, const glm::vec4& clearColor);
   // The same into `out` (reused when its size matches: no allocation).
-  void renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out);
+  // `times`, when given, gets the stages "draw (record, submit, wait)" and
+  // "readback (copy out of mapped memory)".
+  void renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out,
+                  StageTimes* times = nullptr);
 
  private:
   OffscreenRenderer() = default;

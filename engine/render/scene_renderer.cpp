@@ -64,7 +64,7 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
     }
     Result<VsSkinRenderer> skin = VsSkinRenderer::create(device, desc.pass.renderPass, shader, *prepared,
                                                          *model.materials, defaultAlbedo(), desc.pass.samples,
-                                                         r.wireframeBuilt_, desc.look.vsLinearLight);
+                                                         r.wireframeBuilt_, desc.look.vsLinearLight, desc.times);
     if (!skin) return skin.failure();
     r.skin_.emplace(std::move(skin).value());
     if (model.morphed()) r.morphStream_ = std::move(prepared).value();
@@ -78,8 +78,14 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
     // positions and normals.
     scene::PosedMesh bind{model.positions, model.normals};
     const scene::Mesh mesh = scene::toStaticMesh(model, bind);
-    r.mesh_.emplace(MeshRenderer::create(device, desc.pass.renderPass, mesh, desc.pass.samples, r.wireframeBuilt_));
+    r.mesh_.emplace(
+        MeshRenderer::create(device, desc.pass.renderPass, mesh, desc.pass.samples, r.wireframeBuilt_, desc.times));
     r.description_ = "CPU by skinFast";
+    const unsigned threads = desc.skinningThreads == 0 ? WorkerPool::availableCores() : desc.skinningThreads;
+    if (threads > 1 && model.positions.size() >= 2 * skin::kParallelGrain) {
+      r.skinningPool_ = std::make_unique<WorkerPool>(threads);
+      r.description_ += " on " + std::to_string(threads) + " threads";
+    }
   }
 
   uint32_t overlayVertices = 0;
@@ -144,8 +150,10 @@ Result<void> SceneRenderer::preparePosed(std::span<const glm::mat4> palette, std
   } else {
     // Straight into the mapped vertex buffer: no intermediate copy.
     const skin::SkinningInput input = morphed_->skinningInput();
-    if (auto skinned = skin::skinFast(input, palette, skin::paletteHasScale(palette),
-                                      mesh_->skinningTarget(!input.normals.empty()));
+    const bool scaled = skin::paletteHasScale(palette);
+    const skin::SkinningOutput target = mesh_->skinningTarget(!input.normals.empty());
+    if (auto skinned = skinningPool_ ? skin::skinFastParallel(input, palette, scaled, target, *skinningPool_)
+                                     : skin::skinFast(input, palette, scaled, target);
         !skinned) {
       return skinned;
     }

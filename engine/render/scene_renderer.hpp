@@ -25,6 +25,8 @@
 #include "engine/render/vs_skin_renderer.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/util/result.hpp"
+#include "engine/util/stage_times.hpp"
+#include "engine/util/worker_pool.hpp"
 #include "engine/view/camera.hpp"
 #include "engine/view/defaults.hpp"
 #include "engine/view/overlay_geometry.hpp"
@@ -60,6 +62,13 @@ struct SceneRendererDesc {
   // has fillModeNonSolid enabled, room for the grid and the skeleton), so
   // that setOverlays can switch them per frame: the window's toggles.
   bool overlaysSwitchable = false;
+  // Threads the CPU path skins a mesh of 2 * skin::kParallelGrain vertices
+  // or more on (skin::skinFastParallel, the same bits as one thread): 0 is
+  // every core the process may use, 1 the calling thread alone.
+  unsigned skinningThreads = 0;
+  // Gets the stages of create() (buffers, textures, pipelines; the
+  // translation of the shader on the GPU path) when given; not owned.
+  StageTimes* times = nullptr;
 };
 
 // The device features a look needs beyond the defaults.
@@ -138,6 +147,7 @@ class SceneRenderer {
   std::string description_;
   // CPU path
   std::optional<MeshRenderer> mesh_;  // its vertex buffer is the skinner's output
+  std::unique_ptr<WorkerPool> skinningPool_;  // large meshes only; null: skin on the caller
   // GPU path
   std::optional<VsSkinRenderer> skin_;
   // With morph targets: the shader's stream, its positions and normals

@@ -240,7 +240,8 @@ glm::vec3 batchCenter(const vsskin::PreparedMesh& mesh, const vsskin::SkinBatch&
 Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRenderPass renderPass,
                                               const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
                                               const scene::MaterialLibrary& materials, const glm::vec4& defaultAlbedo,
-                                              VkSampleCountFlagBits samples, bool wireframe, bool linearLight) {
+                                              VkSampleCountFlagBits samples, bool wireframe, bool linearLight,
+                                              StageTimes* times) {
   const std::string where = shader.path.filename().string() + ": ";
   for (size_t i = 0; i < mesh.batched.batches.size(); ++i) {
     const std::optional<uint32_t> m = mesh.batched.batches[i].material;
@@ -265,14 +266,18 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   glsl.constantBinding = 0;
   glsl.firstOutputLocation = 0;
   glsl.flipY = false;
+  StageTimer translateTime(times, "shader to GLSL and SPIR-V");
   const vs11::GlslResult emitted = vs11::emitGlsl(shader.program, glsl);
   if (!emitted.error.empty()) return makeError(where + "GLSL emission failed: " + emitted.error);
   const vs11::SpirvResult spirv =
       vsskin::compileGlslToSpirvCached(emitted.source, vs11::ShaderStage::Vertex, shader.path.filename().string());
   if (!spirv.ok()) return makeError(where + "SPIR-V compilation failed: " + spirv.error);
 
+  translateTime.stop();
+
   VsSkinRenderer r;
   r.glsl_ = emitted.source;
+  StageTimer buffersTime(times, "vertex and index buffers");
   Result<SkinBatchBuffers> buffers = SkinBatchBuffers::create(device, shader, mesh);
   if (!buffers) return buffers.failure();
   r.buffers_ = std::move(buffers).value();
@@ -286,7 +291,10 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
                        std::to_string(t.width) + " x " + std::to_string(t.height) + " x 4");
     }
   }
+  buffersTime.stop();
+  StageTimer texturesTime(times, "textures (upload, mips)");
   r.materials_ = MaterialBindings::create(device, materials, defaultLook(defaultAlbedo));
+  texturesTime.stop();
 
   const VkDescriptorSetLayoutBinding constantBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1,
                                                      VK_SHADER_STAGE_VERTEX_BIT, nullptr};
@@ -320,6 +328,7 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   desc.bindings = r.buffers_.vertexInput().bindings;
   desc.attributes = r.buffers_.vertexInput().attributes;
   desc.samples = samples;
+  const StageTimer pipelinesTime(times, "pipelines");
   r.pipelines_ = MaterialPipelines::create(device, desc, std::move(states), std::move(centers));
   if (wireframe) r.wirePipeline_ = gpu::createGraphicsPipeline(device, gpu::wireframeOverlay(desc));
   return r;

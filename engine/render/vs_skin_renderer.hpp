@@ -29,6 +29,7 @@
 #include "engine/render/material_bindings.hpp"
 #include "engine/scene/material.hpp"
 #include "engine/util/result.hpp"
+#include "engine/util/stage_times.hpp"
 #include "engine/vsskin/skinning_shader.hpp"
 #include "shaders/shared/material_constants.h"
 
@@ -141,7 +142,7 @@ class VsSkinRenderer {
                                        const scene::MaterialLibrary& materials,
                                        const glm::vec4& defaultAlbedo = glm::vec4(1.0f),
                                        VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false,
-                                       bool linearLight = false);
+                                       bool linearLight = false, StageTimes* times = nullptr);
 
   // Writes this frame's constants (see SkinBatchBuffers::writeConstants): one
   // frame in flight, as MeshRenderer::setUniforms.

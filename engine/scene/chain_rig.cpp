@@ -86,4 +86,13 @@ SkinnedModel makeChainRig(uint32_t bones, uint32_t ringsPerBone, uint32_t sides)
   return m;
 }
 
+SkinnedModel makeChainRigWithVertices(uint32_t bones, size_t vertices) {
+  bones = std::max(bones, 2u);
+  vertices = std::clamp<size_t>(vertices, 1, kMaxChainVertices);
+  const double perBone = static_cast<double>(vertices) / static_cast<double>(bones);
+  const uint32_t sides = std::max(8u, static_cast<uint32_t>(std::sqrt(perBone)));
+  const uint32_t ringsPerBone = std::max(1u, static_cast<uint32_t>(std::ceil(perBone / sides)));
+  return makeChainRig(bones, ringsPerBone, sides);
+}
+
 }  // namespace skinview::scene

@@ -1,5 +1,6 @@
 #include "engine/skin/skinning.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -236,8 +237,39 @@ const float* alignedPalette(std::span<const glm::mat4> palette, size_t vertices,
 
 }  // namespace
 
+namespace {
+
+// Runs `job` with `kernel`, its palette already aligned as the kernel wants.
+void runKernel(Kernel kernel, const Job& job) {
+  switch (kernel) {
+    case Kernel::Scalar: skinScalar(job); break;
+#if defined(SKINVIEW_SKIN_X86)
+    case Kernel::Sse2: skinSse2(job); break;
+    case Kernel::Avx2: skinAvx2(job); break;
+    case Kernel::Avx512: skinAvx512(job); break;
+#else
+    default: break;
+#endif
+  }
+}
+
+// Vertices first .. first + count of `job`, as a job of their own.
+Job partOf(const Job& job, size_t first, size_t count) {
+  Job part = job;
+  part.count = count;
+  part.joints += first * job.influences;
+  part.weights += first * job.influences;
+  part.positions += first * 3;
+  if (part.normals != nullptr) part.normals += first * 3;
+  part.outPositions += first * job.outPositionStride;
+  if (part.outNormals != nullptr) part.outNormals += first * job.outNormalStride;
+  return part;
+}
+
+}  // namespace
+
 Result<void> skinFastWith(Kernel kernel, const SkinningInput& in, std::span<const glm::mat4> palette,
-                          bool paletteHasScale, const SkinningOutput& out) {
+                          bool paletteHasScale, const SkinningOutput& out, WorkerPool* pool) {
   if (auto ok = validateSizes(in, palette.size(), out); !ok) return ok;
   if (!kernelSupported(kernel)) {
     return makeError(std::string("skinning: this CPU cannot run the ") + kernelName(kernel) + " kernel");
@@ -260,28 +292,25 @@ Result<void> skinFastWith(Kernel kernel, const SkinningInput& in, std::span<cons
   job.outPositionStride = out.positions.strideBytes / sizeof(float);
   job.outNormalStride = normals ? out.normals.strideBytes / sizeof(float) : 3;
   std::vector<CacheLineMatrix> copy;
-  switch (kernel) {
-    case Kernel::Scalar:
-      job.palette = &palette[0][0][0];
-      skinScalar(job);
-      break;
-#if defined(SKINVIEW_SKIN_X86)
-    case Kernel::Sse2:
-      job.palette = alignedPalette(palette, job.count, 16, copy);
-      skinSse2(job);
-      break;
-    case Kernel::Avx2:
-      job.palette = alignedPalette(palette, job.count, 1, copy);
-      skinAvx2(job);
-      break;
-    case Kernel::Avx512:
-      job.palette = alignedPalette(palette, job.count, 1, copy);
-      skinAvx512(job);
-      break;
-#else
-    default: break;
-#endif
+  const uintptr_t alignment = kernel == Kernel::Sse2 ? 16 : 1;
+  job.palette = kernel == Kernel::Scalar ? &palette[0][0][0] : alignedPalette(palette, job.count, alignment, copy);
+
+  // Parts of at least kParallelGrain vertices, a few per thread so that a
+  // thread the machine slows down does not hold up the frame. Each part
+  // starts at a multiple of 16 vertices (whole groups of the SIMD kernels);
+  // a vertex's result does not depend on its part (skinning_kernels.hpp).
+  const size_t threads = pool != nullptr ? pool->size() : 1;
+  const size_t parts = std::min(job.count / kParallelGrain, threads * 4);
+  if (threads < 2 || parts < 2) {
+    runKernel(kernel, job);
+    return {};
   }
+  const size_t perPart = (job.count + parts - 1) / parts;
+  const size_t step = (perPart + 15) / 16 * 16;
+  pool->run((job.count + step - 1) / step, [&](size_t i) {
+    const size_t first = i * step;
+    runKernel(kernel, partOf(job, first, std::min(step, job.count - first)));
+  });
   return {};
 }
 
@@ -290,6 +319,11 @@ Result<void> skinFastWith(Kernel kernel, const SkinningInput& in, std::span<cons
 Result<void> skinFast(const SkinningInput& in, std::span<const glm::mat4> palette, bool paletteHasScale,
                       const SkinningOutput& out) {
   return detail::skinFastWith(detail::bestKernel(), in, palette, paletteHasScale, out);
+}
+
+Result<void> skinFastParallel(const SkinningInput& in, std::span<const glm::mat4> palette, bool paletteHasScale,
+                              const SkinningOutput& out, WorkerPool& pool) {
+  return detail::skinFastWith(detail::bestKernel(), in, palette, paletteHasScale, out, &pool);
 }
 
 }  // namespace skinview::skin

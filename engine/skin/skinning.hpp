@@ -22,6 +22,7 @@
 #include <glm/glm.hpp>
 
 #include "engine/util/result.hpp"
+#include "engine/util/worker_pool.hpp"
 
 namespace skinview::skin {
 
@@ -100,5 +101,13 @@ Result<void> blendNormalsReference(const SkinningInput& input, std::span<const g
 // the inputs (skinning in place).
 Result<void> skinFast(const SkinningInput& input, std::span<const glm::mat4> palette, bool paletteHasScale,
                       const SkinningOutput& output);
+
+// skinFast on the threads of `pool`: a mesh of at least 2 * kParallelGrain
+// vertices is split into parts, each skinned on one thread, which gives the
+// one-thread result bit for bit (no vertex depends on another). Smaller
+// meshes, or a pool of one thread, run on the caller.
+inline constexpr size_t kParallelGrain = 16384;
+Result<void> skinFastParallel(const SkinningInput& input, std::span<const glm::mat4> palette, bool paletteHasScale,
+                              const SkinningOutput& output, WorkerPool& pool);
 
 }  // namespace skinview::skin

@@ -67,6 +67,6 @@ Kernel bestKernel();
 
 // skinFast with a chosen kernel (an unsupported one is an error, not a crash).
 Result<void> skinFastWith(Kernel kernel, const SkinningInput& input, std::span<const glm::mat4> palette,
-                          bool paletteHasScale, const SkinningOutput& output);
+                          bool paletteHasScale, const SkinningOutput& output, WorkerPool* pool = nullptr);
 
 }  // namespace skinview::skin::detail

@@ -9,7 +9,7 @@ SKINVIEW_PACKAGES=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   glslang-dev glslang-tools spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
-  libpng-dev zlib1g-dev libcli11-dev libfmt-dev
+  libpng-dev zlib1g-dev libdeflate-dev libcli11-dev libfmt-dev
   libmeshoptimizer-dev libdraco-dev
   libimgui-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,7 +1,11 @@
-// Throughput of the golden-image comparator on a 1280x720 frame.
+// Throughput of the golden-image comparator and of the PNG encoder on a
+// 1280x720 frame.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "engine/image/image_compare.hpp"
+#include "engine/image/png_encode.hpp"
 
 using namespace skinview;
 
@@ -35,5 +39,32 @@ void BM_CompareAllDifferent(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 1280 * 720);
 }
 BENCHMARK(BM_CompareAllDifferent)->Unit(benchmark::kMillisecond);
+
+// A rendered frame's case: flat background with a figure in the middle third
+// (the gradient), encoded by one PngEncoder reused from frame to frame.
+void BM_PngEncodeFrame(benchmark::State& state) {
+  image::Rgba8Image frame(1280, 720);
+  const image::Rgba8Image figure = gradient(1280, 720, 0);
+  for (uint32_t y = 0; y < 720; ++y) {
+    for (uint32_t x = 0; x < 1280; ++x) {
+      const bool inside = x > 480 && x < 800 && y > 80 && y < 640;
+      const uint8_t background[4] = {26, 26, 31, 255};
+      std::copy_n(inside ? figure.at(x, y) : background, 4, frame.at(x, y));
+    }
+  }
+  image::PngEncoder encoder;
+  size_t bytes = 0;
+  for (auto _ : state) {
+    Result<std::span<const uint8_t>> file = encoder.encode(frame);
+    if (!file) {
+      state.SkipWithError(file.error().c_str());
+      break;
+    }
+    bytes = file->size();
+  }
+  state.counters["file bytes"] = static_cast<double>(bytes);
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PngEncodeFrame)->Unit(benchmark::kMillisecond);
 
 }  // namespace

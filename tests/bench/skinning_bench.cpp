@@ -1,5 +1,6 @@
-// CPU skinning throughput (vertices per second, one core, 4 influences, 1 M
-// vertices, 100 bones) and animation sampling cost per bone per frame.
+// CPU skinning throughput (vertices per second, one core and every core, 4
+// influences, 1 M vertices, 100 bones) and animation sampling cost per bone
+// per frame.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -13,6 +14,7 @@
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/skin/skinning.hpp"
 #include "engine/skin/skinning_kernels.hpp"
+#include "engine/util/worker_pool.hpp"
 
 using namespace skinview;
 
@@ -77,6 +79,27 @@ BENCHMARK(BM_SkinFast_Positions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SkinFast_PositionsNormals)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SkinFast_PositionsNormalsScaled)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SkinReference_Positions)->Unit(benchmark::kMillisecond);
+
+// skinFastParallel over a pool of every core this process may use, beside
+// the one-thread figures above (the ratio is the speed-up on this machine).
+WorkerPool& benchPool() {
+  static WorkerPool pool(WorkerPool::availableCores());
+  return pool;
+}
+Result<void> skinOnEveryCore(const skin::SkinningInput& in, std::span<const glm::mat4> palette, bool scale,
+                             const skin::SkinningOutput& out) {
+  return skin::skinFastParallel(in, palette, scale, out, benchPool());
+}
+void BM_SkinFastParallel_Positions(benchmark::State& s) {
+  s.counters["threads"] = benchPool().size();
+  skinBench<skinOnEveryCore>(s, false);
+}
+void BM_SkinFastParallel_PositionsNormals(benchmark::State& s) {
+  s.counters["threads"] = benchPool().size();
+  skinBench<skinOnEveryCore>(s, true);
+}
+BENCHMARK(BM_SkinFastParallel_Positions)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SkinFastParallel_PositionsNormals)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Each kernel behind skinFast, forced (skipped where the CPU lacks it).
 template <skin::detail::Kernel K>

@@ -1,14 +1,21 @@
-// gpu/texture (mip counts, the blit fallback reason, uploads, samplers), the
+// gpu/texture (mip counts, the mipmap fallback reason, uploads, samplers, the
+// CPU's mip levels against lavapipe's own linear blit), the
 // glTF -> Vulkan sampler translation, and MeshRenderer's checks of submeshes
 // and material libraries.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "engine/gpu/check.hpp"
+#include "engine/gpu/commands.hpp"
+#include "engine/gpu/loader.hpp"
+#include "engine/gpu/memory.hpp"
 #include "engine/gpu/texture.hpp"
+#include "engine/image/mip_chain.hpp"
 #include "engine/render/mesh_renderer.hpp"
 #include "engine/render/offscreen_render.hpp"
 #include "tests/support/gpu_test_context.hpp"
@@ -59,26 +66,116 @@ TEST(Texture, FullMipChainGoesDownToOneTexel) {
   EXPECT_EQ(gpu::fullMipLevelCount({4096, 300}), 13u);
 }
 
-TEST(Texture, MipChainNeedsBlitBothWaysAndLinearFiltering) {
+TEST(Texture, MipChainNeedsLinearFilteringOnly) {
+  // The levels are made on the CPU and copied: no blit features needed.
+  EXPECT_EQ(gpu::mipChainUnsupportedReason(VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT), std::nullopt);
   EXPECT_EQ(gpu::mipChainUnsupportedReason(kBlitFeatures), std::nullopt);
-  EXPECT_EQ(gpu::mipChainUnsupportedReason(kBlitFeatures | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT), std::nullopt);
   const std::optional<std::string> noLinear =
       gpu::mipChainUnsupportedReason(kBlitFeatures & ~VkFormatFeatureFlags{VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT});
   ASSERT_TRUE(noLinear);
   EXPECT_NE(noLinear->find("no mipmaps"), std::string::npos) << *noLinear;
   EXPECT_NE(noLinear->find("SAMPLED_IMAGE_FILTER_LINEAR"), std::string::npos) << *noLinear;
-  EXPECT_EQ(noLinear->find("BLIT_SRC"), std::string::npos) << "names only what is missing: " << *noLinear;
-  const std::optional<std::string> none = gpu::mipChainUnsupportedReason(0);
-  ASSERT_TRUE(none);
-  EXPECT_NE(none->find("BLIT_SRC, BLIT_DST, SAMPLED_IMAGE_FILTER_LINEAR"), std::string::npos) << *none;
 }
 
-TEST(Texture, LavapipeCanBlitTheTextureFormat) {
+TEST(Texture, LavapipeCanFilterTheTextureFormat) {
   SKINVIEW_REQUIRE_GPU(ctx);
   VkFormatProperties properties{};
   vkGetPhysicalDeviceFormatProperties(ctx->device.physical(), gpu::kTextureFormat, &properties);
   EXPECT_EQ(gpu::mipChainUnsupportedReason(properties.optimalTilingFeatures), std::nullopt)
       << "every mipmap test below would then test the fallback instead";
+}
+
+namespace {
+
+void toLayout(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
+              VkAccessFlags dstAccess) {
+  VkImageMemoryBarrier b{};
+  b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
+  b.srcAccessMask = srcAccess;
+  b.dstAccessMask = dstAccess;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr,
+                       1, &b);
+}
+
+// What vkCmdBlitImage with VK_FILTER_LINEAR makes of `texels` (sw x sh,
+// _SRGB) at dw x dh: the reference the CPU's mip levels are made to match.
+std::vector<uint8_t> blitOnTheDevice(const gpu::Device& device, const std::vector<uint8_t>& texels, VkExtent2D from,
+                                     VkExtent2D to) {
+  const VkImageUsageFlags usage =
+      VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  gpu::ImageResource src = gpu::createImage(device, {from, gpu::kTextureFormat, usage});
+  gpu::ImageResource dst = gpu::createImage(device, {to, gpu::kTextureFormat, usage});
+  gpu::BufferResource up = gpu::createBuffer(device, texels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                             gpu::MemoryUse::HostVisible);
+  const size_t outBytes = size_t{to.width} * to.height * 4;
+  gpu::BufferResource down = gpu::createBuffer(device, outBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                               gpu::MemoryUse::HostVisible);
+  std::memcpy(up.mapped, texels.data(), texels.size());
+  gpu::CommandPool pool = gpu::createCommandPool(device);
+  VkCommandBuffer cmd = gpu::allocateCommandBuffer(device, pool);
+  gpu::beginOneTimeCommands(cmd);
+  toLayout(cmd, src.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
+           VK_ACCESS_TRANSFER_WRITE_BIT);
+  toLayout(cmd, dst.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
+           VK_ACCESS_TRANSFER_WRITE_BIT);
+  VkBufferImageCopy copy{};
+  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  copy.imageExtent = {from.width, from.height, 1};
+  vkCmdCopyBufferToImage(cmd, up.buffer, src.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+  toLayout(cmd, src.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+           VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+  VkImageBlit blit{};
+  blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  blit.srcOffsets[1] = {static_cast<int32_t>(from.width), static_cast<int32_t>(from.height), 1};
+  blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  blit.dstOffsets[1] = {static_cast<int32_t>(to.width), static_cast<int32_t>(to.height), 1};
+  vkCmdBlitImage(cmd, src.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 1, &blit, VK_FILTER_LINEAR);
+  toLayout(cmd, dst.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+           VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+  copy.imageExtent = {to.width, to.height, 1};
+  vkCmdCopyImageToBuffer(cmd, dst.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, down.buffer, 1, &copy);
+  gpu::recordHostReadBarrier(cmd, down.buffer);
+  VK_CHECK(vkEndCommandBuffer(cmd));
+  gpu::Fence fence = gpu::createFence(device);
+  gpu::submitAndWait(device, cmd, fence);
+  const auto* bytes = static_cast<const uint8_t*>(down.mapped);
+  return std::vector<uint8_t>(bytes, bytes + outBytes);
+}
+
+}  // namespace
+
+TEST(Texture, CpuMipLevelsMatchTheDevicesLinearBlit) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  uint32_t state = 12345;
+  const auto random = [&] { return static_cast<uint8_t>((state = state * 1664525u + 1013904223u) >> 24); };
+  // Exact halvings, odd sides (5 -> 2, 7 -> 3: true bilinear weights), a side
+  // that stays 1, and the size of a real texture's first level.
+  for (const auto& [from, to] : {std::pair<VkExtent2D, VkExtent2D>{{64, 16}, {32, 8}}, {{5, 3}, {2, 1}}, {{7, 7}, {3, 3}},
+                                 {{1, 9}, {1, 4}}, {{1024, 1024}, {512, 512}}}) {
+    std::vector<uint8_t> texels(size_t{from.width} * from.height * 4);
+    for (uint8_t& t : texels) t = random();
+    const std::vector<uint8_t> device = blitOnTheDevice(ctx->device, texels, from, to);
+    std::vector<uint8_t> cpu(device.size());
+    image::downsampleSrgb(texels.data(), from.width, from.height, cpu.data(), to.width, to.height);
+    int worst = 0;
+    size_t differing = 0;
+    for (size_t i = 0; i < cpu.size(); ++i) {
+      const int d = std::abs(int{cpu[i]} - int{device[i]});
+      worst = std::max(worst, d);
+      differing += d != 0;
+    }
+    // Within one step everywhere: lavapipe converts sRGB at a lower precision
+    // and rounds elsewhere (about a tenth of the channels differ by one).
+    EXPECT_LE(worst, 1) << from.width << "x" << from.height << " -> " << to.width << "x" << to.height;
+    EXPECT_LE(differing, cpu.size() * 15 / 100) << "more than 15 % of the channels off by one at " << from.width << "x"
+                                                << from.height;
+  }
 }
 
 TEST(Texture, UploadMakesTheRequestedLevels) {

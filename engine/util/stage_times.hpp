@@ -1,0 +1,57 @@
+#pragma once
+// Wall-clock times of the named stages of one piece of work (a render from
+// process start to its first picture), for the breakdown that `skinview
+// render --timings` prints and scripts/bench reads. Stages may run on several
+// threads at once (the model loads while Vulkan starts): add() is
+// thread-safe, and each stage keeps its start so that overlap shows.
+#include <chrono>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace skinview {
+
+class StageTimes {
+ public:
+  using Clock = std::chrono::steady_clock;
+  struct Stage {
+    std::string name;
+    double startMs = 0.0;  // from the origin
+    double ms = 0.0;
+  };
+
+  explicit StageTimes(Clock::time_point origin = Clock::now()) : origin_(origin) {}
+
+  // Records stage `name`, which ran from `start` until now.
+  void add(std::string name, Clock::time_point start);
+  // In the order they started.
+  std::vector<Stage> stages() const;
+  Clock::time_point origin() const { return origin_; }
+
+ private:
+  Clock::time_point origin_;
+  mutable std::mutex mutex_;
+  std::vector<Stage> stages_;
+};
+
+// Times its own scope as one stage; does nothing when `times` is null (the
+// engine's callers that ask for no breakdown).
+class StageTimer {
+ public:
+  StageTimer(StageTimes* times, std::string name) : times_(times), name_(std::move(name)) {}
+  ~StageTimer() { stop(); }
+  StageTimer(const StageTimer&) = delete;
+  StageTimer& operator=(const StageTimer&) = delete;
+  // Ends the stage before the scope does; idempotent.
+  void stop() {
+    if (times_ != nullptr) times_->add(std::move(name_), start_);
+    times_ = nullptr;
+  }
+
+ private:
+  StageTimes* times_;
+  std::string name_;
+  StageTimes::Clock::time_point start_ = StageTimes::Clock::now();
+};
+
+}  // namespace skinview
