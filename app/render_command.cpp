@@ -92,11 +92,17 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     return Outcome::failure(source.error());
   }
   StageTimer runtimeTime(&times, "runtime (influences, animations)");
-  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
+  Result<scene::SkinnedRuntime> built = scene::buildSkinnedRuntime(source->model);
   runtimeTime.stop();
-  if (!runtime) {
-    return Outcome::failure(fmt::format("{}: {}", source->label, runtime.error()));
+  if (!built) {
+    return Outcome::failure(fmt::format("{}: {}", source->label, built.error()));
   }
+  // Held once, shared with the scene renderer; the imported model is done
+  // with (a large mesh would otherwise be in memory three times).
+  const auto runtime = std::make_shared<const scene::SkinnedRuntime>(std::move(built).value());
+  source->model = {};
+  // Every core for the work split by vertices: framing bounds, CPU skinning.
+  WorkerPool pool(WorkerPool::availableCores());
 
   std::optional<size_t> animation;
   FrameRequest request = settings->frames;
@@ -231,17 +237,18 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     limited = limitForVsSkin(*runtime);
     if (limited) printNote(fmt::format("{}: {}", source->label, limited->note));
   }
-  const scene::SkinnedRuntime& drawn = limited ? limited->runtime : *runtime;
+  const std::shared_ptr<const scene::SkinnedRuntime> drawn =
+      limited ? std::make_shared<const scene::SkinnedRuntime>(std::move(limited->runtime)) : runtime;
   if (settings->gpuSkinning) {
     const StageTimer shaderTime(&times, "vs_1_1 shader (read, assemble, check)");
-    Result<vsskin::SkinningShader> shader = loadShaderArgument(args.shader, drawn);
+    Result<vsskin::SkinningShader> shader = loadShaderArgument(args.shader, *drawn);
     if (!shader) {
       return Outcome::failure(shader.error());
     }
     desc.shader = std::move(shader).value();
   }
   StageTimer boundsTime(&times, "framing bounds (every frame of the animation)");
-  Result<scene::Bounds> bounds = scene::framingBounds(*runtime, animation);
+  Result<scene::Bounds> bounds = scene::framingBounds(*runtime, animation, &pool);
   boundsTime.stop();
   if (!bounds) {
     return Outcome::failure(bounds.error());
@@ -273,6 +280,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   }
   desc.pass = target->target().passInfo();
   desc.times = &times;
+  desc.pool = &pool;
   Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, drawn, desc);
   if (!scene) {
     return finish(*gpuContext, Outcome::failure(scene.error()));

@@ -31,6 +31,7 @@
 #include "engine/render/vs_skin_capture.hpp"
 #include "engine/vsskin/output_check.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "engine/util/worker_pool.hpp"
 
 namespace skinview::viewer {
 namespace {
@@ -145,6 +146,9 @@ class Viewer {
   FrameSync sync_;
   gpu::BufferResource readback_;  // screenshots: the swapchain image's bytes
   std::optional<LoadedModel> model_;
+  // Every core for the work split by vertices (framing bounds, CPU skinning
+  // of a large mesh); before scene_, which uses it.
+  WorkerPool pool_{WorkerPool::availableCores()};
   std::optional<render::SceneRenderer> scene_;
   // The GPU-vs-CPU error figure's capture of model_'s shader, made on first use
   // and kept until the model changes (no pipeline per measurement).
@@ -230,7 +234,7 @@ Result<void> Viewer::open() {
 Result<bool> Viewer::updateFraming() {
   const std::optional<size_t> animation = animationFor(state_);
   if (boundsValid_ && animation == boundsAnimation_) return false;
-  Result<scene::Bounds> bounds = scene::framingBounds(*model_->runtime, animation);
+  Result<scene::Bounds> bounds = scene::framingBounds(*model_->runtime, animation, &pool_);
   if (!bounds) return bounds.failure();
   bounds_ = *bounds;
   boundsAnimation_ = animation;
@@ -251,6 +255,7 @@ Result<void> Viewer::buildRenderer() {
   desc.look.vsLinearLight = options_.vsLinearLight;
   desc.bounds = bounds_;
   desc.overlaysSwitchable = true;
+  desc.pool = &pool_;
   const scene::SkinnedRuntime& drawn =
       desc.skinning == render::SkinningPath::Gpu ? model_->vsSide() : *model_->runtime;
   Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, drawn, desc);

@@ -26,9 +26,18 @@ shared::MaterialConstants defaultLookConstants() {
 
 // Checks what record() and the descriptor writes rely on; the messages name
 // the submesh, material or texture by index.
-void validateMesh(const scene::Mesh& mesh) {
+void validateMesh(const MeshUpload& mesh) {
   if (mesh.indices.size() < 3) throw std::invalid_argument("MeshRenderer: the mesh has no triangle");
-  const scene::MaterialLibrary* library = mesh.materials.get();
+  if (!mesh.writeVertices || mesh.positions == nullptr || mesh.positionStrideBytes < sizeof(glm::vec3)) {
+    throw std::invalid_argument("MeshRenderer: the upload has no vertex writer or no host positions");
+  }
+  for (size_t i = 0; i < mesh.indices.size(); ++i) {
+    if (mesh.indices[i] >= mesh.vertexCount) {
+      throw std::invalid_argument("MeshRenderer: index " + std::to_string(i) + " names vertex " +
+                                  std::to_string(mesh.indices[i]) + " of " + std::to_string(mesh.vertexCount));
+    }
+  }
+  const scene::MaterialLibrary* library = mesh.materials;
   for (size_t i = 0; i < mesh.submeshes.size(); ++i) {
     const scene::Submesh& s = mesh.submeshes[i];
     const std::string which = "MeshRenderer: submesh " + std::to_string(i);
@@ -74,16 +83,32 @@ shared::FrameUniforms litFrameUniforms(const view::OrbitCamera& camera, float as
 
 MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh,
                                   VkSampleCountFlagBits samples, bool wireframe, StageTimes* times) {
+  MeshUpload upload;
+  upload.vertexCount = mesh.vertices.size();
+  upload.writeVertices = [&mesh](std::span<scene::MeshVertex> out) {
+    std::copy(mesh.vertices.begin(), mesh.vertices.end(), out.begin());
+  };
+  upload.positions = mesh.vertices.empty() ? nullptr : &mesh.vertices[0].position.x;
+  upload.positionStrideBytes = sizeof(scene::MeshVertex);
+  upload.indices = mesh.indices;
+  upload.submeshes = mesh.submeshes;
+  upload.materials = mesh.materials.get();
+  return create(device, renderPass, upload, samples, wireframe, times);
+}
+
+MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass renderPass, const MeshUpload& mesh,
+                                  VkSampleCountFlagBits samples, bool wireframe, StageTimes* times) {
   validateMesh(mesh);
   StageTimer buffersTime(times, "vertex and index buffers");
   MeshRenderer r;
-  r.vertexCount_ = mesh.vertices.size();
-  const VkDeviceSize vertexBytes = mesh.vertices.size() * sizeof(scene::MeshVertex);
+  r.vertexCount_ = mesh.vertexCount;
+  const VkDeviceSize vertexBytes = mesh.vertexCount * sizeof(scene::MeshVertex);
   const VkDeviceSize indexBytes = mesh.indices.size() * sizeof(uint32_t);
   // Host-visible buffers: on lavapipe that is device memory too, and a static
   // mesh of this size needs no staging copy elsewhere either.
   r.vertices_ = gpu::createBuffer(device, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
-  std::memcpy(r.vertices_.mapped, mesh.vertices.data(), vertexBytes);
+  const std::span<scene::MeshVertex> vertices(static_cast<scene::MeshVertex*>(r.vertices_.mapped), mesh.vertexCount);
+  mesh.writeVertices(vertices);
   r.indices_ = gpu::createBuffer(device, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
   std::memcpy(r.indices_.mapped, mesh.indices.data(), indexBytes);
   r.uniforms_ = gpu::createBuffer(device, sizeof(shared::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -91,7 +116,7 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
 
   // Set 1 and the push constants of every draw; see MaterialBindings.
   static const scene::MaterialLibrary kNoLibrary;
-  const scene::MaterialLibrary& library = mesh.materials ? *mesh.materials : kNoLibrary;
+  const scene::MaterialLibrary& library = mesh.materials != nullptr ? *mesh.materials : kNoLibrary;
   buffersTime.stop();
   StageTimer texturesTime(times, "textures (upload, mips)");
   r.materials_ = MaterialBindings::create(device, library, defaultLookConstants());
@@ -113,7 +138,11 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
     states.push_back(materialState(material, library));
     // Where BLEND draws sort from: the centre of the draw's vertices as given.
     glm::dvec3 sum(0.0);
-    for (uint32_t i = firstIndex; i < firstIndex + indexCount; ++i) sum += glm::dvec3(mesh.vertices[mesh.indices[i]].position);
+    const auto* base = reinterpret_cast<const unsigned char*>(mesh.positions);
+    for (uint32_t i = firstIndex; i < firstIndex + indexCount; ++i) {
+      const auto* p = reinterpret_cast<const float*>(base + size_t{mesh.indices[i]} * mesh.positionStrideBytes);
+      sum += glm::dvec3(p[0], p[1], p[2]);
+    }
     centers.push_back(glm::vec3(indexCount ? sum / static_cast<double>(indexCount) : sum));
   };
   if (mesh.submeshes.empty()) draw(0, static_cast<uint32_t>(mesh.indices.size()), std::nullopt);

@@ -13,6 +13,8 @@
 // FrameUniforms.baseColor as albedo over a 1x1 white texture.
 #include <vulkan/vulkan.h>
 
+#include <functional>
+
 #include <span>
 #include <string>
 #include <vector>
@@ -35,6 +37,23 @@ namespace skinview::render {
 // ambient, a skin-like albedo.
 shared::FrameUniforms litFrameUniforms(const view::OrbitCamera& camera, float aspect);
 
+// What MeshRenderer::create uploads, by reference: a scene::Mesh's parts
+// (the create that takes a Mesh makes one), or a skinned runtime's bind pose
+// whose vertices `writeVertices` puts straight into the mapped vertex buffer,
+// so that a large mesh is never first copied on the host.
+struct MeshUpload {
+  size_t vertexCount = 0;
+  std::function<void(std::span<scene::MeshVertex>)> writeVertices;  // fills vertexCount vertices
+  // The same vertices' positions on the host (x, y, z floats, each
+  // `positionStrideBytes` after the one before), where the BLEND draws'
+  // centres are read: mapped device memory can be slow to read back.
+  const float* positions = nullptr;
+  size_t positionStrideBytes = sizeof(glm::vec3);
+  std::span<const uint32_t> indices;
+  std::span<const scene::Submesh> submeshes;
+  const scene::MaterialLibrary* materials = nullptr;  // may be null when no submesh names one
+};
+
 class MeshRenderer {
  public:
   // Uploads `mesh` (at least one triangle) with every texture of its material
@@ -49,6 +68,10 @@ class MeshRenderer {
   // `times`, when given, gets the stages "vertex and index buffers",
   // "textures (upload, mips)" and "pipelines".
   static MeshRenderer create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh,
+                             VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false,
+                             StageTimes* times = nullptr);
+  // The same from a MeshUpload (the checks and errors as above).
+  static MeshRenderer create(const gpu::Device& device, VkRenderPass renderPass, const MeshUpload& mesh,
                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false,
                              StageTimes* times = nullptr);
 

@@ -27,6 +27,12 @@ gpu::FeatureRequirements sceneFeatures(const SceneLook& look) {
 
 Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const scene::SkinnedRuntime& runtime,
                                             const SceneRendererDesc& desc) {
+  return create(device, std::make_shared<const scene::SkinnedRuntime>(runtime), desc);
+}
+
+Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, std::shared_ptr<const scene::SkinnedRuntime> shared,
+                                            const SceneRendererDesc& desc) {
+  const scene::SkinnedRuntime& runtime = *shared;
   if (desc.look.wireframe && !device.enabledFeatures().fillModeNonSolid) {
     return makeError("the wireframe overlay needs the device feature fillModeNonSolid, which was not enabled (or " +
                          device.info().name + " lacks it)",
@@ -44,9 +50,9 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
       return makeError("bone " + std::to_string(*desc.look.weightsBone) + " does not exist (the skeleton has " +
                        std::to_string(runtime.skeleton.boneCount()) + ")");
     }
-    r.runtime_ = std::make_unique<scene::SkinnedRuntime>(scene::weightHeatMapRuntime(runtime, *desc.look.weightsBone));
+    r.runtime_ = std::make_shared<const scene::SkinnedRuntime>(scene::weightHeatMapRuntime(runtime, *desc.look.weightsBone));
   } else {
-    r.runtime_ = std::make_unique<scene::SkinnedRuntime>(runtime);
+    r.runtime_ = std::move(shared);
   }
   const scene::SkinnedRuntime& model = *r.runtime_;
   r.sampler_ = std::make_unique<scene::PoseSampler>(model);
@@ -76,15 +82,22 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, const sce
   } else {
     // The bind pose as the initial vertices; prepareFrame overwrites
     // positions and normals.
-    scene::PosedMesh bind{model.positions, model.normals};
-    const scene::Mesh mesh = scene::toStaticMesh(model, bind);
+    // Written straight into the vertex buffer: no host copy of a large mesh.
+    MeshUpload upload;
+    upload.vertexCount = model.vertexCount();
+    upload.writeVertices = [&model](std::span<scene::MeshVertex> out) {
+      scene::writeMeshVertices(model, model.positions, model.normals, out);
+    };
+    upload.positions = model.positions.empty() ? nullptr : &model.positions[0].x;
+    upload.indices = model.indices;
+    upload.submeshes = model.submeshes;
+    upload.materials = model.materials.get();
     r.mesh_.emplace(
-        MeshRenderer::create(device, desc.pass.renderPass, mesh, desc.pass.samples, r.wireframeBuilt_, desc.times));
+        MeshRenderer::create(device, desc.pass.renderPass, upload, desc.pass.samples, r.wireframeBuilt_, desc.times));
     r.description_ = "CPU by skinFast";
-    const unsigned threads = desc.skinningThreads == 0 ? WorkerPool::availableCores() : desc.skinningThreads;
-    if (threads > 1 && model.positions.size() >= 2 * skin::kParallelGrain) {
-      r.skinningPool_ = std::make_unique<WorkerPool>(threads);
-      r.description_ += " on " + std::to_string(threads) + " threads";
+    if (desc.pool != nullptr && desc.pool->size() > 1 && model.positions.size() >= 2 * skin::kParallelGrain) {
+      r.skinningPool_ = desc.pool;
+      r.description_ += " on " + std::to_string(desc.pool->size()) + " threads";
     }
   }
 

@@ -62,10 +62,10 @@ struct SceneRendererDesc {
   // has fillModeNonSolid enabled, room for the grid and the skeleton), so
   // that setOverlays can switch them per frame: the window's toggles.
   bool overlaysSwitchable = false;
-  // Threads the CPU path skins a mesh of 2 * skin::kParallelGrain vertices
-  // or more on (skin::skinFastParallel, the same bits as one thread): 0 is
-  // every core the process may use, 1 the calling thread alone.
-  unsigned skinningThreads = 0;
+  // The threads the CPU path skins a mesh of 2 * skin::kParallelGrain
+  // vertices or more on (skin::skinFastParallel: the same bits as one
+  // thread); null: the calling thread alone. Not owned; outlives the renderer.
+  WorkerPool* pool = nullptr;
   // Gets the stages of create() (buffers, textures, pipelines; the
   // translation of the shader on the GPU path) when given; not owned.
   StageTimes* times = nullptr;
@@ -81,6 +81,10 @@ class SceneRenderer {
   // range, a shader that cannot draw this model or the heat map (it must
   // pass a texture coordinate through), a translation error.
   static Result<SceneRenderer> create(const gpu::Device& device, const scene::SkinnedRuntime& runtime,
+                                      const SceneRendererDesc& desc);
+  // The same sharing `runtime` instead of copying it (a large mesh is then
+  // held once in memory).
+  static Result<SceneRenderer> create(const gpu::Device& device, std::shared_ptr<const scene::SkinnedRuntime> runtime,
                                       const SceneRendererDesc& desc);
 
   SceneRenderer(SceneRenderer&&) noexcept = default;
@@ -135,8 +139,8 @@ class SceneRenderer {
   Result<void> preparePosed(std::span<const glm::mat4> palette, std::span<const glm::mat4> modelPose,
                             std::span<const float> morphWeights, const view::OrbitCamera& camera, float aspect);
 
-  // unique_ptr: PoseSampler points into the runtime, which must not move.
-  std::unique_ptr<scene::SkinnedRuntime> runtime_;
+  // Shared and never moved: PoseSampler points into it.
+  std::shared_ptr<const scene::SkinnedRuntime> runtime_;
   std::unique_ptr<scene::PoseSampler> sampler_;
   std::unique_ptr<scene::MorphedBind> morphed_;  // the bind pose the skinning starts from
   SceneLook look_;
@@ -147,7 +151,7 @@ class SceneRenderer {
   std::string description_;
   // CPU path
   std::optional<MeshRenderer> mesh_;  // its vertex buffer is the skinner's output
-  std::unique_ptr<WorkerPool> skinningPool_;  // large meshes only; null: skin on the caller
+  WorkerPool* skinningPool_ = nullptr;  // large meshes only; null: skin on the caller
   // GPU path
   std::optional<VsSkinRenderer> skin_;
   // With morph targets: the shader's stream, its positions and normals

@@ -370,51 +370,93 @@ Result<PosedMesh> poseShaderReference(const SkinnedRuntime& runtime, std::span<c
   return posed;
 }
 
+void writeMeshVertices(const SkinnedRuntime& runtime, std::span<const glm::vec3> positions,
+                       std::span<const glm::vec3> normals, std::span<MeshVertex> out) {
+  for (size_t v = 0; v < out.size() && v < positions.size(); ++v) {
+    MeshVertex vertex;
+    vertex.position = positions[v];
+    vertex.normal = v < normals.size() ? normals[v] : glm::vec3(0.0f, 1.0f, 0.0f);
+    if (v < runtime.texcoords.size()) vertex.texcoord = runtime.texcoords[v];
+    if (v < runtime.colors.size()) vertex.color = runtime.colors[v];
+    out[v] = vertex;
+  }
+}
+
 Mesh toStaticMesh(const SkinnedRuntime& runtime, const PosedMesh& posed) {
   Mesh mesh;
   mesh.vertices.resize(posed.positions.size());
-  for (size_t v = 0; v < posed.positions.size(); ++v) {
-    mesh.vertices[v].position = posed.positions[v];
-    mesh.vertices[v].normal = v < posed.normals.size() ? posed.normals[v] : glm::vec3(0.0f, 1.0f, 0.0f);
-    if (v < runtime.texcoords.size()) mesh.vertices[v].texcoord = runtime.texcoords[v];
-    if (v < runtime.colors.size()) mesh.vertices[v].color = runtime.colors[v];
-  }
+  writeMeshVertices(runtime, posed.positions, posed.normals, mesh.vertices);
   mesh.indices = runtime.indices;
   mesh.submeshes = runtime.submeshes;
   mesh.materials = runtime.materials;
   return mesh;
 }
 
-Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation, uint32_t samples) {
+Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation, uint32_t samples,
+                               WorkerPool* pool) {
   const float duration = animation && *animation < runtime.animations.size() ? runtime.animations[*animation].duration : 0.0f;
   const uint32_t count = animation && duration > 0.0f ? std::max(samples, 2u) : 1u;
   // skinFast into buffers made once: bounds need no double precision, and
   // a render samples hundreds of poses before its first frame.
   PoseSampler sampler(runtime);
   MorphedBind bind(runtime);
-  std::vector<glm::vec3> positions(runtime.vertexCount());
-  std::optional<Bounds> all;
-  for (uint32_t i = 0; i < count; ++i) {
+  const size_t n = runtime.vertexCount();
+  std::vector<glm::vec3> positions(n);
+  // Vertices [i * step, (i + 1) * step) are part i, with bounds of its own.
+  const size_t threads = pool != nullptr ? pool->size() : 1;
+  const size_t parts = threads > 1 && n >= 2 * skin::kParallelGrain ? std::min(n / skin::kParallelGrain, threads * 4) : 1;
+  const size_t step = (n + parts - 1) / parts;
+  std::vector<std::optional<Bounds>> partBounds(parts);
+  std::vector<Result<void>> partResults(parts);
+  const auto skinPart = [&](size_t part, const skin::SkinningInput& all, std::span<const glm::mat4> palette) {
+    const size_t first = part * step;
+    const size_t size = std::min(step, n - first);
+    const uint32_t k = all.influences;
+    const skin::SkinningInput input{k, all.joints.subspan(first * k, size * k), all.weights.subspan(first * k, size * k),
+                                    all.positions.subspan(first, size), {}};
+    const std::span<glm::vec3> out(positions.data() + first, size);
+    if (auto ok = skin::skinFast(input, palette, false, {out, {}}); !ok) {
+      partResults[part] = ok;
+      return;
+    }
+    // In locals: parts' bounds share cache lines, which every vertex would
+    // otherwise write.
+    Bounds b = partBounds[part].value_or(Bounds{out[0], out[0]});
+    for (const glm::vec3& p : out) {
+      b.min = glm::min(b.min, p);
+      b.max = glm::max(b.max, p);
+    }
+    partBounds[part] = b;
+  };
+  for (uint32_t i = 0; i < count && n > 0; ++i) {
     const float t = count == 1 ? 0.0f : duration * static_cast<float>(i) / static_cast<float>(count - 1);
     if (auto ok = sampler.sample(animation, t); !ok) return ok.failure();
     if (auto ok = bind.apply(sampler.morphWeights()); !ok) return ok.failure();
-    skin::SkinningInput input = bind.skinningInput();
-    input.normals = {};
-    if (auto ok = skin::skinFast(input, sampler.palette(), false, {positions, {}}); !ok) return ok.failure();
-    for (const glm::vec3& p : positions) {
-      if (!all) all = Bounds{p, p};
-      all->min = glm::min(all->min, p);
-      all->max = glm::max(all->max, p);
+    const skin::SkinningInput input = bind.skinningInput();
+    if (parts == 1) {
+      skinPart(0, input, sampler.palette());
+    } else {
+      pool->run(parts, [&](size_t part) { skinPart(part, input, sampler.palette()); });
     }
+    for (const Result<void>& r : partResults) {
+      if (!r) return r.failure();
+    }
+  }
+  std::optional<Bounds> all;
+  for (const std::optional<Bounds>& b : partBounds) {
+    if (!b) continue;
+    if (!all) all = *b;
+    all->min = glm::min(all->min, b->min);
+    all->max = glm::max(all->max, b->max);
   }
   return all.value_or(Bounds{});
 }
 
-Result<Bounds> framingBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation) {
+Result<Bounds> framingBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation, WorkerPool* pool) {
   const float duration = animation && *animation < runtime.animations.size() ? runtime.animations[*animation].duration : 0.0f;
   const uint32_t samples =
       duration > 0.0f ? std::clamp(static_cast<uint32_t>(std::ceil(duration * 30.0f)) + 1, 32u, 512u) : 1u;
-  return animationBounds(runtime, animation, samples);
+  return animationBounds(runtime, animation, samples, pool);
 }
 
 }  // namespace skinview::scene

@@ -15,6 +15,7 @@
 #include "engine/skin/skinning.hpp"
 #include "engine/util/aligned_allocator.hpp"
 #include "engine/util/result.hpp"
+#include "engine/util/worker_pool.hpp"
 
 namespace skinview::scene {
 
@@ -152,15 +153,27 @@ class PoseSampler {
 // submeshes and materials from `runtime`).
 Mesh toStaticMesh(const SkinnedRuntime& runtime, const PosedMesh& posed);
 
+// The renderer's vertices of `runtime` at `positions` and `normals` (sized
+// like its vertices; normals may be empty: +y), written into `out` (as
+// many): toStaticMesh's vertices without a Mesh in between, for writing them
+// straight into a mapped vertex buffer.
+void writeMeshVertices(const SkinnedRuntime& runtime, std::span<const glm::vec3> positions,
+                       std::span<const glm::vec3> normals, std::span<MeshVertex> out);
+
 // Bounds of the mesh over a whole animation (sampled `samples` times, ends
-// included), or of the bind pose; for framing a camera that never loses the model.
-Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation, uint32_t samples = 32);
+// included), or of the bind pose; for framing a camera that never loses the
+// model. With a `pool`, a large mesh is skinned in parts on its threads: the
+// same bounds (each vertex skins to the same bits; min and max do not depend
+// on the order).
+Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation, uint32_t samples = 32,
+                               WorkerPool* pool = nullptr);
 
 // The bounds every view frames its camera on (`skinview render` and the
 // window alike, so that their pictures agree): animationBounds with 30
 // samples per second of the animation (what moves between two samples stays
 // inside the framing margin), 32 to 512, ends included; the bind pose alone
 // without an animation.
-Result<Bounds> framingBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation);
+Result<Bounds> framingBounds(const SkinnedRuntime& runtime, std::optional<size_t> animation,
+                             WorkerPool* pool = nullptr);
 
 }  // namespace skinview::scene

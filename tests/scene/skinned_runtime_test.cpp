@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/scene/chain_rig.hpp"
 #include "engine/scene/skinned_runtime.hpp"
+#include "engine/util/worker_pool.hpp"
 #include "tests/model/test_models.hpp"
 
 namespace skinview::scene {
@@ -81,6 +83,24 @@ TEST(SkinnedRuntime, PaletteEntriesAreBoneTimesInverseBind) {
     const glm::mat4 expected = (*model)[2 - j] * (j == 1 ? glm::mat4(1.0f) : shift);
     for (int c = 0; c < 4; ++c) {
       for (int k = 0; k < 4; ++k) EXPECT_FLOAT_EQ((*palette)[j][c][k], expected[c][k]) << j;
+    }
+  }
+}
+
+// The framing bounds over a pool are the one-thread bounds exactly: the
+// camera, and so every picture, depends on them.
+TEST(FramingBounds, APoolGivesTheOneThreadBoundsExactly) {
+  for (const size_t vertices : {size_t{5000}, size_t{150000}}) {
+    Result<SkinnedRuntime> chain = buildSkinnedRuntime(makeChainRigWithVertices(64, vertices));
+    ASSERT_TRUE(chain) << chain.error();
+    Result<Bounds> serial = framingBounds(*chain, size_t{0});
+    ASSERT_TRUE(serial) << serial.error();
+    for (unsigned threads : {2u, 3u}) {
+      WorkerPool pool(threads);
+      Result<Bounds> parallel = framingBounds(*chain, size_t{0}, &pool);
+      ASSERT_TRUE(parallel) << parallel.error();
+      EXPECT_EQ(parallel->min, serial->min) << vertices << " vertices, " << threads << " threads";
+      EXPECT_EQ(parallel->max, serial->max) << vertices << " vertices, " << threads << " threads";
     }
   }
 }
