@@ -92,13 +92,14 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     return Outcome::failure(source.error());
   }
   StageTimer runtimeTime(&times, "runtime (influences, animations)");
-  Result<scene::SkinnedRuntime> built = scene::buildSkinnedRuntime(source->model);
+  Result<scene::SkinnedRuntime> built = scene::buildSkinnedRuntime(std::move(source->model));
   runtimeTime.stop();
   if (!built) {
     return Outcome::failure(fmt::format("{}: {}", source->label, built.error()));
   }
   // Held once, shared with the scene renderer; the imported model is done
-  // with (a large mesh would otherwise be in memory three times).
+  // with (a large mesh would otherwise be in memory three times; its indices
+  // and textures were moved, not copied).
   const auto runtime = std::make_shared<const scene::SkinnedRuntime>(std::move(built).value());
   source->model = {};
   // Every core for the work split by vertices: framing bounds, CPU skinning.

@@ -140,28 +140,21 @@ Result<std::span<const uint8_t>> PngEncoder::encode(const Rgba8Image& image, con
     }
   }
 
-  // The zlib stream straight after the IDAT header slot; split into chunks
-  // afterwards only when it is too long for one (never for real pictures).
+  // The zlib stream, in IDAT chunks of at most kMaxChunkData bytes (one for
+  // any real picture).
   const size_t bound = libdeflate_zlib_compress_bound(compressor_.get(), filtered_.size());
-  chunk = openChunk(file_);
-  const size_t dataStart = file_.size();
-  file_.resize(dataStart + bound);
-  const size_t compressed = libdeflate_zlib_compress(compressor_.get(), filtered_.data(), filtered_.size(),
-                                                     file_.data() + dataStart, bound);
+  if (bound > compressedCapacity_) {
+    compressed_.reset(new uint8_t[bound]);  // uninitialised on purpose
+    compressedCapacity_ = bound;
+  }
+  const size_t compressed =
+      libdeflate_zlib_compress(compressor_.get(), filtered_.data(), filtered_.size(), compressed_.get(), bound);
   if (compressed == 0) return makeError("libdeflate could not compress the rows", ErrorKind::Failed);
-  file_.resize(dataStart + compressed);
-  if (compressed <= kMaxChunkData) {
+  for (size_t at = 0; at < compressed; at += kMaxChunkData) {
+    const size_t part = std::min(kMaxChunkData, compressed - at);
+    chunk = openChunk(file_);
+    file_.insert(file_.end(), compressed_.get() + at, compressed_.get() + at + part);
     closeChunk(file_, chunk, "IDAT");
-  } else {
-    const std::vector<uint8_t> stream(file_.begin() + static_cast<std::ptrdiff_t>(dataStart), file_.end());
-    file_.resize(chunk);
-    for (size_t at = 0; at < stream.size(); at += kMaxChunkData) {
-      const size_t part = std::min(kMaxChunkData, stream.size() - at);
-      chunk = openChunk(file_);
-      file_.insert(file_.end(), stream.begin() + static_cast<std::ptrdiff_t>(at),
-                   stream.begin() + static_cast<std::ptrdiff_t>(at + part));
-      closeChunk(file_, chunk, "IDAT");
-    }
   }
   chunk = openChunk(file_);
   closeChunk(file_, chunk, "IEND");

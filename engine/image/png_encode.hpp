@@ -51,7 +51,11 @@ class PngEncoder {
   };
   std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor_;
   std::vector<uint8_t> filtered_;  // the filtered rows, one filter byte each
-  std::vector<uint8_t> file_;      // the encoded file
+  // libdeflate's worst case for them, not zero-filled: a frame compresses to
+  // a few percent of it, and untouched pages cost no memory.
+  std::unique_ptr<uint8_t[]> compressed_;
+  size_t compressedCapacity_ = 0;
+  std::vector<uint8_t> file_;  // the encoded file
 };
 
 }  // namespace skinview::image

@@ -77,7 +77,11 @@ Result<void> validateSubmeshes(const SkinnedMesh& mesh, const MaterialLibrary& m
 
 }  // namespace
 
-Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
+namespace {
+
+// buildSkinnedRuntime; `owned`, when given, is `model` itself, whose large
+// parts are moved rather than copied once everything is checked.
+Result<SkinnedRuntime> buildRuntime(const SkinnedModel& model, SkinnedModel* owned) {
   SkinnedRuntime r;
   Result<anim::Skeleton> skeleton = anim::buildSkeleton(model.skeleton);
   if (!skeleton) return makeError("skeleton: " + skeleton.error());
@@ -147,14 +151,26 @@ Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) {
   if (auto ok = skin::validateInfluences(r.skinningInput(), r.paletteSize()); !ok) {
     return makeError("mesh: " + ok.error());
   }
-  r.indices = mesh.indices;
   r.submeshes = mesh.submeshes;
-  r.morphs = model.morphs;
+  if (owned != nullptr) {
+    r.indices = std::move(owned->mesh.indices);
+    r.morphs = std::move(owned->morphs);
+    r.materials = std::make_shared<const MaterialLibrary>(std::move(owned->materials));
+  } else {
+    r.indices = mesh.indices;
+    r.morphs = model.morphs;
+    r.materials = std::make_shared<const MaterialLibrary>(model.materials);
+  }
   r.morphWeightOffsets = morphWeightOffsets(r.morphs);
   r.defaultMorphWeights = defaultMorphWeights(r.morphs);
-  r.materials = std::make_shared<const MaterialLibrary>(model.materials);
   return r;
 }
+
+}  // namespace
+
+Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model) { return buildRuntime(model, nullptr); }
+
+Result<SkinnedRuntime> buildSkinnedRuntime(SkinnedModel&& model) { return buildRuntime(model, &model); }
 
 LimitedInfluences limitInfluences(const SkinnedRuntime& runtime, uint32_t most) {
   LimitedInfluences out;

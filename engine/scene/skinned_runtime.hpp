@@ -55,6 +55,10 @@ struct SkinnedRuntime {
 // indices and naming materials and textures that exist) and builds the
 // runtime form. The message names the model element at fault.
 Result<SkinnedRuntime> buildSkinnedRuntime(const SkinnedModel& model);
+// The same taking the indices, morph sets and materials (the textures) from
+// `model` instead of copying them; the model is left valid but emptied of
+// those.
+Result<SkinnedRuntime> buildSkinnedRuntime(SkinnedModel&& model);
 
 // A runtime whose vertices have at most `most` influences (a vs_1_1 shader
 // blends at most eight): each vertex keeps its `most` largest, largest first,

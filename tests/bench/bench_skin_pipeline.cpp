@@ -1,6 +1,5 @@
 #include "tests/bench/bench_skin_pipeline.hpp"
 
-#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -9,94 +8,38 @@
 #include "engine/gpu/descriptors.hpp"
 #include "engine/gpu/loader.hpp"
 #include "engine/gpu/pipeline.hpp"
-#include "engine/render/mesh_renderer.hpp"
+#include "engine/render/material_bindings.hpp"
 #include "shaders/fixed_function.frag.spv.h"
 
 namespace skinview::bench {
-namespace {
-
-// As VsSkinRenderer: one white texel for untextured draws.
-constexpr std::array<uint8_t, 4> kWhiteTexel{255, 255, 255, 255};
-constexpr gpu::SamplerDesc kWhiteSampler{VK_FILTER_NEAREST, VK_FILTER_NEAREST, std::nullopt,
-                                         VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE};
-
-}  // namespace
 
 FixedFunctionPipeline FixedFunctionPipeline::create(const gpu::Device& device, const FixedFunctionDesc& desc) {
   if (desc.materials == nullptr) throw std::invalid_argument("FixedFunctionPipeline: no material library");
   const scene::MaterialLibrary& materials = *desc.materials;
   FixedFunctionPipeline r;
-
-  std::vector<gpu::TextureSource> sources;
-  sources.reserve(materials.textures.size() + 1);
-  for (const scene::Texture& t : materials.textures) {
-    sources.push_back({t.name, {t.width, t.height}, t.rgba, t.sampler.mipmapFilter.has_value()});
-  }
-  sources.push_back({"default white", {1, 1}, kWhiteTexel, false});
-  r.textures_ = gpu::uploadTextures(device, sources);
-  auto samplerFor = [&](const gpu::SamplerDesc& s) -> VkSampler {
-    for (const SamplerEntry& e : r.samplers_) {
-      if (e.desc == s) return e.sampler;
-    }
-    r.samplers_.push_back({s, gpu::createSampler(device, s)});
-    return r.samplers_.back().sampler;
-  };
+  // Set 1 and the push constants exactly as VsSkinRenderer makes them.
+  shared::MaterialConstants defaultLook{};
+  defaultLook.baseColorFactor = desc.defaultAlbedo;
+  defaultLook.flags = 0u;
+  r.materials_ = render::MaterialBindings::create(device, materials, defaultLook);
 
   const VkDescriptorSetLayoutBinding constantBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1,
                                                      VK_SHADER_STAGE_VERTEX_BIT, nullptr};
   r.constantSetLayout_ = gpu::createDescriptorSetLayout(device, {&constantBinding, 1});
-  const VkDescriptorSetLayoutBinding textureBinding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                                    VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  r.materialSetLayout_ = gpu::createDescriptorSetLayout(device, {&textureBinding, 1});
-  const uint32_t materialSets = static_cast<uint32_t>(materials.materials.size()) + 1;
-  const VkDescriptorPoolSize poolSizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
-                                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, materialSets}};
-  r.pool_ = gpu::createDescriptorPool(device, poolSizes, 1 + materialSets);
+  const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1};
+  r.pool_ = gpu::createDescriptorPool(device, {&poolSize, 1}, 1);
   r.constantSet_ = gpu::allocateDescriptorSet(device, r.pool_, r.constantSetLayout_);
   gpu::writeBufferDescriptor(device, r.constantSet_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, desc.constants,
                              desc.constantRange);
-
-  const VkDescriptorSet defaultSet = gpu::allocateDescriptorSet(device, r.pool_, r.materialSetLayout_);
-  gpu::writeTextureDescriptor(device, defaultSet, 0, r.textures_.back(), samplerFor(kWhiteSampler));
-  std::vector<VkDescriptorSet> librarySets;
-  for (const scene::Material& m : materials.materials) {
-    const VkDescriptorSet set = gpu::allocateDescriptorSet(device, r.pool_, r.materialSetLayout_);
-    if (m.baseColorTexture) {
-      const uint32_t t = *m.baseColorTexture;
-      if (t >= materials.textures.size()) throw std::invalid_argument("material '" + m.name + "' names a missing texture");
-      gpu::writeTextureDescriptor(device, set, 0, r.textures_[t],
-                                  samplerFor(render::samplerDesc(materials.textures[t].sampler)));
-    } else {
-      gpu::writeTextureDescriptor(device, set, 0, r.textures_.back(), samplerFor(kWhiteSampler));
-    }
-    librarySets.push_back(set);
-  }
   for (const DrawItem& item : desc.draws) {
     if (item.indexCount == 0) continue;
-    Draw d{item.firstIndex, item.indexCount, item.constantOffset, defaultSet, {}};
-    d.material.baseColorFactor = desc.defaultAlbedo;
-    d.material.flags = 0u;
-    if (item.material) {
-      if (*item.material >= materials.materials.size()) throw std::invalid_argument("a draw names a missing material");
-      const scene::Material& m = materials.materials[*item.material];
-      d.materialSet = librarySets[*item.material];
-      d.material.baseColorFactor = m.baseColorFactor;
-      d.material.flags = m.baseColorTexture ? shared::MATERIAL_BASE_COLOR_TEXTURE : 0u;
+    if (item.material && *item.material >= materials.materials.size()) {
+      throw std::invalid_argument("a draw names a missing material");
     }
-    r.draws_.push_back(d);
+    r.draws_.push_back({item.firstIndex, item.indexCount, item.constantOffset, r.materials_.descriptorSet(item.material),
+                        r.materials_.constants(item.material)});
   }
-
-  const VkDescriptorSetLayout setLayouts[] = {r.constantSetLayout_, r.materialSetLayout_};
-  const VkPushConstantRange pushRange{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(shared::MaterialConstants)};
-  VkPipelineLayoutCreateInfo layoutInfo{};
-  layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-  layoutInfo.setLayoutCount = 2;
-  layoutInfo.pSetLayouts = setLayouts;
-  layoutInfo.pushConstantRangeCount = 1;
-  layoutInfo.pPushConstantRanges = &pushRange;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-  r.layout_ = gpu::PipelineLayout(device, layout);
+  r.layout_ = r.materials_.createPipelineLayout(device, r.constantSetLayout_);
 
   gpu::GraphicsPipelineDesc pipeline;  // VsSkinRenderer's state: the defaults
   pipeline.layout = r.layout_;

@@ -20,7 +20,7 @@
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/offscreen_target.hpp"
-#include "engine/gpu/texture.hpp"
+#include "engine/render/material_bindings.hpp"
 #include "engine/image/image.hpp"
 #include "engine/scene/material.hpp"
 #include "engine/util/result.hpp"
@@ -65,15 +65,9 @@ class FixedFunctionPipeline {
     VkDescriptorSet materialSet = VK_NULL_HANDLE;
     shared::MaterialConstants material{};
   };
-  struct SamplerEntry {
-    gpu::SamplerDesc desc;
-    gpu::Sampler sampler;
-  };
   FixedFunctionPipeline() = default;
-  std::vector<gpu::TextureImage> textures_;
-  std::vector<SamplerEntry> samplers_;
+  render::MaterialBindings materials_;  // set 1 and the push constants, as VsSkinRenderer's
   gpu::DescriptorSetLayout constantSetLayout_;
-  gpu::DescriptorSetLayout materialSetLayout_;
   gpu::DescriptorPool pool_;
   VkDescriptorSet constantSet_ = VK_NULL_HANDLE;
   gpu::PipelineLayout layout_;
