@@ -67,6 +67,7 @@ void skinBench(benchmark::State& state, bool withNormals, bool inverseTranspose 
     }
     benchmark::DoNotOptimize(w.outPositions.data());
   }
+  state.counters.emplace("threads", 1);  // the same columns in every row (the CSV report needs them)
   state.counters["vertices/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(kVertices), benchmark::Counter::kIsRate);
 }

@@ -1,5 +1,7 @@
 #include "engine/image/png_write_queue.hpp"
 
+#include <atomic>
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -79,6 +81,46 @@ TEST(PngWriteQueue, DestroyingItWaitsForThePicturesHandedOver) {
     ASSERT_TRUE(file) << file.error();
     EXPECT_EQ(file->image.pixels, test::noiseImage(200, 100, 3).pixels);
   }
+}
+
+}  // namespace
+}  // namespace skinview::image
+
+namespace skinview::image {
+namespace {
+
+TEST(PictureQueue, OneWorkerConsumesInOrderWithEachTag) {
+  std::vector<std::string> seen;  // written by the one worker only
+  {
+    PictureQueue queue(1, 2, [&](const PictureQueue::Item& item) -> Result<void> {
+      seen.push_back(std::to_string(item.index) + ":" + item.tag + ":" + std::to_string(item.picture.width));
+      return {};
+    });
+    for (uint32_t i = 0; i < 5; ++i) ASSERT_TRUE(queue.submit(Rgba8Image(i + 1, 1), "t" + std::to_string(i)));
+    ASSERT_TRUE(queue.finish());
+    EXPECT_EQ(queue.consumed(), 5u);
+  }
+  EXPECT_EQ(seen, (std::vector<std::string>{"0:t0:1", "1:t1:2", "2:t2:3", "3:t3:4", "4:t4:5"}));
+}
+
+TEST(PictureQueue, AFailureDropsWhatWaitsAndIsReportedOnce) {
+  std::atomic<int> calls{0};
+  PictureQueue queue(1, 4, [&](const PictureQueue::Item& item) -> Result<void> {
+    ++calls;
+    if (item.index == 1) return makeError("picture 1 cannot go anywhere");
+    return {};
+  });
+  for (int i = 0; i < 4; ++i) {
+    Result<Rgba8Image> r = queue.submit(Rgba8Image(2, 2));
+    if (!r) {
+      EXPECT_EQ(r.error(), "picture 1 cannot go anywhere");
+    }
+  }
+  Result<void> finished = queue.finish();
+  ASSERT_FALSE(finished);
+  EXPECT_EQ(finished.error(), "picture 1 cannot go anywhere");
+  EXPECT_LE(calls.load(), 4);
+  EXPECT_EQ(queue.consumed(), 1u) << "picture 0 only: the prefix stops at the failure";
 }
 
 }  // namespace
