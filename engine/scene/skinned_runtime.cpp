@@ -418,15 +418,13 @@ Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size
   MorphedBind bind(runtime);
   const size_t n = runtime.vertexCount();
   std::vector<glm::vec3> positions(n);
-  // Vertices [i * step, (i + 1) * step) are part i, with bounds of its own.
-  const size_t threads = pool != nullptr ? pool->size() : 1;
-  const size_t parts = threads > 1 && n >= 2 * skin::kParallelGrain ? std::min(n / skin::kParallelGrain, threads * 4) : 1;
-  const size_t step = (n + parts - 1) / parts;
-  std::vector<std::optional<Bounds>> partBounds(parts);
-  std::vector<Result<void>> partResults(parts);
+  // Each part of the vertices has bounds of its own.
+  const RangeSplit split = splitRange(n, pool != nullptr ? pool->size() : 1, skin::kParallelGrain);
+  std::vector<std::optional<Bounds>> partBounds(split.parts);
+  std::vector<Result<void>> partResults(split.parts);
   const auto skinPart = [&](size_t part, const skin::SkinningInput& all, std::span<const glm::mat4> palette) {
-    const size_t first = part * step;
-    const size_t size = std::min(step, n - first);
+    const size_t first = split.first(part);
+    const size_t size = split.size(part, n);
     const uint32_t k = all.influences;
     const skin::SkinningInput input{k, all.joints.subspan(first * k, size * k), all.weights.subspan(first * k, size * k),
                                     all.positions.subspan(first, size), {}};
@@ -449,10 +447,10 @@ Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size
     if (auto ok = sampler.sample(animation, t); !ok) return ok.failure();
     if (auto ok = bind.apply(sampler.morphWeights()); !ok) return ok.failure();
     const skin::SkinningInput input = bind.skinningInput();
-    if (parts == 1) {
+    if (split.parts == 1) {
       skinPart(0, input, sampler.palette());
     } else {
-      pool->run(parts, [&](size_t part) { skinPart(part, input, sampler.palette()); });
+      pool->run(split.parts, [&](size_t part) { skinPart(part, input, sampler.palette()); });
     }
     for (const Result<void>& r : partResults) {
       if (!r) return r.failure();

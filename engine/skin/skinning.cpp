@@ -295,22 +295,15 @@ Result<void> skinFastWith(Kernel kernel, const SkinningInput& in, std::span<cons
   const uintptr_t alignment = kernel == Kernel::Sse2 ? 16 : 1;
   job.palette = kernel == Kernel::Scalar ? &palette[0][0][0] : alignedPalette(palette, job.count, alignment, copy);
 
-  // Parts of at least kParallelGrain vertices, a few per thread so that a
-  // thread the machine slows down does not hold up the frame. Each part
-  // starts at a multiple of 16 vertices (whole groups of the SIMD kernels);
-  // a vertex's result does not depend on its part (skinning_kernels.hpp).
-  const size_t threads = pool != nullptr ? pool->size() : 1;
-  const size_t parts = std::min(job.count / kParallelGrain, threads * 4);
-  if (threads < 2 || parts < 2) {
+  // Parts of at least kParallelGrain vertices, each starting at a multiple
+  // of 16 (whole groups of the SIMD kernels); a vertex's result does not
+  // depend on its part (skinning_kernels.hpp).
+  const RangeSplit split = splitRange(job.count, pool != nullptr ? pool->size() : 1, kParallelGrain, 16);
+  if (split.parts < 2) {
     runKernel(kernel, job);
     return {};
   }
-  const size_t perPart = (job.count + parts - 1) / parts;
-  const size_t step = (perPart + 15) / 16 * 16;
-  pool->run((job.count + step - 1) / step, [&](size_t i) {
-    const size_t first = i * step;
-    runKernel(kernel, partOf(job, first, std::min(step, job.count - first)));
-  });
+  pool->run(split.parts, [&](size_t i) { runKernel(kernel, partOf(job, split.first(i), split.size(i, job.count))); });
   return {};
 }
 

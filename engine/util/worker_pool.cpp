@@ -6,6 +6,21 @@
 
 namespace skinview {
 
+RangeSplit splitRange(size_t count, size_t threads, size_t grain, size_t align) {
+  constexpr size_t kPartsPerThread = 4;
+  RangeSplit split;
+  const size_t parts = std::min(count / std::max<size_t>(grain, 1), threads * kPartsPerThread);
+  if (threads < 2 || parts < 2) {
+    split.step = count;
+    return split;
+  }
+  align = std::max<size_t>(align, 1);
+  const size_t perPart = (count + parts - 1) / parts;
+  split.step = (perPart + align - 1) / align * align;
+  split.parts = (count + split.step - 1) / split.step;
+  return split;
+}
+
 WorkerPool::WorkerPool(unsigned threads) {
   for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this] { workerLoop(); });
 }

@@ -10,6 +10,7 @@
 // at a time: concurrent callers of run() take turns. fn must not throw (the
 // engine reports errors as Results, and a part's failure is the caller's to
 // record).
+#include <algorithm>
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
@@ -18,6 +19,18 @@
 #include <vector>
 
 namespace skinview {
+
+// How `count` items split over `threads` threads: parts of at least `grain`
+// items, a few per thread (so that a thread the machine slows down does not
+// hold up the rest), each `step` items long (a multiple of `align`) but the
+// last. One part (parts <= 1): run it on the caller.
+struct RangeSplit {
+  size_t parts = 1;
+  size_t step = 0;
+  size_t first(size_t part) const { return part * step; }
+  size_t size(size_t part, size_t count) const { return std::min(step, count - part * step); }
+};
+RangeSplit splitRange(size_t count, size_t threads, size_t grain, size_t align = 1);
 
 class WorkerPool {
  public:

@@ -57,3 +57,31 @@ TEST(WorkerPool, AvailableCoresIsAtLeastOne) { EXPECT_GE(WorkerPool::availableCo
 
 }  // namespace
 }  // namespace skinview
+
+namespace skinview {
+namespace {
+
+TEST(SplitRange, CoversTheRangeInAlignedPartsOfAtLeastTheGrain) {
+  for (size_t count : {size_t{0}, size_t{10}, size_t{1000}, size_t{100003}, size_t{1u << 20}}) {
+    for (size_t threads : {size_t{1}, size_t{2}, size_t{3}, size_t{8}}) {
+      const RangeSplit split = splitRange(count, threads, 1000, 16);
+      if (threads == 1 || count < 2000) {
+        EXPECT_EQ(split.parts, 1u) << count << " items, " << threads << " threads";
+        continue;
+      }
+      EXPECT_GE(split.parts, 2u);
+      EXPECT_LE(split.parts, threads * 4);
+      EXPECT_EQ(split.step % 16, 0u);
+      size_t covered = 0;
+      for (size_t p = 0; p < split.parts; ++p) {
+        EXPECT_EQ(split.first(p), covered);
+        EXPECT_GT(split.size(p, count), 0u);
+        covered += split.size(p, count);
+      }
+      EXPECT_EQ(covered, count) << count << " items, " << threads << " threads";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace skinview
