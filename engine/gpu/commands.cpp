@@ -49,6 +49,20 @@ void beginOneTimeCommands(VkCommandBuffer cmd) {
   VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
 }
 
+void recordImageTransition(VkCommandBuffer cmd, VkImage image, const ImageTransition& t) {
+  VkImageMemoryBarrier barrier{};
+  barrier.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
+  barrier.srcAccessMask = t.srcAccess;
+  barrier.dstAccessMask = t.dstAccess;
+  barrier.oldLayout = t.from;
+  barrier.newLayout = t.to;
+  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.image = image;
+  barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, t.firstLevel, t.levelCount, 0, 1};
+  vkCmdPipelineBarrier(cmd, t.srcStage, t.dstStage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
+}
+
 void recordHostReadBarrier(VkCommandBuffer cmd, VkBuffer buffer) {
   VkBufferMemoryBarrier toHost{};
   toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;

@@ -28,6 +28,21 @@ Semaphore createSemaphore(const Device& device);
 // has finished: beginning resets it.
 void beginOneTimeCommands(VkCommandBuffer cmd);
 
+// A layout transition of colour mip levels [firstLevel, firstLevel +
+// levelCount) of `image` (one array layer), with its execution and memory
+// dependency.
+struct ImageTransition {
+  VkImageLayout from = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkImageLayout to = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkPipelineStageFlags srcStage = VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT;
+  VkAccessFlags srcAccess = 0;
+  VkPipelineStageFlags dstStage = VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT;
+  VkAccessFlags dstAccess = 0;
+  uint32_t firstLevel = 0;
+  uint32_t levelCount = 1;
+};
+void recordImageTransition(VkCommandBuffer cmd, VkImage image, const ImageTransition& t);
+
 // After a copy into `buffer` (transfer stage): its bytes are visible to host
 // reads once the submission's fence has signalled.
 void recordHostReadBarrier(VkCommandBuffer cmd, VkBuffer buffer);

@@ -82,31 +82,14 @@ TextureImage createTextureImage(const Device& device, VkExtent2D extent, uint32_
   return t;
 }
 
-// A layout transition of mip levels [firstLevel, firstLevel + levelCount).
-void transition(VkCommandBuffer cmd, VkImage image, uint32_t firstLevel, uint32_t levelCount, VkImageLayout from,
-                VkImageLayout to, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess, VkPipelineStageFlags dstStage,
-                VkAccessFlags dstAccess) {
-  VkImageMemoryBarrier barrier{};
-  barrier.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
-  barrier.srcAccessMask = srcAccess;
-  barrier.dstAccessMask = dstAccess;
-  barrier.oldLayout = from;
-  barrier.newLayout = to;
-  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.image = image;
-  barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, firstLevel, levelCount, 0, 1};
-  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
-}
-
 // Records the copies of every level of `t` from `levels` (offsets from
 // `offset` in `staging`) and the transitions that leave them in
 // SHADER_READ_ONLY_OPTIMAL for the fragment stage.
 void recordUpload(VkCommandBuffer cmd, VkBuffer staging, VkDeviceSize offset, const TextureImage& t,
                   std::span<const image::MipLevel> levels) {
-  const VkPipelineStageFlags transfer = VK_PIPELINE_STAGE_TRANSFER_BIT;
-  transition(cmd, t.image, 0, t.mipLevels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-             VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, transfer, VK_ACCESS_TRANSFER_WRITE_BIT);
+  recordImageTransition(cmd, t.image,
+                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+                         0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, 0, t.mipLevels});
   std::vector<VkBufferImageCopy> copies(t.mipLevels);
   for (uint32_t level = 0; level < t.mipLevels; ++level) {
     VkBufferImageCopy& copy = copies[level];
@@ -119,9 +102,10 @@ void recordUpload(VkCommandBuffer cmd, VkBuffer staging, VkDeviceSize offset, co
   }
   vkCmdCopyBufferToImage(cmd, staging, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                          static_cast<uint32_t>(copies.size()), copies.data());
-  transition(cmd, t.image, 0, t.mipLevels, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, transfer, VK_ACCESS_TRANSFER_WRITE_BIT,
-             VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+  recordImageTransition(cmd, t.image,
+                        {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                         VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                         VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT, 0, t.mipLevels});
 }
 
 }  // namespace

@@ -87,19 +87,11 @@ TEST(Texture, LavapipeCanFilterTheTextureFormat) {
 
 namespace {
 
+// A whole-image transition between two transfers (or from nothing).
 void toLayout(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
               VkAccessFlags dstAccess) {
-  VkImageMemoryBarrier b{};
-  b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
-  b.srcAccessMask = srcAccess;
-  b.dstAccessMask = dstAccess;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr,
-                       1, &b);
+  gpu::recordImageTransition(cmd, image, {from, to, VK_PIPELINE_STAGE_TRANSFER_BIT, srcAccess,
+                                          VK_PIPELINE_STAGE_TRANSFER_BIT, dstAccess});
 }
 
 // What vkCmdBlitImage with VK_FILTER_LINEAR makes of `texels` (sw x sh,
