@@ -128,8 +128,8 @@ void addRenderOptions(CLI::App& cmd, RenderArgs& a) {
       ->group(output);
   addThresholdOptions(cmd, a.referenceThresholds);
   cmd.add_flag("--timings", a.timings,
-               "Print where the time from process start to the first picture went (model, Vulkan, textures, "
-               "pipelines, draw, readback, PNG) and the peak memory; with --json, in the report")
+               "Print where the command's time went, stage by stage (model, Vulkan, textures, pipelines, and the first "
+               "frame's pose, draw, readback and PNG), and the peak memory; with --json, in the report")
       ->group(output);
   cmd.add_flag("--json", a.json,
                "Print the summary as JSON on standard output (docs/json.md) instead of text; no per-frame lines")

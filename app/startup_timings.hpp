@@ -1,6 +1,6 @@
 #pragma once
-// The breakdown `skinview render --timings` prints: where the time from the
-// start of the command to its last picture went, stage by stage (with when
+// The breakdown `skinview render --timings` prints: where the command's time
+// went, stage by stage, up to its first picture (with when
 // each started, so that stages that overlap, Vulkan starting while the model
 // loads, show as such), and the peak memory of the process.
 #include <cstdint>
