@@ -5,7 +5,6 @@
 
 #include <fmt/core.h>
 
-
 #include "app/messages.hpp"
 #include "engine/model/model_loader.hpp"
 #include "engine/scene/arm.hpp"

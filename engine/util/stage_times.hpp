@@ -1,7 +1,7 @@
 #pragma once
 // Wall-clock times of the named stages of one piece of work (a render from
 // process start to its first picture), for the breakdown that `skinview
-// render --timings` prints and scripts/bench reads. Stages may run on several
+// render --timings` prints (scripts/bench shows it). Stages may run on several
 // threads at once (the model loads while Vulkan starts): add() is
 // thread-safe, and each stage keeps its start so that overlap shows.
 #include <chrono>
