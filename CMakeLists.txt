@@ -120,7 +120,11 @@ if(SKINVIEW_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(SKINVIEW_BUILD_BENCHMARKS)
+# The benchmarks link the tests' support library (tests/support), so they
+# come with the tests.
+if(SKINVIEW_BUILD_BENCHMARKS AND SKINVIEW_BUILD_TESTS)
   find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(tests/bench)
+elseif(SKINVIEW_BUILD_BENCHMARKS)
+  message(STATUS "skinview: no benchmarks without SKINVIEW_BUILD_TESTS (they use the tests' support library)")
 endif()

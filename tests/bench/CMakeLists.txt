@@ -1,9 +1,5 @@
 # Benchmarks (Google Benchmark): figures printed by scripts/bench, never timed
 # assertions in tests.
-if(NOT TARGET skinview_cpu_test_support)
-  message(FATAL_ERROR "the benchmarks use the tests' support library: configure with SKINVIEW_BUILD_TESTS=ON "
-                      "(scripts/bench builds only the benchmarks and skinview)")
-endif()
 add_custom_target(benchmarks)
 function(skinview_add_benchmark name)
   add_executable(${name} ${ARGN})
