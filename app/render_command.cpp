@@ -304,9 +304,10 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
                               ? chooseProgressMode(static_cast<uint32_t>(plan->frames.size()), args.progress)
                               : ProgressMode::None);
   image::Rgba8Image picture;  // reused by every frame of a sequence
-  // PNG frames are written by one thread per core, at most one more picture
-  // than threads in memory.
-  const unsigned writers = WorkerPool::availableCores();
+  // PNG frames are written by one thread per core (no more than there are
+  // frames), at most one more picture than threads in memory.
+  const unsigned writers =
+      static_cast<unsigned>(std::min<size_t>(WorkerPool::availableCores(), std::max<size_t>(plan->frames.size(), 1)));
   image::PngWriteQueue pngQueue(writers, writers + 1, metadata, &times);
   size_t reported = 0;  // frames whose progress is shown
   const auto reportWritten = [&](size_t written) {

@@ -149,20 +149,18 @@ std::vector<TextureImage> uploadTextures(const Device& device, std::span<const T
 
   result.reserve(sources.size());
   VkDeviceSize offset = 0;
-  std::vector<uint8_t> chain;  // made in ordinary memory: staging memory may be slow to read back
+  std::vector<uint8_t> chain;  // levels 1.., made in ordinary memory: staging memory may be slow to read back
   for (size_t i = 0; i < sources.size(); ++i) {
     const TextureSource& source = sources[i];
     const std::vector<image::MipLevel>& chainLevels = levels[i];
     const size_t bytes = image::mipChainBytes(chainLevels);
+    // Host-coherent staging memory: no flush needed before the submission.
     auto* to = static_cast<uint8_t*>(staging.mapped) + offset;
-    if (chainLevels.size() == 1) {
-      std::memcpy(to, source.rgba.data(), source.rgba.size());
-    } else {
-      chain.resize(bytes);
-      std::memcpy(chain.data(), source.rgba.data(), source.rgba.size());
-      image::buildSrgbMipChain(chain, chainLevels);
-      // Host-coherent staging memory: no flush needed before the submission.
-      std::memcpy(to, chain.data(), bytes);
+    std::memcpy(to, source.rgba.data(), source.rgba.size());
+    if (chainLevels.size() > 1) {
+      chain.resize(bytes - source.rgba.size());
+      image::buildSrgbMipChain(source.rgba, chain, chainLevels);
+      std::memcpy(to + source.rgba.size(), chain.data(), chain.size());
     }
     TextureImage t = createTextureImage(device, source.extent, static_cast<uint32_t>(chainLevels.size()));
     if (source.mipmapped && noMips) t.mipFallbackReason = describe(source) + ": " + *noMips;

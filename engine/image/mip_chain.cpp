@@ -114,12 +114,14 @@ void downsampleSrgb(const uint8_t* src, uint32_t sw, uint32_t sh, uint8_t* dst, 
   }
 }
 
-void buildSrgbMipChain(std::span<uint8_t> chain, std::span<const MipLevel> levels) {
+void buildSrgbMipChain(std::span<const uint8_t> level0, std::span<uint8_t> rest, std::span<const MipLevel> levels) {
+  if (levels.size() < 2) return;
+  const size_t base = levels[1].offset;
   for (size_t i = 1; i < levels.size(); ++i) {
     const MipLevel& above = levels[i - 1];
     const MipLevel& level = levels[i];
-    downsampleSrgb(chain.data() + above.offset, above.width, above.height, chain.data() + level.offset, level.width,
-                   level.height);
+    const uint8_t* from = i == 1 ? level0.data() : rest.data() + (above.offset - base);
+    downsampleSrgb(from, above.width, above.height, rest.data() + (level.offset - base), level.width, level.height);
   }
 }
 

@@ -32,9 +32,11 @@ std::vector<MipLevel> mipLevels(uint32_t width, uint32_t height, bool mipmapped 
 // Bytes of all of `levels`.
 size_t mipChainBytes(std::span<const MipLevel> levels);
 
-// Fills levels 1.. of `chain` (mipChainBytes(levels) bytes) from level 0,
-// which the caller has put in its first levels[0].bytes() bytes.
-void buildSrgbMipChain(std::span<uint8_t> chain, std::span<const MipLevel> levels);
+// Makes levels 1.. of `levels` from `level0` (levels[0].bytes() bytes) into
+// `rest`, which holds them packed from levels[1].offset on
+// (mipChainBytes(levels) - levels[0].bytes() bytes): level 0 stays where the
+// caller has it, never copied.
+void buildSrgbMipChain(std::span<const uint8_t> level0, std::span<uint8_t> rest, std::span<const MipLevel> levels);
 
 // The same for one level: `dst` (dw x dh) sampled from `src` (sw x sh).
 void downsampleSrgb(const uint8_t* src, uint32_t sw, uint32_t sh, uint8_t* dst, uint32_t dw, uint32_t dh);

@@ -31,12 +31,6 @@ void validateMesh(const MeshUpload& mesh) {
   if (!mesh.writeVertices || mesh.positions == nullptr || mesh.positionStrideBytes < sizeof(glm::vec3)) {
     throw std::invalid_argument("MeshRenderer: the upload has no vertex writer or no host positions");
   }
-  for (size_t i = 0; i < mesh.indices.size(); ++i) {
-    if (mesh.indices[i] >= mesh.vertexCount) {
-      throw std::invalid_argument("MeshRenderer: index " + std::to_string(i) + " names vertex " +
-                                  std::to_string(mesh.indices[i]) + " of " + std::to_string(mesh.vertexCount));
-    }
-  }
   const scene::MaterialLibrary* library = mesh.materials;
   for (size_t i = 0; i < mesh.submeshes.size(); ++i) {
     const scene::Submesh& s = mesh.submeshes[i];

@@ -52,6 +52,8 @@ struct MeshUpload {
   std::span<const uint32_t> indices;
   std::span<const scene::Submesh> submeshes;
   const scene::MaterialLibrary* materials = nullptr;  // may be null when no submesh names one
+  // Contract, not checked again here: every index < vertexCount (the
+  // model's validation, scene::buildSkinnedRuntime, checks it once).
 };
 
 class MeshRenderer {

@@ -95,7 +95,8 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, std::shar
     r.mesh_.emplace(
         MeshRenderer::create(device, desc.pass.renderPass, upload, desc.pass.samples, r.wireframeBuilt_, desc.times));
     r.description_ = "CPU by skinFast";
-    if (desc.pool != nullptr && desc.pool->size() > 1 && model.positions.size() >= 2 * skin::kParallelGrain) {
+    // The pool only where skinFastParallel would split the mesh.
+    if (desc.pool != nullptr && skin::skinsInParts(model.vertexCount(), *desc.pool)) {
       r.skinningPool_ = desc.pool;
       r.description_ += " on " + std::to_string(desc.pool->size()) + " threads";
     }

@@ -253,6 +253,10 @@ void runKernel(Kernel kernel, const Job& job) {
   }
 }
 
+// Parts of at least kParallelGrain vertices, each starting at a multiple of
+// 16 (whole groups of the SIMD kernels).
+RangeSplit splitSkinning(size_t vertices, size_t threads) { return splitRange(vertices, threads, kParallelGrain, 16); }
+
 // Vertices first .. first + count of `job`, as a job of their own.
 Job partOf(const Job& job, size_t first, size_t count) {
   Job part = job;
@@ -298,7 +302,7 @@ Result<void> skinFastWith(Kernel kernel, const SkinningInput& in, std::span<cons
   // Parts of at least kParallelGrain vertices, each starting at a multiple
   // of 16 (whole groups of the SIMD kernels); a vertex's result does not
   // depend on its part (skinning_kernels.hpp).
-  const RangeSplit split = splitRange(job.count, pool != nullptr ? pool->size() : 1, kParallelGrain, 16);
+  const RangeSplit split = splitSkinning(job.count, pool != nullptr ? pool->size() : 1);
   if (split.parts < 2) {
     runKernel(kernel, job);
     return {};
@@ -312,6 +316,10 @@ Result<void> skinFastWith(Kernel kernel, const SkinningInput& in, std::span<cons
 Result<void> skinFast(const SkinningInput& in, std::span<const glm::mat4> palette, bool paletteHasScale,
                       const SkinningOutput& out) {
   return detail::skinFastWith(detail::bestKernel(), in, palette, paletteHasScale, out);
+}
+
+bool skinsInParts(size_t vertices, const WorkerPool& pool) {
+  return detail::splitSkinning(vertices, pool.size()).parts > 1;
 }
 
 Result<void> skinFastParallel(const SkinningInput& in, std::span<const glm::mat4> palette, bool paletteHasScale,

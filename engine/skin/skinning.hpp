@@ -107,6 +107,8 @@ Result<void> skinFast(const SkinningInput& input, std::span<const glm::mat4> pal
 // one-thread result bit for bit (no vertex depends on another). Smaller
 // meshes, or a pool of one thread, run on the caller.
 inline constexpr size_t kParallelGrain = 16384;
+// Whether skinFastParallel splits a mesh of `vertices` over `pool`.
+bool skinsInParts(size_t vertices, const WorkerPool& pool);
 Result<void> skinFastParallel(const SkinningInput& input, std::span<const glm::mat4> palette, bool paletteHasScale,
                               const SkinningOutput& output, WorkerPool& pool);
 

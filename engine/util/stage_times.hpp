@@ -35,22 +35,23 @@ class StageTimes {
 };
 
 // Times its own scope as one stage; does nothing when `times` is null (the
-// engine's callers that ask for no breakdown).
+// engine's callers that ask for no breakdown, every frame after the first).
+// `name` is a string literal: nothing is allocated unless the stage is kept.
 class StageTimer {
  public:
-  StageTimer(StageTimes* times, std::string name) : times_(times), name_(std::move(name)) {}
+  StageTimer(StageTimes* times, const char* name) : times_(times), name_(name) {}
   ~StageTimer() { stop(); }
   StageTimer(const StageTimer&) = delete;
   StageTimer& operator=(const StageTimer&) = delete;
   // Ends the stage before the scope does; idempotent.
   void stop() {
-    if (times_ != nullptr) times_->add(std::move(name_), start_);
+    if (times_ != nullptr) times_->add(name_, start_);
     times_ = nullptr;
   }
 
  private:
   StageTimes* times_;
-  std::string name_;
+  const char* name_;
   StageTimes::Clock::time_point start_ = StageTimes::Clock::now();
 };
 
