@@ -73,6 +73,11 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   if (Result<FramePlan> options = chooseFrames(a, std::nullopt, ""); !options) {
     return Outcome::usage(options.error());
   }
+  // Vulkan starts on its own thread while the model loads and the shader is
+  // translated (as render's start-up).
+  gpu::FeatureRequirements features;
+  features.vertexPipelineStoresAndAtomics = true;  // the capture of the shader's outputs
+  GpuStartup gpuStartup(global, features);
   Result<ModelSource> source = loadModelArgument(a.model);
   if (!source) {
     return Outcome::failure(source.error());
@@ -117,9 +122,7 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
     }
   }
 
-  gpu::FeatureRequirements features;
-  features.vertexPipelineStoresAndAtomics = true;  // the capture of the shader's outputs
-  Result<gpu::GpuContext> context = openGpu(global, features);
+  Result<gpu::GpuContext> context = gpuStartup.take();
   if (!context) return Outcome::failure(context.error());
   const gpu::Device& device = context->device;
 

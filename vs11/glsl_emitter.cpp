@@ -90,7 +90,10 @@ class Emitter {
     s += "layout(location = " + std::to_string(base + 10) + ") out float out_oFog;\n";
     bool writesPts = false;
     for (const auto& ins : p_.instructions) writesPts = writesPts || ins.dst.file == RegisterFile::OutPointSize;
-    s += writesPts ? "out gl_PerVertex { vec4 gl_Position; float gl_PointSize; };\n\n"
+    // A capture draws points, and a point list's vertex stage must write a
+    // point size: 1 where the program writes no oPts.
+    const bool pointSize = writesPts || o_.captureBinding.has_value();
+    s += pointSize ? "out gl_PerVertex { vec4 gl_Position; float gl_PointSize; };\n\n"
                    : "out gl_PerVertex { vec4 gl_Position; };\n\n";
     s += kHelpers;
     for (const auto& d : p_.defs) s += "const vec4 vs11_def" + std::to_string(d.reg) + " = " + vec4Literal(d.value) + ";\n";
@@ -107,7 +110,11 @@ class Emitter {
     for (const auto& ins : p_.instructions) s += instruction(ins);
     s += "  gl_Position = ";
     s += o_.flipY ? "vec4(oPos.x, -oPos.y, oPos.z, oPos.w);\n" : "oPos;\n";
-    if (writesPts) s += "  gl_PointSize = oPts;\n";
+    if (writesPts) {
+      s += "  gl_PointSize = oPts;\n";
+    } else if (pointSize) {
+      s += "  gl_PointSize = 1.0;\n";
+    }
     // The D3D rasterizer saw the colours clamped to [0, 1]; the capture keeps them raw.
     s += "  out_oD0 = clamp(oD0, 0.0, 1.0);\n  out_oD1 = clamp(oD1, 0.0, 1.0);\n";
     for (uint32_t t = 0; t < kTexcoordOutputs; ++t) s += "  out_oT" + std::to_string(t) + " = oT" + std::to_string(t) + ";\n";

@@ -10,7 +10,8 @@
 //            the engine's negative-height viewport (engine/gpu/pipeline.hpp) is the
 //            project's single y flip. flipY negates y here instead, for a renderer with a
 //            positive viewport; never both. z is not remapped.
-//            gl_PointSize = oPts when the program writes it.
+//            gl_PointSize = oPts when the program writes it; in capture mode 1.0
+//            otherwise (a capture draws points, whose vertex stage must write it).
 //   capture  (GlslOptions::captureBinding set) every output is also stored, raw, in
 //            layout(std430, set = captureSet, binding = captureBinding) writeonly buffer
 //            Vs11Capture { vec4 vs11_capture[]; }, kCaptureVec4sPerVertex vec4s per vertex

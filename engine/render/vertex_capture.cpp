@@ -40,24 +40,19 @@ Result<void> validateJob(const gpu::Device& device, const VertexCaptureJob& job)
 Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const VertexCaptureJob& job) {
   if (auto ok = validateJob(device, job); !ok) return ok.failure();
 
-  // Triangle-list draws process whole triangles only: the draw is padded to a
-  // multiple of 3 with zeroed vertices whose records are dropped.
-  const uint32_t drawCount = (job.vertexCount + 2) / 3 * 3;
-
   // Inputs, constants and the capture buffer, all host-visible.
   std::vector<gpu::BufferResource> streams;
   for (const CaptureAttribute& a : job.attributes) {
-    const VkDeviceSize bytes = VkDeviceSize{a.stride} * drawCount;
+    const VkDeviceSize bytes = VkDeviceSize{a.stride} * job.vertexCount;
     streams.push_back(gpu::createBuffer(device, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible));
-    std::memset(streams.back().mapped, 0, bytes);
-    std::memcpy(streams.back().mapped, a.data.data(), size_t{a.stride} * job.vertexCount);
+    std::memcpy(streams.back().mapped, a.data.data(), bytes);
   }
   const VkDeviceSize constantBytes = std::max<VkDeviceSize>(16, job.constants.size_bytes());
   gpu::BufferResource constants =
       gpu::createBuffer(device, constantBytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryUse::HostVisible);
   std::memset(constants.mapped, 0, constantBytes);
   if (!job.constants.empty()) std::memcpy(constants.mapped, job.constants.data(), job.constants.size_bytes());
-  const VkDeviceSize captureBytes = VkDeviceSize{drawCount} * job.vec4sPerVertex * sizeof(glm::vec4);
+  const VkDeviceSize captureBytes = VkDeviceSize{job.vertexCount} * job.vec4sPerVertex * sizeof(glm::vec4);
   gpu::BufferResource capture =
       gpu::createBuffer(device, captureBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::HostVisible);
   std::memset(capture.mapped, 0, captureBytes);
@@ -99,7 +94,7 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
   if (!vertexBuffers.empty()) {
     vkCmdBindVertexBuffers(cmd, 0, static_cast<uint32_t>(vertexBuffers.size()), vertexBuffers.data(), offsets.data());
   }
-  vkCmdDraw(cmd, drawCount, 1, 0, 0);
+  vkCmdDraw(cmd, job.vertexCount, 1, 0, 0);  // one point per vertex: each runs the shader once
   vkCmdEndRenderPass(cmd);  // its dependency makes the stores visible to the host
   VK_CHECK(vkEndCommandBuffer(cmd));
   gpu::Fence fence = gpu::createFence(device);
@@ -170,7 +165,7 @@ gpu::Pipeline createCapturePipeline(const gpu::Device& device, VkPipelineLayout 
   vertexInput.pVertexAttributeDescriptions = attributes.data();
   VkPipelineInputAssemblyStateCreateInfo assembly{};
   assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
-  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
   VkPipelineRasterizationStateCreateInfo raster{};
   raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
   raster.rasterizerDiscardEnable = VK_TRUE;

@@ -43,14 +43,17 @@ struct VertexCaptureJob {
 Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const VertexCaptureJob& job);
 
 // The pieces captureVertices is made of, for captures that draw differently
-// (engine/render/vs_skin_capture.* draws indexed batches with their own
+// (engine/render/vs_skin_capture.* draws each batch's vertices with its own
 // constants). A render pass with one subpass and no attachments, whose
 // dependency makes vertex-shader writes visible to host reads once it ends...
 gpu::RenderPass createCaptureRenderPass(const gpu::Device& device);
 // ... its 1x1 framebuffer ...
 gpu::Framebuffer createCaptureFramebuffer(const gpu::Device& device, VkRenderPass renderPass);
-// ... a triangle-list pipeline of the vertex stage alone, rasterization
-// discarded, no culling. The SPIR-V need only live for the call ...
+// ... a point-list pipeline of the vertex stage alone, rasterization
+// discarded: a draw of N vertices runs the shader once for each, where an
+// indexed triangle draw would run it again for vertices the hardware's (or
+// llvmpipe's) vertex cache has lost. The shader must write gl_PointSize, as
+// vs11's capture mode does. The SPIR-V need only live for the call ...
 gpu::Pipeline createCapturePipeline(const gpu::Device& device, VkPipelineLayout layout, VkRenderPass renderPass,
                                     std::span<const uint32_t> vertexSpirv,
                                     std::span<const VkVertexInputBindingDescription> bindings,

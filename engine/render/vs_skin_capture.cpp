@@ -81,14 +81,15 @@ void VsSkinCapture::record(VkCommandBuffer cmd, std::span<const glm::mat4> palet
   beginCapturePass(cmd, renderPass_, framebuffer_);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   buffers_.bindGeometry(cmd);
-  // One draw per batch, as VsSkinRenderer::record: gl_VertexIndex is the index
-  // value, and batches own disjoint vertices, so the draws write disjoint rows.
+  // One draw per batch with its constants, as VsSkinRenderer::record, but of
+  // the batch's own vertices as points: each runs the shader once, and
+  // gl_VertexIndex, the row it writes, is its batched index.
   const std::vector<vsskin::SkinBatch>& batches = buffers_.batches();
   for (size_t i = 0; i < batches.size(); ++i) {
-    if (batches[i].indexCount == 0) continue;
+    if (batches[i].vertexCount == 0) continue;
     const uint32_t offset = buffers_.constantOffset(i);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 1, &offset);
-    vkCmdDrawIndexed(cmd, batches[i].indexCount, 1, batches[i].firstIndex, 0, 0);
+    vkCmdDraw(cmd, batches[i].vertexCount, 1, batches[i].firstVertex, 0);
   }
   vkCmdEndRenderPass(cmd);  // its dependency makes the stores visible to the host
 }

@@ -53,7 +53,7 @@ class VsSkinCapture {
   void record(VkCommandBuffer cmd, std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene);
 
   // Record v of batched vertex v of the last completed capture (every batched
-  // vertex is named by its own batch's indices, so every record is written):
+  // vertex lies in its own batch's vertex range, so every record is written):
   // a view of the mapped capture buffer, overwritten by the next capture.
   std::span<const CaptureRecord> records() const;
 

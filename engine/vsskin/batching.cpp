@@ -64,9 +64,13 @@ Result<BatchedMesh> buildBatches(const scene::SkinnedRuntime& runtime, uint32_t 
     std::unordered_map<uint32_t, uint32_t> localBone;   // palette entry -> batch-local index
     std::unordered_map<uint32_t, uint32_t> localVertex;  // runtime vertex -> batched vertex
     auto close = [&] {
-      if (batch.indexCount) out.batches.push_back(batch);
+      if (batch.indexCount) {
+        batch.vertexCount = static_cast<uint32_t>(out.sourceVertex.size()) - batch.firstVertex;
+        out.batches.push_back(batch);
+      }
       batch = SkinBatch{};
       batch.firstIndex = static_cast<uint32_t>(out.indices.size());
+      batch.firstVertex = static_cast<uint32_t>(out.sourceVertex.size());
       batch.material = range.material;
       localBone.clear();
       localVertex.clear();

@@ -19,6 +19,11 @@ struct SkinBatch {
   std::vector<uint32_t> paletteEntries;  // batch-local bone k -> runtime palette entry
   uint32_t firstIndex = 0;               // into BatchedMesh::indices
   uint32_t indexCount = 0;
+  // The batched vertices this batch owns, [firstVertex, firstVertex +
+  // vertexCount): every one of them is used by its triangles and by no other
+  // batch's (a capture draws them as points, engine/render/vs_skin_capture.hpp).
+  uint32_t firstVertex = 0;
+  uint32_t vertexCount = 0;
   std::optional<uint32_t> material;      // the submesh's material
 };
 

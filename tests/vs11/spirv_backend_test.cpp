@@ -152,6 +152,7 @@ TEST(Capture, DeclaredAndWrittenWhenEnabled) {
   EXPECT_TRUE(contains(s, "vs11_capture[vs11_base + 3] = oT0;")) << s;
   EXPECT_TRUE(contains(s, "vs11_capture[vs11_base + 10] = oT7;")) << s;
   EXPECT_TRUE(contains(s, "vs11_capture[vs11_base + 11] = vec4(oFog, oPts, 0.0, 0.0);")) << s;
+  EXPECT_TRUE(contains(s, "gl_PointSize = oPts;")) << s;
   // The stores come after every instruction.
   EXPECT_LT(s.find("oPts = v4.x;"), s.find("vs11_capture[vs11_base + 0]")) << s;
   SpirvResult r = compileGlslToSpirv(s, ShaderStage::Vertex, "capture");
@@ -168,6 +169,20 @@ TEST(Capture, DataShadersCompileWithCapture) {
     ASSERT_TRUE(r.ok()) << r.error;
     EXPECT_EQ(r.words[0], kSpirvMagic);
   }
+}
+
+// A capture draws points (engine/render/vertex_capture.hpp), and a point
+// list's vertex stage must write a point size even when the program does not.
+TEST(Capture, WritesAPointSizeWithoutOPts) {
+  Program p = test::compileOk("vs.1.1\nmov oPos, v0\n");
+  GlslOptions o;
+  o.captureBinding = 1;
+  GlslResult g = emitGlsl(p, o);
+  ASSERT_TRUE(g.error.empty()) << g.error;
+  EXPECT_TRUE(contains(g.source, "out gl_PerVertex { vec4 gl_Position; float gl_PointSize; };")) << g.source;
+  EXPECT_TRUE(contains(g.source, "gl_PointSize = 1.0;")) << g.source;
+  EXPECT_FALSE(contains(emitGlsl(p).source, "gl_PointSize")) << "only a capture writes it";
+  EXPECT_TRUE(compileGlslToSpirv(g.source, ShaderStage::Vertex, "capture").ok());
 }
 
 TEST(Capture, AbsentByDefault) {

@@ -23,10 +23,21 @@ scene::SkinnedRuntime runtimeOf(const scene::SkinnedModel& m) {
 void expectFaithful(const scene::SkinnedRuntime& r, const BatchedMesh& b, uint32_t bonesPerBatch) {
   ASSERT_EQ(b.indices.size(), r.indices.size());
   size_t covered = 0;
+  uint32_t owned = 0;  // batched vertices of the batches so far
   for (const SkinBatch& batch : b.batches) {
     EXPECT_LE(batch.paletteEntries.size(), bonesPerBatch);
     EXPECT_EQ(batch.firstIndex, covered);
     covered += batch.indexCount;
+    // The batch's vertices follow the previous batch's, and its triangles use
+    // each of them and no other (a capture draws the range as points).
+    EXPECT_EQ(batch.firstVertex, owned);
+    owned += batch.vertexCount;
+    std::set<uint32_t> used;
+    for (uint32_t i = batch.firstIndex; i < batch.firstIndex + batch.indexCount; ++i) used.insert(b.indices[i]);
+    ASSERT_FALSE(used.empty());
+    EXPECT_EQ(*used.begin(), batch.firstVertex);
+    EXPECT_EQ(*used.rbegin(), batch.firstVertex + batch.vertexCount - 1);
+    EXPECT_EQ(used.size(), batch.vertexCount);
     for (uint32_t i = batch.firstIndex; i < batch.firstIndex + batch.indexCount; ++i) {
       const uint32_t v = b.indices[i];
       ASSERT_EQ(b.sourceVertex[v], r.indices[i]) << "index " << i;
@@ -45,6 +56,7 @@ void expectFaithful(const scene::SkinnedRuntime& r, const BatchedMesh& b, uint32
     }
   }
   EXPECT_EQ(covered, r.indices.size());
+  EXPECT_EQ(owned, b.vertexCount());
 }
 
 TEST(Batching, ChainRigSplitsUnder96ConstantsAndNotUnder256) {
