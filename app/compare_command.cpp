@@ -7,6 +7,7 @@
 // prints its figures (app/compare_report.hpp) and writes the pictures of
 // failing frames. Exit 1 when any frame or the triangles fail.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -173,55 +174,76 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   uint64_t worstPixels = 0, worstForgiven = 0;
   size_t failures = 0;
   std::vector<std::pair<std::string, size_t>> failedIn;  // check -> frames it failed in, in order of first failure
-  for (const PlannedFrame& frame : frames->frames) {
+  // Pipelined (SkinningCheck::advance): frame i is posed into slots[i % 2]
+  // while the GPU runs frame i - 1, whose slot stays untouched until its
+  // verdict is back.
+  struct PosedFrame {
+    std::vector<glm::mat4> palette;
+    std::vector<float> morphWeights;
+    scene::PosedMesh reference;
+    render::FrameInput input;
+  };
+  std::array<PosedFrame, 2> slots;
+  auto pose = [&](const PlannedFrame& frame, PosedFrame& into) -> Result<void> {
     const float t = frame.seconds;  // clamped to the animation's end
     Result<std::vector<glm::mat4>> palette = scene::samplePalette(checked, animation, t);
-    if (!palette) {
-      return finish(*context, Outcome::failure(palette.error()));
-    }
+    if (!palette) return palette.failure();
     Result<std::vector<float>> morphWeights = scene::sampleMorphWeights(checked, animation, t);
-    if (!morphWeights) {
-      return finish(*context, Outcome::failure(morphWeights.error()));
-    }
+    if (!morphWeights) return morphWeights.failure();
     Result<scene::PosedMesh> reference = scene::poseShaderReference(checked, *palette, *morphWeights);
-    if (!reference) {
-      return finish(*context, Outcome::failure(reference.error()));
+    if (!reference) return reference.failure();
+    into.palette = std::move(palette).value();
+    into.morphWeights = std::move(morphWeights).value();
+    into.reference = std::move(reference).value();
+    into.input = {into.palette, &into.reference, into.morphWeights};
+    return {};
+  };
+  for (size_t i = 0; i <= frames->frames.size(); ++i) {
+    const render::FrameInput* next = nullptr;
+    if (i < frames->frames.size()) {
+      if (Result<void> posed = pose(frames->frames[i], slots[i % 2]); !posed) {
+        return finish(*context, Outcome::failure(posed.error()));
+      }
+      next = &slots[i % 2].input;
     }
-    Result<render::FrameVerdict> verdict = check.check(*palette, *reference, *morphWeights);
+    Result<std::optional<render::FrameVerdict>> verdict = check.advance(next);
     if (!verdict) {
       return finish(*context, Outcome::failure(verdict.error()));
     }
-    const bool ok = verdict->pass();
-    worstMax = std::max(worstMax, verdict->positions.max);
-    worstRms = std::max(worstRms, verdict->positions.rms);
-    worstScreen = std::max(worstScreen, verdict->screen.max);
-    for (const vsskin::Finding& f : verdict->outputs) worstOutput = std::max(worstOutput, f.max);
-    if (verdict->picture) {
-      worstPixels = std::max(worstPixels, verdict->picture->differingOffMask);
-      worstForgiven = std::max(worstForgiven, verdict->picture->forgivenPixels);
+    if (!*verdict) continue;  // the first frame is on its way
+    const PlannedFrame& frame = frames->frames[i - 1];
+    const render::FrameVerdict& v = **verdict;
+    const bool ok = v.pass();
+    worstMax = std::max(worstMax, v.positions.max);
+    worstRms = std::max(worstRms, v.positions.rms);
+    worstScreen = std::max(worstScreen, v.screen.max);
+    for (const vsskin::Finding& f : v.outputs) worstOutput = std::max(worstOutput, f.max);
+    if (v.picture) {
+      worstPixels = std::max(worstPixels, v.picture->differingOffMask);
+      worstForgiven = std::max(worstForgiven, v.picture->forgivenPixels);
     }
     if (text) {
       fmt::print("frame {:4} t={:7.3f} s: {}{}\n", frame.number, static_cast<double>(frame.requestedSeconds),
-                 frameFigures(*verdict, diagonal), ok ? "" : "  FAIL");
+                 frameFigures(v, diagonal), ok ? "" : "  FAIL");
     } else {
       nlohmann::json f = {{"number", frame.number}, {"time", frame.requestedSeconds}, {"pass", ok},
-                          {"positions", findingJson(verdict->positions)}, {"screen", findingJson(verdict->screen)},
-                          {"depth", findingJson(verdict->depth)}};
+                          {"positions", findingJson(v.positions)}, {"screen", findingJson(v.screen)},
+                          {"depth", findingJson(v.depth)}};
       nlohmann::json outputs = nlohmann::json::array();
-      for (const vsskin::Finding& o : verdict->outputs) outputs.push_back(findingJson(o));
+      for (const vsskin::Finding& o : v.outputs) outputs.push_back(findingJson(o));
       f["outputs"] = outputs;
-      f["picture"] = verdict->picture ? nlohmann::json({{"pass", verdict->picture->pass},
-                                                         {"differingOffEdges", verdict->picture->differingOffMask},
-                                                         {"unmatchedOffEdges", verdict->picture->unmatchedOffMask},
-                                                         {"forgivenOnEdges", verdict->picture->forgivenPixels}})
-                                      : nlohmann::json(nullptr);
-      f["failed"] = failedChecks(*verdict);
-      f["failures"] = ok ? std::vector<std::string>{} : frameFailures(*verdict, check);
+      f["picture"] = v.picture ? nlohmann::json({{"pass", v.picture->pass},
+                                                 {"differingOffEdges", v.picture->differingOffMask},
+                                                 {"unmatchedOffEdges", v.picture->unmatchedOffMask},
+                                                 {"forgivenOnEdges", v.picture->forgivenPixels}})
+                               : nlohmann::json(nullptr);
+      f["failed"] = failedChecks(v);
+      f["failures"] = ok ? std::vector<std::string>{} : frameFailures(v, check);
       frameReports.push_back(f);
     }
     if (ok) continue;
     ++failures;
-    for (const std::string& name : failedChecks(*verdict)) {
+    for (const std::string& name : failedChecks(v)) {
       auto it = std::find_if(failedIn.begin(), failedIn.end(), [&](const auto& e) { return e.first == name; });
       if (it == failedIn.end()) {
         failedIn.emplace_back(name, 1);
@@ -230,9 +252,9 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
       }
     }
     if (text) {
-      for (const std::string& line : frameFailures(*verdict, check)) fmt::print("  frame {} FAIL {}\n", frame.number, line);
+      for (const std::string& line : frameFailures(v, check)) fmt::print("  frame {} FAIL {}\n", frame.number, line);
     }
-    if (!a.outDir.empty() && verdict->picture) {
+    if (!a.outDir.empty() && v.picture) {
       const std::filesystem::path dir(a.outDir);
       const std::string stem = fmt::format("frame{:05}", frame.number);
       (void)image::writePng(dir / (stem + "-gpu.png"), check.gpuPicture(), {});

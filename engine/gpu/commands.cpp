@@ -77,14 +77,22 @@ void recordHostReadBarrier(VkCommandBuffer cmd, VkBuffer buffer) {
                        nullptr);
 }
 
-void submitAndWait(const Device& device, VkCommandBuffer cmd, VkFence fence) {
-  VkSubmitInfo submit{};
-  submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
-  submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &cmd;
+void submit(const Device& device, VkCommandBuffer cmd, VkFence fence) {
+  VkSubmitInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+  info.commandBufferCount = 1;
+  info.pCommandBuffers = &cmd;
   VK_CHECK(vkResetFences(device, 1, &fence));
-  VK_CHECK(vkQueueSubmit(device.graphicsQueue(), 1, &submit, fence));
+  VK_CHECK(vkQueueSubmit(device.graphicsQueue(), 1, &info, fence));
+}
+
+void waitForFence(const Device& device, VkFence fence) {
   VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, kSubmitTimeoutNs));
+}
+
+void submitAndWait(const Device& device, VkCommandBuffer cmd, VkFence fence) {
+  submit(device, cmd, fence);
+  waitForFence(device, fence);
 }
 
 }  // namespace skinview::gpu

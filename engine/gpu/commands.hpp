@@ -47,8 +47,13 @@ void recordImageTransition(VkCommandBuffer cmd, VkImage image, const ImageTransi
 // reads once the submission's fence has signalled.
 void recordHostReadBarrier(VkCommandBuffer cmd, VkBuffer buffer);
 
-// Submits `cmd` to the graphics queue signalling `fence` (reset first) and
-// waits up to kSubmitTimeoutNs; a time-out throws VulkanError (VK_TIMEOUT).
+// Submits `cmd` to the graphics queue signalling `fence` (reset first), and
+// returns at once.
+void submit(const Device& device, VkCommandBuffer cmd, VkFence fence);
+// Waits up to kSubmitTimeoutNs for `fence`; a time-out throws VulkanError
+// (VK_TIMEOUT).
+void waitForFence(const Device& device, VkFence fence);
+// submit, then waitForFence.
 void submitAndWait(const Device& device, VkCommandBuffer cmd, VkFence fence);
 
 }  // namespace skinview::gpu

@@ -97,17 +97,50 @@ double SkinningCheck::screenTolerance() const {
   return options_.tolerances.screen * std::sqrt(w * w + h * h);
 }
 
+SkinningCheck::~SkinningCheck() {
+  // Nothing the submission uses may be destroyed under it; a destructor
+  // cannot report a failed wait, and the device's own teardown waits too.
+  if (!inFlight_.value) return;
+  const VkFence fence = fence_.get();
+  (void)vkWaitForFences(*device_, 1, &fence, VK_TRUE, gpu::kSubmitTimeoutNs);
+}
+
 Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, const scene::PosedMesh& reference,
                                           std::span<const float> morphWeights) {
+  if (inFlight_.value) return makeError("check() while a pipelined frame is in flight");
+  const FrameInput frame{palette, &reference, morphWeights};
+  Result<std::optional<FrameVerdict>> started = advance(&frame);
+  if (!started) return started.failure();
+  Result<std::optional<FrameVerdict>> judged = advance(nullptr);
+  if (!judged) return judged.failure();
+  return std::move(**judged);
+}
+
+Result<std::optional<FrameVerdict>> SkinningCheck::advance(const FrameInput* next) {
+  const scene::PosedMesh* previous = nullptr;
+  if (inFlight_.value) {
+    collectFrame();
+    previous = std::exchange(inFlightReference_, nullptr);
+  }
+  if (next) {
+    if (Result<void> submitted = submitFrame(*next); !submitted) return submitted.failure();
+  }
+  // The CPU's half of the previous frame, while the GPU runs the next.
+  if (!previous) return std::optional<FrameVerdict>();
+  return std::optional<FrameVerdict>(judge(*previous));
+}
+
+Result<void> SkinningCheck::submitFrame(const FrameInput& frame) {
+  if (!frame.reference) return makeError("a frame to check without its reference");
+  const scene::PosedMesh& reference = *frame.reference;
   if (reference.positions.size() != vertexCount_ ||
       (!reference.normals.empty() && reference.normals.size() != normalCount_)) {
     return makeError("the reference has " + std::to_string(reference.positions.size()) + " positions and " +
                      std::to_string(reference.normals.size()) + " normals for a model of " +
                      std::to_string(vertexCount_) + " vertices");
   }
-  const vsskin::OutputTolerances& tol = options_.tolerances;
-  const std::vector<uint32_t>& source = mesh_.batched.sourceVertex;
-  FrameVerdict v;
+  // The buffers written below were last read by the previous submission,
+  // which has completed (collectFrame).
 
   // The CPU-skinned side's vertex stream, for its capture and its picture:
   // its positions and normals are the reference's (without normals, the
@@ -120,9 +153,9 @@ Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, co
   const std::span<const uint8_t> stream = passMesh_.stream.bytes;
 
   // What the pictures read: the palette and camera of each side, the
-  // CPU-skinned side's vertices (the previous frame's submission has completed).
+  // CPU-skinned side's vertices.
   if (gpuTarget_) {
-    if (auto prepared = gpuScene_->prepareFrame(palette, camera_, aspect_, morphWeights); !prepared) {
+    if (auto prepared = gpuScene_->prepareFrame(frame.palette, camera_, aspect_, frame.morphWeights); !prepared) {
       return prepared.failure();
     }
     if (auto replaced = passScene_->setVertexStream(stream); !replaced) return replaced.failure();
@@ -133,7 +166,7 @@ Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, co
   passCapture_->setVertices(stream);
   // The GPU side's bind pose, morphed by the frame's weights.
   if (morphedBind_) {
-    if (auto morphed = morphedBind_->apply(morphWeights); !morphed) return morphed.failure();
+    if (auto morphed = morphedBind_->apply(frame.morphWeights); !morphed) return morphed.failure();
     if (auto written = vsskin::writeBindVertices(mesh_.stream, mesh_.batched, morphedBind_->positions(),
                                                  morphedBind_->normals());
         !written) {
@@ -148,8 +181,8 @@ Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, co
   // frame's camera; the same shader over the CPU-skinned mesh through the same
   // camera (the reference for every other output); both pictures.
   gpu::beginOneTimeCommands(cmd_);
-  modelCapture_->record(cmd_, palette, vsskin::SceneConstants{});
-  litCapture_->record(cmd_, palette, lit_);
+  modelCapture_->record(cmd_, frame.palette, vsskin::SceneConstants{});
+  litCapture_->record(cmd_, frame.palette, lit_);
   passCapture_->record(cmd_, kIdentityPalette, lit_);
   if (gpuTarget_) {
     for (auto [scene, target] : {std::pair{&*gpuScene_, &*gpuTarget_}, std::pair{&*passScene_, &*passTarget_}}) {
@@ -159,24 +192,46 @@ Result<FrameVerdict> SkinningCheck::check(std::span<const glm::mat4> palette, co
     }
   }
   VK_CHECK(vkEndCommandBuffer(cmd_));
-  gpu::submitAndWait(*device_, cmd_, fence_);
+  gpu::submit(*device_, cmd_, fence_);
+  inFlight_.value = true;
+  inFlightReference_ = frame.reference;
+  return {};
+}
 
-  v.positions = vsskin::checkPositions(modelCapture_->records(), source, reference.positions, positionTolerance());
-  // Through the frame's camera: the screen, then every other output.
-  const std::span<const CaptureRecord> lit = litCapture_->records();
-  const std::vector<glm::dvec3> screen =
-      vsskin::projectToScreen(reference.positions, viewProjection_, options_.size.width, options_.size.height);
-  vertexOk_.assign(vertexCount_, 1);
-  vsskin::ScreenFindings s = vsskin::checkScreen(lit, source, screen, options_.size.width, options_.size.height,
-                                                 screenTolerance(), tol.depth, vertexOk_);
-  v.screen = std::move(s.screen);
-  v.depth = std::move(s.depth);
-  v.outputs = vsskin::checkOutputs(lit, source, passCapture_->records(), passMesh_.batched.sourceVertex, vertexCount_,
-                                   written_, tol);
-
+void SkinningCheck::collectFrame() {
+  // A failed wait ends the sequence: the destructor does not wait again.
+  inFlight_.value = false;
+  gpu::waitForFence(*device_, fence_);
+  auto copyOut = [](const VsSkinCapture& capture, std::vector<CaptureRecord>& out) {
+    const std::span<const CaptureRecord> records = capture.records();
+    out.assign(records.begin(), records.end());
+  };
+  copyOut(*modelCapture_, modelRecords_);
+  copyOut(*litCapture_, litRecords_);
+  copyOut(*passCapture_, passRecords_);
   if (gpuTarget_) {
     gpuTarget_->readPixelsInto(gpuPicture_);
     passTarget_->readPixelsInto(cpuPicture_);
+  }
+}
+
+FrameVerdict SkinningCheck::judge(const scene::PosedMesh& reference) {
+  const vsskin::OutputTolerances& tol = options_.tolerances;
+  const std::vector<uint32_t>& source = mesh_.batched.sourceVertex;
+  FrameVerdict v;
+  v.positions = vsskin::checkPositions(modelRecords_, source, reference.positions, positionTolerance());
+  // Through the frame's camera: the screen, then every other output.
+  const std::vector<glm::dvec3> screen =
+      vsskin::projectToScreen(reference.positions, viewProjection_, options_.size.width, options_.size.height);
+  vertexOk_.assign(vertexCount_, 1);
+  vsskin::ScreenFindings s = vsskin::checkScreen(litRecords_, source, screen, options_.size.width,
+                                                 options_.size.height, screenTolerance(), tol.depth, vertexOk_);
+  v.screen = std::move(s.screen);
+  v.depth = std::move(s.depth);
+  v.outputs = vsskin::checkOutputs(litRecords_, source, passRecords_, passMesh_.batched.sourceVertex, vertexCount_,
+                                   written_, tol);
+
+  if (gpuTarget_) {
     // Only edges whose vertices agree on the screen are forgiven.
     image::triangleEdgeMaskInto(mask_, options_.size.width, options_.size.height, screen, vertexOk_, modelEdges_,
                                 options_.edgeRadius);

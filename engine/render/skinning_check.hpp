@@ -14,11 +14,15 @@
 // Everything (captures, renderers, pipelines, buffers, targets) is made once
 // in create() and reused for every frame, and a frame's GPU work (three
 // captures and two pictures) is one submission; a frame's buffers are reused
-// (it allocates only the screen positions and the verdict).
+// (it allocates only the screen positions and the verdict). A sequence is
+// pipelined (advance()): while the GPU runs one frame, the CPU judges the
+// frame before it and the caller poses the one after, so on two cores the
+// judging costs little more than the GPU's work.
 #include <array>
 #include <memory>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -58,6 +62,14 @@ struct FrameVerdict {
   bool pass() const;
 };
 
+// One frame to check (see SkinningCheck::check for each field). Views: what
+// they name must stay unchanged until the frame's verdict is returned.
+struct FrameInput {
+  std::span<const glm::mat4> palette;
+  const scene::PosedMesh* reference = nullptr;
+  std::span<const float> morphWeights;
+};
+
 class SkinningCheck {
  public:
   // `runtime` is the model as the GPU gets it (its influences feed the
@@ -76,8 +88,21 @@ class SkinningCheck {
   // (scene::sampleMorphWeights; empty: the defaults), with which the GPU side
   // is fed the morphed bind pose, as a D3D9 engine fed its shader. Fails on
   // sizes that do not fit.
+  // Not while a pipelined frame is in flight (an error).
   Result<FrameVerdict> check(std::span<const glm::mat4> palette, const scene::PosedMesh& reference,
                              std::span<const float> morphWeights = {});
+
+  // The pipelined form: starts `next`'s GPU work (nullptr: no more frames)
+  // and returns the verdict of the frame the previous call started (nullopt
+  // on the first call), judged while the GPU runs `next`. The verdicts are
+  // check()'s exactly. Call it once more with nullptr for the last verdict;
+  // until then that frame's FrameInput must stay valid. On an error the
+  // sequence is over (the frame in flight is waited for).
+  Result<std::optional<FrameVerdict>> advance(const FrameInput* next);
+
+  SkinningCheck(SkinningCheck&&) noexcept = default;
+  SkinningCheck& operator=(SkinningCheck&&) = delete;  // would drop a frame in flight
+  ~SkinningCheck();  // waits for a frame in flight
 
   const SkinningCheckOptions& options() const { return options_; }
   double diagonal() const { return diagonal_; }  // of the bounds, model units
@@ -89,7 +114,7 @@ class SkinningCheck {
   const std::array<uint8_t, vs11::kCaptureVec4sPerVertex>& written() const { return written_; }
   size_t batchCount() const { return mesh_.batched.batches.size(); }
 
-  // The pictures of the last check() (empty without pictures): the
+  // The pictures of the last verdict (empty without pictures): the
   // GPU-skinned render, the CPU-skinned one, and where they differ with the
   // forgiven edge pixels in blue (image::makeMaskedDiffImage).
   const image::Rgba8Image& gpuPicture() const { return gpuPicture_; }
@@ -98,6 +123,25 @@ class SkinningCheck {
 
  private:
   SkinningCheck() = default;
+  // The frame's inputs into the buffers, its work recorded and submitted.
+  Result<void> submitFrame(const FrameInput& frame);
+  // Waits for the submitted frame and copies what it wrote out of the mapped
+  // memory that the next frame overwrites.
+  void collectFrame();
+  // The collected frame against its reference (CPU only).
+  FrameVerdict judge(const scene::PosedMesh& reference);
+
+  // True while a submission is in flight; false in a moved-from check.
+  struct InFlight {
+    bool value = false;
+    InFlight() = default;
+    InFlight(InFlight&& o) noexcept : value(std::exchange(o.value, false)) {}
+    InFlight& operator=(InFlight&& o) noexcept {
+      value = std::exchange(o.value, false);
+      return *this;
+    }
+  };
+
   const gpu::Device* device_ = nullptr;  // not owned; outlives the check
   SkinningCheckOptions options_;
   vsskin::PreparedMesh mesh_;           // the GPU side
@@ -128,6 +172,10 @@ class SkinningCheck {
   gpu::CommandPool commandPool_;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with commandPool_
   gpu::Fence fence_;
+  InFlight inFlight_;
+  const scene::PosedMesh* inFlightReference_ = nullptr;  // the caller's, for judge()
+  // The collected frame: the captures' records and both pictures.
+  std::vector<CaptureRecord> modelRecords_, litRecords_, passRecords_;
   image::Rgba8Image gpuPicture_, cpuPicture_;
   image::PixelMask mask_;
   std::vector<uint8_t> vertexOk_;

@@ -7,6 +7,8 @@
 //   at 640x480, although the perturbation flips the coverage of edge pixels;
 // - it still fails a real error: one wrong bone index on one vertex of the
 //   model is reported in the frames where it matters, naming that vertex.
+// - pipelined (advance), its verdicts and pictures are those of one frame at
+//   a time, and a check dropped with a frame in flight waits for it.
 // The shader-side errors (swapped weights, palette base, transposed matrix,
 // normals of the wrong bone) are tests/app/compare_cli_test.cpp's.
 #include <gtest/gtest.h>
@@ -168,6 +170,106 @@ TEST(SkinningCheckInjected, OneWrongBoneIndexOnOneVertexFailsNamingIt) {
     EXPECT_EQ(v->positions.failing, 1u) << "t=" << t;  // it is in one batch, once
   }
   EXPECT_GT(failed, times.size() / 2) << "the wrong bone should be caught in most frames";
+}
+
+// Every figure of a verdict, and the pictures' bytes, as one comparable row.
+struct VerdictRow {
+  std::vector<double> figures;
+  std::vector<uint8_t> gpuPixels, cpuPixels;
+  bool operator==(const VerdictRow&) const = default;
+};
+
+VerdictRow rowOf(const render::FrameVerdict& v, const render::SkinningCheck& check) {
+  VerdictRow row;
+  for (const vsskin::Finding* f : {&v.positions, &v.screen, &v.depth}) {
+    row.figures.insert(row.figures.end(), {f->max, f->rms, static_cast<double>(f->failing), static_cast<double>(f->first)});
+  }
+  for (const vsskin::Finding& f : v.outputs) row.figures.insert(row.figures.end(), {f.max, f.rms});
+  row.figures.insert(row.figures.end(), {static_cast<double>(v.picture->differingOffMask),
+                                         static_cast<double>(v.picture->unmatchedOffMask),
+                                         static_cast<double>(v.picture->forgivenPixels)});
+  row.gpuPixels = check.gpuPicture().pixels;
+  row.cpuPixels = check.cpuPicture().pixels;
+  return row;
+}
+
+TEST(SkinningCheckPipelined, VerdictsAreThoseOfOneFrameAtATime) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  Result<scene::SkinnedModel> model = loadCase("CesiumMan/CesiumMan.gltf");
+  ASSERT_TRUE(model) << model.error();
+  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(*model);
+  ASSERT_TRUE(runtime) << runtime.error();
+  Result<vsskin::SkinningShader> shader = loadShader("skin4_dx9.vsh");
+  ASSERT_TRUE(shader) << shader.error();
+  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, size_t{0});
+  ASSERT_TRUE(bounds);
+  // Each frame's inputs, made once and kept (advance reads them late).
+  const std::vector<float> times = frameTimes(*runtime);
+  std::vector<std::vector<glm::mat4>> palettes;
+  std::vector<scene::PosedMesh> references;
+  for (float t : times) {
+    Result<std::vector<glm::mat4>> palette = scene::samplePalette(*runtime, size_t{0}, t);
+    Result<scene::PosedMesh> reference = scene::poseShaderReference(*runtime, size_t{0}, t);
+    ASSERT_TRUE(palette && reference);
+    palettes.push_back(std::move(palette).value());
+    references.push_back(std::move(reference).value());
+  }
+  Result<render::SkinningCheck> check = render::SkinningCheck::create(ctx->device, *shader, *runtime, *bounds);
+  ASSERT_TRUE(check) << check.error();
+  std::vector<VerdictRow> alone;
+  for (size_t i = 0; i < times.size(); ++i) {
+    Result<render::FrameVerdict> v = check->check(palettes[i], references[i]);
+    ASSERT_TRUE(v) << v.error();
+    alone.push_back(rowOf(*v, *check));
+  }
+  std::vector<VerdictRow> pipelined;
+  for (size_t i = 0; i <= times.size(); ++i) {
+    const render::FrameInput input{i < times.size() ? std::span<const glm::mat4>(palettes[i]) : std::span<const glm::mat4>(),
+                                   i < times.size() ? &references[i] : nullptr, {}};
+    Result<std::optional<render::FrameVerdict>> v = check->advance(i < times.size() ? &input : nullptr);
+    ASSERT_TRUE(v) << v.error();
+    ASSERT_EQ(v->has_value(), i > 0) << "frame " << i;
+    if (i == 1) {
+      // Not one frame at a time while one is in flight.
+      Result<render::FrameVerdict> refused = check->check(palettes[0], references[0]);
+      ASSERT_FALSE(refused);
+      EXPECT_NE(refused.error().find("in flight"), std::string::npos) << refused.error();
+    }
+    if (*v) pipelined.push_back(rowOf(**v, *check));
+  }
+  ASSERT_EQ(pipelined.size(), alone.size());
+  for (size_t i = 0; i < alone.size(); ++i) EXPECT_TRUE(pipelined[i] == alone[i]) << "frame " << i;
+  // The frames differ from each other: the comparison above could fail.
+  EXPECT_FALSE(alone.front().gpuPixels == alone[alone.size() / 2].gpuPixels);
+}
+
+TEST(SkinningCheckPipelined, ACheckDroppedWithAFrameInFlightWaitsForIt) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(scene::makeArmModel());
+  ASSERT_TRUE(runtime) << runtime.error();
+  Result<vsskin::SkinningShader> shader = loadShader("skin2_dx9.vsh");
+  ASSERT_TRUE(shader) << shader.error();
+  Result<scene::Bounds> bounds = scene::animationBounds(*runtime, size_t{0});
+  ASSERT_TRUE(bounds);
+  Result<std::vector<glm::mat4>> palette = scene::samplePalette(*runtime, size_t{0}, 0.5f);
+  Result<scene::PosedMesh> reference = scene::poseShaderReference(*runtime, size_t{0}, 0.5f);
+  ASSERT_TRUE(palette && reference);
+  {
+    Result<render::SkinningCheck> check = render::SkinningCheck::create(ctx->device, *shader, *runtime, *bounds);
+    ASSERT_TRUE(check) << check.error();
+    const render::FrameInput input{*palette, &*reference, {}};
+    Result<std::optional<render::FrameVerdict>> started = check->advance(&input);
+    ASSERT_TRUE(started) << started.error();
+    EXPECT_FALSE(started->has_value());
+    // Moved while in flight: only the new owner waits.
+    render::SkinningCheck moved = std::move(*check);
+  }  // destroyed in flight: the validation layer reports a destroyed object still in use, failing the test
+  const render::FrameInput bad{*palette, nullptr, {}};
+  Result<render::SkinningCheck> again = render::SkinningCheck::create(ctx->device, *shader, *runtime, *bounds);
+  ASSERT_TRUE(again) << again.error();
+  Result<std::optional<render::FrameVerdict>> refused = again->advance(&bad);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().find("without its reference"), std::string::npos) << refused.error();
 }
 
 }  // namespace
