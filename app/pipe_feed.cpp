@@ -4,14 +4,19 @@
 
 #include <cerrno>
 #include <cstring>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "engine/image/yuv420.hpp"
 
 namespace skinview::app {
 namespace {
 
-// All of `frame`'s bytes to `fd`, or strerror's reason.
-Result<void> writeAll(int fd, const image::Rgba8Image& frame) {
-  const uint8_t* at = frame.pixels.data();
-  size_t left = frame.pixels.size();
+// All of `bytes` to `fd`, or strerror's reason.
+Result<void> writeAll(int fd, std::span<const uint8_t> bytes) {
+  const uint8_t* at = bytes.data();
+  size_t left = bytes.size();
   while (left > 0) {
     const ssize_t n = ::write(fd, at, left);
     if (n < 0 && errno == EINTR) continue;
@@ -24,7 +29,14 @@ Result<void> writeAll(int fd, const image::Rgba8Image& frame) {
 
 }  // namespace
 
-PipeFeed::PipeFeed(int fd, size_t capacity)
-    : queue_(1, capacity, [fd](const image::PictureQueue::Item& item) { return writeAll(fd, item.picture); }) {}
+PipeFeed::PipeFeed(int fd, size_t capacity, PipeLayout layout)
+    : queue_(1, capacity, [fd, layout, converted = std::make_shared<std::vector<uint8_t>>()](
+                              const image::PictureQueue::Item& item) -> Result<void> {
+        if (layout == PipeLayout::Rgba) return writeAll(fd, item.picture.pixels);
+        // One worker: the conversion buffer is this thread's alone.
+        converted->resize(image::yuv420Bytes(item.picture.width, item.picture.height));
+        if (Result<void> done = image::rgbaToYuv420(item.picture, *converted); !done) return done;
+        return writeAll(fd, *converted);
+      }) {}
 
 }  // namespace skinview::app

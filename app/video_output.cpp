@@ -33,22 +33,37 @@ struct FormatInfo {
   const char* extension;
   const char* description;
   const char* encoder;  // as `ffmpeg -encoders` lists it
+  PipeLayout layout;    // what the pipe carries: 4:2:0 for the encoders that store it
   std::vector<std::string> outputArguments;
 };
 
+// ffmpeg's description of the raw frames on the pipe. 4:2:0 frames are
+// image::rgbaToYuv420's, and their colour tags go with them into the stream,
+// so a player shows the picture's colours (BT.709, TV range, sRGB transfer)
+// instead of guessing.
+std::vector<std::string> inputArguments(PipeLayout layout, uint32_t width, uint32_t height, double fps) {
+  std::vector<std::string> args = {"-f", "rawvideo", "-pix_fmt", layout == PipeLayout::Yuv420 ? "yuv420p" : "rgba",
+                                   "-s", fmt::format("{}x{}", width, height), "-framerate", fmt::format("{}", fps)};
+  if (layout == PipeLayout::Yuv420) {
+    args.insert(args.end(), {"-color_range", "tv", "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc",
+                             "iec61966-2-1"});
+  }
+  return args;
+}
+
 const std::vector<FormatInfo>& formats() {
   static const std::vector<FormatInfo> all = {
-      {VideoFormat::Mp4, ".mp4", "H.264 in MP4", "libx264",
+      {VideoFormat::Mp4, ".mp4", "H.264 in MP4", "libx264", PipeLayout::Yuv420,
        {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4"}},
-      {VideoFormat::Mkv, ".mkv", "H.264 in Matroska", "libx264",
+      {VideoFormat::Mkv, ".mkv", "H.264 in Matroska", "libx264", PipeLayout::Yuv420,
        {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p", "-f", "matroska"}},
-      {VideoFormat::Webm, ".webm", "VP9 in WebM", "libvpx-vp9",
+      {VideoFormat::Webm, ".webm", "VP9 in WebM", "libvpx-vp9", PipeLayout::Yuv420,
        {"-c:v", "libvpx-vp9", "-crf", "32", "-b:v", "0", "-deadline", "realtime", "-cpu-used", "8", "-row-mt", "1",
         "-pix_fmt", "yuv420p", "-f", "webm"}},
-      {VideoFormat::Gif, ".gif", "an animated GIF (its palette made from every frame)", "gif",
+      {VideoFormat::Gif, ".gif", "an animated GIF (its palette made from every frame)", "gif", PipeLayout::Rgba,
        {"-filter_complex", "[0:v]split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=sierra2_4a",
         "-loop", "0", "-f", "gif"}},
-      {VideoFormat::Webp, ".webp", "an animated WebP", "libwebp_anim",
+      {VideoFormat::Webp, ".webp", "an animated WebP", "libwebp_anim", PipeLayout::Rgba,
        {"-c:v", "libwebp_anim", "-quality", "80", "-loop", "0", "-f", "webp"}},
   };
   return all;
@@ -173,9 +188,7 @@ std::optional<VideoFormat> videoFormatNamed(std::string_view name) {
 
 const char* videoExtensions() { return ".mp4, .mkv, .webm, .gif, .webp"; }
 
-bool needsEvenSize(VideoFormat format) {
-  return format == VideoFormat::Mp4 || format == VideoFormat::Mkv || format == VideoFormat::Webm;
-}
+bool needsEvenSize(VideoFormat format) { return info(format).layout == PipeLayout::Yuv420; }
 
 VideoWriter::VideoWriter(VideoWriter&& other) noexcept { *this = std::move(other); }
 
@@ -259,9 +272,10 @@ Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat forma
   // A dead encoder makes write() fail with EPIPE, which is reported, rather
   // than kill the process.
   ::signal(SIGPIPE, SIG_IGN);
-  std::vector<std::string> argv = {ffmpeg, "-hide_banner", "-loglevel", "error", "-y",
-                                   "-f", "rawvideo", "-pix_fmt", "rgba", "-s", fmt::format("{}x{}", width, height),
-                                   "-framerate", fmt::format("{}", fps), "-i", "pipe:0", "-fps_mode", "passthrough"};
+  std::vector<std::string> argv = {ffmpeg, "-hide_banner", "-loglevel", "error", "-y"};
+  const std::vector<std::string> input = inputArguments(f.layout, width, height, fps);
+  argv.insert(argv.end(), input.begin(), input.end());
+  argv.insert(argv.end(), {"-i", "pipe:0", "-fps_mode", "passthrough"});
   argv.insert(argv.end(), f.outputArguments.begin(), f.outputArguments.end());
   argv.push_back(w.temporary_);
   Result<pid_t> child = spawn(argv, fds[0], devNull, w.errorLog_);
@@ -274,7 +288,7 @@ Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat forma
   w.child_ = *child;
   w.pipe_ = fds[1];
   // Two frames may wait while ffmpeg takes in a third.
-  w.feed_ = std::make_unique<PipeFeed>(w.pipe_, 2);
+  w.feed_ = std::make_unique<PipeFeed>(w.pipe_, 2, f.layout);
   return w;
 }
 

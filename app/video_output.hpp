@@ -1,10 +1,12 @@
 #pragma once
 // Videos and animated images of a rendered sequence, through the `ffmpeg`
-// program (Debian's ffmpeg) fed raw RGBA frames on a pipe. Why a pipe and not
-// the libraries: docs/render-command.md, "Videos and animated images".
+// program (Debian's ffmpeg) fed raw frames on a pipe (app/pipe_feed.hpp).
+// Why a pipe and not the libraries: docs/render-command.md, "Videos and
+// animated images".
 //
-// The container comes from the file name: .mp4 and .mkv H.264 (libx264,
-// yuv420p), .webm VP9 (libvpx-vp9, yuv420p), .gif with a palette generated
+// The container comes from the file name: .mp4 and .mkv H.264 (libx264),
+// .webm VP9 (libvpx-vp9), both fed 4:2:0 YUV converted here (image/yuv420.hpp)
+// and tagged BT.709, TV range, sRGB transfer; .gif with a palette generated
 // from every frame (palettegen, paletteuse) and looping, .webp animated and
 // looping (libwebp_anim). Exactly the frames written, at `fps`, no frame
 // dropped or repeated (-fps_mode passthrough). The file is written to a

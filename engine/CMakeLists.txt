@@ -12,6 +12,7 @@
 add_library(engine_core STATIC
   image/png_io.cpp
   image/png_encode.cpp
+  image/yuv420.cpp
   image/picture_queue.cpp
   image/png_write_queue.cpp
   image/mip_chain.cpp

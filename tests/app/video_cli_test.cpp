@@ -7,6 +7,8 @@
 // nothing half-written.
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -140,6 +142,53 @@ TEST(VideoCli, FramesAreThePngPathsPictures) {
   const double other = skinview::image::compareImages(decoded->image, twenty->image).meanAbsoluteDifference;
   EXPECT_LT(same, 3.0);
   EXPECT_LT(same * 2, other) << same << " vs " << other;
+}
+
+// The colours survive the trip: H.264 and VP9 streams carry BT.709, TV
+// range, sRGB transfer and BT.709 primaries in their tags, and ffmpeg,
+// decoding by those tags, gives back a saturated background within 2 of the
+// PNG's. Decoded as untagged HD is not (BT.601's matrix, what the tags rule
+// out), so the check could fail.
+TEST(VideoCli, TaggedColoursDecodeToThePngsColours) {
+  const std::string dir = freshOutputDir("video-colours");
+  const std::vector<std::string> common = {"--size", "320x240", "--background", "#c03020"};
+  std::vector<std::string> still = {"render", "--time", "0", "--out", dir + "/still.png"};
+  still.insert(still.end(), common.begin(), common.end());
+  ASSERT_EQ(runSkinview(still).exitCode, 0);
+  auto png = skinview::image::readPng(dir + "/still.png");
+  ASSERT_TRUE(png);
+  const uint8_t* want = png->image.at(0, 0);  // the background, in a corner
+  for (const char* name : {"arm.mp4", "arm.mkv", "arm.webm"}) {
+    SCOPED_TRACE(name);
+    const std::string video = dir + "/" + name;
+    std::vector<std::string> args = {"render", "--frames", "0:3", "--out", video};
+    args.insert(args.end(), common.begin(), common.end());
+    const ProcessResult made = runSkinview(args);
+    ASSERT_EQ(made.exitCode, 0) << made.err;
+    const ProcessResult tags = runProcess({"ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries",
+                                           "stream=pix_fmt,color_range,color_space,color_transfer,color_primaries",
+                                           "-of", "json", video});
+    ASSERT_EQ(tags.exitCode, 0) << tags.err;
+    const nlohmann::json stream = nlohmann::json::parse(tags.out).at("streams").at(0);
+    EXPECT_EQ(stream.value("pix_fmt", ""), "yuv420p");
+    EXPECT_EQ(stream.value("color_range", ""), "tv");
+    EXPECT_EQ(stream.value("color_space", ""), "bt709");
+    EXPECT_EQ(stream.value("color_transfer", ""), "iec61966-2-1");
+    EXPECT_EQ(stream.value("color_primaries", ""), "bt709");
+    // Frame 0's corner as ffmpeg decodes it: by the tags, then with BT.601.
+    int worst[2] = {0, 0};
+    for (int matrix = 0; matrix < 2; ++matrix) {
+      const std::string filter = matrix == 0 ? "select=eq(n\\,0)" : "select=eq(n\\,0),scale=in_color_matrix=bt601";
+      const std::string decoded = dir + "/decoded" + std::to_string(matrix) + ".png";
+      const ProcessResult d = runProcess({"ffmpeg", "-v", "error", "-y", "-i", video, "-vf", filter, "-frames:v", "1", decoded});
+      ASSERT_EQ(d.exitCode, 0) << d.err;
+      auto got = skinview::image::readPng(decoded);
+      ASSERT_TRUE(got);
+      for (int c = 0; c < 3; ++c) worst[matrix] = std::max(worst[matrix], std::abs(got->image.at(0, 0)[c] - want[c]));
+    }
+    EXPECT_LE(worst[0], 2) << "by the tags";
+    EXPECT_GE(worst[1], 8) << "with BT.601's matrix";
+  }
 }
 
 TEST(VideoCli, BadRequestsAreRefusedBeforeAnyFile) {

@@ -1,11 +1,12 @@
-// Throughput of the golden-image comparator and of the PNG encoder on a
-// 1280x720 frame.
+// Throughput of the golden-image comparator, the PNG encoder and the 4:2:0
+// conversion of a video frame on a 1280x720 frame.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 
 #include "engine/image/image_compare.hpp"
 #include "engine/image/png_encode.hpp"
+#include "engine/image/yuv420.hpp"
 
 using namespace skinview;
 
@@ -68,3 +69,15 @@ void BM_PngEncodeFrame(benchmark::State& state) {
 BENCHMARK(BM_PngEncodeFrame)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// What a video's feed thread does to each frame before the pipe.
+void BM_Yuv420Frame(benchmark::State& state) {
+  const image::Rgba8Image frame = gradient(1280, 720, 0);
+  std::vector<uint8_t> out(image::yuv420Bytes(1280, 720));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(image::rgbaToYuv420(frame, out));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 1280 * 720);
+}
+BENCHMARK(BM_Yuv420Frame)->Unit(benchmark::kMillisecond);

@@ -1,0 +1,141 @@
+// image::rgbaToYuv420 against its formula (engine/image/yuv420.hpp) worked
+// in double precision here: exact for the primaries, black, white and grey,
+// within 1 everywhere on a random picture, chroma sited on the even columns
+// with the edge repeated; bad sizes refused. The video it feeds is checked
+// against ffmpeg's decoding in tests/app/video_cli_test.cpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include "engine/image/yuv420.hpp"
+
+namespace skinview::image {
+namespace {
+
+struct Yuv {
+  double y, cb, cr;
+};
+
+// The header's formula for one R'G'B' (bytes), unrounded.
+Yuv formula(double r, double g, double b) {
+  r /= 255.0, g /= 255.0, b /= 255.0;
+  const double luma = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+  return {16.0 + 219.0 * luma, 128.0 + 224.0 * (b - luma) / 1.8556, 128.0 + 224.0 * (r - luma) / 1.5748};
+}
+
+Rgba8Image flat(uint32_t w, uint32_t h, uint8_t r, uint8_t g, uint8_t b) {
+  Rgba8Image image(w, h);
+  for (size_t i = 0; i < image.pixels.size(); i += 4) {
+    image.pixels[i] = r, image.pixels[i + 1] = g, image.pixels[i + 2] = b, image.pixels[i + 3] = 255;
+  }
+  return image;
+}
+
+std::vector<uint8_t> convert(const Rgba8Image& image) {
+  std::vector<uint8_t> out(yuv420Bytes(image.width, image.height));
+  Result<void> done = rgbaToYuv420(image, out);
+  EXPECT_TRUE(done) << done.error();
+  return out;
+}
+
+TEST(Yuv420, PrimariesBlackWhiteAndGreyAreTheFormulaRounded) {
+  const uint8_t colours[][3] = {{0, 0, 0},   {255, 255, 255}, {128, 128, 128}, {255, 0, 0},
+                                {0, 255, 0}, {0, 0, 255},     {255, 255, 0},   {0, 255, 255}};
+  for (const auto& c : colours) {
+    const std::vector<uint8_t> out = convert(flat(4, 2, c[0], c[1], c[2]));
+    const Yuv want = formula(c[0], c[1], c[2]);
+    SCOPED_TRACE(::testing::Message() << int(c[0]) << "," << int(c[1]) << "," << int(c[2]));
+    for (size_t i = 0; i < 8; ++i) EXPECT_EQ(out[i], std::lround(want.y));
+    for (size_t i = 8; i < 10; ++i) EXPECT_EQ(out[i], std::lround(want.cb));
+    for (size_t i = 10; i < 12; ++i) EXPECT_EQ(out[i], std::lround(want.cr));
+  }
+  // The range's ends: black 16, white 235, neutral chroma 128; pure blue
+  // and red reach the chroma ends, 240.
+  const std::vector<uint8_t> white = convert(flat(2, 2, 255, 255, 255));
+  EXPECT_EQ(white[0], 235);
+  EXPECT_EQ(white[4], 128);
+  EXPECT_EQ(convert(flat(2, 2, 0, 0, 0))[0], 16);
+  EXPECT_EQ(convert(flat(2, 2, 0, 0, 255))[4], 240);
+  EXPECT_EQ(convert(flat(2, 2, 255, 0, 0))[5], 240);
+}
+
+TEST(Yuv420, ARandomPictureIsWithinOneOfTheFormulaWithLeftSitedChroma) {
+  constexpr uint32_t w = 38, h = 14;
+  Rgba8Image image(w, h);
+  std::mt19937 random(7);
+  for (uint8_t& v : image.pixels) v = static_cast<uint8_t>(random() & 0xff);
+  const std::vector<uint8_t> out = convert(image);
+  auto px = [&](uint32_t x, uint32_t y, size_t c) { return double(image.pixels[(size_t{y} * w + x) * 4 + c]); };
+  int worst = 0;
+  size_t exact = 0, total = 0;
+  auto expectNear = [&](uint8_t got, double want) {
+    const int d = std::abs(int(got) - int(std::lround(want)));
+    worst = std::max(worst, d);
+    exact += d == 0;
+    ++total;
+  };
+  for (uint32_t y = 0; y < h; ++y) {
+    for (uint32_t x = 0; x < w; ++x) expectNear(out[size_t{y} * w + x], formula(px(x, y, 0), px(x, y, 1), px(x, y, 2)).y);
+  }
+  for (uint32_t cy = 0; cy < h / 2; ++cy) {
+    for (uint32_t cx = 0; cx < w / 2; ++cx) {
+      // Columns 2cx-1, 2cx, 2cx+1 weighted 1, 2, 1 (column -1 is column 0),
+      // rows 2cy and 2cy+1 alike.
+      const uint32_t x = 2 * cx, left = x == 0 ? 0 : x - 1;
+      double rgb[3] = {0, 0, 0};
+      for (size_t c = 0; c < 3; ++c) {
+        for (uint32_t y : {2 * cy, 2 * cy + 1}) rgb[c] += (px(left, y, c) + 2 * px(x, y, c) + px(x + 1, y, c)) / 8.0;
+      }
+      const Yuv want = formula(rgb[0], rgb[1], rgb[2]);
+      expectNear(out[size_t{w} * h + cy * (w / 2) + cx], want.cb);
+      expectNear(out[size_t{w} * h + (w / 2) * (h / 2) + cy * (w / 2) + cx], want.cr);
+    }
+  }
+  EXPECT_LE(worst, 1);
+  EXPECT_GT(exact, total * 99 / 100) << exact << " of " << total << " exact";
+}
+
+TEST(Yuv420, ChromaIsSitedOnTheEvenColumns) {
+  // A red column on black, at an even column and at an odd one: even, it is
+  // the centre tap of its chroma sample (half of red's Cr offset); odd, a
+  // side tap of the two samples beside it (a quarter each).
+  for (uint32_t column : {2u, 3u}) {
+    Rgba8Image image = flat(8, 2, 0, 0, 0);
+    for (uint32_t y = 0; y < 2; ++y) image.pixels[(size_t{y} * 8 + column) * 4] = 255;
+    const std::vector<uint8_t> out = convert(image);
+    const uint8_t* cr = out.data() + 16 + 4;
+    const double full = formula(255, 0, 0).cr - 128.0;  // red's whole Cr offset
+    if (column == 2) {
+      EXPECT_EQ(cr[0], 128);
+      EXPECT_EQ(cr[1], std::lround(128.0 + full * 2.0 / 4.0));  // centre tap: half
+      EXPECT_EQ(cr[2], 128);
+    } else {
+      EXPECT_EQ(cr[1], std::lround(128.0 + full / 4.0));  // side tap of samples 1 and 2
+      EXPECT_EQ(cr[2], std::lround(128.0 + full / 4.0));
+      EXPECT_EQ(cr[0], 128);
+      EXPECT_EQ(cr[3], 128);
+    }
+  }
+}
+
+TEST(Yuv420, OddSizesAndWrongBuffersAreRefused) {
+  std::vector<uint8_t> out(yuv420Bytes(3, 2));
+  Result<void> odd = rgbaToYuv420(flat(3, 2, 0, 0, 0), out);
+  ASSERT_FALSE(odd);
+  EXPECT_NE(odd.error().find("even width and height, not 3x2"), std::string::npos) << odd.error();
+  std::vector<uint8_t> small(5);
+  Result<void> wrong = rgbaToYuv420(flat(2, 2, 0, 0, 0), small);
+  ASSERT_FALSE(wrong);
+  EXPECT_NE(wrong.error().find("holds 5 bytes, not 6"), std::string::npos) << wrong.error();
+  Rgba8Image torn = flat(2, 2, 0, 0, 0);
+  torn.pixels.pop_back();
+  std::vector<uint8_t> six(6);
+  EXPECT_FALSE(rgbaToYuv420(torn, six));
+  EXPECT_EQ(yuv420Bytes(1280, 720), 1280u * 720u * 3u / 2u);
+}
+
+}  // namespace
+}  // namespace skinview::image
