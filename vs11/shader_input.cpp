@@ -147,16 +147,6 @@ std::optional<ShaderFormat> parseShaderFormat(std::string_view name) {
   return std::nullopt;
 }
 
-std::string_view shaderFormatName(ShaderFormat format) {
-  switch (format) {
-    case ShaderFormat::Auto: return "auto";
-    case ShaderFormat::Text: return "text";
-    case ShaderFormat::Bytecode: return "bytecode";
-    case ShaderFormat::CArray: return "c-array";
-  }
-  return "auto";
-}
-
 ShaderFormat detectShaderFormat(std::string_view bytes) {
   if (bytes.size() >= 4) {
     uint32_t le = 0;

@@ -23,7 +23,6 @@ enum class ShaderFormat : uint8_t { Auto, Text, Bytecode, CArray };
 
 // "text", "bytecode", "c-array" (and "auto"); nullopt otherwise.
 std::optional<ShaderFormat> parseShaderFormat(std::string_view name);
-std::string_view shaderFormatName(ShaderFormat format);
 
 // Bytecode when the first four bytes are a shader version token in either
 // byte order (a wrong order is then refused by the decoder with its reason)
