@@ -27,6 +27,7 @@
 #include "app/option_parsing.hpp"
 #include "app/output_path.hpp"
 #include "app/shader_source.hpp"
+#include "app/startup_timings.hpp"
 #include "engine/gpu/offscreen_target.hpp"
 #include "engine/image/png_io.hpp"
 #include "app/frame_plan.hpp"
@@ -46,6 +47,7 @@ struct CompareArgs {
   ImageSize size{320, 240};
   bool noImages = false;
   bool json = false;   // --json: the report as JSON on stdout
+  bool timings = false;  // --timings: where the time went
   std::string outDir;  // where to write the images of failing frames
 };
 
@@ -70,6 +72,8 @@ Result<FramePlan> chooseFrames(const CompareArgs& a, std::optional<float> durati
 }
 
 Outcome run(const CompareArgs& a, const GlobalOptions& global) {
+  const auto commandStart = StageTimes::Clock::now();
+  StageTimes times(commandStart);  // printed by --timings
   // The options alone, before the model is loaded: usage errors come first.
   if (Result<FramePlan> options = chooseFrames(a, std::nullopt, ""); !options) {
     return Outcome::usage(options.error());
@@ -78,13 +82,17 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   // translated (as render's start-up).
   gpu::FeatureRequirements features;
   features.vertexPipelineStoresAndAtomics = true;  // the capture of the shader's outputs
-  GpuStartup gpuStartup(global, features);
+  GpuStartup gpuStartup(global, features, &times);
+  StageTimer loadTime(&times, "model load and image decode");
   Result<ModelSource> source = loadModelArgument(a.model);
+  loadTime.stop();
   if (!source) {
     return Outcome::failure(source.error());
   }
   printImportNotes(*source);
+  StageTimer runtimeTime(&times, "runtime (influences, animations)");
   Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
+  runtimeTime.stop();
   if (!runtime) {
     return Outcome::failure(fmt::format("{}: {}", source->label, runtime.error()));
   }
@@ -109,11 +117,15 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   // on the runtime it can take, and its reference skins the same influences.
   const std::optional<VsSkinInfluences> limited = limitForVsSkin(*runtime);
   const scene::SkinnedRuntime& checked = limited ? limited->runtime : *runtime;
+  StageTimer shaderTime(&times, "vs_1_1 shader (read, assemble, check)");
   Result<vsskin::SkinningShader> shader = loadShaderArgument(a.shader, checked);
+  shaderTime.stop();
   if (!shader) {
     return Outcome::failure(shader.error());
   }
+  StageTimer boundsTime(&times, "animation bounds (every frame of the animation)");
   Result<scene::Bounds> bounds = scene::animationBounds(checked, animation);
+  boundsTime.stop();
   if (!bounds) {
     return Outcome::failure(bounds.error());
   }
@@ -123,14 +135,18 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
     }
   }
 
+  StageTimer waitTime(&times, "waiting for Vulkan");
   Result<gpu::GpuContext> context = gpuStartup.take();
+  waitTime.stop();
   if (!context) return Outcome::failure(context.error());
   const gpu::Device& device = context->device;
 
   render::SkinningCheckOptions options;
   options.size = VkExtent2D{a.size.width, a.size.height};
   options.pictures = !a.noImages;
+  StageTimer setUpTime(&times, "the check's set-up (captures, renderers, pipelines, textures)");
   Result<render::SkinningCheck> created = render::SkinningCheck::create(device, *shader, checked, *bounds, options);
+  setUpTime.stop();
   if (!created) {
     return finish(*context, Outcome::failure(created.error()));
   }
@@ -170,6 +186,8 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   }
 
   const auto start = std::chrono::steady_clock::now();
+  StageTimer firstFrameTime(&times, "the first frame (pose, GPU work, verdict)");
+  StageTimer framesTime(&times, "every frame (pipelined)");
   double worstMax = 0.0, worstRms = 0.0, worstScreen = 0.0, worstOutput = 0.0;
   uint64_t worstPixels = 0, worstForgiven = 0;
   size_t failures = 0;
@@ -211,6 +229,7 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
       return finish(*context, Outcome::failure(verdict.error()));
     }
     if (!*verdict) continue;  // the first frame is on its way
+    firstFrameTime.stop();
     const PlannedFrame& frame = frames->frames[i - 1];
     const render::FrameVerdict& v = **verdict;
     const bool ok = v.pass();
@@ -262,7 +281,9 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
       (void)image::writePng(dir / (stem + "-diff.png"), check.diffPicture(), {});
     }
   }
+  framesTime.stop();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double totalMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - commandStart).count();
   const bool trianglesOk = check.triangles().pass();
   std::string failedText;
   for (const auto& [name, count] : failedIn) {
@@ -287,6 +308,7 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
                          {"worstPictureOnEdges", options.pictures ? nlohmann::json(worstForgiven) : nlohmann::json(nullptr)},
                          {"seconds", seconds},
                          {"framesPerSecond", static_cast<double>(frames->frames.size()) / std::max(seconds, 1e-9)}};
+    if (a.timings) report["timings"] = timingsJson(times, totalMs);
     printJson(report);
     return finish(*context, failures || !trianglesOk ? kExitFailure : kExitOk);
   }
@@ -299,6 +321,7 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
     fmt::print("; worst picture: {} differing pixels off the triangle edges, {} on them", worstPixels, worstForgiven);
   }
   fmt::print("; {:.2f} s ({:.1f} frames/s)\n", seconds, static_cast<double>(frames->frames.size()) / std::max(seconds, 1e-9));
+  if (a.timings) fmt::print("{}", formatTimings(times, totalMs));
   return finish(*context, failures || !trianglesOk ? kExitFailure : kExitOk);
 }
 
@@ -325,6 +348,9 @@ CommandRunner addCompareCommand(CLI::App& app, const GlobalOptions& global) {
       ->default_str(formatImageSize(args->size));
   cmd->add_flag("--no-images", args->noImages, "Compare positions only (no renders)");
   cmd->add_flag("--json", args->json, "Print the report as JSON on standard output (docs/json.md) instead of text");
+  cmd->add_flag("--timings", args->timings,
+                "Print where the command's time went, stage by stage (model, Vulkan, shader, the check's set-up, the "
+                "first frame, every frame), and the peak memory; with --json, in the report");
   cmd->add_option("--out-dir", args->outDir,
                   "Write -gpu, -cpu and -diff PNGs of failing frames here (diff: red fails, yellow differs but "
                   "matches nearby, blue on a triangle edge, forgiven)");

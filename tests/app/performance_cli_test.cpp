@@ -107,6 +107,33 @@ TEST(Timings, NameEveryStageOfTheStartUp) {
   EXPECT_FALSE(nlohmann::json::parse(r.out).contains("timings"));
 }
 
+// compare's breakdown: its start-up stages, the first frame, every frame;
+// in --json the report's timings, which end by the command's total.
+TEST(Timings, CompareNamesItsStages) {
+  ProcessResult r = runSkinview({"compare", "--frames", "0:3", "--timings"});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const char* const stages[] = {"model load and image decode", "Vulkan instance and device",
+                                "vs_1_1 shader (read, assemble, check)",
+                                "the check's set-up (captures, renderers, pipelines, textures)",
+                                "the first frame (pose, GPU work, verdict)", "every frame (pipelined)"};
+  for (const char* stage : stages) EXPECT_CONTAINS(r.out, std::string(" ms  ") + stage);
+  EXPECT_CONTAINS(r.out, "peak memory");
+  EXPECT_LT(r.out.find("PASS: 4 of 4 frames"), r.out.find("where the time went")) << "after the verdict";
+
+  r = runSkinview({"compare", "--frames", "0:3", "--timings", "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json timings = nlohmann::json::parse(r.out).at("timings");
+  std::vector<std::string> names;
+  for (const nlohmann::json& s : timings.at("stages")) {
+    names.push_back(s.at("name"));
+    EXPECT_LE(s.at("startMs").get<double>() + s.at("ms").get<double>(), timings.at("totalMs").get<double>() + 1.0);
+  }
+  for (const char* stage : stages) EXPECT_NE(std::find(names.begin(), names.end(), stage), names.end()) << stage;
+  r = runSkinview({"compare", "--frames", "0:0", "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(r.out).contains("timings"));
+}
+
 TEST(BuiltinChain, OfAGivenSizeHasAboutThatManyVertices) {
   ProcessResult r = runSkinview({"info", "builtin:chain256:50000", "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
