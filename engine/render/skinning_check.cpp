@@ -61,9 +61,12 @@ Result<SkinningCheck> SkinningCheck::create(const gpu::Device& device, const vss
   c.lit_ = vsSkinSceneConstants(c.camera_, c.aspect_);
   c.viewProjection_ = glm::dmat4(c.lit_.projection) * glm::dmat4(c.lit_.view);
 
+  // One pipeline for the three (the same shader; the CPU-skinned mesh's
+  // stream has the model's layout): llvmpipe compiles the shader once.
   for (auto [capture, prepared] : {std::pair{&c.modelCapture_, &c.mesh_}, std::pair{&c.litCapture_, &c.mesh_},
                                 std::pair{&c.passCapture_, &c.passMesh_}}) {
-    Result<VsSkinCapture> made = VsSkinCapture::create(device, shader, *prepared);
+    Result<VsSkinCapture> made =
+        VsSkinCapture::create(device, shader, *prepared, c.modelCapture_ ? &*c.modelCapture_ : nullptr);
     if (!made) return made.failure();
     capture->emplace(std::move(made).value());
   }

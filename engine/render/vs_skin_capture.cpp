@@ -20,24 +20,30 @@ constexpr uint32_t kCaptureBinding = 1;
 
 }  // namespace
 
+namespace {
+
+bool sameVertexInput(const SkinVertexInput& a, const SkinVertexInput& b) {
+  auto sameBinding = [](const VkVertexInputBindingDescription& x, const VkVertexInputBindingDescription& y) {
+    return x.binding == y.binding && x.stride == y.stride && x.inputRate == y.inputRate;
+  };
+  auto sameAttribute = [](const VkVertexInputAttributeDescription& x, const VkVertexInputAttributeDescription& y) {
+    return x.location == y.location && x.binding == y.binding && x.format == y.format && x.offset == y.offset;
+  };
+  return a.usesDefaultInput == b.usesDefaultInput &&
+         std::equal(a.bindings.begin(), a.bindings.end(), b.bindings.begin(), b.bindings.end(), sameBinding) &&
+         std::equal(a.attributes.begin(), a.attributes.end(), b.attributes.begin(), b.attributes.end(), sameAttribute);
+}
+
+}  // namespace
+
 Result<VsSkinCapture> VsSkinCapture::create(const gpu::Device& device, const vsskin::SkinningShader& shader,
-                                            const vsskin::PreparedMesh& mesh) {
+                                            const vsskin::PreparedMesh& mesh, const VsSkinCapture* samePipelineAs) {
   const std::string where = shader.path.filename().string() + ": ";
   // Enabled, not merely supported: a store from the vertex stage of a device
   // created without it is a validation error.
   if (!device.enabledFeatures().vertexPipelineStoresAndAtomics) {
     return makeError(where + "vertex capture needs a device created with vertexPipelineStoresAndAtomics");
   }
-  // The renderer's translation plus the capture buffer at (0, 1).
-  vs11::GlslOptions glsl;
-  glsl.inputs = shader.bindings;
-  glsl.constantSet = 0;
-  glsl.constantBinding = kConstantBinding;
-  glsl.captureSet = 0;
-  glsl.captureBinding = kCaptureBinding;
-  const vs11::SpirvResult spirv = vsskin::emitSpirvCached(shader.program, glsl);
-  if (!spirv.ok()) return makeError(where + spirv.error);
-
   Result<SkinBatchBuffers> created = SkinBatchBuffers::create(device, shader, mesh);
   if (!created) return created.failure();
 
@@ -54,20 +60,41 @@ Result<VsSkinCapture> VsSkinCapture::create(const gpu::Device& device, const vss
   const VkDescriptorSetLayoutBinding bindings[2] = {
       {kConstantBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
       {kCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
-  c.setLayout_ = gpu::createDescriptorSetLayout(device, bindings);
+  // The renderer's translation plus the capture buffer at (0, 1).
+  vs11::GlslOptions glsl;
+  glsl.inputs = shader.bindings;
+  glsl.constantSet = 0;
+  glsl.constantBinding = kConstantBinding;
+  glsl.captureSet = 0;
+  glsl.captureBinding = kCaptureBinding;
+  // The same GLSL (text generation only, no compile) and the same vertex
+  // input make the same pipeline.
+  vs11::GlslResult source = vs11::emitGlsl(shader.program, glsl);
+  if (samePipelineAs && samePipelineAs->device_ == &device && source.error.empty() &&
+      samePipelineAs->pipeline_->glsl == source.source &&
+      sameVertexInput(samePipelineAs->buffers_.vertexInput(), c.buffers_.vertexInput())) {
+    c.pipeline_ = samePipelineAs->pipeline_;
+  } else {
+    const vs11::SpirvResult spirv = vsskin::emitSpirvCached(shader.program, glsl);
+    if (!spirv.ok()) return makeError(where + spirv.error);
+    auto made = std::make_shared<Pipeline>();
+    made->glsl = std::move(source.source);
+    made->setLayout = gpu::createDescriptorSetLayout(device, bindings);
+    made->layout = gpu::createPipelineLayout(device, made->setLayout);
+    made->renderPass = createCaptureRenderPass(device);
+    made->framebuffer = createCaptureFramebuffer(device, made->renderPass);
+    made->pipeline = createCapturePipeline(device, made->layout, made->renderPass, spirv.words,
+                                           c.buffers_.vertexInput().bindings, c.buffers_.vertexInput().attributes);
+    c.pipeline_ = std::move(made);
+  }
   const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
                                          {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
   c.pool_ = gpu::createDescriptorPool(device, sizes, 1);
-  c.set_ = gpu::allocateDescriptorSet(device, c.pool_, c.setLayout_);
+  c.set_ = gpu::allocateDescriptorSet(device, c.pool_, c.pipeline_->setLayout);
   gpu::writeBufferDescriptor(device, c.set_, kConstantBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
                              c.buffers_.constantBuffer(), c.buffers_.constantRange());
   gpu::writeBufferDescriptor(device, c.set_, kCaptureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, c.capture_.buffer,
                              std::max<VkDeviceSize>(captureBytes, 16));
-  c.layout_ = gpu::createPipelineLayout(device, c.setLayout_);
-  c.renderPass_ = createCaptureRenderPass(device);
-  c.framebuffer_ = createCaptureFramebuffer(device, c.renderPass_);
-  c.pipeline_ = createCapturePipeline(device, c.layout_, c.renderPass_, spirv.words, c.buffers_.vertexInput().bindings,
-                                      c.buffers_.vertexInput().attributes);
   c.commandPool_ = gpu::createCommandPool(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
   c.cmd_ = gpu::allocateCommandBuffer(device, c.commandPool_);
   c.fence_ = gpu::createFence(device);
@@ -78,8 +105,8 @@ void VsSkinCapture::record(VkCommandBuffer cmd, std::span<const glm::mat4> palet
                            const vsskin::SceneConstants& scene) {
   // The caller waited for the submission that last read the constants.
   buffers_.writeConstants(palette, scene);
-  beginCapturePass(cmd, renderPass_, framebuffer_);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  beginCapturePass(cmd, pipeline_->renderPass, pipeline_->framebuffer);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_->pipeline);
   buffers_.bindGeometry(cmd);
   // One draw per batch with its constants, as VsSkinRenderer::record, but of
   // the batch's own vertices as points: each runs the shader once, and
@@ -88,7 +115,7 @@ void VsSkinCapture::record(VkCommandBuffer cmd, std::span<const glm::mat4> palet
   for (size_t i = 0; i < batches.size(); ++i) {
     if (batches[i].vertexCount == 0) continue;
     const uint32_t offset = buffers_.constantOffset(i);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 1, &offset);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_->layout, 0, 1, &set_, 1, &offset);
     vkCmdDraw(cmd, batches[i].vertexCount, 1, batches[i].firstVertex, 0);
   }
   vkCmdEndRenderPass(cmd);  // its dependency makes the stores visible to the host

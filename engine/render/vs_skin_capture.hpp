@@ -7,7 +7,9 @@
 // the CPU (vs11::captureLayout of each), the reference skinner the positions.
 // Needs the device feature vertexPipelineStoresAndAtomics.
 #include <array>
+#include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -38,8 +40,17 @@ class VsSkinCapture {
   // Fails, with the reason, when the device lacks vertexPipelineStoresAndAtomics,
   // the mesh was not prepared for the shader (see SkinBatchBuffers::create) or
   // the translation fails; gpu::VulkanError on a failed Vulkan call.
+  //
+  // `samePipelineAs`, when given (another capture on the same device), lends
+  // its pipeline, layouts and pass when this capture's translated shader and
+  // vertex input are the same as its own (several captures of one shader):
+  // llvmpipe then compiles the shader once for all, not once each. Otherwise
+  // this capture makes its own.
   static Result<VsSkinCapture> create(const gpu::Device& device, const vsskin::SkinningShader& shader,
-                                      const vsskin::PreparedMesh& mesh);
+                                      const vsskin::PreparedMesh& mesh, const VsSkinCapture* samePipelineAs = nullptr);
+
+  // Whether this capture draws with `other`'s pipeline (create's samePipelineAs).
+  bool sharesPipelineWith(const VsSkinCapture& other) const { return pipeline_ == other.pipeline_; }
 
   // Replaces the vertex stream's bytes (see SkinBatchBuffers::writeVertices).
   void setVertices(std::span<const uint8_t> bytes) { buffers_.writeVertices(bytes); }
@@ -67,15 +78,21 @@ class VsSkinCapture {
   VsSkinCapture() = default;
   // Members in creation order: destroyed in reverse.
   const gpu::Device* device_ = nullptr;
+  // What captures of one shader and one vertex input can share: the set and
+  // pipeline layouts, the pass and its framebuffer, the pipeline.
+  struct Pipeline {
+    std::string glsl;  // the vertex shader it was made from
+    gpu::DescriptorSetLayout setLayout;
+    gpu::PipelineLayout layout;
+    gpu::RenderPass renderPass;
+    gpu::Framebuffer framebuffer;
+    gpu::Pipeline pipeline;
+  };
   SkinBatchBuffers buffers_;
   gpu::BufferResource capture_;
-  gpu::DescriptorSetLayout setLayout_;
+  std::shared_ptr<const Pipeline> pipeline_;  // outlives the set; shared by captures alike
   gpu::DescriptorPool pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with pool_
-  gpu::PipelineLayout layout_;
-  gpu::RenderPass renderPass_;
-  gpu::Framebuffer framebuffer_;
-  gpu::Pipeline pipeline_;
   gpu::CommandPool commandPool_;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with commandPool_
   gpu::Fence fence_;

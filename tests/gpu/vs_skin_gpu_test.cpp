@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -142,6 +143,45 @@ TEST(VsSkinGpu, CapturedPositionsMatchTheReferenceSkinner) {
               << mesh.batched.batches.size() << " batches: max |oPos - reference| = " << worstRelative
               << " of the bounding-box diagonal\n";
   }
+}
+
+// Captures of one shader share one pipeline (llvmpipe compiles the shader
+// once), and each still captures its own pose with its own constants; a
+// capture of another shader, even with the same vertex layout, gets its own.
+TEST(VsSkinGpu, CapturesOfOneShaderShareAPipelineAndKeepTheirOwnRecords) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  const scene::SkinnedRuntime& r = model("chain64");
+  const vsskin::SkinningShader shader = load(kShaders + "skin2_dx9.vsh");
+  const vsskin::PreparedMesh mesh = prepare(shader, r);
+  Result<VsSkinCapture> first = VsSkinCapture::create(ctx->device, shader, mesh);
+  ASSERT_TRUE(first) << first.error();
+  Result<VsSkinCapture> second = VsSkinCapture::create(ctx->device, shader, mesh, &*first);
+  ASSERT_TRUE(second) << second.error();
+  EXPECT_TRUE(second->sharesPipelineWith(*first));
+  auto early = scene::samplePalette(r, size_t{0}, 0.2f);
+  auto late = scene::samplePalette(r, size_t{0}, 1.4f);
+  ASSERT_TRUE(early && late);
+  const vsskin::SceneConstants identity;
+  const std::span<const CaptureRecord> a = first->run(*early, identity);
+  const std::span<const CaptureRecord> b = second->run(*late, identity);
+  // Each equals a capture made on its own, bit for bit.
+  Result<std::vector<CaptureRecord>> aloneEarly = captureSkinnedOutputs(ctx->device, shader, mesh, *early, identity);
+  Result<std::vector<CaptureRecord>> aloneLate = captureSkinnedOutputs(ctx->device, shader, mesh, *late, identity);
+  ASSERT_TRUE(aloneEarly && aloneLate);
+  ASSERT_EQ(a.size(), aloneEarly->size());
+  EXPECT_EQ(std::memcmp(a.data(), aloneEarly->data(), a.size_bytes()), 0);
+  EXPECT_EQ(std::memcmp(b.data(), aloneLate->data(), b.size_bytes()), 0);
+  EXPECT_NE(std::memcmp(a.data(), b.data(), a.size_bytes()), 0) << "the two poses differ";
+
+  // skin2_dx9 with 256 constants: the same stream layout, another program.
+  const vsskin::SkinningShader wider = load(kShaders + "skin2_dx9.vsh", 256);
+  const vsskin::PreparedMesh widerMesh = prepare(wider, r);
+  Result<VsSkinCapture> third = VsSkinCapture::create(ctx->device, wider, widerMesh, &*first);
+  ASSERT_TRUE(third) << third.error();
+  EXPECT_FALSE(third->sharesPipelineWith(*first)) << "another constant file is another shader";
+  Result<VsSkinCapture> fourth = VsSkinCapture::create(ctx->device, wider, widerMesh, &*third);
+  ASSERT_TRUE(fourth) << fourth.error();
+  EXPECT_TRUE(fourth->sharesPipelineWith(*third));
 }
 
 TEST(VsSkinGpu, CaptureMatchesTheInterpreterForEveryOutput) {
