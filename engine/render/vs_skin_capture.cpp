@@ -18,10 +18,6 @@ namespace {
 constexpr uint32_t kConstantBinding = 0;
 constexpr uint32_t kCaptureBinding = 1;
 
-}  // namespace
-
-namespace {
-
 bool sameVertexInput(const SkinVertexInput& a, const SkinVertexInput& b) {
   auto sameBinding = [](const VkVertexInputBindingDescription& x, const VkVertexInputBindingDescription& y) {
     return x.binding == y.binding && x.stride == y.stride && x.inputRate == y.inputRate;
