@@ -32,6 +32,13 @@ namespace {
 
 Result<scene::SkinnedModel> loadCase(const std::string& name) { return skinview::testing::loadTestModel(name); }
 
+// The runtime of test model `name` (loadCase, then buildSkinnedRuntime).
+Result<scene::SkinnedRuntime> loadRuntime(const std::string& name) {
+  Result<scene::SkinnedModel> model = loadCase(name);
+  if (!model) return model.failure();
+  return scene::buildSkinnedRuntime(*model);
+}
+
 Result<vsskin::SkinningShader> loadShader(const std::string& name) {
   return vsskin::loadSkinningShader(std::filesystem::path(SKINVIEW_SOURCE_DIR) / "shaders/skin" / name);
 }
@@ -65,9 +72,7 @@ class SkinningCheckPerturbed : public ::testing::TestWithParam<PerturbCase> {};
 TEST_P(SkinningCheckPerturbed, EveryFramePassesWithTheReferenceMovedByUpTo1e6OfTheDiagonal) {
   const PerturbCase& c = GetParam();
   SKINVIEW_REQUIRE_GPU(ctx);
-  Result<scene::SkinnedModel> model = loadCase(c.model);
-  ASSERT_TRUE(model) << model.error();
-  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(*model);
+  Result<scene::SkinnedRuntime> runtime = loadRuntime(c.model);
   ASSERT_TRUE(runtime) << runtime.error();
   Result<vsskin::SkinningShader> shader = loadShader(c.shader);
   ASSERT_TRUE(shader) << shader.error();
@@ -132,9 +137,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(SkinningCheckInjected, OneWrongBoneIndexOnOneVertexFailsNamingIt) {
   SKINVIEW_REQUIRE_GPU(ctx);
-  Result<scene::SkinnedModel> model = loadCase("CesiumMan/CesiumMan.gltf");
-  ASSERT_TRUE(model) << model.error();
-  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(*model);
+  Result<scene::SkinnedRuntime> runtime = loadRuntime("CesiumMan/CesiumMan.gltf");
   ASSERT_TRUE(runtime) << runtime.error();
   // The GPU gets a model whose vertex 1000 names, in its heaviest slot, a
   // bone three entries further on; the reference keeps the right one.
@@ -195,9 +198,7 @@ VerdictRow rowOf(const render::FrameVerdict& v, const render::SkinningCheck& che
 
 TEST(SkinningCheckPipelined, VerdictsAreThoseOfOneFrameAtATime) {
   SKINVIEW_REQUIRE_GPU(ctx);
-  Result<scene::SkinnedModel> model = loadCase("CesiumMan/CesiumMan.gltf");
-  ASSERT_TRUE(model) << model.error();
-  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(*model);
+  Result<scene::SkinnedRuntime> runtime = loadRuntime("CesiumMan/CesiumMan.gltf");
   ASSERT_TRUE(runtime) << runtime.error();
   Result<vsskin::SkinningShader> shader = loadShader("skin4_dx9.vsh");
   ASSERT_TRUE(shader) << shader.error();
