@@ -46,7 +46,9 @@ TextureImage createTextureImage(const Device& device, VkExtent2D extent, uint32_
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
-  info.usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  // Transfer source too: what was uploaded can be read back (the tests
+  // compare uploads level by level).
+  info.usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   VkImage image = VK_NULL_HANDLE;
@@ -120,7 +122,8 @@ std::optional<std::string> mipChainUnsupportedReason(VkFormatFeatureFlags featur
                      "SAMPLED_IMAGE_FILTER_LINEAR)");
 }
 
-std::vector<TextureImage> uploadTextures(const Device& device, std::span<const TextureSource> sources) {
+std::vector<TextureImage> uploadTextures(const Device& device, std::span<const TextureSource> sources,
+                                         WorkerPool* pool, VkDeviceSize stagingBudget) {
   std::vector<TextureImage> result;
   if (sources.empty()) return result;
   for (const TextureSource& source : sources) validate(source, device.limits());
@@ -130,48 +133,63 @@ std::vector<TextureImage> uploadTextures(const Device& device, std::span<const T
   const std::optional<std::string> noMips = mipChainUnsupportedReason(properties.optimalTilingFeatures);
 
   // The levels of every source, made on the CPU (image/mip_chain.hpp says
-  // why), packed into one staging buffer; every size is a multiple of 4
-  // bytes, so each offset satisfies vkCmdCopyBufferToImage's alignment.
+  // why); every size is a multiple of 4 bytes, so each offset in a staging
+  // buffer satisfies vkCmdCopyBufferToImage's alignment.
   std::vector<std::vector<image::MipLevel>> levels;
-  VkDeviceSize stagingBytes = 0;
   for (const TextureSource& source : sources) {
     levels.push_back(image::mipLevels(source.extent.width, source.extent.height, source.mipmapped && !noMips));
-    stagingBytes += image::mipChainBytes(levels.back());
   }
-  BufferResource staging = createBuffer(device, stagingBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
+  const auto bytesOf = [&](size_t i) { return VkDeviceSize{image::mipChainBytes(levels[i])}; };
 
-  CommandPool pool = createCommandPool(device, VK_COMMAND_POOL_CREATE_TRANSIENT_BIT);
-  VkCommandBuffer cmd = allocateCommandBuffer(device, pool);
-  VkCommandBufferBeginInfo begin{};
-  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-
+  CommandPool commandPool =
+      createCommandPool(device, VK_COMMAND_POOL_CREATE_TRANSIENT_BIT | VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
+  const VkCommandBuffer cmd = allocateCommandBuffer(device, commandPool);  // freed with the pool
+  const Fence fence = createFence(device);
   result.reserve(sources.size());
-  VkDeviceSize offset = 0;
-  std::vector<uint8_t> chain;  // levels 1.., made in ordinary memory: staging memory may be slow to read back
-  for (size_t i = 0; i < sources.size(); ++i) {
-    const TextureSource& source = sources[i];
-    const std::vector<image::MipLevel>& chainLevels = levels[i];
-    const size_t bytes = image::mipChainBytes(chainLevels);
-    // Host-coherent staging memory: no flush needed before the submission.
-    auto* to = static_cast<uint8_t*>(staging.mapped) + offset;
-    std::memcpy(to, source.rgba.data(), source.rgba.size());
-    if (chainLevels.size() > 1) {
-      chain.resize(bytes - source.rgba.size());
-      image::buildSrgbMipChain(source.rgba, chain, chainLevels);
-      std::memcpy(to + source.rgba.size(), chain.data(), chain.size());
+  for (size_t first = 0; first < sources.size();) {
+    // A batch: the sources from `first` while their levels fit the budget,
+    // and at least one. Its staging buffer goes once its upload has finished.
+    size_t end = first + 1;
+    VkDeviceSize batchBytes = bytesOf(first);
+    while (end < sources.size() && batchBytes + bytesOf(end) <= stagingBudget) batchBytes += bytesOf(end++);
+    const BufferResource staging =
+        createBuffer(device, batchBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
+    std::vector<VkDeviceSize> offsets(end - first, 0);
+    for (size_t k = 1; k < offsets.size(); ++k) offsets[k] = offsets[k - 1] + bytesOf(first + k - 1);
+    // Levels 1.. are made in ordinary memory (staging memory may be slow to
+    // read back), allocated here so that the parts below only compute.
+    std::vector<std::vector<uint8_t>> chains(end - first);
+    for (size_t k = 0; k < chains.size(); ++k) {
+      chains[k].resize(static_cast<size_t>(bytesOf(first + k)) - sources[first + k].rgba.size());
     }
-    TextureImage t = createTextureImage(device, source.extent, static_cast<uint32_t>(chainLevels.size()));
-    if (source.mipmapped && noMips) t.mipFallbackReason = describe(source) + ": " + *noMips;
-    recordUpload(cmd, staging.buffer, offset, t, chainLevels);
-    offset += bytes;
-    result.push_back(std::move(t));
+    // One texture per part, on the pool's threads when given. Host-coherent
+    // staging memory: no flush needed before the submission.
+    const auto fill = [&](size_t k) {
+      const TextureSource& source = sources[first + k];
+      auto* to = static_cast<uint8_t*>(staging.mapped) + offsets[k];
+      std::memcpy(to, source.rgba.data(), source.rgba.size());
+      if (!chains[k].empty()) {
+        image::buildSrgbMipChain(source.rgba, chains[k], levels[first + k]);
+        std::memcpy(to + source.rgba.size(), chains[k].data(), chains[k].size());
+      }
+    };
+    if (pool != nullptr) {
+      pool->run(end - first, fill);
+    } else {
+      for (size_t k = 0; k < end - first; ++k) fill(k);
+    }
+    beginOneTimeCommands(cmd);
+    for (size_t i = first; i < end; ++i) {
+      TextureImage t = createTextureImage(device, sources[i].extent, static_cast<uint32_t>(levels[i].size()));
+      if (sources[i].mipmapped && noMips) t.mipFallbackReason = describe(sources[i]) + ": " + *noMips;
+      recordUpload(cmd, staging.buffer, offsets[i - first], t, levels[i]);
+      result.push_back(std::move(t));
+    }
+    VK_CHECK(vkEndCommandBuffer(cmd));
+    submitAndWait(device, cmd, fence);
+    first = end;
   }
-  VK_CHECK(vkEndCommandBuffer(cmd));
-  Fence fence = createFence(device);
-  submitAndWait(device, cmd, fence);
-  return result;  // the staging buffer and the pool go once the work has finished
+  return result;
 }
 
 Sampler createSampler(const Device& device, const SamplerDesc& desc) {

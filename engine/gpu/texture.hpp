@@ -16,6 +16,7 @@
 
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/handles.hpp"
+#include "engine/util/worker_pool.hpp"
 
 namespace skinview::gpu {
 
@@ -50,12 +51,22 @@ uint32_t fullMipLevelCount(VkExtent2D extent);
 // features are `features` (no linear filtering, named); nullopt when it can.
 std::optional<std::string> mipChainUnsupportedReason(VkFormatFeatureFlags features);
 
-// Uploads every source in one submission and waits for it; each image ends in
-// SHADER_READ_ONLY_OPTIMAL, readable from the fragment stage. The result has
-// one TextureImage per source, in order. Throws std::invalid_argument naming
-// the texture when its size or byte count is wrong, VulkanError when a
-// Vulkan call fails.
-std::vector<TextureImage> uploadTextures(const Device& device, std::span<const TextureSource> sources);
+// Staging memory one upload holds at once, unless a single texture needs more:
+// a model's textures go up in batches of about this size, each waited for,
+// so that many large textures are not all in staging memory beside their
+// images (eight 2048x2048 ones took 171 MiB of it).
+inline constexpr VkDeviceSize kTextureStagingBudget = VkDeviceSize{64} << 20;
+
+// Uploads every source and waits for it, in batches of at most
+// `stagingBudget` staging bytes (one source per batch at least); the mip
+// chains are made on `pool`'s threads, a texture per part, when given (null:
+// on the caller). Each image ends in SHADER_READ_ONLY_OPTIMAL, readable from
+// the fragment stage. The result has one TextureImage per source, in order,
+// the same however the sources are batched or threaded. Throws
+// std::invalid_argument naming the texture when its size or byte count is
+// wrong, VulkanError when a Vulkan call fails.
+std::vector<TextureImage> uploadTextures(const Device& device, std::span<const TextureSource> sources,
+                                         WorkerPool* pool = nullptr, VkDeviceSize stagingBudget = kTextureStagingBudget);
 
 // Sampler state, in Vulkan terms. Level of detail is clamped to
 // [0, VK_LOD_CLAMP_NONE] for a mipmapped sampler; for one without mipmaps to

@@ -69,7 +69,7 @@ gpu::SamplerDesc samplerDesc(const scene::TextureSampler& sampler) {
 }
 
 MaterialBindings MaterialBindings::create(const gpu::Device& device, const scene::MaterialLibrary& library,
-                                          const shared::MaterialConstants& defaultLook) {
+                                          const shared::MaterialConstants& defaultLook, WorkerPool* pool) {
   MaterialBindings b;
   // Textures: every one of the library, once, then the white one (last).
   std::vector<gpu::TextureSource> sources;
@@ -78,7 +78,7 @@ MaterialBindings MaterialBindings::create(const gpu::Device& device, const scene
     sources.push_back({t.name, {t.width, t.height}, t.rgba, t.sampler.mipmapFilter.has_value()});
   }
   sources.push_back({"default white", {1, 1}, kWhiteTexel, false});
-  b.textures_ = gpu::uploadTextures(device, sources);
+  b.textures_ = gpu::uploadTextures(device, sources, pool);
   for (const gpu::TextureImage& t : b.textures_) {
     if (!t.mipFallbackReason.empty()) b.notes_.push_back(t.mipFallbackReason);
   }

@@ -19,6 +19,7 @@
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/scene/material.hpp"
+#include "engine/util/worker_pool.hpp"
 #include "shaders/shared/material_constants.h"
 
 namespace skinview::render {
@@ -31,15 +32,16 @@ class MaterialBindings {
  public:
   MaterialBindings() = default;  // empty; usable once assigned from create()
 
-  // Uploads every texture of `library` (once each, plus the white one, in one
-  // submission that this call waits for) and writes the descriptor sets.
+  // Uploads every texture of `library` (once each, plus the white one, waited
+  // for; gpu::uploadTextures, with their mip chains made on `pool` when
+  // given) and writes the descriptor sets.
   // `library` must be consistent: every texture a material names is one
   // of its textures (the renderers check that first, with their own
   // messages). `defaultLook` is what constants(nullopt) returns. Throws
   // std::invalid_argument naming a texture of the wrong size or byte count
   // (gpu::uploadTextures), gpu::VulkanError on a failed Vulkan call.
   static MaterialBindings create(const gpu::Device& device, const scene::MaterialLibrary& library,
-                                 const shared::MaterialConstants& defaultLook);
+                                 const shared::MaterialConstants& defaultLook, WorkerPool* pool = nullptr);
 
   // The set-1 layout every descriptorSet() was allocated with.
   VkDescriptorSetLayout setLayout() const { return setLayout_; }

@@ -113,7 +113,7 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
   const scene::MaterialLibrary& library = mesh.materials != nullptr ? *mesh.materials : kNoLibrary;
   buffersTime.stop();
   StageTimer texturesTime(times, "textures (upload, mips)");
-  r.materials_ = MaterialBindings::create(device, library, defaultLookConstants());
+  r.materials_ = MaterialBindings::create(device, library, defaultLookConstants(), mesh.pool);
   texturesTime.stop();
 
   const VkDescriptorSetLayoutBinding frameBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,

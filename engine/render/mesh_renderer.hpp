@@ -52,6 +52,7 @@ struct MeshUpload {
   std::span<const uint32_t> indices;
   std::span<const scene::Submesh> submeshes;
   const scene::MaterialLibrary* materials = nullptr;  // may be null when no submesh names one
+  WorkerPool* pool = nullptr;  // where the textures' mip chains are made (not owned); null: the caller
   // Contract, not checked again here: every index < vertexCount (the
   // model's validation, scene::buildSkinnedRuntime, checks it once).
 };

@@ -70,7 +70,8 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, std::shar
     }
     Result<VsSkinRenderer> skin = VsSkinRenderer::create(device, desc.pass.renderPass, shader, *prepared,
                                                          *model.materials, defaultAlbedo(), desc.pass.samples,
-                                                         r.wireframeBuilt_, desc.look.vsLinearLight, desc.times);
+                                                         r.wireframeBuilt_, desc.look.vsLinearLight, desc.times,
+                                                         desc.pool);
     if (!skin) return skin.failure();
     r.skin_.emplace(std::move(skin).value());
     if (model.morphed()) r.morphStream_ = std::move(prepared).value();
@@ -92,6 +93,7 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, std::shar
     upload.indices = model.indices;
     upload.submeshes = model.submeshes;
     upload.materials = model.materials.get();
+    upload.pool = desc.pool;
     r.mesh_.emplace(
         MeshRenderer::create(device, desc.pass.renderPass, upload, desc.pass.samples, r.wireframeBuilt_, desc.times));
     r.description_ = "CPU by skinFast";

@@ -64,7 +64,9 @@ struct SceneRendererDesc {
   bool overlaysSwitchable = false;
   // The threads the CPU path skins a mesh of 2 * skin::kParallelGrain
   // vertices or more on (skin::skinFastParallel: the same bits as one
-  // thread); null: the calling thread alone. Not owned; outlives the renderer.
+  // thread), and both paths make the textures' mip chains on (one texture
+  // per thread); null: the calling thread alone. Not owned; outlives the
+  // renderer.
   WorkerPool* pool = nullptr;
   // Gets the stages of create() (buffers, textures, pipelines; the
   // translation of the shader on the GPU path) when given; not owned.

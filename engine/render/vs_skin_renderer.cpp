@@ -241,7 +241,7 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
                                               const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
                                               const scene::MaterialLibrary& materials, const glm::vec4& defaultAlbedo,
                                               VkSampleCountFlagBits samples, bool wireframe, bool linearLight,
-                                              StageTimes* times) {
+                                              StageTimes* times, WorkerPool* pool) {
   const std::string where = shader.path.filename().string() + ": ";
   for (size_t i = 0; i < mesh.batched.batches.size(); ++i) {
     const std::optional<uint32_t> m = mesh.batched.batches[i].material;
@@ -293,7 +293,7 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   }
   buffersTime.stop();
   StageTimer texturesTime(times, "textures (upload, mips)");
-  r.materials_ = MaterialBindings::create(device, materials, defaultLook(defaultAlbedo));
+  r.materials_ = MaterialBindings::create(device, materials, defaultLook(defaultAlbedo), pool);
   texturesTime.stop();
 
   const VkDescriptorSetLayoutBinding constantBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1,

@@ -136,13 +136,15 @@ class VsSkinRenderer {
   // Batches without a material are drawn with `defaultAlbedo` as their factor.
   // `samples` is the pass's sample count; `wireframe` also builds the
   // polygon-mode-LINE pipeline of recordWireframe (device feature
-  // fillModeNonSolid).
+  // fillModeNonSolid). `pool` (not owned; null: the caller) makes the
+  // textures' mip chains.
   static Result<VsSkinRenderer> create(const gpu::Device& device, VkRenderPass renderPass,
                                        const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
                                        const scene::MaterialLibrary& materials,
                                        const glm::vec4& defaultAlbedo = glm::vec4(1.0f),
                                        VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false,
-                                       bool linearLight = false, StageTimes* times = nullptr);
+                                       bool linearLight = false, StageTimes* times = nullptr,
+                                       WorkerPool* pool = nullptr);
 
   // Writes this frame's constants (see SkinBatchBuffers::writeConstants): one
   // frame in flight, as MeshRenderer::setUniforms.

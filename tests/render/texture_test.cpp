@@ -4,6 +4,7 @@
 // and material libraries.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -194,6 +195,81 @@ TEST(Texture, UploadMakesTheRequestedLevels) {
   EXPECT_EQ(textures[2].extent.width, 5u);
   EXPECT_EQ(textures[2].extent.height, 3u);
   EXPECT_TRUE(gpu::uploadTextures(ctx->device, {}).empty());
+}
+
+namespace {
+
+// Every level of `t` read back from the device, level 0 first.
+std::vector<std::vector<uint8_t>> readLevels(const gpu::Device& device, const gpu::TextureImage& t) {
+  std::vector<std::vector<uint8_t>> out;
+  for (uint32_t level = 0; level < t.mipLevels; ++level) {
+    const uint32_t w = std::max(1u, t.extent.width >> level), h = std::max(1u, t.extent.height >> level);
+    const size_t bytes = size_t{w} * h * 4;
+    gpu::BufferResource down =
+        gpu::createBuffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::HostVisible);
+    gpu::CommandPool pool = gpu::createCommandPool(device);
+    VkCommandBuffer cmd = gpu::allocateCommandBuffer(device, pool);
+    gpu::beginOneTimeCommands(cmd);
+    const gpu::ImageTransition toSource{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                        VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,   0,
+                                        VK_PIPELINE_STAGE_TRANSFER_BIT,          VK_ACCESS_TRANSFER_READ_BIT,
+                                        level,                                   1};
+    gpu::recordImageTransition(cmd, t.image, toSource);
+    VkBufferImageCopy copy{};
+    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    copy.imageExtent = {w, h, 1};
+    vkCmdCopyImageToBuffer(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, down.buffer, 1, &copy);
+    const gpu::ImageTransition back{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                    VK_PIPELINE_STAGE_TRANSFER_BIT,         0,
+                                    VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,  VK_ACCESS_SHADER_READ_BIT,
+                                    level,                                  1};
+    gpu::recordImageTransition(cmd, t.image, back);
+    gpu::recordHostReadBarrier(cmd, down.buffer);
+    VK_CHECK(vkEndCommandBuffer(cmd));
+    gpu::Fence fence = gpu::createFence(device);
+    gpu::submitAndWait(device, cmd, fence);
+    const auto* at = static_cast<const uint8_t*>(down.mapped);
+    out.emplace_back(at, at + bytes);
+  }
+  return out;
+}
+
+}  // namespace
+
+// However the textures are batched (one staging buffer for all, one each, or
+// two and one) and threaded, every level of every image holds the same bytes.
+TEST(Texture, BatchedAndThreadedUploadsGiveTheSameLevels) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  uint32_t state = 99;
+  const auto random = [&] { return static_cast<uint8_t>((state = state * 1664525u + 1013904223u) >> 24); };
+  const VkExtent2D sizes[] = {{64, 32}, {33, 17}, {128, 128}};
+  std::vector<std::vector<uint8_t>> texels;
+  for (const VkExtent2D& e : sizes) {
+    texels.emplace_back(size_t{e.width} * e.height * 4);
+    for (uint8_t& t : texels.back()) t = random();
+  }
+  const gpu::TextureSource sources[] = {{"a", sizes[0], texels[0], true},
+                                        {"b", sizes[1], texels[1], true},
+                                        {"c", sizes[2], texels[2], false}};
+  const auto levelsOf = [&](WorkerPool* pool, VkDeviceSize budget) {
+    std::vector<std::vector<std::vector<uint8_t>>> all;
+    for (const gpu::TextureImage& t : gpu::uploadTextures(ctx->device, sources, pool, budget)) {
+      all.push_back(readLevels(ctx->device, t));
+    }
+    return all;
+  };
+  const auto together = levelsOf(nullptr, gpu::kTextureStagingBudget);
+  ASSERT_EQ(together.size(), 3u);
+  EXPECT_EQ(together[0].size(), 7u);
+  EXPECT_EQ(together[2].size(), 1u);
+  EXPECT_EQ(together[0][0], texels[0]) << "level 0 is the source";
+  EXPECT_EQ(together[2][0], texels[2]);
+  WorkerPool pool(3);
+  EXPECT_EQ(levelsOf(&pool, 1), together) << "one batch per texture, on three threads";
+  const VkDeviceSize firstTwo = image::mipChainBytes(image::mipLevels(64, 32, true)) +
+                                image::mipChainBytes(image::mipLevels(33, 17, true));
+  EXPECT_EQ(levelsOf(&pool, firstTwo), together) << "two, then one";
+  EXPECT_EQ(levelsOf(nullptr, 1), together) << "one each, on the caller";
 }
 
 TEST(Texture, UploadRefusesABadSizeOrByteCountNamingTheTexture) {
