@@ -32,7 +32,7 @@ void addModelArguments(CLI::App& cmd, ModelArguments& args) {
   cmd.add_flag("--allow-external-files", args.allowExternalFiles, kAllowExternalFilesHelp);
 }
 
-Result<ModelSource> loadModelArgument(const ModelArguments& args) {
+Result<ModelSource> loadModelArgument(const ModelArguments& args, WorkerPool* pool) {
   const std::string& path = args.path;
   if (path.empty() || path == "builtin:arm") return ModelSource{scene::makeArmModel(), "the built-in arm", ""};
   if (path.rfind("builtin:", 0) == 0) {
@@ -62,6 +62,7 @@ Result<ModelSource> loadModelArgument(const ModelArguments& args) {
   model::ModelLoadOptions options;
   options.keepWeights = args.keepWeights;
   options.allowExternalFiles = args.allowExternalFiles || globalAllowExternalFiles;
+  options.pool = pool;
   Result<scene::SkinnedModel> model = model::loadModel(path, options);
   if (!model && model.errorKind() == ErrorKind::NotPermitted) {
     return makeError(model.error() + "; pass --allow-external-files to allow it");

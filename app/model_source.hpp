@@ -9,6 +9,7 @@
 #include "engine/scene/skinned_model.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/util/result.hpp"
+#include "engine/util/worker_pool.hpp"
 
 namespace skinview::app {
 
@@ -42,8 +43,9 @@ void addGlobalModelOptions(CLI::App& app);
 // `args.path` empty: the built-in arm. Otherwise the loader's message on
 // failure (it names the file). External files are allowed when the command's
 // or the global --allow-external-files was given. The importer's notes stay
-// in model.importNotes; printImportNotes shows them.
-Result<ModelSource> loadModelArgument(const ModelArguments& args);
+// in model.importNotes; printImportNotes shows them. `pool` (not owned; null:
+// this thread) decodes a glTF's images, one per thread.
+Result<ModelSource> loadModelArgument(const ModelArguments& args, WorkerPool* pool = nullptr);
 
 // The importer's notes, one "note: ..." line each, on stderr, and
 // kKeepWeightsHint when the importer renormalised weights.

@@ -83,9 +83,12 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   look.grid = args.grid;
   // Vulkan starts on its own thread while the model and its images load.
   GpuStartup gpuStartup(global, render::sceneFeatures(look), &times);
+  // Every core for the work split by images or vertices: image decode,
+  // framing bounds, mip chains, CPU skinning.
+  WorkerPool pool(WorkerPool::availableCores());
 
   StageTimer loadTime(&times, "model load and image decode");
-  Result<ModelSource> source = loadModelArgument(args.model);
+  Result<ModelSource> source = loadModelArgument(args.model, &pool);
   loadTime.stop();
   if (source) printImportNotes(*source);
   if (!source) {
@@ -102,8 +105,6 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   // and textures were moved, not copied).
   const auto runtime = std::make_shared<const scene::SkinnedRuntime>(std::move(built).value());
   source->model = {};
-  // Every core for the work split by vertices: framing bounds, CPU skinning.
-  WorkerPool pool(WorkerPool::availableCores());
 
   std::optional<size_t> animation;
   FrameRequest request = settings->frames;

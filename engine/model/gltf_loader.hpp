@@ -51,6 +51,7 @@
 
 #include "engine/scene/skinned_model.hpp"
 #include "engine/util/result.hpp"
+#include "engine/util/worker_pool.hpp"
 
 namespace skinview::model {
 
@@ -84,6 +85,9 @@ struct GltfLoadOptions {
   bool keepWeights = false;         // keep weights whose sum is not 1 as they are
   bool allowExternalFiles = false;  // let URIs reach files outside the model's folder
   GltfLimits limits{};
+  // Where the images are decoded, one per thread (not owned; null: on the
+  // caller). The model is the same either way.
+  WorkerPool* pool = nullptr;
 };
 
 // Parses a glTF already in memory: .gltf JSON text or .glb bytes (chosen by

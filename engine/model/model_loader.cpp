@@ -19,6 +19,7 @@ Result<scene::SkinnedModel> loadGltf(const std::filesystem::path& path, const Mo
   GltfLoadOptions gltfOptions;
   gltfOptions.keepWeights = options.keepWeights;
   gltfOptions.allowExternalFiles = options.allowExternalFiles;
+  gltfOptions.pool = options.pool;
   return loadGltfModel(path, gltfOptions);
 }
 

@@ -8,6 +8,7 @@
 
 #include "engine/scene/skinned_model.hpp"
 #include "engine/util/result.hpp"
+#include "engine/util/worker_pool.hpp"
 
 namespace skinview::model {
 
@@ -15,6 +16,7 @@ namespace skinview::model {
 struct ModelLoadOptions {
   bool keepWeights = false;         // glTF: keep weights whose sum is not 1 as they are
   bool allowExternalFiles = false;  // glTF: let buffer/image URIs reach outside the model's folder
+  WorkerPool* pool = nullptr;       // glTF: decodes the images, one per thread (not owned; null: the caller)
 };
 
 struct ModelFormat {

@@ -317,6 +317,51 @@ TEST(GltfLimits, DecodedImageBytesAreCappedOverAllImages) {
   EXPECT_EQ(both->materials.textures.size(), 2u);
 }
 
+// Images decoded on a pool (options.pool) make the same model as on one
+// thread: the same texels, and the notes of the images that fail (one that
+// does not decode, one over the texel limit) in image order.
+TEST(GltfLimits, ImagesDecodedOnAPoolAreTheSameAndTheirNotesInOrder) {
+  const fs::path dir = freshDir();
+  for (const char* name : {"a.png", "c.png", "d.png"}) {
+    const uint32_t side = std::string(name) == "d.png" ? 5 : 4;
+    image::Rgba8Image png(side, side);
+    for (size_t i = 0; i < png.pixels.size(); ++i) png.pixels[i] = static_cast<uint8_t>(i * 7 + static_cast<unsigned char>(name[0]));
+    ASSERT_TRUE(image::writePng(dir / name, png, {}));
+  }
+  writeText(dir / "b.png", "not a PNG at all");
+  Builder b = triangleDocument();
+  b.doc["images"] = Json::array({{{"uri", "a.png"}}, {{"uri", "b.png"}}, {{"uri", "c.png"}}, {{"uri", "d.png"}}});
+  b.doc["textures"] = Json::array();
+  b.doc["materials"] = Json::array();
+  for (int i = 0; i < 4; ++i) {
+    b.doc["textures"].push_back({{"source", i}});
+    b.doc["materials"].push_back({{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", i}}}}}});
+  }
+  writeText(dir / "doc.gltf", gltfText(b.doc, b.bin));
+  GltfLoadOptions options;
+  options.limits.maxTextureTexels = 20;  // d.png's 25 are over
+  Result<scene::SkinnedModel> alone = loadGltfModel(dir / "doc.gltf", options);
+  ASSERT_TRUE(alone) << alone.error();
+  WorkerPool pool(4);
+  options.pool = &pool;
+  Result<scene::SkinnedModel> pooled = loadGltfModel(dir / "doc.gltf", options);
+  ASSERT_TRUE(pooled) << pooled.error();
+  ASSERT_EQ(alone->materials.textures.size(), 2u) << "a.png and c.png";
+  ASSERT_EQ(pooled->materials.textures.size(), 2u);
+  for (size_t t = 0; t < 2; ++t) {
+    EXPECT_EQ(pooled->materials.textures[t].name, alone->materials.textures[t].name);
+    EXPECT_EQ(pooled->materials.textures[t].rgba, alone->materials.textures[t].rgba);
+  }
+  EXPECT_NE(alone->materials.textures[0].rgba, alone->materials.textures[1].rgba);
+  EXPECT_EQ(allNotes(*pooled), allNotes(*alone));
+  const std::string notes = allNotes(*pooled);
+  const size_t undecoded = notes.find("images[1] could not be decoded");
+  const size_t over = notes.find("images[3] is 5x5, over the limit of 20 texels");
+  ASSERT_NE(undecoded, std::string::npos) << notes;
+  ASSERT_NE(over, std::string::npos) << notes;
+  EXPECT_LT(undecoded, over) << "in image order, though the limit is found before the decode";
+}
+
 // The documented defaults (docs/limits.md).
 TEST(GltfLimits, DefaultsAreTheDocumentedOnes) {
   const model::GltfLimits l;

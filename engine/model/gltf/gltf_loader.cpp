@@ -45,46 +45,83 @@ std::string oneLine(std::string text) {
   return text;
 }
 
-struct ImageLoadState {
-  std::vector<std::string> failures;
-  uint32_t maxTexels = 0;
-  uint64_t maxBytes = 0;   // decoded pixels of all images
-  uint64_t usedBytes = 0;  // decoded so far
+// An image whose header passed the limits, decoded once the parse is done.
+struct PendingImage {
+  int index = 0;
+  int requestedWidth = 0, requestedHeight = 0;  // what tinygltf asked of the loader
+  std::vector<unsigned char> encoded;           // a copy: tinygltf frees its bytes after the call
+  std::string failure;                          // set by the decode
 };
 
-// Decodes with tinygltf's stb_image loader, but an image that cannot be
-// decoded (or is too large) leaves the image empty and a note instead of
-// failing the whole file: the material then keeps its factor. The size is
-// read from the image header (stbi_info) before anything is decoded.
-bool loadImageTolerantly(tinygltf::Image* image, int index, std::string* err, std::string* warn, int width, int height,
-                         const unsigned char* bytes, int size, void* user) {
+struct ImageLoadState {
+  std::vector<std::pair<int, std::string>> failures;  // image index -> its note
+  std::vector<PendingImage> pending;
+  uint32_t maxTexels = 0;
+  uint64_t maxBytes = 0;   // decoded pixels of all images
+  uint64_t usedBytes = 0;  // decoded pixels of the images taken so far (from their headers)
+};
+
+// Checks an image against the limits from its header (stbi_info), before
+// anything is decoded, and takes its bytes for decodeImages: an image over a
+// limit leaves the image empty and a note instead of failing the whole file
+// (the material then keeps its factor).
+bool takeImageTolerantly(tinygltf::Image* image, int index, std::string* err, std::string* warn, int width,
+                         int height, const unsigned char* bytes, int size, void* user) {
   auto* state = static_cast<ImageLoadState*>(user);
   const std::string name = "images[" + std::to_string(index) + "]";
   int w = 0, h = 0, comp = 0;
   if (stbi_info_from_memory(bytes, size, &w, &h, &comp)) {
     const uint64_t texels = uint64_t(w > 0 ? w : 0) * uint64_t(h > 0 ? h : 0);
     if (texels > state->maxTexels) {
-      state->failures.push_back(name + " is " + std::to_string(w) + "x" + std::to_string(h) +
-                                ", over the limit of " + std::to_string(state->maxTexels) + " texels; it is not loaded");
+      state->failures.emplace_back(index, name + " is " + std::to_string(w) + "x" + std::to_string(h) +
+                                              ", over the limit of " + std::to_string(state->maxTexels) +
+                                              " texels; it is not loaded");
       return true;
     }
     // tinygltf decodes to 4 channels, of 2 bytes for 16-bit images.
     const uint64_t decoded = texels * 4 * (stbi_is_16_bit_from_memory(bytes, size) ? 2 : 1);
     if (state->usedBytes + decoded > state->maxBytes) {
-      state->failures.push_back(name + " (" + std::to_string(w) + "x" + std::to_string(h) +
-                                ") would take the decoded images past " + gltf::bytesText(state->maxBytes) +
-                                ", the limit; it is not loaded");
+      state->failures.emplace_back(index, name + " (" + std::to_string(w) + "x" + std::to_string(h) +
+                                              ") would take the decoded images past " +
+                                              gltf::bytesText(state->maxBytes) + ", the limit; it is not loaded");
       return true;
     }
+    state->usedBytes += decoded;
   }
-  std::string error;
-  if (!tinygltf::LoadImageData(image, index, &error, warn, width, height, bytes, size, nullptr)) {
-    state->failures.push_back(name + " could not be decoded (" + oneLine(error) + ")");
-    image->image.clear();
-  }
-  state->usedBytes += image->image.size();
+  // A header stbi cannot read is decoded all the same: the decoder's message says why it fails.
+  image->image.clear();
+  state->pending.push_back({index, width, height, std::vector<unsigned char>(bytes, bytes + size), {}});
   (void)err;
+  (void)warn;
   return true;
+}
+
+// Decodes every taken image into `model`, with tinygltf's stb_image loader,
+// one image per part on `pool` when given; a failure empties the image and
+// becomes a note. The notes are in image order, however the work was spread.
+void decodeImages(tinygltf::Model& model, ImageLoadState& state, WorkerPool* pool) {
+  std::vector<std::string> warnings(state.pending.size());
+  const auto decode = [&](size_t i) {
+    PendingImage& p = state.pending[i];
+    tinygltf::Image& image = model.images[static_cast<size_t>(p.index)];
+    std::string error;
+    if (!tinygltf::LoadImageData(&image, p.index, &error, &warnings[i], p.requestedWidth, p.requestedHeight,
+                                 p.encoded.data(), static_cast<int>(p.encoded.size()), nullptr)) {
+      p.failure = "images[" + std::to_string(p.index) + "] could not be decoded (" + oneLine(error) + ")";
+      image.image.clear();
+    }
+    std::vector<unsigned char>().swap(p.encoded);
+  };
+  if (pool != nullptr) {
+    pool->run(state.pending.size(), decode);
+  } else {
+    for (size_t i = 0; i < state.pending.size(); ++i) decode(i);
+  }
+  for (const PendingImage& p : state.pending) {
+    if (!p.failure.empty()) state.failures.emplace_back(p.index, p.failure);
+  }
+  std::stable_sort(state.failures.begin(), state.failures.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
 }
 
 // The JSON chunk of a .glb, checked as tinygltf 2.7.0's LoadBinaryFromMemory
@@ -172,7 +209,7 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
   ImageLoadState images;
   images.maxTexels = limits.maxTextureTexels;
   images.maxBytes = limits.maxImageBytes;
-  reader.SetImageLoader(&loadImageTolerantly, &images);
+  reader.SetImageLoader(&takeImageTolerantly, &images);
   std::string err, warn;
   bool loaded = false;
   try {
@@ -190,6 +227,11 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
     if (err.empty()) err = binary ? "not a valid .glb file" : "not a valid glTF file";
     for (const std::string& refusal : (*files)->refusals()) err += "; " + refusal;
     return makeError(file + ": " + oneLine(err));
+  }
+  try {
+    decodeImages(gltfModel, images, options.pool);
+  } catch (const std::bad_alloc&) {
+    return makeError(file + ": ran out of memory while decoding its images");
   }
 
   scene::SkinnedModel model;
@@ -212,7 +254,7 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
       if (line.empty() || line.find("for image[") != std::string::npos || line.rfind("File not found", 0) == 0) continue;
       ctx.note("tinygltf: " + line);
     }
-    for (const std::string& failure : images.failures) ctx.note(failure);
+    for (const auto& [index, failure] : images.failures) ctx.note(failure);
     gltf::importSkeleton(ctx);
     gltf::importMaterials(ctx);
     gltf::importMeshes(ctx);

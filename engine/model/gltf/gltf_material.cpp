@@ -79,6 +79,10 @@ std::optional<scene::Texture> imageOf(ImportContext& ctx, int index, const std::
   }
   t.width = static_cast<uint32_t>(image.width);
   t.height = static_cast<uint32_t>(image.height);
+  if (channels == 4 && bytesPer == 1) {  // what tinygltf decodes most images to: as it is
+    t.rgba.assign(image.image.begin(), image.image.end());
+    return t;
+  }
   t.rgba.resize(texels * 4);
   for (uint64_t p = 0; p < texels; ++p) {
     uint8_t c[4] = {0, 0, 0, 255};
