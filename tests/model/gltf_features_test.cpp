@@ -380,8 +380,24 @@ TEST(GltfFeatures, StripsAndFansBecomeListsPointsAreSkipped) {
                                    m->mesh.vertices[m->mesh.indices[t + 2]].position - a);
     EXPECT_GT(n.z, 0.0f) << "triangle " << t / 3;
   }
-  // No NORMAL: smooth normals from the faces, +z here.
+  // No NORMAL: smooth normals from the faces, +z here, and one note for both.
   for (const scene::SkinnedVertex& v : m->mesh.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
+  EXPECT_CONTAINS(allNotes(*m), "smooth normals were computed for 2 primitives without NORMAL "
+                                "(meshes[0].primitives[0], meshes[1].primitives[0])");
+}
+
+// However many primitives lack NORMAL, one note says so: four named, the
+// rest counted.
+TEST(GltfFeatures, PrimitivesWithoutNormalsAreOneNote) {
+  Builder b;
+  for (int i = 0; i < 6; ++i) addMeshNode(b, {{"attributes", {{"POSITION", b.addPositions(kTriangle)}}}});
+  auto m = load(b);
+  ASSERT_TRUE(m) << m.error();
+  size_t notes = 0;
+  for (const std::string& note : m->importNotes) notes += note.find("smooth normals") != std::string::npos;
+  EXPECT_EQ(notes, 1u);
+  EXPECT_CONTAINS(allNotes(*m), "smooth normals were computed for 6 primitives without NORMAL (meshes[0].primitives[0], "
+                                "meshes[1].primitives[0], meshes[2].primitives[0], meshes[3].primitives[0] and 2 more)");
 }
 
 TEST(GltfFeatures, VertexColoursNormalisedBytes) {

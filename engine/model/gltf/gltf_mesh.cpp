@@ -143,6 +143,9 @@ struct InfluenceCounts {
   size_t unweighted = 0;    // all weights zero: follows the mesh node
 };
 
+// The primitives that had no NORMAL, for one note however many they are.
+constexpr size_t kNamedPrimitives = 4;  // named in the note; the rest counted
+
 class MeshImporter {
  public:
   explicit MeshImporter(ImportContext& ctx) : ctx_(ctx), palette_(ctx.out.palette) {
@@ -175,6 +178,14 @@ class MeshImporter {
   }
 
   void reportCounts() {
+    if (!smoothed_.empty()) {
+      std::string names;
+      for (size_t i = 0; i < std::min(smoothed_.size(), kNamedPrimitives); ++i) names += (i ? ", " : "") + smoothed_[i];
+      if (smoothed_.size() > kNamedPrimitives) names += " and " + std::to_string(smoothed_.size() - kNamedPrimitives) + " more";
+      ctx_.note("smooth normals were computed for " +
+                (smoothed_.size() == 1 ? std::string("a primitive") : std::to_string(smoothed_.size()) + " primitives") +
+                " without NORMAL (" + names + ")");
+    }
     if (counts_.truncated) {
       const std::string limit = std::to_string(scene::kMaxInfluences);
       ctx_.note(std::to_string(counts_.truncated) + " vertices had more than " + limit + " influences (up to " +
@@ -272,7 +283,7 @@ class MeshImporter {
       ++replaced;
     }
     if (normal.values.empty()) {
-      ctx_.note("smooth normals were computed for primitives without NORMAL (" + where + ")");
+      smoothed_.push_back(where);  // one note for all (reportCounts)
     } else if (replaced) {
       ctx_.note(where + " NORMAL: " + std::to_string(replaced) + " zero-length normals were replaced by smooth ones");
     }
@@ -419,6 +430,7 @@ class MeshImporter {
   }
   std::vector<std::optional<SkinJoints>> skins_;
   InfluenceCounts counts_;
+  std::vector<std::string> smoothed_;  // primitives without NORMAL, in import order
   size_t readVertices_ = 0;  // POSITION elements of every primitive read so far
   std::vector<std::pair<float, uint32_t>> scratch_;  // skinVertex's influences of one vertex
 };
