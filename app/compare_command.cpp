@@ -83,8 +83,10 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   gpu::FeatureRequirements features;
   features.vertexPipelineStoresAndAtomics = true;  // the capture of the shader's outputs
   GpuStartup gpuStartup(global, features, &times);
+  // Every core for the images' decode and the textures' mip chains.
+  WorkerPool pool(WorkerPool::availableCores());
   StageTimer loadTime(&times, "model load and image decode");
-  Result<ModelSource> source = loadModelArgument(a.model);
+  Result<ModelSource> source = loadModelArgument(a.model, &pool);
   loadTime.stop();
   if (!source) {
     return Outcome::failure(source.error());
@@ -144,6 +146,7 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   render::SkinningCheckOptions options;
   options.size = VkExtent2D{a.size.width, a.size.height};
   options.pictures = !a.noImages;
+  options.pool = &pool;
   StageTimer setUpTime(&times, "the check's set-up (captures, renderers, pipelines, textures)");
   Result<render::SkinningCheck> created = render::SkinningCheck::create(device, *shader, checked, *bounds, options);
   setUpTime.stop();

@@ -55,8 +55,9 @@ struct LoadedModel {
   SceneFacts facts;
 };
 
-Result<LoadedModel> loadModel(const app::ModelArguments& arguments, const app::ShaderArguments& shaderArguments) {
-  Result<app::ModelSource> source = app::loadModelArgument(arguments);
+Result<LoadedModel> loadModel(const app::ModelArguments& arguments, const app::ShaderArguments& shaderArguments,
+                              WorkerPool* pool) {
+  Result<app::ModelSource> source = app::loadModelArgument(arguments, pool);
   if (!source) return source.failure();
   app::printImportNotes(*source);
   Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
@@ -163,7 +164,7 @@ Result<void> Viewer::open() {
   Result<std::vector<std::string>> extensions = GlfwLibrary::requiredInstanceExtensions();
   if (!extensions) return extensions.failure();
 
-  Result<LoadedModel> model = loadModel(options_.model, options_.shader);
+  Result<LoadedModel> model = loadModel(options_.model, options_.shader, &pool_);
   if (!model) return model.failure();
   model_ = std::move(model).value();
 
@@ -318,7 +319,7 @@ Result<void> Viewer::applyRequests() {
     app::ModelArguments arguments = options_.model;
     arguments.path = state_.reloadModel->string();
     state_.reloadModel.reset();
-    Result<LoadedModel> model = loadModel(arguments, options_.shader);
+    Result<LoadedModel> model = loadModel(arguments, options_.shader, &pool_);
     if (!model) {
       // A bad drop is reported and the current model stays.
       app::printMessage(app::MessageLevel::Error, model.error());

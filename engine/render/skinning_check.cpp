@@ -81,6 +81,7 @@ Result<SkinningCheck> SkinningCheck::create(const gpu::Device& device, const vss
     desc.skinning = SkinningPath::Gpu;
     desc.shader = shader;
     desc.bounds = bounds;
+    desc.pool = options.pool;
     Result<SceneRenderer> g = SceneRenderer::create(device, runtime, desc);
     if (!g) return g.failure();
     c.gpuScene_.emplace(std::move(g).value());

@@ -50,6 +50,9 @@ struct SkinningCheckOptions {
   vsskin::OutputTolerances tolerances;
   image::CompareThresholds pictureThresholds;
   uint32_t edgeRadius = 1;    // pixels the edge mask grows by
+  // Where the pictures' renderers make their textures' mip chains (not
+  // owned; null: the caller).
+  WorkerPool* pool = nullptr;
 };
 
 struct FrameVerdict {
