@@ -100,15 +100,21 @@ bool takeImageTolerantly(tinygltf::Image* image, int index, std::string* err, st
 // one image per part on `pool` when given; a failure empties the image and
 // becomes a note. The notes are in image order, however the work was spread.
 void decodeImages(tinygltf::Model& model, ImageLoadState& state, WorkerPool* pool) {
-  std::vector<std::string> warnings(state.pending.size());
+  // A part must not throw (WorkerPool): running out of memory is that image's failure.
   const auto decode = [&](size_t i) {
     PendingImage& p = state.pending[i];
     tinygltf::Image& image = model.images[static_cast<size_t>(p.index)];
-    std::string error;
-    if (!tinygltf::LoadImageData(&image, p.index, &error, &warnings[i], p.requestedWidth, p.requestedHeight,
-                                 p.encoded.data(), static_cast<int>(p.encoded.size()), nullptr)) {
-      p.failure = "images[" + std::to_string(p.index) + "] could not be decoded (" + oneLine(error) + ")";
+    std::string error, warning;  // tinygltf's warnings about images are not shown (see parseGltfModel)
+    try {
+      if (!tinygltf::LoadImageData(&image, p.index, &error, &warning, p.requestedWidth, p.requestedHeight,
+                                   p.encoded.data(), static_cast<int>(p.encoded.size()), nullptr)) {
+        p.failure = "images[" + std::to_string(p.index) + "] could not be decoded (" + oneLine(error) + ")";
+        image.image.clear();
+      }
+    } catch (const std::bad_alloc&) {
+      p.failure = "images[" + std::to_string(p.index) + "] could not be decoded (out of memory)";
       image.image.clear();
+      image.image.shrink_to_fit();
     }
     std::vector<unsigned char>().swap(p.encoded);
   };
@@ -228,11 +234,7 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
     for (const std::string& refusal : (*files)->refusals()) err += "; " + refusal;
     return makeError(file + ": " + oneLine(err));
   }
-  try {
-    decodeImages(gltfModel, images, options.pool);
-  } catch (const std::bad_alloc&) {
-    return makeError(file + ": ran out of memory while decoding its images");
-  }
+  decodeImages(gltfModel, images, options.pool);
 
   scene::SkinnedModel model;
   model.name = std::filesystem::path(file).stem().string();
