@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -257,6 +258,24 @@ TEST(GltfLimits, ImageBufferViewOutsideItsBufferIsRefused) {
   b.doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 20}, {"byteLength", 1000}});
   b.doc["images"] = Json::array({{{"bufferView", 1}, {"mimeType", "image/png"}}});
   expectRefused(load(b), {"images[0].bufferView: bufferViews[1] spans bytes 20..1020, outside buffers[0] (36 bytes)"});
+}
+
+// A BIN chunk that runs past the header's total length (a fuzzer's find: a
+// file rewritten for a compressed mesh ends at that length, and tinygltf
+// 2.7.0 read the chunk as long as it claimed) is refused, whatever follows.
+TEST(GltfLimits, GlbBinChunkPastTheStatedLengthIsRefused) {
+  Builder b = triangleDocument();
+  const fs::path path = freshDir() / "doc.glb";
+  std::vector<uint8_t> glb = glbBytes(b.doc, b.bin);
+  writeBytes(path, glb);
+  ASSERT_TRUE(loadGltfModel(path));
+  const uint32_t length = static_cast<uint32_t>(glb.size()) - 4;  // the file itself stays whole
+  std::memcpy(glb.data() + 8, &length, 4);
+  writeBytes(path, glb);
+  Result<scene::SkinnedModel> m = loadGltfModel(path);
+  ASSERT_FALSE(m);
+  EXPECT_CONTAINS(m.error(), "doc.glb: not a valid .glb file (its BIN chunk of ");
+  EXPECT_CONTAINS(m.error(), "runs past the stated length of " + std::to_string(length) + " bytes)");
 }
 
 // tinygltf 2.7.0 indexes .at(0) of a .glb buffer of byteLength 0 (a throw).

@@ -145,6 +145,17 @@ Result<std::string_view> glbJsonChunk(std::span<const std::byte> bytes) {
   if (jsonType != 0x4E4F534Au || jsonLength < 1 || length > bytes.size() || jsonEnd > bytes.size() || jsonEnd > length) {
     return makeError("not a valid .glb file (its header or JSON chunk is cut short or malformed)");
   }
+  // The chunk after it (the BIN chunk) must end within the stated length:
+  // tinygltf 2.7.0 reads it as long as it claims, and a file rewritten for a
+  // compressed mesh (glbWithJson) ends at that length.
+  if (jsonEnd + 8 <= length) {
+    const uint64_t binEnd = jsonEnd + 8 + uint64_t{u32(static_cast<size_t>(jsonEnd))};
+    if (binEnd > length) {
+      return makeError("not a valid .glb file (its BIN chunk of " + std::to_string(binEnd - jsonEnd - 8) +
+                       " bytes at byte " + std::to_string(jsonEnd) + " runs past the stated length of " +
+                       std::to_string(length) + " bytes)");
+    }
+  }
   return std::string_view(reinterpret_cast<const char*>(bytes.data()) + 20, jsonLength);
 }
 
