@@ -260,15 +260,22 @@ TEST(GltfLimits, ImageBufferViewOutsideItsBufferIsRefused) {
   expectRefused(load(b), {"images[0].bufferView: bufferViews[1] spans bytes 20..1020, outside buffers[0] (36 bytes)"});
 }
 
+// The triangle document as doc.glb in a fresh folder, which loads: the
+// tests below break it one way each.
+fs::path goodGlb(const Builder& b, std::vector<uint8_t>& glb) {
+  const fs::path path = freshDir() / "doc.glb";
+  glb = glbBytes(b.doc, b.bin);
+  writeBytes(path, glb);
+  EXPECT_TRUE(loadGltfModel(path));
+  return path;
+}
+
 // A BIN chunk that runs past the header's total length (a fuzzer's find: a
 // file rewritten for a compressed mesh ends at that length, and tinygltf
 // 2.7.0 read the chunk as long as it claimed) is refused, whatever follows.
 TEST(GltfLimits, GlbBinChunkPastTheStatedLengthIsRefused) {
-  Builder b = triangleDocument();
-  const fs::path path = freshDir() / "doc.glb";
-  std::vector<uint8_t> glb = glbBytes(b.doc, b.bin);
-  writeBytes(path, glb);
-  ASSERT_TRUE(loadGltfModel(path));
+  std::vector<uint8_t> glb;
+  const fs::path path = goodGlb(triangleDocument(), glb);
   const uint32_t length = static_cast<uint32_t>(glb.size()) - 4;  // the file itself stays whole
   std::memcpy(glb.data() + 8, &length, 4);
   writeBytes(path, glb);
@@ -280,11 +287,9 @@ TEST(GltfLimits, GlbBinChunkPastTheStatedLengthIsRefused) {
 
 // tinygltf 2.7.0 indexes .at(0) of a .glb buffer of byteLength 0 (a throw).
 TEST(GltfLimits, GlbBufferOfZeroBytesIsRefused) {
-  Builder b = triangleDocument();
-  const fs::path path = freshDir() / "doc.glb";
-  std::vector<uint8_t> glb = glbBytes(b.doc, b.bin);
-  writeBytes(path, glb);
-  ASSERT_TRUE(loadGltfModel(path));
+  const Builder b = triangleDocument();
+  std::vector<uint8_t> glb;
+  const fs::path path = goodGlb(b, glb);
   Json doc = b.doc;
   doc["buffers"].push_back({{"byteLength", 0}});
   writeBytes(path, glbBytes(doc, b.bin));
