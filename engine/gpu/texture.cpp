@@ -173,11 +173,7 @@ std::vector<TextureImage> uploadTextures(const Device& device, std::span<const T
         std::memcpy(to + source.rgba.size(), chains[k].data(), chains[k].size());
       }
     };
-    if (pool != nullptr) {
-      pool->run(end - first, fill);
-    } else {
-      for (size_t k = 0; k < end - first; ++k) fill(k);
-    }
+    runParts(pool, end - first, fill);
     beginOneTimeCommands(cmd);
     for (size_t i = first; i < end; ++i) {
       TextureImage t = createTextureImage(device, sources[i].extent, static_cast<uint32_t>(levels[i].size()));

@@ -1,6 +1,6 @@
 #include "engine/image/yuv420.hpp"
 
-#include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace skinview::image {

@@ -66,13 +66,15 @@ Result<VsSkinCapture> VsSkinCapture::create(const gpu::Device& device, const vss
   // The same GLSL (text generation only, no compile) and the same vertex
   // input make the same pipeline.
   vs11::GlslResult source = vs11::emitGlsl(shader.program, glsl);
-  if (samePipelineAs && samePipelineAs->device_ == &device && source.error.empty() &&
-      samePipelineAs->pipeline_->glsl == source.source &&
+  if (!source.error.empty()) return makeError(where + "GLSL emission failed: " + source.error);
+  if (samePipelineAs && samePipelineAs->device_ == &device && samePipelineAs->pipeline_->glsl == source.source &&
       sameVertexInput(samePipelineAs->buffers_.vertexInput(), c.buffers_.vertexInput())) {
     c.pipeline_ = samePipelineAs->pipeline_;
   } else {
-    const vs11::SpirvResult spirv = vsskin::emitSpirvCached(shader.program, glsl);
-    if (!spirv.ok()) return makeError(where + spirv.error);
+    // The text emitted above, compiled (VsSkinRenderer does the same).
+    const vs11::SpirvResult spirv =
+        vsskin::compileGlslToSpirvCached(source.source, vs11::ShaderStage::Vertex, shader.path.filename().string());
+    if (!spirv.ok()) return makeError(where + "SPIR-V compilation failed: " + spirv.error);
     auto made = std::make_shared<Pipeline>();
     made->glsl = std::move(source.source);
     made->setLayout = gpu::createDescriptorSetLayout(device, bindings);

@@ -447,11 +447,7 @@ Result<Bounds> animationBounds(const SkinnedRuntime& runtime, std::optional<size
     if (auto ok = sampler.sample(animation, t); !ok) return ok.failure();
     if (auto ok = bind.apply(sampler.morphWeights()); !ok) return ok.failure();
     const skin::SkinningInput input = bind.skinningInput();
-    if (split.parts == 1) {
-      skinPart(0, input, sampler.palette());
-    } else {
-      pool->run(split.parts, [&](size_t part) { skinPart(part, input, sampler.palette()); });
-    }
+    runParts(pool, split.parts, [&](size_t part) { skinPart(part, input, sampler.palette()); });
     for (const Result<void>& r : partResults) {
       if (!r) return r.failure();
     }

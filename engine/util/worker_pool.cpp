@@ -69,6 +69,14 @@ void WorkerPool::workerLoop() {
   }
 }
 
+void runParts(WorkerPool* pool, size_t parts, const std::function<void(size_t)>& fn) {
+  if (pool != nullptr) {
+    pool->run(parts, fn);
+    return;
+  }
+  for (size_t i = 0; i < parts; ++i) fn(i);
+}
+
 void WorkerPool::run(size_t parts, const std::function<void(size_t)>& fn) {
   if (parts == 0) return;
   if (workers_.empty() || parts == 1) {

@@ -68,4 +68,8 @@ class WorkerPool {
   bool stopping_ = false;
 };
 
+// pool->run(parts, fn), or every part on the caller when `pool` is null: for
+// the engine's functions that take an optional pool.
+void runParts(WorkerPool* pool, size_t parts, const std::function<void(size_t)>& fn);
+
 }  // namespace skinview

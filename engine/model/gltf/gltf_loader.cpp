@@ -45,7 +45,8 @@ std::string oneLine(std::string text) {
   return text;
 }
 
-// An image whose header passed the limits, decoded once the parse is done.
+// An image whose header passed the limits, decoded once the parse is done
+// (on the pool).
 struct PendingImage {
   int index = 0;
   int requestedWidth = 0, requestedHeight = 0;  // what tinygltf asked of the loader
@@ -55,16 +56,36 @@ struct PendingImage {
 
 struct ImageLoadState {
   std::vector<std::pair<int, std::string>> failures;  // image index -> its note
+  WorkerPool* pool = nullptr;  // given: images wait in `pending` for decodeImages; null: decoded at once
   std::vector<PendingImage> pending;
   uint32_t maxTexels = 0;
   uint64_t maxBytes = 0;   // decoded pixels of all images
   uint64_t usedBytes = 0;  // decoded pixels of the images taken so far (from their headers)
 };
 
+// Decodes `bytes` into `image` with tinygltf's stb_image loader; the note of
+// a failure (the image left empty), or "". Never throws: running out of
+// memory is that image's failure (a pool's part must not throw).
+std::string decodeImage(tinygltf::Image& image, int index, int requestedWidth, int requestedHeight,
+                        const unsigned char* bytes, int size) {
+  std::string error, warning;  // tinygltf's warnings about images are not shown (see parseGltfModel)
+  std::string failure;
+  try {
+    if (!tinygltf::LoadImageData(&image, index, &error, &warning, requestedWidth, requestedHeight, bytes, size,
+                                 nullptr)) {
+      failure = "images[" + std::to_string(index) + "] could not be decoded (" + oneLine(error) + ")";
+    }
+  } catch (const std::bad_alloc&) {
+    failure = "images[" + std::to_string(index) + "] could not be decoded (out of memory)";
+  }
+  if (!failure.empty()) std::vector<unsigned char>().swap(image.image);
+  return failure;
+}
+
 // Checks an image against the limits from its header (stbi_info), before
-// anything is decoded, and takes its bytes for decodeImages: an image over a
-// limit leaves the image empty and a note instead of failing the whole file
-// (the material then keeps its factor).
+// anything is decoded, then decodes it, or with a pool takes its bytes for
+// decodeImages: an image over a limit leaves the image empty and a note
+// instead of failing the whole file (the material then keeps its factor).
 bool takeImageTolerantly(tinygltf::Image* image, int index, std::string* err, std::string* warn, int width,
                          int height, const unsigned char* bytes, int size, void* user) {
   auto* state = static_cast<ImageLoadState*>(user);
@@ -89,40 +110,29 @@ bool takeImageTolerantly(tinygltf::Image* image, int index, std::string* err, st
     state->usedBytes += decoded;
   }
   // A header stbi cannot read is decoded all the same: the decoder's message says why it fails.
-  image->image.clear();
-  state->pending.push_back({index, width, height, std::vector<unsigned char>(bytes, bytes + size), {}});
+  if (state->pool == nullptr) {
+    if (std::string failure = decodeImage(*image, index, width, height, bytes, size); !failure.empty()) {
+      state->failures.emplace_back(index, std::move(failure));
+    }
+  } else {
+    image->image.clear();
+    state->pending.push_back({index, width, height, std::vector<unsigned char>(bytes, bytes + size), {}});
+  }
   (void)err;
   (void)warn;
   return true;
 }
 
-// Decodes every taken image into `model`, with tinygltf's stb_image loader,
-// one image per part on `pool` when given; a failure empties the image and
-// becomes a note. The notes are in image order, however the work was spread.
-void decodeImages(tinygltf::Model& model, ImageLoadState& state, WorkerPool* pool) {
-  // A part must not throw (WorkerPool): running out of memory is that image's failure.
-  const auto decode = [&](size_t i) {
+// Decodes every image takeImageTolerantly left pending into `model`, one per
+// part on the state's pool. The notes, those of the limits included, end in
+// image order, however the work was spread.
+void decodeImages(tinygltf::Model& model, ImageLoadState& state) {
+  runParts(state.pool, state.pending.size(), [&](size_t i) {
     PendingImage& p = state.pending[i];
-    tinygltf::Image& image = model.images[static_cast<size_t>(p.index)];
-    std::string error, warning;  // tinygltf's warnings about images are not shown (see parseGltfModel)
-    try {
-      if (!tinygltf::LoadImageData(&image, p.index, &error, &warning, p.requestedWidth, p.requestedHeight,
-                                   p.encoded.data(), static_cast<int>(p.encoded.size()), nullptr)) {
-        p.failure = "images[" + std::to_string(p.index) + "] could not be decoded (" + oneLine(error) + ")";
-        image.image.clear();
-      }
-    } catch (const std::bad_alloc&) {
-      p.failure = "images[" + std::to_string(p.index) + "] could not be decoded (out of memory)";
-      image.image.clear();
-      image.image.shrink_to_fit();
-    }
+    p.failure = decodeImage(model.images[static_cast<size_t>(p.index)], p.index, p.requestedWidth, p.requestedHeight,
+                            p.encoded.data(), static_cast<int>(p.encoded.size()));
     std::vector<unsigned char>().swap(p.encoded);
-  };
-  if (pool != nullptr) {
-    pool->run(state.pending.size(), decode);
-  } else {
-    for (size_t i = 0; i < state.pending.size(); ++i) decode(i);
-  }
+  });
   for (const PendingImage& p : state.pending) {
     if (!p.failure.empty()) state.failures.emplace_back(p.index, p.failure);
   }
@@ -226,6 +236,7 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
   ImageLoadState images;
   images.maxTexels = limits.maxTextureTexels;
   images.maxBytes = limits.maxImageBytes;
+  images.pool = options.pool;
   reader.SetImageLoader(&takeImageTolerantly, &images);
   std::string err, warn;
   bool loaded = false;
@@ -245,7 +256,7 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
     for (const std::string& refusal : (*files)->refusals()) err += "; " + refusal;
     return makeError(file + ": " + oneLine(err));
   }
-  decodeImages(gltfModel, images, options.pool);
+  decodeImages(gltfModel, images);
 
   scene::SkinnedModel model;
   model.name = std::filesystem::path(file).stem().string();
