@@ -26,6 +26,20 @@ struct GlobalOptions {
   bool noCache = false;
 };
 
+// Asks the Vulkan loader for lavapipe's driver alone, when that changes
+// nothing but the cost: the command line chose no --device (so lavapipe is
+// the device used, engine/gpu/device_select), the command does not list
+// every device (`devices`), --validation is off (the loader would report
+// each driver it leaves out, a message the run counts), the user set none of
+// the loader's own driver variables (VK_ICD_FILENAMES, VK_DRIVER_FILES,
+// VK_ADD_DRIVER_FILES, VK_LOADER_DRIVERS_SELECT, VK_LOADER_DRIVERS_DISABLE),
+// and a lavapipe manifest is where the loader looks. The loader would
+// otherwise load and start every installed driver (radv, anv, ...) to list
+// devices never used: about 5 MiB and 20 ms here. It sets
+// VK_LOADER_DRIVERS_SELECT, so main calls it before any thread starts. True
+// when it did.
+bool loadLavapipeAloneByDefault(const GlobalOptions& global, bool listsDevices);
+
 // Creates the instance and device for a command; the error is the reason.
 // `features`: device features the command needs beyond the defaults. Unless
 // caching is off, merges the device's pipeline cache file (engine/gpu/

@@ -45,7 +45,9 @@ int main(int argc, char** argv) {
       "Environment: SKINVIEW_VALIDATION=1 is --validation; SKINVIEW_CACHE_DIR is the cache folder (default\n"
       "$XDG_CACHE_HOME/skinview or ~/.cache/skinview; empty or off is --no-cache); MESA_SHADER_CACHE_DISABLE=true\n"
       "turns off Mesa's own shader cache; SKINVIEW_PROGRESS=bar|lines|none chooses render's progress report;\n"
-      "DISPLAY is the X server view opens its window on; VK_ICD_FILENAMES and VK_LAYER_PATH are the loader's.");
+      "DISPLAY is the X server view opens its window on; VK_ICD_FILENAMES, VK_LOADER_DRIVERS_SELECT and\n"
+      "VK_LAYER_PATH are the loader's (with none of its driver variables, no --device and no --validation,\n"
+      "skinview has it load lavapipe's driver alone).");
 
   GlobalOptions global;
   std::string device;
@@ -92,10 +94,12 @@ int main(int argc, char** argv) {
   }
   if (!device.empty()) global.device = device;
   if (global.noCache) skinview::disableCachesForProcess();
+  const std::string command = app.get_subcommands().front()->get_name();
+  loadLavapipeAloneByDefault(global, command == "devices");
 
   setMessageCommand(commandWords(*chosenCommand(app)));
   try {
-    return conclude(runners.at(app.get_subcommands().front()->get_name())());
+    return conclude(runners.at(command)());
   } catch (const std::exception& e) {
     // Only the unexpected gets here: a Vulkan call that failed where no user
     // input could be the cause (gpu::VulkanError, engine/gpu/check.hpp), or

@@ -105,7 +105,8 @@ std::vector<PhysicalDeviceInfo> describePhysicalDevices(VkInstance instance) {
 
 Result<uint32_t> chooseDevice(std::span<const PhysicalDeviceInfo> devices, const std::optional<std::string>& request) {
   if (devices.empty()) {
-    return makeError("no Vulkan device found: install mesa-vulkan-drivers (lavapipe, a software Vulkan device)");
+    return makeError("no Vulkan device found: install mesa-vulkan-drivers (lavapipe, a software Vulkan device)",
+                     ErrorKind::NoDevice);
   }
   if (request && !request->empty()) {
     const std::string& r = *request;
@@ -148,7 +149,8 @@ Result<uint32_t> chooseDevice(std::span<const PhysicalDeviceInfo> devices, const
   }
   if (!best) {
     return makeError("no usable Vulkan device (graphics queue and Vulkan 1.2 needed); devices are:" +
-                     listDevices(devices) + "\ninstall mesa-vulkan-drivers for lavapipe");
+                     listDevices(devices) + "\ninstall mesa-vulkan-drivers for lavapipe",
+                     ErrorKind::NoDevice);
   }
   return best->index;
 }

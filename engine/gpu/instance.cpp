@@ -169,7 +169,8 @@ Result<Instance> createInstance(const InstanceOptions& options) {
   VkInstance instance = VK_NULL_HANDLE;
   VkResult created = vkCreateInstance(&info, nullptr, &instance);
   if (created == VK_ERROR_INCOMPATIBLE_DRIVER) {
-    return makeError("no Vulkan device: the loader found no driver (install mesa-vulkan-drivers for lavapipe)");
+    return makeError("no Vulkan device: the loader found no driver (install mesa-vulkan-drivers for lavapipe)",
+                     ErrorKind::NoDevice);
   }
   if (created != VK_SUCCESS) {
     return makeError(std::string("vkCreateInstance failed: ") + vkResultName(created));

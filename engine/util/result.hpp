@@ -21,6 +21,7 @@ enum class ErrorKind {
   NotPermitted,     // the input asks for what the options refuse (a file outside the model's folder)
   Unsupported,      // the device lacks a feature the request needs
   MissingInput,     // the input lacks a part the caller can give separately (a shader's interface file)
+  NoDevice,         // the Vulkan loader found no driver, or no device the work can use
 };
 
 struct Error {
