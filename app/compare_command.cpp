@@ -93,7 +93,10 @@ Outcome run(const CompareArgs& a, const GlobalOptions& global) {
   }
   printImportNotes(*source);
   StageTimer runtimeTime(&times, "runtime (influences, animations)");
-  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
+  // The model's indices, morph targets and textures move into the runtime,
+  // and the rest of it goes: nothing below reads the model again.
+  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(std::move(source->model));
+  source->model = {};
   runtimeTime.stop();
   if (!runtime) {
     return Outcome::failure(fmt::format("{}: {}", source->label, runtime.error()));
