@@ -27,6 +27,7 @@
 #include "engine/render/scene_renderer.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/scene/weight_heat_map.hpp"
+#include "engine/util/freed_memory.hpp"
 #include "engine/util/worker_pool.hpp"
 #include "engine/view/camera.hpp"
 
@@ -103,7 +104,8 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   // Held once, shared with the scene renderer; the imported model is done
   // with (a large mesh would otherwise be in memory three times; its indices
   // and textures were moved, not copied).
-  const auto runtime = std::make_shared<const scene::SkinnedRuntime>(std::move(built).value());
+  // Not const: the textures' pixels are freed once they are on the device.
+  const auto runtime = std::make_shared<scene::SkinnedRuntime>(std::move(built).value());
   source->model = {};
 
   std::optional<size_t> animation;
@@ -239,8 +241,8 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     limited = limitForVsSkin(*runtime);
     if (limited) printNote(fmt::format("{}: {}", source->label, limited->note));
   }
-  const std::shared_ptr<const scene::SkinnedRuntime> drawn =
-      limited ? std::make_shared<const scene::SkinnedRuntime>(std::move(limited->runtime)) : runtime;
+  const std::shared_ptr<scene::SkinnedRuntime> drawn =
+      limited ? std::make_shared<scene::SkinnedRuntime>(std::move(limited->runtime)) : runtime;
   if (settings->gpuSkinning) {
     const StageTimer shaderTime(&times, "vs_1_1 shader (read, assemble, check)");
     Result<vsskin::SkinningShader> shader = loadShaderArgument(args.shader, *drawn);
@@ -275,20 +277,30 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   }
   const VkExtent2D extent{args.size.width, args.size.height};
   StageTimer targetTime(&times, "offscreen target");
-  Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(device, extent, *samples);
+  Result<render::OffscreenRenderer> targetMade = render::OffscreenRenderer::create(device, extent, *samples);
   targetTime.stop();
-  if (!target) {
-    return finish(*gpuContext, Outcome::failure(target.error()));
+  if (!targetMade) {
+    return finish(*gpuContext, Outcome::failure(targetMade.error()));
   }
+  // Optional: both go once the last frame is read back (below).
+  std::optional<render::OffscreenRenderer> target(std::move(targetMade).value());
   desc.pass = target->target().passInfo();
   desc.times = &times;
   desc.pool = &pool;
-  Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, drawn, desc);
-  if (!scene) {
-    return finish(*gpuContext, Outcome::failure(scene.error()));
+  Result<render::SceneRenderer> sceneMade = render::SceneRenderer::create(device, drawn, desc);
+  if (!sceneMade) {
+    return finish(*gpuContext, Outcome::failure(sceneMade.error()));
   }
+  std::optional<render::SceneRenderer> scene(std::move(sceneMade).value());
+  // The textures are on the device: no frame reads their pixels again. The
+  // pixels go with the last owner of the library that has them, and what
+  // malloc would keep of them returns to the system.
+  runtime->materials = scene::withoutTexturePixels(*runtime->materials);
+  drawn->materials = runtime->materials;
+  returnFreedMemoryToSystem();
   for (const std::string& note : scene->notes()) printNote(note);
-  if (settings->gpuSkinning && !args.json) fmt::print("skinned on the {}\n", scene->skinningDescription());
+  const std::string skinning = settings->gpuSkinning ? scene->skinningDescription() : std::string("CPU");
+  if (settings->gpuSkinning && !args.json) fmt::print("skinned on the {}\n", skinning);
 
   const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
   const view::OrbitCamera base = baseCamera(settings->camera, *bounds, aspect, request.turntable);
@@ -327,8 +339,24 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
       progress.finish();
       return finish(*gpuContext, Outcome::failure(fmt::format("frame {}: {}", frame.number, prepared.error())));
     }
-    target->renderInto([&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); },
-                       look.background, picture, i == 0 ? &times : nullptr);
+    target->draw([&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); },
+                 look.background, i == 0 ? &times : nullptr);
+    // After the last draw (draw() waited for it), what made the frames goes
+    // before its copies are made: the scene's device memory (textures,
+    // buffers) before the pixels are copied out, the target's (attachments,
+    // readback buffer) before the picture is encoded, each returned to the
+    // system. A still's peak memory is so the draw's, not the draw's plus
+    // the picture and the encoder's.
+    const bool last = i + 1 == plan->frames.size();
+    if (last) {
+      scene.reset();
+      returnFreedMemoryToSystem();
+    }
+    target->readInto(picture, i == 0 ? &times : nullptr);
+    if (last) {
+      target.reset();
+      returnFreedMemoryToSystem();
+    }
     if (sheet) {
       cells.push_back(picture);
       labels.push_back(cellLabel(request, frame, base.azimuthDegrees));
@@ -398,7 +426,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     report["height"] = extent.height;
     report["model"] = source->label;
     report["animation"] = animation ? nlohmann::json(runtime->animations[*animation].name) : nlohmann::json(nullptr);
-    report["skinning"] = settings->gpuSkinning ? scene->skinningDescription() : std::string("CPU");
+    report["skinning"] = skinning;
     report["device"] = device.info().name;
     report["setupMs"] = millisecondsBetween(start, renderStart);
     report["renderMs"] = renderMs;

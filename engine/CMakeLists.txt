@@ -60,6 +60,7 @@ add_library(engine_core STATIC
   util/sha256.cpp
   util/worker_pool.cpp
   util/stage_times.cpp
+  util/freed_memory.cpp
   vsskin/shader_interface.cpp
   vsskin/batching.cpp
   vsskin/constant_file.cpp

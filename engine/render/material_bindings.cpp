@@ -68,6 +68,16 @@ gpu::SamplerDesc samplerDesc(const scene::TextureSampler& sampler) {
   return d;
 }
 
+Result<void> checkTexturePixels(const scene::MaterialLibrary& library) {
+  for (const scene::Texture& t : library.textures) {
+    if (t.rgba.size() != size_t{t.width} * t.height * 4) {
+      return makeError("texture '" + t.name + "' holds " + std::to_string(t.rgba.size()) + " bytes, not " +
+                       std::to_string(t.width) + " x " + std::to_string(t.height) + " x 4");
+    }
+  }
+  return {};
+}
+
 MaterialBindings MaterialBindings::create(const gpu::Device& device, const scene::MaterialLibrary& library,
                                           const shared::MaterialConstants& defaultLook, WorkerPool* pool) {
   MaterialBindings b;

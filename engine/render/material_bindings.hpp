@@ -19,6 +19,7 @@
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/scene/material.hpp"
+#include "engine/util/result.hpp"
 #include "engine/util/worker_pool.hpp"
 #include "shaders/shared/material_constants.h"
 
@@ -27,6 +28,12 @@ namespace skinview::render {
 // The Vulkan sampler state for a glTF sampler: filters, mip mode (none when
 // mipmapFilter is nullopt), wrap S -> U and T -> V.
 gpu::SamplerDesc samplerDesc(const scene::TextureSampler& sampler);
+
+// Every texture of `library` holds width * height * 4 bytes of pixels; the
+// error names the first that does not (one whose pixels were released after
+// an upload, scene::withoutTexturePixels, among them). The renderers check it
+// before MaterialBindings::create, which would throw.
+Result<void> checkTexturePixels(const scene::MaterialLibrary& library);
 
 class MaterialBindings {
  public:

@@ -45,13 +45,20 @@ void recordOffscreenFrame(VkCommandBuffer cmd, const gpu::OffscreenTarget& targe
 
 void OffscreenRenderer::renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out,
                                    StageTimes* times) {
-  StageTimer drawTime(times, "draw (record, submit, wait)");
+  draw(record, clearColor, times);
+  readInto(out, times);
+}
+
+void OffscreenRenderer::draw(const DrawRecorder& record, const glm::vec4& clearColor, StageTimes* times) {
+  const StageTimer drawTime(times, "draw (record, submit, wait)");
   // The previous frame's fence wait guarantees cmd_ is no longer executing.
   gpu::beginOneTimeCommands(cmd_);
   recordOffscreenFrame(cmd_, target_, record, clearColor);
   VK_CHECK(vkEndCommandBuffer(cmd_));
   gpu::submitAndWait(*device_, cmd_, fence_);
-  drawTime.stop();
+}
+
+void OffscreenRenderer::readInto(image::Rgba8Image& out, StageTimes* times) const {
   const StageTimer readbackTime(times, "readback (copy out of mapped memory)");
   target_.readPixelsInto(out);
 }

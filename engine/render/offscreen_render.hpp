@@ -56,6 +56,12 @@ class OffscreenRenderer {
   // "readback (copy out of mapped memory)".
   void renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out,
                   StageTimes* times = nullptr);
+  // renderInto in its two halves, for a caller that frees what drew the
+  // frame before its pixels are copied out (the last frame of `skinview
+  // render`): draw() records, submits and waits (the stage "draw"); readInto
+  // copies the pixels of the last draw() into `out` (the stage "readback").
+  void draw(const DrawRecorder& record, const glm::vec4& clearColor, StageTimes* times = nullptr);
+  void readInto(image::Rgba8Image& out, StageTimes* times = nullptr) const;
 
  private:
   OffscreenRenderer() = default;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/render/material_bindings.hpp"
 #include "engine/render/vs_skin_scene.hpp"
 #include "engine/scene/weight_heat_map.hpp"
 #include "engine/skin/skinning.hpp"
@@ -94,6 +95,7 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, std::shar
     upload.submeshes = model.submeshes;
     upload.materials = model.materials.get();
     upload.pool = desc.pool;
+    if (Result<void> pixels = checkTexturePixels(*model.materials); !pixels) return pixels.failure();
     r.mesh_.emplace(
         MeshRenderer::create(device, desc.pass.renderPass, upload, desc.pass.samples, r.wireframeBuilt_, desc.times));
     r.description_ = "CPU by skinFast";

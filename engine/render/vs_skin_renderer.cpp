@@ -285,12 +285,7 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   // Set 1 and the push constants of every draw; see MaterialBindings. The
   // byte counts are checked here so that a bad texture is a Result, not the
   // std::invalid_argument gpu::uploadTextures would throw.
-  for (const scene::Texture& t : materials.textures) {
-    if (t.rgba.size() != size_t{t.width} * t.height * 4) {
-      return makeError("texture '" + t.name + "' holds " + std::to_string(t.rgba.size()) + " bytes, not " +
-                       std::to_string(t.width) + " x " + std::to_string(t.height) + " x 4");
-    }
-  }
+  if (Result<void> pixels = checkTexturePixels(materials); !pixels) return pixels.failure();
   buffersTime.stop();
   StageTimer texturesTime(times, "textures (upload, mips)");
   r.materials_ = MaterialBindings::create(device, materials, defaultLook(defaultAlbedo), pool);

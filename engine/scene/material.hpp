@@ -4,6 +4,7 @@
 // Importers fill a MaterialLibrary; meshes refer to it by index through
 // Submesh. Everything here is plain host data: no Vulkan.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -84,6 +85,19 @@ struct MaterialLibrary {
   std::vector<Texture> textures;
   bool empty() const { return materials.empty(); }
 };
+
+// `library` without its textures' pixels; names, sizes and samplers stay.
+// For a caller whose textures are on the device already (render::
+// SceneRenderer reads them in create() alone): swapped in for the original,
+// it frees the pixels with the original's last owner. A renderer made from it
+// refuses it, as any texture whose pixels are not width * height * 4 bytes.
+inline std::shared_ptr<const MaterialLibrary> withoutTexturePixels(const MaterialLibrary& library) {
+  MaterialLibrary copy;
+  copy.materials = library.materials;
+  copy.textures.reserve(library.textures.size());
+  for (const Texture& t : library.textures) copy.textures.push_back({t.name, t.width, t.height, {}, t.sampler});
+  return std::make_shared<const MaterialLibrary>(std::move(copy));
+}
 
 // A run of a mesh's triangle-list indices drawn with one material.
 struct Submesh {

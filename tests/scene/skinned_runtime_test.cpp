@@ -3,6 +3,7 @@
 // named, and the palette indirection giving model(bone) * inverseBind.
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -107,3 +108,43 @@ TEST(FramingBounds, APoolGivesTheOneThreadBoundsExactly) {
 
 }  // namespace
 }  // namespace skinview::scene
+
+namespace skinview {
+
+TEST(MaterialLibrary, WithoutTexturePixelsKeepsAllButThePixels) {
+  scene::MaterialLibrary library;
+  scene::Material material;
+  material.name = "skin";
+  material.baseColorTexture = 1u;
+  library.materials.push_back(material);
+  for (uint32_t t = 0; t < 2; ++t) {
+    scene::Texture texture;
+    texture.name = "texture " + std::to_string(t);
+    texture.width = 4 + t;
+    texture.height = 2;
+    texture.rgba.assign(size_t{texture.width} * texture.height * 4, static_cast<uint8_t>(10 + t));
+    texture.sampler.wrapS = scene::TextureWrap::MirroredRepeat;
+    texture.sampler.mipmapFilter = std::nullopt;
+    library.textures.push_back(texture);
+  }
+  const scene::MaterialLibrary before = library;
+
+  const std::shared_ptr<const scene::MaterialLibrary> bare = scene::withoutTexturePixels(library);
+  ASSERT_EQ(bare->materials.size(), 1u);
+  EXPECT_EQ(bare->materials[0].name, "skin");
+  EXPECT_EQ(bare->materials[0].baseColorTexture, 1u);
+  ASSERT_EQ(bare->textures.size(), 2u);
+  for (size_t t = 0; t < 2; ++t) {
+    const scene::Texture& texture = bare->textures[t];
+    EXPECT_EQ(texture.name, before.textures[t].name);
+    EXPECT_EQ(texture.width, before.textures[t].width);
+    EXPECT_EQ(texture.height, before.textures[t].height);
+    EXPECT_TRUE(texture.rgba.empty());
+    EXPECT_EQ(texture.sampler.wrapS, scene::TextureWrap::MirroredRepeat);
+    EXPECT_FALSE(texture.sampler.mipmapFilter.has_value());
+    // The original is untouched: its last owner frees the pixels.
+    EXPECT_EQ(library.textures[t].rgba, before.textures[t].rgba);
+  }
+}
+
+}  // namespace skinview

@@ -1,3 +1,3 @@
 skinview_add_test(util_tests
-  SOURCES worker_pool_test.cpp
+  SOURCES worker_pool_test.cpp freed_memory_test.cpp
   LIBS engine_core)

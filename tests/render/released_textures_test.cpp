@@ -1,0 +1,78 @@
+// A scene renderer reads its textures' pixels in create() alone (render::
+// SceneRenderer's contract, which `skinview render` relies on to free them
+// once they are on the device): frames drawn after the pixels are released
+// are the same bytes, and a renderer made from the released library refuses
+// it with the texture's name, on both skinning paths.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "engine/render/offscreen_render.hpp"
+#include "engine/render/vs_skin_scene.hpp"
+#include "engine/scene/skinned_runtime.hpp"
+#include "engine/view/camera.hpp"
+#include "tests/render/test_models.hpp"
+#include "tests/support/gpu_test_context.hpp"
+
+using namespace skinview;
+
+namespace {
+
+class ReleasedTextures : public ::testing::TestWithParam<render::SkinningPath> {};
+
+TEST_P(ReleasedTextures, FramesStayTheSameAndANewRendererRefusesThem) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  Result<scene::SkinnedModel> model = skinview::testing::loadTestModel("CesiumMan/CesiumMan.gltf");
+  ASSERT_TRUE(model) << model.error();
+  Result<scene::SkinnedRuntime> built = scene::buildSkinnedRuntime(std::move(*model));
+  ASSERT_TRUE(built) << built.error();
+  const auto runtime = std::make_shared<scene::SkinnedRuntime>(std::move(built).value());
+  ASSERT_FALSE(runtime->materials->textures.empty());
+
+  const VkExtent2D size{160, 120};
+  Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(ctx->device, size);
+  ASSERT_TRUE(target) << target.error();
+  Result<scene::Bounds> bounds = scene::framingBounds(*runtime, size_t{0});
+  ASSERT_TRUE(bounds) << bounds.error();
+  render::SceneRendererDesc desc;
+  desc.pass = target->target().passInfo();
+  desc.bounds = *bounds;
+  desc.skinning = GetParam();
+  if (GetParam() == render::SkinningPath::Gpu) {
+    Result<vsskin::SkinningShader> shader =
+        vsskin::loadSkinningShader(std::filesystem::path(SKINVIEW_SOURCE_DIR) / "shaders/skin/skin4_dx9.vsh");
+    ASSERT_TRUE(shader) << shader.error();
+    desc.shader = *shader;
+  }
+  Result<render::SceneRenderer> scene = render::SceneRenderer::create(ctx->device, runtime, desc);
+  ASSERT_TRUE(scene) << scene.error();
+
+  const float aspect = static_cast<float>(size.width) / static_cast<float>(size.height);
+  const view::OrbitCamera camera = view::frameBounds(*bounds, aspect, 30.0f, 15.0f, view::kDefaultFovYDegrees);
+  const auto frame = [&] {
+    EXPECT_TRUE(scene->prepareFrame(size_t{0}, 0.5f, camera, aspect));
+    return target->render([&](VkCommandBuffer cmd, VkExtent2D extent) { scene->record(cmd, extent); },
+                          desc.look.background);
+  };
+  const image::Rgba8Image before = frame();
+  runtime->materials = scene::withoutTexturePixels(*runtime->materials);
+  EXPECT_TRUE(runtime->materials->textures[0].rgba.empty());
+  const image::Rgba8Image after = frame();
+  EXPECT_TRUE(before == after) << "a frame changed once the texture pixels were released";
+
+  Result<render::SceneRenderer> again = render::SceneRenderer::create(ctx->device, runtime, desc);
+  ASSERT_FALSE(again);
+  EXPECT_NE(again.error().find("texture '" + runtime->materials->textures[0].name + "' holds 0 bytes"),
+            std::string::npos)
+      << again.error();
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, ReleasedTextures,
+                         ::testing::Values(render::SkinningPath::Cpu, render::SkinningPath::Gpu),
+                         [](const ::testing::TestParamInfo<render::SkinningPath>& p) {
+                           return p.param == render::SkinningPath::Cpu ? std::string("Cpu") : std::string("Gpu");
+                         });
+
+}  // namespace
