@@ -36,9 +36,8 @@ struct GlobalOptions {
 // and a lavapipe manifest is where the loader looks. The loader would
 // otherwise load and start every installed driver (radv, anv, ...) to list
 // devices never used: about 5 MiB and 20 ms here. It sets
-// VK_LOADER_DRIVERS_SELECT, so main calls it before any thread starts. True
-// when it did.
-bool loadLavapipeAloneByDefault(const GlobalOptions& global, bool listsDevices);
+// VK_LOADER_DRIVERS_SELECT, so main calls it before any thread starts.
+void loadLavapipeAloneByDefault(const GlobalOptions& global, bool listsDevices);
 
 // Creates the instance and device for a command; the error is the reason.
 // `features`: device features the command needs beyond the defaults. Unless

@@ -84,20 +84,19 @@ Outcome reportValidation(const gpu::Instance& instance, Outcome outcome) {
 
 }  // namespace
 
-bool loadLavapipeAloneByDefault(const GlobalOptions& global, bool listsDevices) {
+void loadLavapipeAloneByDefault(const GlobalOptions& global, bool listsDevices) {
   // With --validation the loader's messenger reports every driver the
   // selection leaves out, as a warning the validation run would count.
-  if (global.device || listsDevices || global.validation) return false;
+  if (global.device || listsDevices || global.validation) return;
   for (const char* variable : {"VK_ICD_FILENAMES", "VK_DRIVER_FILES", "VK_ADD_DRIVER_FILES", "VK_LOADER_DRIVERS_SELECT",
                                "VK_LOADER_DRIVERS_DISABLE"}) {
-    if (isSet(variable)) return false;
+    if (isSet(variable)) return;
   }
-  if (!lavapipeManifestInstalled()) return false;
+  if (!lavapipeManifestInstalled()) return;
   // A glob over the manifests' file names (the loader's
   // LoaderInterfaceArchitecture.md, "Driver Select").
   setenv("VK_LOADER_DRIVERS_SELECT", (std::string(kLavapipeManifestPrefix) + "*").c_str(), 1);
   lavapipeAlone = true;
-  return true;
 }
 
 Error deviceError(const GlobalOptions& global, const Error& error) {

@@ -339,18 +339,20 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
       progress.finish();
       return finish(*gpuContext, Outcome::failure(fmt::format("frame {}: {}", frame.number, prepared.error())));
     }
-    target->draw([&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); },
-                 look.background, i == 0 ? &times : nullptr);
     // After the last draw (draw() waited for it), what made the frames goes
     // before its copies are made: the scene's device memory (textures,
-    // buffers) before the pixels are copied out, the target's (attachments,
-    // readback buffer) before the picture is encoded, each returned to the
-    // system. A still's peak memory is so the draw's, not the draw's plus
-    // the picture and the encoder's.
+    // buffers) before the pixels are copied to the readback buffer and out
+    // of it, the target's (attachments, readback buffer) before the picture
+    // is encoded, each returned to the system. A still's peak memory is so
+    // the draw's, not the draw's plus the readback, the picture and the
+    // encoder's.
     const bool last = i + 1 == plan->frames.size();
+    target->draw([&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); },
+                 look.background, i == 0 ? &times : nullptr, /*readback=*/!last);
     if (last) {
       scene.reset();
       returnFreedMemoryToSystem();
+      target->copyToReadback(i == 0 ? &times : nullptr);
     }
     target->readInto(picture, i == 0 ? &times : nullptr);
     if (last) {

@@ -26,7 +26,7 @@ image::Rgba8Image OffscreenRenderer::render(const MeshRenderer& mesh, const glm:
 }
 
 void recordOffscreenFrame(VkCommandBuffer cmd, const gpu::OffscreenTarget& target, const DrawRecorder& record,
-                          const glm::vec4& clearColor) {
+                          const glm::vec4& clearColor, bool readback) {
   VkClearValue clears[2]{};
   clears[0].color = {{clearColor.r, clearColor.g, clearColor.b, clearColor.a}};
   clears[1].depthStencil = {1.0f, 0};
@@ -40,7 +40,7 @@ void recordOffscreenFrame(VkCommandBuffer cmd, const gpu::OffscreenTarget& targe
   vkCmdBeginRenderPass(cmd, &pass, VK_SUBPASS_CONTENTS_INLINE);
   record(cmd, target.extent());
   vkCmdEndRenderPass(cmd);
-  target.recordReadback(cmd);
+  if (readback) target.recordReadback(cmd);
 }
 
 void OffscreenRenderer::renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out,
@@ -49,11 +49,22 @@ void OffscreenRenderer::renderInto(const DrawRecorder& record, const glm::vec4& 
   readInto(out, times);
 }
 
-void OffscreenRenderer::draw(const DrawRecorder& record, const glm::vec4& clearColor, StageTimes* times) {
+void OffscreenRenderer::draw(const DrawRecorder& record, const glm::vec4& clearColor, StageTimes* times,
+                             bool readback) {
   const StageTimer drawTime(times, "draw (record, submit, wait)");
   // The previous frame's fence wait guarantees cmd_ is no longer executing.
   gpu::beginOneTimeCommands(cmd_);
-  recordOffscreenFrame(cmd_, target_, record, clearColor);
+  recordOffscreenFrame(cmd_, target_, record, clearColor, readback);
+  VK_CHECK(vkEndCommandBuffer(cmd_));
+  gpu::submitAndWait(*device_, cmd_, fence_);
+}
+
+void OffscreenRenderer::copyToReadback(StageTimes* times) {
+  const StageTimer copyTime(times, "copy to the readback buffer");
+  // The render pass's dependency to VK_SUBPASS_EXTERNAL orders its colour
+  // writes before this copy, a later submission to the same queue.
+  gpu::beginOneTimeCommands(cmd_);
+  target_.recordReadback(cmd_);
   VK_CHECK(vkEndCommandBuffer(cmd_));
   gpu::submitAndWait(*device_, cmd_, fence_);
 }

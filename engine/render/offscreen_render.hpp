@@ -30,8 +30,10 @@ using DrawRecorder = std::function<void(VkCommandBuffer, VkExtent2D)>;
 // it, and the readback. Once the submission's fence has signalled,
 // target.readPixelsInto gives the pixels. Several frames into different
 // targets can so share one submission (render::SkinningCheck's two pictures).
+// With `readback` false the readback is left out: the pixels stay in the
+// target's colour image (TRANSFER_SRC_OPTIMAL) for a later recordReadback.
 void recordOffscreenFrame(VkCommandBuffer cmd, const gpu::OffscreenTarget& target, const DrawRecorder& record,
-                          const glm::vec4& clearColor);
+                          const glm::vec4& clearColor, bool readback = true);
 
 // Owns a target, a command buffer and a fence; renders one frame at a time.
 class OffscreenRenderer {
@@ -56,11 +58,18 @@ class OffscreenRenderer {
   // "readback (copy out of mapped memory)".
   void renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out,
                   StageTimes* times = nullptr);
-  // renderInto in its two halves, for a caller that frees what drew the
-  // frame before its pixels are copied out (the last frame of `skinview
-  // render`): draw() records, submits and waits (the stage "draw"); readInto
-  // copies the pixels of the last draw() into `out` (the stage "readback").
-  void draw(const DrawRecorder& record, const glm::vec4& clearColor, StageTimes* times = nullptr);
+  // renderInto in parts, for a caller that frees what drew the frame before
+  // its pixels are read (the last frame of `skinview render`). draw()
+  // records, submits and waits for the frame (the stage "draw"); with
+  // `readback` false the pixels stay in the target's image until
+  // copyToReadback() copies them into the readback buffer, in a submission of
+  // its own, waited for (the stage "copy to the readback buffer"): the
+  // buffer's memory is first written then, after what drew the frame is
+  // gone. readInto copies the readback buffer into `out` (the stage
+  // "readback").
+  void draw(const DrawRecorder& record, const glm::vec4& clearColor, StageTimes* times = nullptr,
+            bool readback = true);
+  void copyToReadback(StageTimes* times = nullptr);
   void readInto(image::Rgba8Image& out, StageTimes* times = nullptr) const;
 
  private:

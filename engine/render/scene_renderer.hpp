@@ -86,7 +86,7 @@ class SceneRenderer {
                                       const SceneRendererDesc& desc);
   // The same sharing `runtime` instead of copying it (a large mesh is then
   // held once in memory). The textures' pixels are read here alone: the
-  // caller may free them afterwards (scene::releaseTexturePixels).
+  // caller may free them afterwards (scene::withoutTexturePixels).
   static Result<SceneRenderer> create(const gpu::Device& device, std::shared_ptr<const scene::SkinnedRuntime> runtime,
                                       const SceneRendererDesc& desc);
 

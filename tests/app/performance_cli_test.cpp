@@ -79,7 +79,8 @@ TEST(Timings, NameEveryStageOfTheStartUp) {
                                  "--out", dir + "/a.png"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const char* const stages[] = {"model load and image decode", "Vulkan instance and device", "textures (upload, mips)",
-                                "pipelines", "draw (record, submit, wait)", "readback (copy out of mapped memory)",
+                                "pipelines", "draw (record, submit, wait)", "copy to the readback buffer",
+                                "readback (copy out of mapped memory)",
                                 "PNG encode and write"};
   for (const char* stage : stages) EXPECT_CONTAINS(r.out, std::string(" ms  ") + stage);
   EXPECT_CONTAINS(r.out, "peak memory");

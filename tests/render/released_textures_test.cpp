@@ -1,12 +1,14 @@
-// A scene renderer reads its textures' pixels in create() alone (render::
-// SceneRenderer's contract, which `skinview render` relies on to free them
-// once they are on the device): frames drawn after the pixels are released
-// are the same bytes, and a renderer made from the released library refuses
-// it with the texture's name, on both skinning paths.
+// What `skinview render` frees before a frame is read relies on: a scene
+// renderer reads its textures' pixels in create() alone (frames drawn after
+// the pixels are released are the same bytes, and a renderer made from the
+// released library refuses it with the texture's name, on both skinning
+// paths), and a frame drawn without its readback and copied by
+// copyToReadback after the scene is gone is the frame renderInto reads.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "engine/render/offscreen_render.hpp"
@@ -67,6 +69,51 @@ TEST_P(ReleasedTextures, FramesStayTheSameAndANewRendererRefusesThem) {
   EXPECT_NE(again.error().find("texture '" + runtime->materials->textures[0].name + "' holds 0 bytes"),
             std::string::npos)
       << again.error();
+}
+
+TEST(OffscreenReadback, ACopyOfItsOwnAfterTheSceneIsGoneGivesTheSamePixels) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  Result<scene::SkinnedModel> model = skinview::testing::loadTestModel("CesiumMan/CesiumMan.gltf");
+  ASSERT_TRUE(model) << model.error();
+  Result<scene::SkinnedRuntime> built = scene::buildSkinnedRuntime(std::move(*model));
+  ASSERT_TRUE(built) << built.error();
+  const auto runtime = std::make_shared<const scene::SkinnedRuntime>(std::move(built).value());
+  const VkExtent2D size{160, 120};
+  for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
+    Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(ctx->device, size, samples);
+    ASSERT_TRUE(target) << target.error();
+    Result<scene::Bounds> bounds = scene::framingBounds(*runtime, size_t{0});
+    ASSERT_TRUE(bounds) << bounds.error();
+    render::SceneRendererDesc desc;
+    desc.pass = target->target().passInfo();
+    desc.bounds = *bounds;
+    const float aspect = static_cast<float>(size.width) / static_cast<float>(size.height);
+    const view::OrbitCamera camera = view::frameBounds(*bounds, aspect, 30.0f, 15.0f, view::kDefaultFovYDegrees);
+    std::optional<render::SceneRenderer> scene;
+    const auto build = [&] {
+      Result<render::SceneRenderer> made = render::SceneRenderer::create(ctx->device, runtime, desc);
+      ASSERT_TRUE(made) << made.error();
+      scene.emplace(std::move(made).value());
+      ASSERT_TRUE(scene->prepareFrame(size_t{0}, 0.5f, camera, aspect));
+    };
+    const render::DrawRecorder record = [&](VkCommandBuffer cmd, VkExtent2D extent) { scene->record(cmd, extent); };
+    ASSERT_NO_FATAL_FAILURE(build());
+    image::Rgba8Image inOne;
+    target->renderInto(record, desc.look.background, inOne);
+    // A frame of another pose first, so that the readback buffer holds other
+    // pixels than the frame compared.
+    ASSERT_TRUE(scene->prepareFrame(size_t{0}, 1.5f, camera, aspect));
+    image::Rgba8Image other;
+    target->renderInto(record, desc.look.background, other);
+    ASSERT_FALSE(other == inOne);
+    ASSERT_TRUE(scene->prepareFrame(size_t{0}, 0.5f, camera, aspect));
+    target->draw(record, desc.look.background, nullptr, /*readback=*/false);
+    scene.reset();
+    target->copyToReadback();
+    image::Rgba8Image inParts;
+    target->readInto(inParts);
+    EXPECT_TRUE(inParts == inOne) << samples << " samples";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, ReleasedTextures,
