@@ -22,25 +22,53 @@ using namespace skinview;
 
 namespace {
 
+// CesiumMan's runtime (it has a texture), shared as `skinview render` holds
+// it; null after a failure.
+std::shared_ptr<scene::SkinnedRuntime> cesiumMan() {
+  Result<scene::SkinnedModel> model = skinview::testing::loadTestModel("CesiumMan/CesiumMan.gltf");
+  if (!model) {
+    ADD_FAILURE() << model.error();
+    return nullptr;
+  }
+  Result<scene::SkinnedRuntime> built = scene::buildSkinnedRuntime(std::move(*model));
+  if (!built) {
+    ADD_FAILURE() << built.error();
+    return nullptr;
+  }
+  return std::make_shared<scene::SkinnedRuntime>(std::move(built).value());
+}
+
+// A scene description for `target`, framed on the runtime's animation 0,
+// and the camera that looks at it.
+struct FramedScene {
+  render::SceneRendererDesc desc;
+  view::OrbitCamera camera;
+  float aspect = 1.0f;
+};
+
+FramedScene framedScene(const render::OffscreenRenderer& target, const scene::SkinnedRuntime& runtime) {
+  FramedScene f;
+  Result<scene::Bounds> bounds = scene::framingBounds(runtime, size_t{0});
+  EXPECT_TRUE(bounds) << bounds.error();
+  if (bounds) f.desc.bounds = *bounds;
+  f.desc.pass = target.target().passInfo();
+  const VkExtent2D size = target.target().extent();
+  f.aspect = static_cast<float>(size.width) / static_cast<float>(size.height);
+  f.camera = view::frameBounds(f.desc.bounds, f.aspect, 30.0f, 15.0f, view::kDefaultFovYDegrees);
+  return f;
+}
+
 class ReleasedTextures : public ::testing::TestWithParam<render::SkinningPath> {};
 
 TEST_P(ReleasedTextures, FramesStayTheSameAndANewRendererRefusesThem) {
   SKINVIEW_REQUIRE_GPU(ctx);
-  Result<scene::SkinnedModel> model = skinview::testing::loadTestModel("CesiumMan/CesiumMan.gltf");
-  ASSERT_TRUE(model) << model.error();
-  Result<scene::SkinnedRuntime> built = scene::buildSkinnedRuntime(std::move(*model));
-  ASSERT_TRUE(built) << built.error();
-  const auto runtime = std::make_shared<scene::SkinnedRuntime>(std::move(built).value());
+  const std::shared_ptr<scene::SkinnedRuntime> runtime = cesiumMan();
+  ASSERT_TRUE(runtime);
   ASSERT_FALSE(runtime->materials->textures.empty());
-
-  const VkExtent2D size{160, 120};
-  Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(ctx->device, size);
+  Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(ctx->device, {160, 120});
   ASSERT_TRUE(target) << target.error();
-  Result<scene::Bounds> bounds = scene::framingBounds(*runtime, size_t{0});
-  ASSERT_TRUE(bounds) << bounds.error();
-  render::SceneRendererDesc desc;
-  desc.pass = target->target().passInfo();
-  desc.bounds = *bounds;
+  FramedScene framed = framedScene(*target, *runtime);
+  render::SceneRendererDesc& desc = framed.desc;
   desc.skinning = GetParam();
   if (GetParam() == render::SkinningPath::Gpu) {
     Result<vsskin::SkinningShader> shader =
@@ -51,10 +79,8 @@ TEST_P(ReleasedTextures, FramesStayTheSameAndANewRendererRefusesThem) {
   Result<render::SceneRenderer> scene = render::SceneRenderer::create(ctx->device, runtime, desc);
   ASSERT_TRUE(scene) << scene.error();
 
-  const float aspect = static_cast<float>(size.width) / static_cast<float>(size.height);
-  const view::OrbitCamera camera = view::frameBounds(*bounds, aspect, 30.0f, 15.0f, view::kDefaultFovYDegrees);
   const auto frame = [&] {
-    EXPECT_TRUE(scene->prepareFrame(size_t{0}, 0.5f, camera, aspect));
+    EXPECT_TRUE(scene->prepareFrame(size_t{0}, 0.5f, framed.camera, framed.aspect));
     return target->render([&](VkCommandBuffer cmd, VkExtent2D extent) { scene->record(cmd, extent); },
                           desc.look.background);
   };
@@ -73,31 +99,20 @@ TEST_P(ReleasedTextures, FramesStayTheSameAndANewRendererRefusesThem) {
 
 TEST(OffscreenReadback, ACopyOfItsOwnAfterTheSceneIsGoneGivesTheSamePixels) {
   SKINVIEW_REQUIRE_GPU(ctx);
-  Result<scene::SkinnedModel> model = skinview::testing::loadTestModel("CesiumMan/CesiumMan.gltf");
-  ASSERT_TRUE(model) << model.error();
-  Result<scene::SkinnedRuntime> built = scene::buildSkinnedRuntime(std::move(*model));
-  ASSERT_TRUE(built) << built.error();
-  const auto runtime = std::make_shared<const scene::SkinnedRuntime>(std::move(built).value());
-  const VkExtent2D size{160, 120};
+  const std::shared_ptr<const scene::SkinnedRuntime> runtime = cesiumMan();
+  ASSERT_TRUE(runtime);
   for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
-    Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(ctx->device, size, samples);
+    Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(ctx->device, {160, 120}, samples);
     ASSERT_TRUE(target) << target.error();
-    Result<scene::Bounds> bounds = scene::framingBounds(*runtime, size_t{0});
-    ASSERT_TRUE(bounds) << bounds.error();
-    render::SceneRendererDesc desc;
-    desc.pass = target->target().passInfo();
-    desc.bounds = *bounds;
-    const float aspect = static_cast<float>(size.width) / static_cast<float>(size.height);
-    const view::OrbitCamera camera = view::frameBounds(*bounds, aspect, 30.0f, 15.0f, view::kDefaultFovYDegrees);
-    std::optional<render::SceneRenderer> scene;
-    const auto build = [&] {
-      Result<render::SceneRenderer> made = render::SceneRenderer::create(ctx->device, runtime, desc);
-      ASSERT_TRUE(made) << made.error();
-      scene.emplace(std::move(made).value());
-      ASSERT_TRUE(scene->prepareFrame(size_t{0}, 0.5f, camera, aspect));
-    };
+    const FramedScene framed = framedScene(*target, *runtime);
+    const render::SceneRendererDesc& desc = framed.desc;
+    const view::OrbitCamera& camera = framed.camera;
+    const float aspect = framed.aspect;
+    Result<render::SceneRenderer> made = render::SceneRenderer::create(ctx->device, runtime, desc);
+    ASSERT_TRUE(made) << made.error();
+    std::optional<render::SceneRenderer> scene(std::move(made).value());
     const render::DrawRecorder record = [&](VkCommandBuffer cmd, VkExtent2D extent) { scene->record(cmd, extent); };
-    ASSERT_NO_FATAL_FAILURE(build());
+    ASSERT_TRUE(scene->prepareFrame(size_t{0}, 0.5f, camera, aspect));
     image::Rgba8Image inOne;
     target->renderInto(record, desc.look.background, inOne);
     // A frame of another pose first, so that the readback buffer holds other
