@@ -103,8 +103,8 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   }
   // Held once, shared with the scene renderer; the imported model is done
   // with (a large mesh would otherwise be in memory three times; its indices
-  // and textures were moved, not copied).
-  // Not const: the textures' pixels are freed once they are on the device.
+  // and textures were moved, not copied). Not const: the textures' pixels
+  // are freed once they are on the device.
   const auto runtime = std::make_shared<scene::SkinnedRuntime>(std::move(built).value());
   source->model = {};
 

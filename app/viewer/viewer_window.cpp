@@ -60,7 +60,8 @@ Result<LoadedModel> loadModel(const app::ModelArguments& arguments, const app::S
   Result<app::ModelSource> source = app::loadModelArgument(arguments, pool);
   if (!source) return source.failure();
   app::printImportNotes(*source);
-  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(source->model);
+  // The model's indices, morph targets and textures move into the runtime.
+  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(std::move(source->model));
   if (!runtime) return makeError(source->label + ": " + runtime.error());
   LoadedModel m;
   m.label = source->label;

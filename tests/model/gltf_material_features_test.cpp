@@ -62,6 +62,39 @@ TEST(GltfFeatures, ExternalPngTextureWithItsSampler) {
 }
 
 // An image that is not a decodable picture is a note, not a failure.
+// One image behind two textures of different samplers: each texture has all
+// of the image's texels (the importer moves an image's pixels into the last
+// texture that reads it, and copies them for the others), with its own
+// sampler.
+TEST(GltfFeatures, TwoTexturesOfOneImageBothHaveItsTexels) {
+  const std::filesystem::path dir = freshDir();
+  image::Rgba8Image png(2, 1);
+  png.pixels = {255, 0, 0, 255, 0, 0, 255, 128};
+  ASSERT_TRUE(image::writePng(dir / "tex.png", png, {}));
+  Builder b;
+  const size_t pos = b.addPositions(kTriangle);
+  const size_t uv = b.addFloats({0, 0, 1, 0, 0, 1}, "VEC2");
+  b.doc["meshes"] = Json::array({{{"primitives", Json::array({{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}},
+                                                                 {"material", 0}}})}}});
+  b.doc["nodes"] = Json::array({{{"mesh", 0}}});
+  b.doc["images"] = Json::array({{{"uri", "tex.png"}}});
+  b.doc["samplers"] = Json::array({{{"wrapS", 33071}}, {{"wrapS", 33648}}});
+  b.doc["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}, {{"source", 0}, {"sampler", 1}}});
+  b.doc["materials"] = Json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}},
+                                    {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 1}}}}}}});
+  writeText(dir / "doc.gltf", gltfText(b.doc, b.bin));
+  auto m = model::loadGltfModel(dir / "doc.gltf");
+  ASSERT_TRUE(m) << m.error();
+  ASSERT_EQ(m->materials.materials.size(), 2u);
+  ASSERT_EQ(m->materials.textures.size(), 2u);
+  const scene::Texture& first = m->materials.textures.at(m->materials.materials[0].baseColorTexture.value());
+  const scene::Texture& second = m->materials.textures.at(m->materials.materials[1].baseColorTexture.value());
+  EXPECT_EQ(first.rgba, png.pixels);
+  EXPECT_EQ(second.rgba, png.pixels);
+  EXPECT_EQ(first.sampler.wrapS, scene::TextureWrap::ClampToEdge);
+  EXPECT_EQ(second.sampler.wrapS, scene::TextureWrap::MirroredRepeat);
+}
+
 TEST(GltfFeatures, AlphaModesCutoffAndSidesAreRead) {
   Builder b;
   addMeshNode(b, {{"attributes", {{"POSITION", b.addPositions(kTriangle)}}}, {"material", 0}});

@@ -65,6 +65,10 @@ struct ImportContext {
   std::map<int, std::vector<unsigned char>> meshoptViews;
   std::map<int, std::vector<unsigned char>> dracoAccessors;
   uint64_t decompressedBytes = 0;
+  // The decoded images (gltf.images, writable), from which importMaterials
+  // moves an image's pixels into the one texture left to use them instead of
+  // copying them; null: they are copied.
+  std::vector<tinygltf::Image>* takeableImages = nullptr;
 
   void note(const std::string& message) {
     if (noted.insert(message).second) out.importNotes.push_back(message);

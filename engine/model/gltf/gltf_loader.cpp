@@ -261,6 +261,7 @@ Result<scene::SkinnedModel> parseGltfModel(std::span<const std::byte> bytes, con
   scene::SkinnedModel model;
   model.name = std::filesystem::path(file).stem().string();
   gltf::ImportContext ctx{gltfModel, options, limits, model, {}, {}, {}, 0, 0, {}, std::move(patch.fallbackBuffers), patch.placeholderView, {}, {}, 0};
+  ctx.takeableImages = &gltfModel.images;  // gltfModel goes after the import
   try {
     for (const std::string& required : gltfModel.extensionsRequired) {
       if (!supported(required)) gltf::fail("requires the extension " + required + ", which skinview does not support");

@@ -52,7 +52,9 @@ scene::TextureSampler samplerOf(const tinygltf::Model& g, int index, const std::
 }
 
 // The image as 8-bit RGBA, or nullopt (with a note) when it was not loaded.
-std::optional<scene::Texture> imageOf(ImportContext& ctx, int index, const std::string& where) {
+// `lastUser`: no other texture reads the image, so its pixels may be moved
+// rather than copied (ctx.takeableImages).
+std::optional<scene::Texture> imageOf(ImportContext& ctx, int index, const std::string& where, bool lastUser) {
   const tinygltf::Model& g = ctx.gltf;
   if (index < 0 || static_cast<size_t>(index) >= g.images.size()) {
     fail(where + ": image " + std::to_string(index) + " does not exist (the file has " + std::to_string(g.images.size()) + ")");
@@ -80,7 +82,11 @@ std::optional<scene::Texture> imageOf(ImportContext& ctx, int index, const std::
   t.width = static_cast<uint32_t>(image.width);
   t.height = static_cast<uint32_t>(image.height);
   if (channels == 4 && bytesPer == 1) {  // what tinygltf decodes most images to: as it is
-    t.rgba.assign(image.image.begin(), image.image.end());
+    if (lastUser && ctx.takeableImages != nullptr) {
+      t.rgba = std::move((*ctx.takeableImages)[static_cast<size_t>(index)].image);  // `image` is that same image
+    } else {
+      t.rgba.assign(image.image.begin(), image.image.end());
+    }
     return t;
   }
   t.rgba.resize(texels * 4);
@@ -141,8 +147,9 @@ struct TextureUse {
 // Reads a textureInfo: its texture (loaded once per glTF texture, into
 // ctx.out.materials.textures; `textureOf` maps glTF index -> ours, -1 for
 // one that could not be loaded), its KHR_texture_transform and texCoord.
+// `imageUsers`: by image, the glTF textures not yet loaded that name it.
 TextureUse readTextureUse(ImportContext& ctx, const tinygltf::TextureInfo& info, const std::string& where,
-                          std::vector<std::optional<int>>& textureOf) {
+                          std::vector<std::optional<int>>& textureOf, std::vector<uint32_t>& imageUsers) {
   const tinygltf::Model& g = ctx.gltf;
   TextureUse use;
   if (info.index < 0) return use;
@@ -166,10 +173,14 @@ TextureUse readTextureUse(ImportContext& ctx, const tinygltf::TextureInfo& info,
     ours = -1;
     if (gt.source < 0) {
       ctx.note(gtw + " has no image; its materials use their factors alone");
-    } else if (std::optional<scene::Texture> t = imageOf(ctx, gt.source, gtw)) {
-      t->sampler = samplerOf(g, gt.sampler, gtw);
-      ours = static_cast<int>(ctx.out.materials.textures.size());
-      ctx.out.materials.textures.push_back(std::move(*t));
+    } else {
+      const size_t image = static_cast<size_t>(gt.source);
+      const bool lastUser = image < imageUsers.size() && --imageUsers[image] == 0;
+      if (std::optional<scene::Texture> t = imageOf(ctx, gt.source, gtw, lastUser)) {
+        t->sampler = samplerOf(g, gt.sampler, gtw);
+        ours = static_cast<int>(ctx.out.materials.textures.size());
+        ctx.out.materials.textures.push_back(std::move(*t));
+      }
     }
   }
   if (*ours >= 0) use.texture = static_cast<uint32_t>(*ours);
@@ -183,6 +194,12 @@ void importMaterials(ImportContext& ctx) {
   // glTF texture index -> our texture index (-1: not loaded), filled lazily so
   // unused textures cost nothing.
   std::vector<std::optional<int>> textureOf(g.textures.size());
+  // Each glTF texture is loaded once (textureOf); the last one to load an
+  // image takes its pixels.
+  std::vector<uint32_t> imageUsers(g.images.size(), 0);
+  for (const tinygltf::Texture& t : g.textures) {
+    if (t.source >= 0 && static_cast<size_t>(t.source) < imageUsers.size()) ++imageUsers[static_cast<size_t>(t.source)];
+  }
   for (size_t m = 0; m < g.materials.size(); ++m) {
     const tinygltf::Material& gm = g.materials[m];
     const std::string where = element("materials", m);
@@ -240,9 +257,10 @@ void importMaterials(ImportContext& ctx) {
       }
     }
     const TextureUse base =
-        readTextureUse(ctx, gm.pbrMetallicRoughness.baseColorTexture, where + ".pbrMetallicRoughness.baseColorTexture", textureOf);
+        readTextureUse(ctx, gm.pbrMetallicRoughness.baseColorTexture, where + ".pbrMetallicRoughness.baseColorTexture", textureOf,
+                       imageUsers);
     // emissiveTexture is a TextureInfo in glTF; tinygltf 2.7 keeps it as one.
-    const TextureUse emissive = readTextureUse(ctx, gm.emissiveTexture, where + ".emissiveTexture", textureOf);
+    const TextureUse emissive = readTextureUse(ctx, gm.emissiveTexture, where + ".emissiveTexture", textureOf, imageUsers);
     material.baseColorTexture = base.texture;
     material.baseColorUvTransform = base.uvTransform;
     material.emissiveTexture = emissive.texture;
