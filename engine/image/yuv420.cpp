@@ -1,7 +1,14 @@
 #include "engine/image/yuv420.hpp"
 
 #include <cstdint>
+#include <cstring>
 #include <string>
+
+#include "engine/image/yuv420_rows.hpp"
+
+#if defined(SKINVIEW_YUV420_SSE2)
+#include <emmintrin.h>
+#endif
 
 namespace skinview::image {
 namespace {
@@ -32,16 +39,79 @@ constexpr int32_t kCOffset = (128 << kShift) + kHalf;
 // 1/2 * 224 * 2^16 for chroma.
 static_assert(int64_t{kYr + kYg + kYb} * 255 + kYOffset < INT32_MAX);
 
-// One row pair: Y of both rows, Cb and Cr of the pair.
-void convertRows(const uint8_t* top, const uint8_t* bottom, uint32_t width, uint8_t* yTop, uint8_t* yBottom,
-                 uint8_t* cb, uint8_t* cr) {
-  for (uint32_t x = 0; x < width; ++x) {
+#if defined(SKINVIEW_YUV420_SSE2)
+// The SSE2 loop sees each RGBA pixel (a 32-bit lane) as two 16-bit lanes
+// twice: its even bytes (R, B) and its odd ones (G, A), one mask or shift
+// each, which _mm_madd_epi16 multiplies by a signed coefficient pair and
+// adds. kYg does not fit a 16-bit lane: its half does, doubled after.
+constexpr int32_t kYgHalf = kYg / 2;
+static_assert(kYg % 2 == 0 && kYgHalf <= INT16_MAX && kYr <= INT16_MAX && kYb <= INT16_MAX);
+static_assert(-kCbr <= INT16_MAX && -kCbg <= INT16_MAX && kCbb <= INT16_MAX && kCrr <= INT16_MAX &&
+              -kCrg <= INT16_MAX && -kCrb <= INT16_MAX);
+
+// A 32-bit lane of two 16-bit lanes, `low` first.
+__m128i pairs(int32_t low, int32_t high) {
+  return _mm_set1_epi32(static_cast<int32_t>((static_cast<uint32_t>(low) & 0xffffu) | (static_cast<uint32_t>(high) << 16)));
+}
+
+// Four pixels' (R, B) and (G, A) lanes.
+struct Lanes {
+  __m128i rb, ga;
+};
+Lanes lanes(__m128i pixels) { return {_mm_and_si128(pixels, _mm_set1_epi32(0x00ff00ff)), _mm_srli_epi16(pixels, 8)}; }
+Lanes operator+(Lanes a, Lanes b) { return {_mm_add_epi16(a.rb, b.rb), _mm_add_epi16(a.ga, b.ga)}; }
+
+// Y of four pixels, one per 32-bit lane.
+__m128i luma(Lanes p) {
+  const __m128i green = _mm_slli_epi32(_mm_madd_epi16(p.ga, pairs(kYgHalf, 0)), 1);
+  const __m128i sum = _mm_add_epi32(_mm_madd_epi16(p.rb, pairs(kYr, kYb)), green);
+  return _mm_srai_epi32(_mm_add_epi32(sum, _mm_set1_epi32(kYOffset)), kShift);
+}
+
+// 16 values of 0..255 in four vectors of 32-bit lanes, as 16 bytes.
+__m128i bytesOf(__m128i a, __m128i b, __m128i c, __m128i d) {
+  return _mm_packus_epi16(_mm_packs_epi32(a, b), _mm_packs_epi32(c, d));
+}
+
+// Of eight per-pixel sums (0-3 in `first`, 4-7 in `second`) and the one of
+// the pixel before them, the [1 2 1] taps of the chroma samples at pixels 0,
+// 2, 4 and 6, per 16-bit lane. A lane's taps over two rows sum to at most
+// 2 * 4 * 255: no carry into its neighbour.
+__m128i taps(__m128i first, __m128i second, __m128i before) {
+  const __m128 f = _mm_castsi128_ps(first), s = _mm_castsi128_ps(second);
+  const __m128i centre = _mm_castps_si128(_mm_shuffle_ps(f, s, _MM_SHUFFLE(2, 0, 2, 0)));  // pixels 0 2 4 6
+  const __m128i right = _mm_castps_si128(_mm_shuffle_ps(f, s, _MM_SHUFFLE(3, 1, 3, 1)));   // pixels 1 3 5 7
+  const __m128i left = _mm_or_si128(_mm_slli_si128(right, 4), before);                     // pixels -1 1 3 5
+  return _mm_add_epi16(_mm_add_epi16(left, right), _mm_add_epi16(centre, centre));
+}
+
+// One chroma plane's four samples from their taps.
+__m128i chroma(Lanes taps, __m128i coefficientsRB, __m128i coefficientsGA) {
+  const __m128i sum = _mm_add_epi32(_mm_madd_epi16(taps.rb, coefficientsRB), _mm_madd_epi16(taps.ga, coefficientsGA));
+  return _mm_srai_epi32(_mm_add_epi32(sum, _mm_set1_epi32(kCOffset)), kShift);
+}
+
+// Pixel `x - 1` of a row in lane 0 (pixel 0 at the edge, repeated), the rest 0.
+__m128i pixelBefore(const uint8_t* row, uint32_t x) {
+  int32_t p;
+  std::memcpy(&p, row + size_t{x == 0 ? 0 : x - 1} * 4, 4);
+  return _mm_cvtsi32_si128(p);
+}
+#endif
+
+}  // namespace
+
+namespace detail {
+
+void yuv420RowsScalar(const uint8_t* top, const uint8_t* bottom, uint32_t from, uint32_t width, uint8_t* yTop,
+                      uint8_t* yBottom, uint8_t* cb, uint8_t* cr) {
+  for (uint32_t x = from; x < width; ++x) {
     const uint8_t* t = top + size_t{x} * 4;
     const uint8_t* b = bottom + size_t{x} * 4;
     yTop[x] = static_cast<uint8_t>((kYr * t[0] + kYg * t[1] + kYb * t[2] + kYOffset) >> kShift);
     yBottom[x] = static_cast<uint8_t>((kYr * b[0] + kYg * b[1] + kYb * b[2] + kYOffset) >> kShift);
   }
-  for (uint32_t x = 0; x < width; x += 2) {
+  for (uint32_t x = from; x < width; x += 2) {
     const uint32_t left = x == 0 ? 0 : x - 1;  // the edge repeated
     int32_t sum[3];
     for (size_t c = 0; c < 3; ++c) {
@@ -53,7 +123,49 @@ void convertRows(const uint8_t* top, const uint8_t* bottom, uint32_t width, uint
   }
 }
 
-}  // namespace
+#if defined(SKINVIEW_YUV420_SSE2)
+void yuv420RowsSse2(const uint8_t* top, const uint8_t* bottom, uint32_t width, uint8_t* yTop, uint8_t* yBottom,
+                    uint8_t* cb, uint8_t* cr) {
+  const __m128i cbRB = pairs(kCbr, kCbb), cbGA = pairs(kCbg, 0), crRB = pairs(kCrr, kCrb), crGA = pairs(kCrg, 0);
+  uint32_t x = 0;
+  for (; x + 16 <= width; x += 16) {
+    const auto* t = reinterpret_cast<const __m128i*>(top + size_t{x} * 4);
+    const auto* b = reinterpret_cast<const __m128i*>(bottom + size_t{x} * 4);
+    Lanes upper[4], lower[4], both[4];
+    for (int i = 0; i < 4; ++i) {
+      upper[i] = lanes(_mm_loadu_si128(t + i));
+      lower[i] = lanes(_mm_loadu_si128(b + i));
+      both[i] = upper[i] + lower[i];
+    }
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(yTop + x),
+                     bytesOf(luma(upper[0]), luma(upper[1]), luma(upper[2]), luma(upper[3])));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(yBottom + x),
+                     bytesOf(luma(lower[0]), luma(lower[1]), luma(lower[2]), luma(lower[3])));
+    // Chroma samples 0-3 and 4-7 of the group; the left tap of sample 0 is
+    // the pixel before the group, that of sample 4 is pixel 7.
+    const Lanes before = lanes(pixelBefore(top, x)) + lanes(pixelBefore(bottom, x));
+    const Lanes low = {taps(both[0].rb, both[1].rb, before.rb), taps(both[0].ga, both[1].ga, before.ga)};
+    const Lanes high = {taps(both[2].rb, both[3].rb, _mm_srli_si128(both[1].rb, 12)),
+                        taps(both[2].ga, both[3].ga, _mm_srli_si128(both[1].ga, 12))};
+    const __m128i cbs = bytesOf(chroma(low, cbRB, cbGA), chroma(high, cbRB, cbGA), chroma(low, crRB, crGA),
+                                chroma(high, crRB, crGA));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(cb + x / 2), cbs);
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(cr + x / 2), _mm_srli_si128(cbs, 8));
+  }
+  yuv420RowsScalar(top, bottom, x, width, yTop, yBottom, cb, cr);
+}
+#endif
+
+void yuv420Rows(const uint8_t* top, const uint8_t* bottom, uint32_t width, uint8_t* yTop, uint8_t* yBottom,
+                uint8_t* cb, uint8_t* cr) {
+#if defined(SKINVIEW_YUV420_SSE2)
+  yuv420RowsSse2(top, bottom, width, yTop, yBottom, cb, cr);
+#else
+  yuv420RowsScalar(top, bottom, 0, width, yTop, yBottom, cb, cr);
+#endif
+}
+
+}  // namespace detail
 
 size_t yuv420Bytes(uint32_t width, uint32_t height) {
   return size_t{width} * height + 2 * (size_t{(width + 1) / 2} * ((height + 1) / 2));
@@ -78,7 +190,7 @@ Result<void> rgbaToYuv420(const Rgba8Image& rgba, std::span<uint8_t> out) {
   const size_t rowBytes = size_t{w} * 4;
   for (uint32_t row = 0; row < h; row += 2) {
     const uint8_t* top = rgba.pixels.data() + row * rowBytes;
-    convertRows(top, top + rowBytes, w, y + size_t{row} * w, y + size_t{row + 1} * w, cb + size_t{row / 2} * (w / 2),
+    detail::yuv420Rows(top, top + rowBytes, w, y + size_t{row} * w, y + size_t{row + 1} * w, cb + size_t{row / 2} * (w / 2),
                 cr + size_t{row / 2} * (w / 2));
   }
   return {};

@@ -7,6 +7,7 @@
 #include "engine/image/image_compare.hpp"
 #include "engine/image/png_encode.hpp"
 #include "engine/image/yuv420.hpp"
+#include "engine/image/yuv420_rows.hpp"
 
 using namespace skinview;
 
@@ -81,3 +82,22 @@ void BM_Yuv420Frame(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 1280 * 720);
 }
 BENCHMARK(BM_Yuv420Frame)->Unit(benchmark::kMillisecond);
+
+// The same frame by the scalar row loop alone: the baseline of the one in use.
+void BM_Yuv420FrameScalar(benchmark::State& state) {
+  const image::Rgba8Image frame = gradient(1280, 720, 0);
+  std::vector<uint8_t> out(image::yuv420Bytes(1280, 720));
+  for (auto _ : state) {
+    uint8_t* const y = out.data();
+    uint8_t* const cb = y + size_t{1280} * 720;
+    uint8_t* const cr = cb + size_t{640} * 360;
+    for (uint32_t row = 0; row < 720; row += 2) {
+      const uint8_t* top = frame.pixels.data() + size_t{row} * 1280 * 4;
+      image::detail::yuv420RowsScalar(top, top + 1280 * 4, 0, 1280, y + size_t{row} * 1280, y + size_t{row + 1} * 1280,
+                                      cb + size_t{row / 2} * 640, cr + size_t{row / 2} * 640);
+    }
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 1280 * 720);
+}
+BENCHMARK(BM_Yuv420FrameScalar)->Unit(benchmark::kMillisecond);

@@ -5,12 +5,14 @@
 // against ffmpeg's decoding in tests/app/video_cli_test.cpp.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <random>
 #include <vector>
 
 #include "engine/image/yuv420.hpp"
+#include "engine/image/yuv420_rows.hpp"
 
 namespace skinview::image {
 namespace {
@@ -119,6 +121,36 @@ TEST(Yuv420, ChromaIsSitedOnTheEvenColumns) {
       EXPECT_EQ(cr[3], 128);
     }
   }
+}
+
+// The loop rgbaToYuv420 uses (SSE2 on x86) writes the scalar loop's bytes,
+// at every width from 2 to 70 (groups of 16 columns and every tail after
+// them) and at 1280, on random pixels and on the extremes (all 0, all 255).
+TEST(Yuv420, TheRowLoopInUseWritesTheScalarLoopsBytes) {
+  std::mt19937 random(11);
+  std::vector<uint32_t> widths;
+  for (uint32_t w = 2; w <= 70; w += 2) widths.push_back(w);
+  widths.push_back(1280);
+  size_t compared = 0;
+  for (uint32_t w : widths) {
+    for (int fill : {-1, 0, 255}) {
+      std::vector<uint8_t> top(size_t{w} * 4), bottom(size_t{w} * 4);
+      for (uint8_t& v : top) v = fill < 0 ? static_cast<uint8_t>(random() & 0xff) : static_cast<uint8_t>(fill);
+      for (uint8_t& v : bottom) v = fill < 0 ? static_cast<uint8_t>(random() & 0xff) : static_cast<uint8_t>(fill);
+      // Each output with a guard byte after it: nothing is written past the row.
+      std::vector<uint8_t> want(3 * size_t{w} + 4, 0xa5), got(3 * size_t{w} + 4, 0xa5);
+      auto rows = [w](std::vector<uint8_t>& out) {
+        uint8_t* yTop = out.data();
+        return std::array<uint8_t*, 4>{yTop, yTop + w + 1, yTop + 2 * w + 2, yTop + 2 * w + 2 + w / 2 + 1};
+      };
+      const std::array<uint8_t*, 4> s = rows(want), v = rows(got);
+      detail::yuv420RowsScalar(top.data(), bottom.data(), 0, w, s[0], s[1], s[2], s[3]);
+      detail::yuv420Rows(top.data(), bottom.data(), w, v[0], v[1], v[2], v[3]);
+      ASSERT_EQ(got, want) << "width " << w << ", fill " << fill;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, widths.size() * 3);
 }
 
 TEST(Yuv420, OddSizesAndWrongBuffersAreRefused) {
