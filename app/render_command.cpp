@@ -76,6 +76,38 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   if (!settings) {
     return Outcome::usage(settings.error());
   }
+  // A video (or animated image) is one file of every planned frame. What
+  // --out asks for is checked before any work, and the encoder starts.
+  const std::optional<VideoFormat> video = videoFormatFor(args.out);
+  if (!video) {
+    const std::string extension = std::filesystem::path(args.out).extension().string();
+    if (!extension.empty() && extension != ".png" && extension != ".PNG") {
+      return Outcome::usage(fmt::format("--out {}: skinview writes .png pictures, or a video or animated image: {}",
+                                        args.out, videoExtensions()));
+    }
+  } else {
+    if (settings->frames.contactSheet) {
+      return Outcome::usage(fmt::format("--out {}: a contact sheet is a PNG picture", args.out));
+    }
+    if (!args.reference.empty()) {
+      return Outcome::usage(fmt::format("--reference checks PNG pictures, not a video ({})", args.out));
+    }
+    if (hasFramePlaceholder(args.out)) {
+      return Outcome::usage(fmt::format("--out {}: a video is one file of every frame; drop {{frame}}", args.out));
+    }
+    if (settings->frames.shard) {
+      return Outcome::usage(fmt::format("--out {}: each --shard writes frames; give --out DIR/{{frame}}.png and join "
+                                        "them (docs/render-command.md, \"Batch schedulers\")",
+                                        args.out));
+    }
+    if (needsEvenSize(*video) && (args.size.width % 2 != 0 || args.size.height % 2 != 0)) {
+      return Outcome::usage(fmt::format("--size {}x{}: {} needs an even width and height (yuv420p); use {}x{}",
+                                        args.size.width, args.size.height, videoFormatDescription(*video),
+                                        args.size.width + args.size.width % 2, args.size.height + args.size.height % 2));
+    }
+  }
+  std::optional<VideoStartup> videoStartup;
+  if (video) videoStartup.emplace(args.out, *video, args.size.width, args.size.height, settings->frames.fps, &times);
   render::SceneLook look;
   look.background = args.background;
   look.skeleton = args.skeleton;
@@ -139,30 +171,6 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   if (sheet && hasFramePlaceholder(args.out)) {
     return Outcome::usage(fmt::format("--out {}: a contact sheet is one file; drop {{frame}}", args.out));
   }
-  // A video (or animated image) is one file of every planned frame.
-  const std::optional<VideoFormat> video = videoFormatFor(args.out);
-  if (!video) {
-    const std::string extension = std::filesystem::path(args.out).extension().string();
-    if (!extension.empty() && extension != ".png" && extension != ".PNG") {
-      return Outcome::usage(fmt::format("--out {}: skinview writes .png pictures, or a video or animated image: {}",
-                                        args.out, videoExtensions()));
-    }
-  } else {
-    if (hasFramePlaceholder(args.out)) {
-      return Outcome::usage(fmt::format("--out {}: a video is one file of every frame; drop {{frame}}", args.out));
-    }
-    if (sheet) return Outcome::usage(fmt::format("--out {}: a contact sheet is a PNG picture", args.out));
-    if (settings->frames.shard) {
-      return Outcome::usage(fmt::format("--out {}: each --shard writes frames; give --out DIR/{{frame}}.png and join "
-                                        "them (docs/render-command.md, \"Batch schedulers\")",
-                                        args.out));
-    }
-    if (needsEvenSize(*video) && (args.size.width % 2 != 0 || args.size.height % 2 != 0)) {
-      return Outcome::usage(fmt::format("--size {}x{}: {} needs an even width and height (yuv420p); use {}x{}",
-                                        args.size.width, args.size.height, videoFormatDescription(*video),
-                                        args.size.width + args.size.width % 2, args.size.height + args.size.height % 2));
-    }
-  }
   if (auto pattern = checkFramePattern(args.out, sequence && !video); !pattern) {
     return Outcome::usage(pattern.error());
   }
@@ -196,7 +204,6 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   // --reference: the PNG each output is checked against, found before any work.
   std::vector<std::string> references;
   if (!args.reference.empty()) {
-    if (video) return Outcome::usage(fmt::format("--reference checks PNG pictures, not a video ({})", args.out));
     std::error_code ec;
     const bool folder = std::filesystem::is_directory(args.reference, ec);
     if (!folder && outputs.size() > 1) {
@@ -307,7 +314,9 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   const image::TextChunks metadata = render::rendererMetadata(device);
   std::optional<VideoWriter> videoWriter;
   if (video) {
-    Result<VideoWriter> opened = VideoWriter::open(args.out, *video, extent.width, extent.height, request.fps);
+    StageTimer videoWait(&times, "waiting for the video encoder");
+    Result<VideoWriter> opened = videoStartup->take();
+    videoWait.stop();
     if (!opened) return finish(*gpuContext, Outcome::failure(opened.error()));
     videoWriter = std::move(opened).value();
   }

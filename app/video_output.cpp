@@ -322,4 +322,27 @@ Result<void> VideoWriter::finish() {
   return {};
 }
 
+VideoStartup::VideoStartup(std::string path, VideoFormat format, uint32_t width, uint32_t height, double fps,
+                           StageTimes* times)
+    : path_(std::move(path)), format_(format), width_(width), height_(height), fps_(fps), times_(times) {
+  std::filesystem::path folder = std::filesystem::path(path_).parent_path();
+  if (folder.empty()) folder = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) return;
+  opening_ = std::async(std::launch::async, [this] {
+    const StageTimer timer(times_, "video encoder start (ffmpeg)");
+    return VideoWriter::open(path_, format_, width_, height_, fps_);
+  });
+}
+
+VideoStartup::~VideoStartup() {
+  if (opening_.valid()) opening_.wait();
+}
+
+Result<VideoWriter> VideoStartup::take() {
+  if (opening_.valid()) return opening_.get();
+  const StageTimer timer(times_, "video encoder start (ffmpeg)");
+  return VideoWriter::open(path_, format_, width_, height_, fps_);
+}
+
 }  // namespace skinview::app

@@ -16,6 +16,7 @@
 #include <sys/types.h>
 
 #include <cstdint>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@
 #include "app/pipe_feed.hpp"
 #include "engine/image/image.hpp"
 #include "engine/util/result.hpp"
+#include "engine/util/stage_times.hpp"
 
 namespace skinview::app {
 
@@ -82,6 +84,35 @@ class VideoWriter {
   int pipe_ = -1;
   pid_t child_ = -1;
   std::unique_ptr<PipeFeed> feed_;  // writes pipe_ from its own thread
+};
+
+// VideoWriter::open on a thread of its own, started with the command: the
+// encoder check and ffmpeg's start-up (each a process loading some 200
+// libraries, about 80 ms of a core) then overlap the model load and Vulkan's
+// start-up, not the first frames. It starts at once only when the target's
+// folder exists (the temporary is made beside the target, and a command makes
+// missing folders only after its checks); otherwise take() opens the writer.
+// Destroyed untaken (the command failed first), it waits for the opening and
+// abandons the writer: ffmpeg stopped, the temporary removed.
+class VideoStartup {
+ public:
+  // `times`, when given, gets the stage "video encoder start (ffmpeg)".
+  VideoStartup(std::string path, VideoFormat format, uint32_t width, uint32_t height, double fps,
+               StageTimes* times = nullptr);
+  ~VideoStartup();
+  VideoStartup(const VideoStartup&) = delete;
+  VideoStartup& operator=(const VideoStartup&) = delete;
+
+  // The opened writer, or why it could not be opened. Once.
+  Result<VideoWriter> take();
+
+ private:
+  std::string path_;
+  VideoFormat format_;
+  uint32_t width_, height_;
+  double fps_;
+  StageTimes* times_;
+  std::future<Result<VideoWriter>> opening_;  // invalid: not started early
 };
 
 }  // namespace skinview::app

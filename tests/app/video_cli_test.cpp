@@ -247,6 +247,48 @@ TEST(VideoCli, AMissingOrFailingFfmpegIsNamedAndLeavesNothing) {
   EXPECT_TRUE(filesIn(dir + "/out").empty()) << "nothing half-written";
 }
 
+// The encoder starts with the command, while the model loads, when the
+// target's folder is there; a folder still to be made gets it after the
+// checks, as before. Both write the video, and --timings shows the start.
+// A command that fails after the early start (a model that does not load)
+// leaves neither the video nor its temporary.
+TEST(VideoCli, TheEncoderStartsEarlyOrAfterTheFolderIsMadeAndAFailureLeavesNothing) {
+  const std::string dir = freshOutputDir("video-early");
+  // When the encoder's start began, against the offscreen target's (made
+  // once Vulkan is up, after the output folders), from --timings --json.
+  const auto starts = [](const ProcessResult& r) {
+    std::pair<double, double> encoderAndTarget{-1.0, -1.0};
+    const nlohmann::json report = nlohmann::json::parse(r.out);
+    for (const nlohmann::json& stage : report.at("timings").at("stages")) {
+      const std::string name = stage.at("name").get<std::string>();
+      if (name == "video encoder start (ffmpeg)") encoderAndTarget.first = stage.at("startMs").get<double>();
+      if (name == "offscreen target") encoderAndTarget.second = stage.at("startMs").get<double>();
+    }
+    return encoderAndTarget;
+  };
+  const ProcessResult early = runSkinview({"render", "--duration", "1", "--size", "160x120", "--timings", "--json",
+                                           "--out", dir + "/arm.mp4"});
+  ASSERT_EQ(early.exitCode, 0) << early.err;
+  EXPECT_EQ(probe(dir + "/arm.mp4").frames, 30);
+  const auto [earlyEncoder, earlyTarget] = starts(early);
+  EXPECT_GE(earlyEncoder, 0.0);
+  EXPECT_LT(earlyEncoder, earlyTarget) << "started with the command";
+  const ProcessResult later = runSkinview({"render", "--duration", "1", "--size", "160x120", "--timings", "--json",
+                                           "--out", dir + "/new/folder/arm.mp4"});
+  ASSERT_EQ(later.exitCode, 0) << later.err;
+  EXPECT_EQ(probe(dir + "/new/folder/arm.mp4").frames, 30);
+  const auto [laterEncoder, laterTarget] = starts(later);
+  EXPECT_GT(laterEncoder, laterTarget) << "started once the folder was made";
+
+  std::filesystem::create_directories(dir + "/failed");
+  const std::string broken = dir + "/broken.gltf";
+  std::ofstream(broken) << "{ \"asset\": ";
+  const ProcessResult failed = runSkinview({"render", broken, "--duration", "1", "--out", dir + "/failed/x.mp4"});
+  EXPECT_EQ(failed.exitCode, 1) << failed.err;
+  EXPECT_CONTAINS(failed.err, broken);
+  EXPECT_TRUE(filesIn(dir + "/failed").empty()) << "no video, no temporary";
+}
+
 // Four Slurm-style shards (their environment alone) write a 120-frame
 // sequence as PNGs; the documented ffmpeg line joins them into one video of
 // exactly 120 frames.
