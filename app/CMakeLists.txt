@@ -15,11 +15,14 @@ target_compile_definitions(skinview_imgui_vulkan PUBLIC IMGUI_IMPL_VULKAN_NO_PRO
 target_link_libraries(skinview_imgui_vulkan PUBLIC Vulkan::Headers ${SKINVIEW_IMGUI_LIBRARY})
 
 # The command line's own logic that needs no Vulkan and no window (frame
-# planning, option values), unit tested by tests/app. Its header tree is the
-# app/ folder ("app/..."), seen by the app and its tests only.
+# planning, option values, the video encoder on its pipe), unit tested by
+# tests/app. Its header tree is the app/ folder ("app/..."), seen by the app
+# and its tests only.
 add_library(skinview_app_logic STATIC
   frame_plan.cpp
   option_parsing.cpp
+  video_output.cpp
+  pipe_feed.cpp
 )
 skinview_header_tree(skinview_app_logic DIRECTORIES app)
 target_link_libraries(skinview_app_logic PUBLIC engine_core PRIVATE fmt::fmt skinview_warnings)
@@ -47,8 +50,6 @@ add_executable(skinview
   diff_command.cpp
   image_check.cpp
   json_report.cpp
-  video_output.cpp
-  pipe_feed.cpp
   startup_timings.cpp
   viewer/glfw_window.cpp
   viewer/imgui_layer.cpp

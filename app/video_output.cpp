@@ -28,6 +28,10 @@ namespace {
 
 constexpr int kPipeBytes = 1 << 20;  // Linux's default pipe-max-size
 
+// The RGBA frames that may wait for the encoder (videoFeedFrames).
+constexpr size_t kFeedBytes = size_t{32} << 20;
+constexpr size_t kMinFeedFrames = 2, kMaxFeedFrames = 64;
+
 struct FormatInfo {
   VideoFormat format;
   const char* extension;
@@ -190,6 +194,11 @@ const char* videoExtensions() { return ".mp4, .mkv, .webm, .gif, .webp"; }
 
 bool needsEvenSize(VideoFormat format) { return info(format).layout == PipeLayout::Yuv420; }
 
+size_t videoFeedFrames(uint32_t width, uint32_t height) {
+  const size_t frameBytes = std::max<size_t>(size_t{width} * height * 4, 1);
+  return std::clamp<size_t>(kFeedBytes / frameBytes, kMinFeedFrames, kMaxFeedFrames);
+}
+
 VideoWriter::VideoWriter(VideoWriter&& other) noexcept { *this = std::move(other); }
 
 VideoWriter& VideoWriter::operator=(VideoWriter&& other) noexcept {
@@ -287,8 +296,7 @@ Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat forma
   }
   w.child_ = *child;
   w.pipe_ = fds[1];
-  // Two frames may wait while ffmpeg takes in a third.
-  w.feed_ = std::make_unique<PipeFeed>(w.pipe_, 2, f.layout);
+  w.feed_ = std::make_unique<PipeFeed>(w.pipe_, videoFeedFrames(width, height), f.layout);
   return w;
 }
 

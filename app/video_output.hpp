@@ -15,6 +15,7 @@
 // half-written is left on failure.
 #include <sys/types.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <future>
 #include <memory>
@@ -48,6 +49,13 @@ const char* videoExtensions();
 
 // Whether `format` needs even frame sizes (yuv420p: the H.264 and VP9 ones).
 bool needsEvenSize(VideoFormat format);
+
+// How many frames of width x height may wait for the encoder: as many RGBA
+// frames as fit in 32 MiB, from 2 to 64 (1280x720: 9; 3840x2160: 2). x264
+// takes in its first frames slowly while it fills its lookahead and makes
+// its frame buffers; a longer queue lets the frames after them render
+// meanwhile instead of waiting.
+size_t videoFeedFrames(uint32_t width, uint32_t height);
 
 class VideoWriter {
  public:
