@@ -54,6 +54,7 @@ add_executable(skinview
   viewer/glfw_window.cpp
   viewer/imgui_layer.cpp
   viewer/viewer_input.cpp
+  viewer/viewer_model.cpp
   viewer/viewer_panel.cpp
   viewer/viewer_window.cpp
   viewer/window_recording.cpp

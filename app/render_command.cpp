@@ -242,7 +242,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   desc.skinning = settings->gpuSkinning ? render::SkinningPath::Gpu : render::SkinningPath::Cpu;
   desc.look = look;
   // The runtime the scene renderer draws: on the vs_1_1 path, one whose
-  // vertices have at most four influences.
+  // vertices have at most eight influences (limitForVsSkin).
   std::optional<VsSkinInfluences> limited;
   if (settings->gpuSkinning) {
     limited = limitForVsSkin(*runtime);

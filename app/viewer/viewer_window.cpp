@@ -19,6 +19,7 @@
 #include "app/viewer/imgui_layer.hpp"
 #include "app/viewer/viewer_controls.hpp"
 #include "app/viewer/viewer_input.hpp"
+#include "app/viewer/viewer_model.hpp"
 #include "app/viewer/viewer_panel.hpp"
 #include "engine/gpu/check.hpp"
 #include "engine/gpu/commands.hpp"
@@ -40,51 +41,6 @@ using Clock = std::chrono::steady_clock;
 
 // The camera's vertical field of view: `skinview render`'s default.
 constexpr float kFovYDegrees = 40.0f;
-
-// The loaded model and what the frame code needs of it.
-struct LoadedModel {
-  std::string label;
-  std::unique_ptr<scene::SkinnedRuntime> runtime;  // stable address: SceneRenderer copies, PoseSampler points
-  // What the vs_1_1 path draws when a vertex has more than eight influences
-  // (app::limitForVsSkin); null: `runtime` itself.
-  std::unique_ptr<scene::SkinnedRuntime> vsRuntime;
-  const scene::SkinnedRuntime& vsSide() const { return vsRuntime ? *vsRuntime : *runtime; }
-  std::optional<vsskin::SkinningShader> shader;   // empty: no GPU skinning for this model
-  std::optional<vsskin::PreparedMesh> prepared;   // the shader's stream and batches, for the error figure
-  std::string shaderProblem;                       // why, when empty
-  SceneFacts facts;
-};
-
-Result<LoadedModel> loadModel(const app::ModelArguments& arguments, const app::ShaderArguments& shaderArguments,
-                              WorkerPool* pool) {
-  Result<app::ModelSource> source = app::loadModelArgument(arguments, pool);
-  if (!source) return source.failure();
-  app::printImportNotes(*source);
-  // The model's indices, morph targets and textures move into the runtime.
-  Result<scene::SkinnedRuntime> runtime = scene::buildSkinnedRuntime(std::move(source->model));
-  if (!runtime) return makeError(source->label + ": " + runtime.error());
-  LoadedModel m;
-  m.label = source->label;
-  m.runtime = std::make_unique<scene::SkinnedRuntime>(std::move(runtime).value());
-  if (std::optional<app::VsSkinInfluences> limited = app::limitForVsSkin(*m.runtime)) {
-    app::printNote(m.label + ": " + limited->note);
-    m.vsRuntime = std::make_unique<scene::SkinnedRuntime>(std::move(limited->runtime));
-  }
-  Result<vsskin::SkinningShader> shader = app::loadShaderArgument(shaderArguments, m.vsSide());
-  if (shader) {
-    Result<vsskin::PreparedMesh> prepared = vsskin::prepareMesh(*shader, m.vsSide());
-    if (prepared) {
-      m.shader = std::move(shader).value();
-      m.prepared = std::move(prepared).value();
-    } else {
-      m.shaderProblem = prepared.error();
-    }
-  } else {
-    m.shaderProblem = shader.error();
-  }
-  m.facts = sceneFactsFor(*m.runtime, m.shader.has_value());
-  return m;
-}
 
 // What one frame in flight needs: its command buffer, the fence it signals,
 // and the semaphore the acquire signals.
