@@ -20,7 +20,15 @@ uint32_t sortedInfluences(const scene::SkinnedRuntime& r, uint32_t v, Influences
     const float w = r.weights[v * slots + k];
     if (w != 0.0f) out[n++] = {w, r.joints[v * slots + k]};
   }
-  std::stable_sort(out.begin(), out.begin() + n, [](const auto& a, const auto& b) { return a.first > b.first; });
+  // Insertion sort, stable (equal weights keep their slot order): a vertex
+  // has a few influences, and std::stable_sort would allocate a buffer for
+  // each of a million vertices.
+  for (uint32_t i = 1; i < n; ++i) {
+    const std::pair<float, uint16_t> item = out[i];
+    uint32_t j = i;
+    for (; j > 0 && out[j - 1].first < item.first; --j) out[j] = out[j - 1];
+    out[j] = item;
+  }
   return n;
 }
 

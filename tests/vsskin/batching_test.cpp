@@ -1,7 +1,10 @@
 // Batching against the constant budget: every batch's bones fit, every
 // triangle is drawn once with the same vertices and influences, and bad
 // requests are refused with the vertex or triangle named.
+#include <algorithm>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -79,6 +82,32 @@ TEST(Batching, ArmFitsOneBatchWithFourInfluenceSlots) {
   ASSERT_TRUE(b) << b.error();
   EXPECT_EQ(b->batches.size(), 1u);
   expectFaithful(r, *b, 29);
+}
+
+// A batched vertex's influences go largest weight first; equal weights keep
+// the order of the slots they came from, and unused slots repeat the first
+// bone with weight 0.
+TEST(Batching, InfluencesGoLargestFirstAndEqualWeightsKeepTheirSlotOrder) {
+  scene::SkinnedRuntime r = runtimeOf(scene::makeArmModel());
+  ASSERT_EQ(r.influences, 4u);
+  ASSERT_GE(r.skeleton.parents.size(), 3u);
+  const uint16_t joints[4] = {0, 1, 2, 0};
+  const float weights[4] = {0.25f, 0.5f, 0.25f, 0.0f};
+  for (size_t k = 0; k < 4; ++k) {
+    r.joints[k] = joints[k];
+    r.weights[k] = weights[k];
+  }
+  Result<BatchedMesh> b = buildBatches(r, 4, 29);
+  ASSERT_TRUE(b) << b.error();
+  expectFaithful(r, *b, 29);
+  const auto first = std::find(b->sourceVertex.begin(), b->sourceVertex.end(), 0u);
+  ASSERT_NE(first, b->sourceVertex.end());
+  const size_t v = static_cast<size_t>(first - b->sourceVertex.begin());
+  const std::vector<uint32_t>& palette = b->batches.at(0).paletteEntries;
+  std::vector<std::pair<uint32_t, float>> got;
+  for (size_t k = 0; k < 4; ++k) got.emplace_back(palette.at(b->localJoints[v * 4 + k]), b->weights[v * 4 + k]);
+  const std::vector<std::pair<uint32_t, float>> want = {{1, 0.5f}, {0, 0.25f}, {2, 0.25f}, {1, 0.0f}};
+  EXPECT_EQ(got, want);
 }
 
 TEST(Batching, RefusesTooFewInfluencesAndTooSmallBatches) {
