@@ -69,6 +69,42 @@ std::string cellLabel(const FrameRequest& request, const PlannedFrame& frame, fl
   return image::contactSheetTimeLabel(frame.seconds);
 }
 
+// The video (or animated image) --out names, or nullopt for PNG; an error
+// (a usage error) when --out or the options cannot make one: its extension,
+// a contact sheet, --reference, {frame}, --shard, an odd size for 4:2:0.
+// A video is one file of every planned frame.
+Result<std::optional<VideoFormat>> videoOutputOf(const RenderArgs& args, const FrameRequest& frames) {
+  const std::optional<VideoFormat> video = videoFormatFor(args.out);
+  if (!video) {
+    const std::string extension = std::filesystem::path(args.out).extension().string();
+    if (!extension.empty() && extension != ".png" && extension != ".PNG") {
+      return makeError(fmt::format("--out {}: skinview writes .png pictures, or a video or animated image: {}",
+                                   args.out, videoExtensions()));
+    }
+  } else {
+    if (frames.contactSheet) {
+      return makeError(fmt::format("--out {}: a contact sheet is a PNG picture", args.out));
+    }
+    if (!args.reference.empty()) {
+      return makeError(fmt::format("--reference checks PNG pictures, not a video ({})", args.out));
+    }
+    if (hasFramePlaceholder(args.out)) {
+      return makeError(fmt::format("--out {}: a video is one file of every frame; drop {{frame}}", args.out));
+    }
+    if (frames.shard) {
+      return makeError(fmt::format("--out {}: each --shard writes frames; give --out DIR/{{frame}}.png and join "
+                                   "them (docs/render-command.md, \"Batch schedulers\")",
+                                   args.out));
+    }
+    if (needsEvenSize(*video) && (args.size.width % 2 != 0 || args.size.height % 2 != 0)) {
+      return makeError(fmt::format("--size {}x{}: {} needs an even width and height (yuv420p); use {}x{}",
+                                   args.size.width, args.size.height, videoFormatDescription(*video),
+                                   args.size.width + args.size.width % 2, args.size.height + args.size.height % 2));
+    }
+  }
+  return video;
+}
+
 Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI::App& cmd) {
   const auto start = Clock::now();
   StageTimes times(start);  // printed by --timings
@@ -76,36 +112,11 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   if (!settings) {
     return Outcome::usage(settings.error());
   }
-  // A video (or animated image) is one file of every planned frame. What
-  // --out asks for is checked before any work, and the encoder starts.
-  const std::optional<VideoFormat> video = videoFormatFor(args.out);
-  if (!video) {
-    const std::string extension = std::filesystem::path(args.out).extension().string();
-    if (!extension.empty() && extension != ".png" && extension != ".PNG") {
-      return Outcome::usage(fmt::format("--out {}: skinview writes .png pictures, or a video or animated image: {}",
-                                        args.out, videoExtensions()));
-    }
-  } else {
-    if (settings->frames.contactSheet) {
-      return Outcome::usage(fmt::format("--out {}: a contact sheet is a PNG picture", args.out));
-    }
-    if (!args.reference.empty()) {
-      return Outcome::usage(fmt::format("--reference checks PNG pictures, not a video ({})", args.out));
-    }
-    if (hasFramePlaceholder(args.out)) {
-      return Outcome::usage(fmt::format("--out {}: a video is one file of every frame; drop {{frame}}", args.out));
-    }
-    if (settings->frames.shard) {
-      return Outcome::usage(fmt::format("--out {}: each --shard writes frames; give --out DIR/{{frame}}.png and join "
-                                        "them (docs/render-command.md, \"Batch schedulers\")",
-                                        args.out));
-    }
-    if (needsEvenSize(*video) && (args.size.width % 2 != 0 || args.size.height % 2 != 0)) {
-      return Outcome::usage(fmt::format("--size {}x{}: {} needs an even width and height (yuv420p); use {}x{}",
-                                        args.size.width, args.size.height, videoFormatDescription(*video),
-                                        args.size.width + args.size.width % 2, args.size.height + args.size.height % 2));
-    }
-  }
+  // What --out asks for is checked before any work, and a video's encoder
+  // starts.
+  Result<std::optional<VideoFormat>> videoOutput = videoOutputOf(args, settings->frames);
+  if (!videoOutput) return Outcome::usage(videoOutput.error());
+  const std::optional<VideoFormat> video = *videoOutput;
   std::optional<VideoStartup> videoStartup;
   if (video) videoStartup.emplace(args.out, *video, args.size.width, args.size.height, settings->frames.fps, &times);
   render::SceneLook look;

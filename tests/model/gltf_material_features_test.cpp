@@ -19,21 +19,34 @@
 namespace skinview::testing::gltf {
 namespace {
 
-// A material whose base colour texture is a PNG file beside the .gltf, with a
-// NEAREST / CLAMP_TO_EDGE sampler: the texels arrive as RGBA in file order,
-// with the sampler's modes; the factor is kept.
-TEST(GltfFeatures, ExternalPngTextureWithItsSampler) {
-  const std::filesystem::path dir = freshDir();
+// Two texels, red and half-transparent blue, written as the PNG `file`.
+image::Rgba8Image twoTexelPng(const std::filesystem::path& file) {
   image::Rgba8Image png(2, 1);
   png.pixels = {255, 0, 0, 255, 0, 0, 255, 128};
-  ASSERT_TRUE(image::writePng(dir / "tex.png", png, {}));
+  EXPECT_TRUE(image::writePng(file, png, {}));
+  return png;
+}
+
+// One triangle with texture coordinates and material 0, and the image `uri`
+// (image 0); the caller adds samplers, textures and materials.
+Builder texturedTriangle(const std::string& uri) {
   Builder b;
   const size_t pos = b.addPositions(kTriangle);
   const size_t uv = b.addFloats({0, 0, 1, 0, 0, 1}, "VEC2");
   b.doc["meshes"] = Json::array({{{"primitives", Json::array({{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}},
                                                                  {"material", 0}}})}}});
   b.doc["nodes"] = Json::array({{{"mesh", 0}}});
-  b.doc["images"] = Json::array({{{"uri", "tex.png"}}});
+  b.doc["images"] = Json::array({{{"uri", uri}}});
+  return b;
+}
+
+// A material whose base colour texture is a PNG file beside the .gltf, with a
+// NEAREST / CLAMP_TO_EDGE sampler: the texels arrive as RGBA in file order,
+// with the sampler's modes; the factor is kept.
+TEST(GltfFeatures, ExternalPngTextureWithItsSampler) {
+  const std::filesystem::path dir = freshDir();
+  const image::Rgba8Image png = twoTexelPng(dir / "tex.png");
+  Builder b = texturedTriangle("tex.png");
   b.doc["samplers"] = Json::array({{{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 33071}, {"wrapT", 33648}}});
   b.doc["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}});
   b.doc["materials"] = Json::array({{{"name", "painted"},
@@ -61,23 +74,14 @@ TEST(GltfFeatures, ExternalPngTextureWithItsSampler) {
   EXPECT_EQ(m->mesh.vertices[1].texcoord, glm::vec2(1, 0));
 }
 
-// An image that is not a decodable picture is a note, not a failure.
 // One image behind two textures of different samplers: each texture has all
 // of the image's texels (the importer moves an image's pixels into the last
 // texture that reads it, and copies them for the others), with its own
 // sampler.
 TEST(GltfFeatures, TwoTexturesOfOneImageBothHaveItsTexels) {
   const std::filesystem::path dir = freshDir();
-  image::Rgba8Image png(2, 1);
-  png.pixels = {255, 0, 0, 255, 0, 0, 255, 128};
-  ASSERT_TRUE(image::writePng(dir / "tex.png", png, {}));
-  Builder b;
-  const size_t pos = b.addPositions(kTriangle);
-  const size_t uv = b.addFloats({0, 0, 1, 0, 0, 1}, "VEC2");
-  b.doc["meshes"] = Json::array({{{"primitives", Json::array({{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}},
-                                                                 {"material", 0}}})}}});
-  b.doc["nodes"] = Json::array({{{"mesh", 0}}});
-  b.doc["images"] = Json::array({{{"uri", "tex.png"}}});
+  const image::Rgba8Image png = twoTexelPng(dir / "tex.png");
+  Builder b = texturedTriangle("tex.png");
   b.doc["samplers"] = Json::array({{{"wrapS", 33071}}, {{"wrapS", 33648}}});
   b.doc["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}, {{"source", 0}, {"sampler", 1}}});
   b.doc["materials"] = Json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}},
@@ -256,6 +260,7 @@ TEST(GltfFeatures, EmissiveStrengthScalesTheFactorAndFloatsMustBeFinite) {
   EXPECT_CONTAINS(huge.error(), "materials[0].emissiveFactor[0]: not a finite number >= 0 (as a 32-bit float)");
 }
 
+// An image that is not a decodable picture is a note, not a failure.
 TEST(GltfFeatures, UndecodableImageIsANote) {
   const std::filesystem::path dir = freshDir();
   writeText(dir / "broken.png", "not a png at all");
