@@ -4,9 +4,8 @@
 
 #include <cerrno>
 #include <cstring>
-#include <memory>
 #include <span>
-#include <vector>
+#include <utility>
 
 #include "engine/image/yuv420.hpp"
 
@@ -29,14 +28,27 @@ Result<void> writeAll(int fd, std::span<const uint8_t> bytes) {
 
 }  // namespace
 
+size_t pipeFrameBytes(PipeLayout layout, uint32_t width, uint32_t height) {
+  return layout == PipeLayout::Yuv420 ? image::yuv420Bytes(width, height) : size_t{width} * height * 4;
+}
+
 PipeFeed::PipeFeed(int fd, size_t capacity, PipeLayout layout)
-    : queue_(1, capacity, [fd, layout, converted = std::make_shared<std::vector<uint8_t>>()](
-                              const image::PictureQueue::Item& item) -> Result<void> {
-        if (layout == PipeLayout::Rgba) return writeAll(fd, item.picture.pixels);
-        // One worker: the conversion buffer is this thread's alone.
-        converted->resize(image::yuv420Bytes(item.picture.width, item.picture.height));
-        if (Result<void> done = image::rgbaToYuv420(item.picture, *converted); !done) return done;
-        return writeAll(fd, *converted);
-      }) {}
+    : layout_(layout),
+      queue_(1, capacity, [fd](const image::FrameBytesQueue::Item& item) { return writeAll(fd, item.picture); }) {}
+
+Result<void> PipeFeed::push(const image::Rgba8View& frame) {
+  std::vector<uint8_t> bytes = std::move(spare_);
+  bytes.resize(pipeFrameBytes(layout_, frame.width, frame.height));
+  if (layout_ == PipeLayout::Yuv420) {
+    if (Result<void> converted = image::rgbaToYuv420(frame, bytes); !converted) return converted;
+  } else {
+    const size_t rowBytes = size_t{frame.width} * 4;
+    for (uint32_t y = 0; y < frame.height; ++y) std::memcpy(bytes.data() + y * rowBytes, frame.row(y), rowBytes);
+  }
+  Result<std::vector<uint8_t>> spare = queue_.submit(std::move(bytes));
+  if (!spare) return spare.failure();
+  spare_ = std::move(spare).value();
+  return {};
+}
 
 }  // namespace skinview::app

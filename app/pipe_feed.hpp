@@ -1,12 +1,16 @@
 #pragma once
 // Feeds the frames of a video to the encoder's pipe from a thread of its own
-// (an image::PictureQueue with one worker: frames go in order), so that
+// (an image::FrameBytesQueue with one worker: frames go in order), so that
 // skinview renders the next frame while ffmpeg takes in this one (a 1280x720
-// frame is 3.7 MB, far more than a pipe holds). At most `capacity` frames
-// wait; their buffers are reused. Frames go as their RGBA bytes or, for the
-// encoders that store 4:2:0, converted on that thread (image/yuv420.hpp):
-// 1.4 MB a frame, and no conversion left for ffmpeg to make.
+// frame is 1.4 MB in 4:2:0, far more than a pipe holds). A frame is put in
+// the pipe's layout on the caller's thread, straight from the pixels it is
+// given (a mapped readback, which the next frame overwrites): as 4:2:0 for
+// the encoders that store it (image/yuv420.hpp: no conversion left for
+// ffmpeg to make), or as its RGBA bytes. At most `capacity` frames wait;
+// their buffers are reused.
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "engine/image/image.hpp"
 #include "engine/image/picture_queue.hpp"
@@ -19,20 +23,27 @@ enum class PipeLayout {
   Yuv420,  // image::rgbaToYuv420 of it (-pix_fmt yuv420p); even sizes only
 };
 
+// The bytes of one width x height frame on the pipe.
+size_t pipeFrameBytes(PipeLayout layout, uint32_t width, uint32_t height);
+
 class PipeFeed {
  public:
   // Writes to `fd`, which the caller owns and closes after the feed is gone.
   PipeFeed(int fd, size_t capacity, PipeLayout layout);
 
-  // Queues `frame`; PictureQueue::submit otherwise. Fails, with strerror's
-  // text, once a write to the pipe has failed (the reader is gone: EPIPE),
-  // or with the reason a frame could not be converted.
-  Result<image::Rgba8Image> push(image::Rgba8Image frame) { return queue_.submit(std::move(frame)); }
+  // Puts `frame` in the pipe's layout (the caller may overwrite its pixels
+  // once this returns) and queues it; blocks while `capacity` frames wait.
+  // Fails with the reason a frame could not be converted, or, with
+  // strerror's text, once a write to the pipe has failed (the reader is
+  // gone: EPIPE).
+  Result<void> push(const image::Rgba8View& frame);
   // Waits until every queued frame is written; the first failure, if any.
   Result<void> drain() { return queue_.finish(); }
 
  private:
-  image::PictureQueue queue_;
+  PipeLayout layout_;
+  std::vector<uint8_t> spare_;  // a written frame's buffer, for the next one
+  image::FrameBytesQueue queue_;
 };
 
 }  // namespace skinview::app

@@ -374,6 +374,23 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
       returnFreedMemoryToSystem();
       target->copyToReadback(i == 0 ? &times : nullptr);
     }
+    if (videoWriter) {
+      // Converted for the encoder straight from the readback, with no copy
+      // of the picture (the next frame overwrites the readback).
+      StageTimer feedTime(i == 0 ? &times : nullptr, "frame to the encoder (4:2:0 from mapped memory)");
+      Result<void> fed = videoWriter->write(target->pixels());
+      feedTime.stop();
+      if (last) {
+        target.reset();
+        returnFreedMemoryToSystem();
+      }
+      if (!fed) {
+        progress.finish();
+        return finish(*gpuContext, Outcome::failure(fed.error()));
+      }
+      progress.frameDone(frame, outputs[0]);
+      continue;
+    }
     target->readInto(picture, i == 0 ? &times : nullptr);
     if (last) {
       target.reset();
@@ -382,16 +399,6 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     if (sheet) {
       cells.push_back(picture);
       labels.push_back(cellLabel(request, frame, base.azimuthDegrees));
-      continue;
-    }
-    if (videoWriter) {
-      Result<image::Rgba8Image> spare = videoWriter->write(std::move(picture));
-      if (!spare) {
-        progress.finish();
-        return finish(*gpuContext, Outcome::failure(spare.error()));
-      }
-      picture = std::move(spare).value();
-      progress.frameDone(frame, outputs[0]);
       continue;
     }
     if (auto checked = checkReference(picture, i); !checked) {

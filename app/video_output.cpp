@@ -28,7 +28,7 @@ namespace {
 
 constexpr int kPipeBytes = 1 << 20;  // Linux's default pipe-max-size
 
-// The RGBA frames that may wait for the encoder (videoFeedFrames).
+// The frames that may wait for the encoder (videoFeedFrames).
 constexpr size_t kFeedBytes = size_t{32} << 20;
 constexpr size_t kMinFeedFrames = 2, kMaxFeedFrames = 64;
 
@@ -194,9 +194,8 @@ const char* videoExtensions() { return ".mp4, .mkv, .webm, .gif, .webp"; }
 
 bool needsEvenSize(VideoFormat format) { return info(format).layout == PipeLayout::Yuv420; }
 
-size_t videoFeedFrames(uint32_t width, uint32_t height) {
-  const size_t frameBytes = std::max<size_t>(size_t{width} * height * 4, 1);
-  return std::clamp<size_t>(kFeedBytes / frameBytes, kMinFeedFrames, kMaxFeedFrames);
+size_t videoFeedFrames(size_t frameBytes) {
+  return std::clamp<size_t>(kFeedBytes / std::max<size_t>(frameBytes, 1), kMinFeedFrames, kMaxFeedFrames);
 }
 
 VideoWriter::VideoWriter(VideoWriter&& other) noexcept { *this = std::move(other); }
@@ -296,19 +295,18 @@ Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat forma
   }
   w.child_ = *child;
   w.pipe_ = fds[1];
-  w.feed_ = std::make_unique<PipeFeed>(w.pipe_, videoFeedFrames(width, height), f.layout);
+  w.feed_ = std::make_unique<PipeFeed>(w.pipe_, videoFeedFrames(pipeFrameBytes(f.layout, width, height)), f.layout);
   return w;
 }
 
-Result<image::Rgba8Image> VideoWriter::write(image::Rgba8Image frame) {
+Result<void> VideoWriter::write(const image::Rgba8View& frame) {
   if (pipe_ < 0) return makeError(fmt::format("cannot write '{}': the video is closed", path_));
-  if (frame.width != width_ || frame.height != height_ || frame.pixels.size() != size_t{width_} * height_ * 4) {
+  if (frame.width != width_ || frame.height != height_ || frame.rowBytes < size_t{width_} * 4) {
     return makeError(failure(fmt::format("a frame of {}x{} in a {}x{} video", frame.width, frame.height, width_, height_)));
   }
-  Result<image::Rgba8Image> spare = feed_->push(std::move(frame));
-  if (!spare) return makeError(failure("the encoder stopped"));
+  if (Result<void> fed = feed_->push(frame); !fed) return makeError(failure("the encoder stopped"));
   ++frames_;
-  return spare;
+  return {};
 }
 
 Result<void> VideoWriter::finish() {

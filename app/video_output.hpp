@@ -50,12 +50,13 @@ const char* videoExtensions();
 // Whether `format` needs even frame sizes (yuv420p: the H.264 and VP9 ones).
 bool needsEvenSize(VideoFormat format);
 
-// How many frames of width x height may wait for the encoder: as many RGBA
-// frames as fit in 32 MiB, from 2 to 64 (1280x720: 9; 3840x2160: 2). x264
-// takes in its first frames slowly while it fills its lookahead and makes
-// its frame buffers; a longer queue lets the frames after them render
-// meanwhile instead of waiting.
-size_t videoFeedFrames(uint32_t width, uint32_t height);
+// How many frames of `frameBytes` each (as they go on the pipe:
+// pipeFrameBytes) may wait for the encoder: as many as fit in 32 MiB, from 2
+// to 64 (1280x720: 24 in 4:2:0, 9 in RGBA; 3840x2160 RGBA: 2). x264 takes in
+// its first frames slowly while it fills its lookahead and makes its frame
+// buffers; a longer queue lets the frames after them render meanwhile instead
+// of waiting.
+size_t videoFeedFrames(size_t frameBytes);
 
 class VideoWriter {
  public:
@@ -72,10 +73,10 @@ class VideoWriter {
   static Result<VideoWriter> open(const std::string& path, VideoFormat format, uint32_t width, uint32_t height,
                                   double fps);
 
-  // Hands one frame (width x height RGBA) to the encoder; it is written to
-  // ffmpeg while the caller goes on (app/pipe_feed.hpp). Returns the buffer
-  // of an earlier frame to reuse (empty when none is free yet).
-  Result<image::Rgba8Image> write(image::Rgba8Image frame);
+  // Hands one frame (width x height RGBA) to the encoder: put in the pipe's
+  // layout here (the caller may overwrite the pixels once this returns),
+  // written to ffmpeg while the caller goes on (app/pipe_feed.hpp).
+  Result<void> write(const image::Rgba8View& frame);
 
   // Ends the stream, waits for ffmpeg and renames the file into place. An
   // encoder failure is an error with the end of ffmpeg's messages.

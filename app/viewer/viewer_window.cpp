@@ -371,7 +371,7 @@ bool Viewer::drawFrame(bool screenshot, const std::filesystem::path& screenshotP
   if (copy) {
     const VkDeviceSize bytes = VkDeviceSize{extent.width} * extent.height * 4;
     if (readback_.size < bytes) {
-      readback_ = gpu::createBuffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::HostVisible);
+      readback_ = gpu::createBuffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::HostRead);
     }
     const VkImage image = swapchain_->image(index);
     gpu::recordImageTransition(sync_.cmd, image,

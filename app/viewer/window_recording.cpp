@@ -49,7 +49,7 @@ Result<std::optional<std::string>> WindowRecording::frame(VkExtent2D extent, dou
   if (due <= due_) return std::optional<std::string>();
   const image::Rgba8Image frame = picture();
   for (; due_ < due; ++due_) {
-    if (Result<image::Rgba8Image> written = writer_->write(frame); !written) {
+    if (Result<void> written = writer_->write(image::viewOf(frame)); !written) {
       writer_.reset();
       return written.failure();
     }

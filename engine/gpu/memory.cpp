@@ -6,12 +6,18 @@
 namespace skinview::gpu {
 namespace {
 
+// The memory type `use` takes among `typeBits`, or none.
+std::optional<uint32_t> memoryTypeFor(const Device& device, uint32_t typeBits, MemoryUse use) {
+  const VkMemoryPropertyFlags required = use == MemoryUse::DeviceLocal
+                                             ? VkMemoryPropertyFlags{0}
+                                             : VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  const VkMemoryPropertyFlags preferred =
+      use == MemoryUse::HostRead ? VK_MEMORY_PROPERTY_HOST_CACHED_BIT : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+  return findMemoryType(device.memoryProperties(), typeBits, required, preferred);
+}
+
 DeviceMemory allocate(const Device& device, const VkMemoryRequirements& requirements, MemoryUse use) {
-  const VkMemoryPropertyFlags required = use == MemoryUse::HostVisible
-                                             ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                             : VkMemoryPropertyFlags{0};
-  std::optional<uint32_t> type = findMemoryType(device.memoryProperties(), requirements.memoryTypeBits, required,
-                                                VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  std::optional<uint32_t> type = memoryTypeFor(device, requirements.memoryTypeBits, use);
   if (!type) {
     throw VulkanError(VK_ERROR_OUT_OF_DEVICE_MEMORY, "no Vulkan memory type fits the resource (type bits " +
                                                          std::to_string(requirements.memoryTypeBits) + ")");
@@ -56,16 +62,15 @@ BufferResource createBuffer(const Device& device, VkDeviceSize size, VkBufferUsa
   vkGetBufferMemoryRequirements(device, buffer, &requirements);
   result.memory = allocate(device, requirements, use);
   VK_CHECK(vkBindBufferMemory(device, buffer, result.memory, 0));
-  if (use == MemoryUse::HostVisible) {
+  if (use != MemoryUse::DeviceLocal) {
     VK_CHECK(vkMapMemory(device, result.memory, 0, VK_WHOLE_SIZE, 0, &result.mapped));
   }
   return result;
 }
 
-ImageResource createImage(const Device& device, const ImageDesc& desc) {
-  ImageResource result;
-  result.format = desc.format;
-  result.extent = desc.extent;
+namespace {
+
+VkImageCreateInfo imageInfo(const ImageDesc& desc, VkImageTiling tiling) {
   VkImageCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
   info.imageType = VK_IMAGE_TYPE_2D;
@@ -74,19 +79,14 @@ ImageResource createImage(const Device& device, const ImageDesc& desc) {
   info.mipLevels = 1;
   info.arrayLayers = 1;
   info.samples = desc.samples;
-  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.tiling = tiling;
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VkImage image = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
-  result.image = Image(device, image);
+  return info;
+}
 
-  VkMemoryRequirements requirements{};
-  vkGetImageMemoryRequirements(device, image, &requirements);
-  result.memory = allocate(device, requirements, MemoryUse::DeviceLocal);
-  VK_CHECK(vkBindImageMemory(device, image, result.memory, 0));
-
+ImageView createView(const Device& device, VkImage image, const ImageDesc& desc) {
   VkImageViewCreateInfo viewInfo{};
   viewInfo.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
   viewInfo.image = image;
@@ -95,7 +95,58 @@ ImageResource createImage(const Device& device, const ImageDesc& desc) {
   viewInfo.subresourceRange = {desc.aspect, 0, 1, 0, 1};
   VkImageView view = VK_NULL_HANDLE;
   VK_CHECK(vkCreateImageView(device, &viewInfo, nullptr, &view));
-  result.view = ImageView(device, view);
+  return ImageView(device, view);
+}
+
+}  // namespace
+
+ImageResource createImage(const Device& device, const ImageDesc& desc) {
+  ImageResource result;
+  result.format = desc.format;
+  result.extent = desc.extent;
+  const VkImageCreateInfo info = imageInfo(desc, VK_IMAGE_TILING_OPTIMAL);
+  VkImage image = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
+  result.image = Image(device, image);
+
+  VkMemoryRequirements requirements{};
+  vkGetImageMemoryRequirements(device, image, &requirements);
+  result.memory = allocate(device, requirements, MemoryUse::DeviceLocal);
+  VK_CHECK(vkBindImageMemory(device, image, result.memory, 0));
+  result.view = createView(device, image, desc);
+  return result;
+}
+
+std::optional<ImageResource> createHostReadImage(const Device& device, const ImageDesc& desc) {
+  if (desc.samples != VK_SAMPLE_COUNT_1_BIT) return std::nullopt;
+  VkImageFormatProperties limits{};
+  if (vkGetPhysicalDeviceImageFormatProperties(device.physical(), desc.format, VK_IMAGE_TYPE_2D,
+                                               VK_IMAGE_TILING_LINEAR, desc.usage, 0, &limits) != VK_SUCCESS ||
+      limits.maxExtent.width < desc.extent.width || limits.maxExtent.height < desc.extent.height ||
+      (limits.sampleCounts & VK_SAMPLE_COUNT_1_BIT) == 0) {
+    return std::nullopt;
+  }
+  ImageResource result;
+  result.format = desc.format;
+  result.extent = desc.extent;
+  const VkImageCreateInfo info = imageInfo(desc, VK_IMAGE_TILING_LINEAR);
+  VkImage image = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
+  result.image = Image(device, image);
+
+  VkMemoryRequirements requirements{};
+  vkGetImageMemoryRequirements(device, image, &requirements);
+  if (!memoryTypeFor(device, requirements.memoryTypeBits, MemoryUse::HostRead)) return std::nullopt;
+  result.memory = allocate(device, requirements, MemoryUse::HostRead);
+  VK_CHECK(vkBindImageMemory(device, image, result.memory, 0));
+  void* mapped = nullptr;
+  VK_CHECK(vkMapMemory(device, result.memory, 0, VK_WHOLE_SIZE, 0, &mapped));
+  const VkImageSubresource subresource{desc.aspect, 0, 0};
+  VkSubresourceLayout layout{};
+  vkGetImageSubresourceLayout(device, image, &subresource, &layout);
+  result.mapped = static_cast<const uint8_t*>(mapped) + layout.offset;
+  result.rowPitch = layout.rowPitch;
+  result.view = createView(device, image, desc);
   return result;
 }
 

@@ -16,10 +16,15 @@ namespace skinview::gpu {
 std::optional<uint32_t> findMemoryType(const VkPhysicalDeviceMemoryProperties& memory, uint32_t typeBits,
                                        VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0);
 
-// Where a resource lives. HostVisible memory is mapped for its whole life and
-// coherent, so CPU writes need no flush; on lavapipe (one memory type, both
-// device-local and host-visible) the two are the same memory.
-enum class MemoryUse { DeviceLocal, HostVisible };
+// Where a resource lives. HostVisible and HostRead memory is mapped for its
+// whole life and coherent, so CPU writes need no flush and CPU reads no
+// invalidate. HostVisible prefers device-local memory (what the CPU writes and
+// the device reads); HostRead, for what the device writes and the CPU reads
+// back, prefers host-cached memory (on a discrete GPU, device-local
+// host-visible memory is write-combined: slow to read). On lavapipe (one
+// memory type, device-local, host-visible and cached) all three are the same
+// memory.
+enum class MemoryUse { DeviceLocal, HostVisible, HostRead };
 
 struct BufferResource {
   DeviceMemory memory;  // declared first: destroyed after the buffer
@@ -37,6 +42,10 @@ struct ImageResource {
   ImageView view;
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkExtent2D extent{};
+  // createHostReadImage only: the first pixel in mapped memory (owned by
+  // `memory`) and the bytes from one row to the next.
+  const uint8_t* mapped = nullptr;
+  VkDeviceSize rowPitch = 0;
 };
 
 struct ImageDesc {
@@ -49,5 +58,14 @@ struct ImageDesc {
 
 // A 2D, single-mip, optimally tiled image in device-local memory, with a view.
 ImageResource createImage(const Device& device, const ImageDesc& desc);
+
+// A 2D, single-mip, single-sample image the host reads in place: linear
+// tiling in MemoryUse::HostRead memory, mapped, with its row pitch. Empty when
+// the device cannot make one for `desc` (the format's linear tiling lacks the
+// usage, the size is above its linear limits, or no host-visible memory type
+// fits): the caller then copies an optimal image into a buffer instead.
+// Pixels are read only in VK_IMAGE_LAYOUT_GENERAL, after a dependency to the
+// host stage (HOST_READ) and the submission's fence.
+std::optional<ImageResource> createHostReadImage(const Device& device, const ImageDesc& desc);
 
 }  // namespace skinview::gpu

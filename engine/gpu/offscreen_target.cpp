@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "engine/gpu/check.hpp"
@@ -23,7 +24,8 @@ Result<void> validateOffscreenExtent(VkExtent2D extent, const VkPhysicalDeviceLi
   return {};
 }
 
-Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent, VkSampleCountFlagBits samples) {
+Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent, VkSampleCountFlagBits samples,
+                                              OffscreenReadback readback) {
   if (auto valid = validateOffscreenExtent(extent, device.limits()); !valid) return valid.failure();
   if (auto supported = sampleCountFlag(device, static_cast<uint32_t>(samples)); !supported) {
     return supported.failure();
@@ -34,9 +36,18 @@ Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D e
   target.extent_ = extent;
   target.samples_ = samples;
   const VkFormat depthFormat = chooseDepthFormat(device);
-  target.color_ = createImage(device, {extent, kOffscreenColorFormat,
-                                       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                       VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT});
+  // In place only on a CPU device: on a GPU, drawing into linear host memory
+  // costs more than the copy out of an optimal image.
+  std::optional<ImageResource> hostColor;
+  if (readback == OffscreenReadback::Automatic && device.info().type == VK_PHYSICAL_DEVICE_TYPE_CPU) {
+    hostColor = createHostReadImage(device, {extent, kOffscreenColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                                             VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT});
+  }
+  target.readsInPlace_ = hostColor.has_value();
+  target.color_ = hostColor ? std::move(*hostColor)
+                            : createImage(device, {extent, kOffscreenColorFormat,
+                                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                                   VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT});
   if (multisampled) {
     target.multisampleColor_ = createImage(
         device, {extent, kOffscreenColorFormat,
@@ -50,7 +61,7 @@ Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D e
   RenderPassDesc pass;
   pass.colorFormat = kOffscreenColorFormat;
   pass.depthFormat = depthFormat;
-  pass.colorFinalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  pass.colorFinalLayout = target.readsInPlace_ ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
   pass.samples = samples;
   target.renderPass_ = createColorDepthRenderPass(device, pass);
 
@@ -72,12 +83,15 @@ Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D e
   VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &framebuffer));
   target.framebuffer_ = Framebuffer(device, framebuffer);
 
-  target.readback_ = createBuffer(device, VkDeviceSize{extent.width} * extent.height * 4,
-                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostVisible);
+  if (!target.readsInPlace_) {
+    target.readback_ = createBuffer(device, VkDeviceSize{extent.width} * extent.height * 4,
+                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostRead);
+  }
   return target;
 }
 
 void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
+  if (readsInPlace_) return;
   VkBufferImageCopy region{};
   region.bufferOffset = 0;
   region.bufferRowLength = 0;  // tightly packed rows
@@ -89,16 +103,26 @@ void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
   recordHostReadBarrier(cmd, readback_.buffer);
 }
 
+image::Rgba8View OffscreenTarget::pixels() const {
+  // Host-coherent memory: no invalidate needed after the fence.
+  if (readsInPlace_) return {color_.mapped, extent_.width, extent_.height, static_cast<size_t>(color_.rowPitch)};
+  return {static_cast<const uint8_t*>(readback_.mapped), extent_.width, extent_.height, size_t{extent_.width} * 4};
+}
+
 void OffscreenTarget::readPixelsInto(image::Rgba8Image& out) const {
   if (out.width != extent_.width || out.height != extent_.height) out = image::Rgba8Image(extent_.width, extent_.height);
-  // Host-coherent memory: no invalidate needed after the fence.
-  std::memcpy(out.pixels.data(), readback_.mapped, out.pixels.size());
+  const image::Rgba8View view = pixels();
+  const size_t rowBytes = size_t{extent_.width} * 4;
+  if (view.rowBytes == rowBytes) {
+    std::memcpy(out.pixels.data(), view.pixels, out.pixels.size());
+    return;
+  }
+  for (uint32_t y = 0; y < extent_.height; ++y) std::memcpy(out.pixels.data() + y * rowBytes, view.row(y), rowBytes);
 }
 
 image::Rgba8Image OffscreenTarget::readPixels() const {
-  image::Rgba8Image image(extent_.width, extent_.height);
-  // Host-coherent memory: no invalidate needed after the fence.
-  std::memcpy(image.pixels.data(), readback_.mapped, image.pixels.size());
+  image::Rgba8Image image;
+  readPixelsInto(image);
   return image;
 }
 

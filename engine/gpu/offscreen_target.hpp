@@ -1,7 +1,18 @@
 #pragma once
-// OffscreenTarget: a colour + depth framebuffer in device memory and a host
-// buffer to read the colour back into. Headless rendering on lavapipe works
-// this way because lavapipe has no VK_EXT_headless_surface.
+// OffscreenTarget: a colour + depth framebuffer whose colour the host reads.
+// Headless rendering on lavapipe works this way because lavapipe has no
+// VK_EXT_headless_surface.
+//
+// How the host reads the colour (OffscreenReadback):
+// - in place, on a CPU device (lavapipe) that renders into a linear image in
+//   host memory (gpu::createHostReadImage): the render pass leaves it in
+//   GENERAL with its writes made visible to the host. A frame then costs no
+//   copy on the device and no readback buffer: a 1280x720 frame is 3.7 MB
+//   less memory traffic and 3.7 MB less memory;
+// - by a copy of an optimally tiled image into a host buffer, everywhere else
+//   (and on request, so that both ways are tested on lavapipe). On a GPU,
+//   rendering into linear host memory would be slower than the copy.
+// The pixels are the same bytes either way (tests/gpu/offscreen_target_test.cpp).
 //
 // Colour is VK_FORMAT_R8G8B8A8_UNORM, not SRGB: shader outputs are written as
 // they are, in display space, as on D3D9-era hardware (no sRGB write by
@@ -27,6 +38,11 @@ inline constexpr uint32_t kMaxOffscreenDimension = 8192;
 // names the size and the limit.
 Result<void> validateOffscreenExtent(VkExtent2D extent, const VkPhysicalDeviceLimits& limits);
 
+enum class OffscreenReadback {
+  Automatic,  // in place where the device renders into host memory, else a copy
+  Copy,       // always a copy into a readback buffer
+};
+
 // With samples > 1 (MSAA), colour and depth are multisampled transient
 // images resolved into the single-sample colour image that is read back.
 class OffscreenTarget {
@@ -38,13 +54,21 @@ class OffscreenTarget {
   PassInfo passInfo() const { return {renderPass_, samples_}; }
   VkFramebuffer framebuffer() const { return framebuffer_; }
 
-  // Records, after the render pass has ended (colour in TRANSFER_SRC_OPTIMAL),
-  // the copy of the colour image into the readback buffer and the barrier that
-  // makes it visible to the host.
+  // Whether the host reads the colour image in place (no readback buffer).
+  bool readsInPlace() const { return readsInPlace_; }
+
+  // Records, after the render pass has ended, what makes the colour readable
+  // by the host: with a copy, the copy of the colour image (in
+  // TRANSFER_SRC_OPTIMAL) into the readback buffer and the barrier that makes
+  // it visible to the host; in place, nothing (the pass's own dependency does).
   void recordReadback(VkCommandBuffer cmd) const;
 
-  // The pixels of the last completed readback. Call after the submission that
-  // recorded recordReadback has finished (its fence has signalled).
+  // The pixels of the last completed readback, where they are in host
+  // memory: valid until the next frame into this target is submitted. Call
+  // after the submission that recorded recordReadback has finished (its fence
+  // has signalled).
+  image::Rgba8View pixels() const;
+  // A copy of them.
   image::Rgba8Image readPixels() const;
   // The same into `out`, which is resized only when its size differs: a
   // loop that renders many frames reuses one image.
@@ -52,20 +76,22 @@ class OffscreenTarget {
 
  private:
   friend Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent,
-                                                      VkSampleCountFlagBits samples);
+                                                      VkSampleCountFlagBits samples, OffscreenReadback readback);
   VkExtent2D extent_{};
+  bool readsInPlace_ = false;
   VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
-  ImageResource color_;           // single-sample: what is read back
+  ImageResource color_;           // single-sample: what is read back (linear and mapped in place)
   ImageResource multisampleColor_;  // samples_ > 1 only
   ImageResource depth_;
   RenderPass renderPass_;
   Framebuffer framebuffer_;
-  BufferResource readback_;
+  BufferResource readback_;       // the copy's only
 };
 
 // `samples` must be one the device supports (gpu::sampleCountFlag checks a
 // user's value with a readable message); otherwise an error.
 Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent,
-                                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+                                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
+                                              OffscreenReadback readback = OffscreenReadback::Automatic);
 
 }  // namespace skinview::gpu

@@ -69,6 +69,9 @@ RenderPass createColorDepthRenderPass(const Device& device, const RenderPassDesc
   if (desc.colorFinalLayout == VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL) {
     dependencies[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
     dependencies[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  } else if (desc.colorFinalLayout == VK_IMAGE_LAYOUT_GENERAL) {
+    dependencies[1].dstStageMask = VK_PIPELINE_STAGE_HOST_BIT;
+    dependencies[1].dstAccessMask = VK_ACCESS_HOST_READ_BIT;
   } else {
     dependencies[1].dstStageMask = VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT;
     dependencies[1].dstAccessMask = 0;

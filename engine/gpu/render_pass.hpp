@@ -16,8 +16,10 @@ namespace skinview::gpu {
 struct RenderPassDesc {
   VkFormat colorFormat = VK_FORMAT_UNDEFINED;
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
-  // The layout colour is left in: TRANSFER_SRC_OPTIMAL for readback,
-  // PRESENT_SRC_KHR for a swapchain. The pass makes the matching dependency.
+  // The layout colour is left in: TRANSFER_SRC_OPTIMAL for a copy into a
+  // readback buffer, GENERAL for a linear image the host reads in place
+  // (gpu::createHostReadImage), PRESENT_SRC_KHR for a swapchain. The pass
+  // makes the matching dependency (for GENERAL: to the host's reads).
   VkImageLayout colorFinalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
   // Above 1: attachments 0 (colour) and 1 (depth) are multisampled and
   // transient (not stored), attachment 2 is the single-sample colour they

@@ -24,6 +24,22 @@ struct Rgba8Image {
   bool operator==(const Rgba8Image&) const = default;
 };
 
+// RGBA8 pixels the viewer does not own, in Rgba8Image's order, whose rows may
+// be padded: row y starts `rowBytes` (>= width * 4) after row y - 1. What a
+// mapped readback gives until its next frame (gpu::OffscreenTarget).
+struct Rgba8View {
+  const uint8_t* pixels = nullptr;
+  uint32_t width = 0;
+  uint32_t height = 0;
+  size_t rowBytes = 0;
+
+  const uint8_t* row(uint32_t y) const { return pixels + size_t{y} * rowBytes; }
+};
+
+inline Rgba8View viewOf(const Rgba8Image& image) {
+  return {image.pixels.data(), image.width, image.height, size_t{image.width} * 4};
+}
+
 // PNG tEXt key/value pairs, in file order (for instance "Renderer" -> "llvmpipe ...").
 using TextChunks = std::vector<std::pair<std::string, std::string>>;
 

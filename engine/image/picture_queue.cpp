@@ -4,12 +4,14 @@
 
 namespace skinview::image {
 
-PictureQueue::PictureQueue(unsigned workers, size_t capacity, Consumer consume)
+template <class Picture>
+BasicPictureQueue<Picture>::BasicPictureQueue(unsigned workers, size_t capacity, Consumer consume)
     : capacity_(std::max<size_t>(capacity, std::max(1u, workers))), consume_(std::move(consume)) {
   for (unsigned i = 0; i < std::max(1u, workers); ++i) workers_.emplace_back([this, i] { workerLoop(i); });
 }
 
-PictureQueue::~PictureQueue() {
+template <class Picture>
+BasicPictureQueue<Picture>::~BasicPictureQueue() {
   {
     std::unique_lock lock(mutex_);
     slotFree_.wait(lock, [&] { return inFlight_ == 0; });
@@ -19,7 +21,8 @@ PictureQueue::~PictureQueue() {
   for (std::thread& t : workers_) t.join();
 }
 
-void PictureQueue::workerLoop(unsigned worker) {
+template <class Picture>
+void BasicPictureQueue<Picture>::workerLoop(unsigned worker) {
   for (;;) {
     Job job;
     {
@@ -47,14 +50,15 @@ void PictureQueue::workerLoop(unsigned worker) {
   }
 }
 
-Result<Rgba8Image> PictureQueue::submit(Rgba8Image picture, std::string tag) {
+template <class Picture>
+Result<Picture> BasicPictureQueue<Picture>::submit(Picture picture, std::string tag) {
   std::unique_lock lock(mutex_);
   slotFree_.wait(lock, [&] { return inFlight_ < capacity_ || firstError_; });
   if (firstError_) return *firstError_;
   done_.push_back(false);
   jobs_.push_back(Job{submitted_++, std::move(picture), std::move(tag)});
   ++inFlight_;
-  Rgba8Image reuse;
+  Picture reuse;
   if (!spare_.empty()) {
     reuse = std::move(spare_.back());
     spare_.pop_back();
@@ -64,16 +68,21 @@ Result<Rgba8Image> PictureQueue::submit(Rgba8Image picture, std::string tag) {
   return reuse;
 }
 
-size_t PictureQueue::consumed() const {
+template <class Picture>
+size_t BasicPictureQueue<Picture>::consumed() const {
   std::lock_guard lock(mutex_);
   return consumedPrefix_;
 }
 
-Result<void> PictureQueue::finish() {
+template <class Picture>
+Result<void> BasicPictureQueue<Picture>::finish() {
   std::unique_lock lock(mutex_);
   slotFree_.wait(lock, [&] { return inFlight_ == 0; });
   if (firstError_) return *firstError_;
   return {};
 }
+
+template class BasicPictureQueue<Rgba8Image>;
+template class BasicPictureQueue<std::vector<uint8_t>>;
 
 }  // namespace skinview::image

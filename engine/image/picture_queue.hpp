@@ -6,8 +6,13 @@
 // consumed pictures come back to the renderer for its next frames. The first
 // failure stops the queue. With one worker, pictures are consumed in the
 // order they were submitted.
+//
+// A picture is an Rgba8Image (PictureQueue) or the bytes of a video frame as
+// they go on an encoder's pipe (FrameBytesQueue: 4:2:0 or RGBA, app/pipe_feed):
+// the two instantiations are made in picture_queue.cpp.
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <mutex>
@@ -21,13 +26,14 @@
 
 namespace skinview::image {
 
-class PictureQueue {
+template <class Picture>
+class BasicPictureQueue {
  public:
   // What a consumer gets: the picture, the order it was submitted in (from
   // 0), its `tag` as submitted (where it goes: a PNG's path), and which
   // worker runs it (0 .. workers - 1: for per-thread state).
   struct Item {
-    const Rgba8Image& picture;
+    const Picture& picture;
     size_t index;
     const std::string& tag;
     unsigned worker;
@@ -36,18 +42,18 @@ class PictureQueue {
 
   // `workers` threads (at least 1); `capacity` pictures in flight (at least
   // `workers`).
-  PictureQueue(unsigned workers, size_t capacity, Consumer consume);
+  BasicPictureQueue(unsigned workers, size_t capacity, Consumer consume);
   // Waits for the pictures already handed over (call finish() to learn of
   // their failures).
-  ~PictureQueue();
-  PictureQueue(const PictureQueue&) = delete;
-  PictureQueue& operator=(const PictureQueue&) = delete;
+  ~BasicPictureQueue();
+  BasicPictureQueue(const BasicPictureQueue&) = delete;
+  BasicPictureQueue& operator=(const BasicPictureQueue&) = delete;
 
   // Hands `picture` over; blocks while `capacity` pictures are in flight.
   // Returns the buffer of an already consumed picture for the caller's next
   // frame (empty when none is free yet). Once a consumer has failed, fails
   // with that first error and queues nothing more.
-  Result<Rgba8Image> submit(Rgba8Image picture, std::string tag = {});
+  Result<Picture> submit(Picture picture, std::string tag = {});
 
   // How many pictures are consumed, counting from the first submitted with
   // no gap: the first consumed() submissions are all done.
@@ -59,7 +65,7 @@ class PictureQueue {
  private:
   struct Job {
     size_t index = 0;
-    Rgba8Image picture;
+    Picture picture;
     std::string tag;
   };
   void workerLoop(unsigned worker);
@@ -70,7 +76,7 @@ class PictureQueue {
   std::condition_variable jobReady_;
   std::condition_variable slotFree_;
   std::deque<Job> jobs_;
-  std::vector<Rgba8Image> spare_;  // buffers of consumed pictures
+  std::vector<Picture> spare_;  // buffers of consumed pictures
   std::vector<bool> done_;         // by submission index
   size_t submitted_ = 0;
   size_t inFlight_ = 0;  // queued or being consumed
@@ -79,5 +85,10 @@ class PictureQueue {
   bool stopping_ = false;
   std::vector<std::thread> workers_;  // last: started once the rest is set
 };
+
+using PictureQueue = BasicPictureQueue<Rgba8Image>;
+using FrameBytesQueue = BasicPictureQueue<std::vector<uint8_t>>;
+extern template class BasicPictureQueue<Rgba8Image>;
+extern template class BasicPictureQueue<std::vector<uint8_t>>;
 
 }  // namespace skinview::image

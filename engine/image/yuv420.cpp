@@ -172,13 +172,21 @@ size_t yuv420Bytes(uint32_t width, uint32_t height) {
 }
 
 Result<void> rgbaToYuv420(const Rgba8Image& rgba, std::span<uint8_t> out) {
+  if (rgba.pixels.size() != size_t{rgba.width} * rgba.height * 4) {
+    return makeError("the picture holds " + std::to_string(rgba.pixels.size()) + " bytes, not " +
+                     std::to_string(rgba.width) + "x" + std::to_string(rgba.height) + "x4");
+  }
+  return rgbaToYuv420(viewOf(rgba), out);
+}
+
+Result<void> rgbaToYuv420(const Rgba8View& rgba, std::span<uint8_t> out) {
   const uint32_t w = rgba.width, h = rgba.height;
   if (w % 2 != 0 || h % 2 != 0) {
     return makeError("4:2:0 needs an even width and height, not " + std::to_string(w) + "x" + std::to_string(h));
   }
-  if (rgba.pixels.size() != size_t{w} * h * 4) {
-    return makeError("the picture holds " + std::to_string(rgba.pixels.size()) + " bytes, not " +
-                     std::to_string(w) + "x" + std::to_string(h) + "x4");
+  if (rgba.rowBytes < size_t{w} * 4) {
+    return makeError("the picture's rows are " + std::to_string(rgba.rowBytes) + " bytes apart, less than " +
+                     std::to_string(w) + "x4");
   }
   if (out.size() != yuv420Bytes(w, h)) {
     return makeError("the 4:2:0 buffer holds " + std::to_string(out.size()) + " bytes, not " +
@@ -187,11 +195,9 @@ Result<void> rgbaToYuv420(const Rgba8Image& rgba, std::span<uint8_t> out) {
   uint8_t* const y = out.data();
   uint8_t* const cb = y + size_t{w} * h;
   uint8_t* const cr = cb + size_t{w / 2} * (h / 2);
-  const size_t rowBytes = size_t{w} * 4;
   for (uint32_t row = 0; row < h; row += 2) {
-    const uint8_t* top = rgba.pixels.data() + row * rowBytes;
-    detail::yuv420Rows(top, top + rowBytes, w, y + size_t{row} * w, y + size_t{row + 1} * w, cb + size_t{row / 2} * (w / 2),
-                cr + size_t{row / 2} * (w / 2));
+    detail::yuv420Rows(rgba.row(row), rgba.row(row + 1), w, y + size_t{row} * w, y + size_t{row + 1} * w,
+                       cb + size_t{row / 2} * (w / 2), cr + size_t{row / 2} * (w / 2));
   }
   return {};
 }

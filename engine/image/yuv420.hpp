@@ -34,5 +34,8 @@ size_t yuv420Bytes(uint32_t width, uint32_t height);
 // on an odd width or height (4:2:0 needs both even), a picture whose pixels
 // are not width * height * 4 bytes, or an `out` of the wrong size.
 Result<void> rgbaToYuv420(const Rgba8Image& rgba, std::span<uint8_t> out);
+// The same from pixels with padded rows (a mapped readback); a view whose
+// rowBytes is below width * 4 is refused.
+Result<void> rgbaToYuv420(const Rgba8View& rgba, std::span<uint8_t> out);
 
 }  // namespace skinview::image

@@ -7,8 +7,8 @@
 namespace skinview::render {
 
 Result<OffscreenRenderer> OffscreenRenderer::create(const gpu::Device& device, VkExtent2D size,
-                                                    VkSampleCountFlagBits samples) {
-  Result<gpu::OffscreenTarget> target = gpu::createOffscreenTarget(device, size, samples);
+                                                    VkSampleCountFlagBits samples, gpu::OffscreenReadback readback) {
+  Result<gpu::OffscreenTarget> target = gpu::createOffscreenTarget(device, size, samples, readback);
   if (!target) return target.failure();
 
   OffscreenRenderer r;
@@ -60,6 +60,7 @@ void OffscreenRenderer::draw(const DrawRecorder& record, const glm::vec4& clearC
 }
 
 void OffscreenRenderer::copyToReadback(StageTimes* times) {
+  if (target_.readsInPlace()) return;  // the pixels are in host memory already
   const StageTimer copyTime(times, "copy to the readback buffer");
   // The render pass's dependency to VK_SUBPASS_EXTERNAL orders its colour
   // writes before this copy, a later submission to the same queue.

@@ -40,9 +40,11 @@ class OffscreenRenderer {
  public:
   // Fails with a readable reason when `size` is outside the documented or
   // device limits (see gpu::validateOffscreenExtent).
-  // `samples` above 1: MSAA (see gpu::OffscreenTarget).
+  // `samples` above 1: MSAA; `readback`: how the host reads the pixels (see
+  // gpu::OffscreenTarget).
   static Result<OffscreenRenderer> create(const gpu::Device& device, VkExtent2D size,
-                                          VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+                                          VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
+                                          gpu::OffscreenReadback readback = gpu::OffscreenReadback::Automatic);
 
   const gpu::OffscreenTarget& target() const { return target_; }
 
@@ -65,12 +67,15 @@ class OffscreenRenderer {
   // copyToReadback() copies them into the readback buffer, in a submission of
   // its own, waited for (the stage "copy to the readback buffer"): the
   // buffer's memory is first written then, after what drew the frame is
-  // gone. readInto copies the readback buffer into `out` (the stage
-  // "readback").
+  // gone. A target read in place has no readback buffer: copyToReadback does
+  // nothing. readInto copies the pixels into `out` (the stage "readback").
   void draw(const DrawRecorder& record, const glm::vec4& clearColor, StageTimes* times = nullptr,
             bool readback = true);
   void copyToReadback(StageTimes* times = nullptr);
   void readInto(image::Rgba8Image& out, StageTimes* times = nullptr) const;
+  // The last frame's pixels where they are, without a copy (a consumer that
+  // converts them, a video's 4:2:0): valid until the next draw.
+  image::Rgba8View pixels() const { return target_.pixels(); }
 
  private:
   OffscreenRenderer() = default;

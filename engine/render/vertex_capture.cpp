@@ -54,7 +54,7 @@ Result<std::vector<glm::vec4>> captureVertices(const gpu::Device& device, const 
   if (!job.constants.empty()) std::memcpy(constants.mapped, job.constants.data(), job.constants.size_bytes());
   const VkDeviceSize captureBytes = VkDeviceSize{job.vertexCount} * job.vec4sPerVertex * sizeof(glm::vec4);
   gpu::BufferResource capture =
-      gpu::createBuffer(device, captureBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::HostVisible);
+      gpu::createBuffer(device, captureBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUse::HostRead);
   std::memset(capture.mapped, 0, captureBytes);
 
   const VkDescriptorSetLayoutBinding bindings[2] = {

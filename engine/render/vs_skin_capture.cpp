@@ -50,7 +50,7 @@ Result<VsSkinCapture> VsSkinCapture::create(const gpu::Device& device, const vss
   const VkDeviceSize captureBytes = VkDeviceSize{c.buffers_.vertexCount()} * sizeof(CaptureRecord);
   static_assert(sizeof(CaptureRecord) == vs11::kCaptureVec4sPerVertex * 16, "the capture layout is tightly packed");
   c.capture_ = gpu::createBuffer(device, std::max<VkDeviceSize>(captureBytes, 16), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                 gpu::MemoryUse::HostVisible);
+                                 gpu::MemoryUse::HostRead);
   std::memset(c.capture_.mapped, 0, captureBytes);
 
   const VkDescriptorSetLayoutBinding bindings[2] = {

@@ -79,10 +79,12 @@ TEST(Timings, NameEveryStageOfTheStartUp) {
                                  "--out", dir + "/a.png"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const char* const stages[] = {"model load and image decode", "Vulkan instance and device", "textures (upload, mips)",
-                                "pipelines", "draw (record, submit, wait)", "copy to the readback buffer",
-                                "readback (copy out of mapped memory)",
+                                "pipelines", "draw (record, submit, wait)", "readback (copy out of mapped memory)",
                                 "PNG encode and write"};
   for (const char* stage : stages) EXPECT_CONTAINS(r.out, std::string(" ms  ") + stage);
+  // lavapipe's target is read in place (gpu::OffscreenTarget): no copy into
+  // a readback buffer.
+  EXPECT_EQ(r.out.find("copy to the readback buffer"), std::string::npos) << r.out;
   EXPECT_CONTAINS(r.out, "peak memory");
 
   r = runSkinview({"render", sharedModel("CesiumMan/CesiumMan.gltf"), "--size", "320x240", "--skinning", "gpu",

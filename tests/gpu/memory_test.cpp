@@ -41,6 +41,32 @@ TEST(CreateImage, MakesAnImageWithAView) {
   EXPECT_EQ(image.extent.width, 16u);
 }
 
+TEST(CreateHostReadImage, LavapipeMakesALinearMappedImageWithItsRowPitch) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  for (VkExtent2D size : {VkExtent2D{1, 1}, VkExtent2D{3, 5}, VkExtent2D{1280, 720}}) {
+    std::optional<ImageResource> image = createHostReadImage(
+        ctx->device, {size, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+                      VK_SAMPLE_COUNT_1_BIT});
+    ASSERT_TRUE(image) << size.width << "x" << size.height;
+    EXPECT_TRUE(image->image);
+    EXPECT_TRUE(image->view);
+    EXPECT_NE(image->mapped, nullptr);
+    EXPECT_GE(image->rowPitch, VkDeviceSize{size.width} * 4);
+  }
+}
+
+TEST(CreateHostReadImage, RefusesWhatALinearImageCannotBe) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  // Multisampled: linear images are single-sample.
+  EXPECT_FALSE(createHostReadImage(ctx->device, {{16, 16}, VK_FORMAT_R8G8B8A8_UNORM,
+                                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+                                                 VK_SAMPLE_COUNT_4_BIT}));
+  // Above the device's largest image: refused before vkCreateImage.
+  EXPECT_FALSE(createHostReadImage(ctx->device, {{1u << 20, 1}, VK_FORMAT_R8G8B8A8_UNORM,
+                                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+                                                 VK_SAMPLE_COUNT_1_BIT}));
+}
+
 TEST(OwnedHandle, MoveTransfersOwnershipAndResetDestroysOnce) {
   SKINVIEW_REQUIRE_GPU(ctx);
   BufferResource a = createBuffer(ctx->device, 256, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal);

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -167,6 +168,31 @@ TEST(Yuv420, OddSizesAndWrongBuffersAreRefused) {
   std::vector<uint8_t> six(6);
   EXPECT_FALSE(rgbaToYuv420(torn, six));
   EXPECT_EQ(yuv420Bytes(1280, 720), 1280u * 720u * 3u / 2u);
+  // A view whose rows overlap (less than width * 4 bytes apart).
+  const Rgba8Image four = flat(4, 2, 0, 0, 0);
+  std::vector<uint8_t> twelve(yuv420Bytes(4, 2));
+  Result<void> overlapping = rgbaToYuv420(Rgba8View{four.pixels.data(), 4, 2, 12}, twelve);
+  ASSERT_FALSE(overlapping);
+  EXPECT_NE(overlapping.error().find("rows are 12 bytes apart, less than 4x4"), std::string::npos)
+      << overlapping.error();
+}
+
+// Padded rows (a mapped readback's) convert to the bytes of the same picture
+// without padding.
+TEST(Yuv420, PaddedRowsGiveTheTightPicturesBytes) {
+  std::mt19937 random(7);
+  for (uint32_t width : {2u, 18u, 1280u}) {
+    const uint32_t height = 6;
+    const size_t rowBytes = size_t{width} * 4 + 64;
+    std::vector<uint8_t> padded(rowBytes * height);
+    for (uint8_t& b : padded) b = static_cast<uint8_t>(random());
+    Rgba8Image tight(width, height);
+    for (uint32_t y = 0; y < height; ++y) std::memcpy(tight.at(0, y), padded.data() + y * rowBytes, size_t{width} * 4);
+    std::vector<uint8_t> fromTight(yuv420Bytes(width, height)), fromPadded(yuv420Bytes(width, height));
+    ASSERT_TRUE(rgbaToYuv420(tight, fromTight));
+    ASSERT_TRUE(rgbaToYuv420(Rgba8View{padded.data(), width, height, rowBytes}, fromPadded));
+    EXPECT_TRUE(fromTight == fromPadded) << width;
+  }
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 // the pixels are released are the same bytes, and a renderer made from the
 // released library refuses it with the texture's name, on both skinning
 // paths), and a frame drawn without its readback and copied by
-// copyToReadback after the scene is gone is the frame renderInto reads.
+// copyToReadback after the scene is gone is the frame renderInto reads. The
+// offscreen target's two ways of reading (in place, by a copy) give the same
+// bytes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -97,12 +99,63 @@ TEST_P(ReleasedTextures, FramesStayTheSameAndANewRendererRefusesThem) {
       << again.error();
 }
 
-TEST(OffscreenReadback, ACopyOfItsOwnAfterTheSceneIsGoneGivesTheSamePixels) {
+constexpr gpu::OffscreenReadback kReadbacks[] = {gpu::OffscreenReadback::Automatic, gpu::OffscreenReadback::Copy};
+
+const char* readbackName(gpu::OffscreenReadback readback) {
+  return readback == gpu::OffscreenReadback::Copy ? "copied" : "automatic";
+}
+
+TEST(OffscreenReadback, LavapipeReadsInPlaceAndACopyIsMadeOnRequest) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  ASSERT_EQ(ctx->device.info().type, VK_PHYSICAL_DEVICE_TYPE_CPU) << "the tests run on lavapipe";
+  for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
+    Result<gpu::OffscreenTarget> automatic = gpu::createOffscreenTarget(ctx->device, {33, 7}, samples);
+    ASSERT_TRUE(automatic) << automatic.error();
+    EXPECT_TRUE(automatic->readsInPlace()) << samples << " samples";
+    Result<gpu::OffscreenTarget> copied =
+        gpu::createOffscreenTarget(ctx->device, {33, 7}, samples, gpu::OffscreenReadback::Copy);
+    ASSERT_TRUE(copied) << copied.error();
+    EXPECT_FALSE(copied->readsInPlace()) << samples << " samples";
+  }
+}
+
+// The same frame read in place and through a readback buffer: the same
+// bytes, at odd sizes (rows that may be padded in the linear image) and at
+// the default video size, with and without MSAA.
+TEST(OffscreenReadback, InPlaceAndCopiedPixelsAreTheSameBytes) {
   SKINVIEW_REQUIRE_GPU(ctx);
   const std::shared_ptr<const scene::SkinnedRuntime> runtime = cesiumMan();
   ASSERT_TRUE(runtime);
   for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
-    Result<render::OffscreenRenderer> target = render::OffscreenRenderer::create(ctx->device, {160, 120}, samples);
+    for (VkExtent2D size : {VkExtent2D{1, 1}, VkExtent2D{3, 5}, VkExtent2D{161, 97}, VkExtent2D{1280, 720}}) {
+      image::Rgba8Image pictures[2];
+      for (size_t k = 0; k < 2; ++k) {
+        Result<render::OffscreenRenderer> target =
+            render::OffscreenRenderer::create(ctx->device, size, samples, kReadbacks[k]);
+        ASSERT_TRUE(target) << target.error();
+        const FramedScene framed = framedScene(*target, *runtime);
+        Result<render::SceneRenderer> scene = render::SceneRenderer::create(ctx->device, runtime, framed.desc);
+        ASSERT_TRUE(scene) << scene.error();
+        ASSERT_TRUE(scene->prepareFrame(size_t{0}, 0.5f, framed.camera, framed.aspect));
+        target->renderInto([&](VkCommandBuffer cmd, VkExtent2D extent) { scene->record(cmd, extent); },
+                           framed.desc.look.background, pictures[k]);
+      }
+      ASSERT_EQ(pictures[0].width, size.width);
+      ASSERT_EQ(pictures[0].height, size.height);
+      EXPECT_TRUE(pictures[0] == pictures[1]) << size.width << "x" << size.height << ", " << samples << " samples";
+    }
+  }
+}
+
+TEST(OffscreenReadback, ACopyOfItsOwnAfterTheSceneIsGoneGivesTheSamePixels) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  const std::shared_ptr<const scene::SkinnedRuntime> runtime = cesiumMan();
+  ASSERT_TRUE(runtime);
+  for (size_t run = 0; run < 4; ++run) {
+    const gpu::OffscreenReadback readback = kReadbacks[run / 2];
+    const VkSampleCountFlagBits samples = run % 2 == 0 ? VK_SAMPLE_COUNT_1_BIT : VK_SAMPLE_COUNT_4_BIT;
+    Result<render::OffscreenRenderer> target =
+        render::OffscreenRenderer::create(ctx->device, {160, 120}, samples, readback);
     ASSERT_TRUE(target) << target.error();
     const FramedScene framed = framedScene(*target, *runtime);
     const render::SceneRendererDesc& desc = framed.desc;
@@ -127,7 +180,7 @@ TEST(OffscreenReadback, ACopyOfItsOwnAfterTheSceneIsGoneGivesTheSamePixels) {
     target->copyToReadback();
     image::Rgba8Image inParts;
     target->readInto(inParts);
-    EXPECT_TRUE(inParts == inOne) << samples << " samples";
+    EXPECT_TRUE(inParts == inOne) << samples << " samples, " << readbackName(readback);
   }
 }
 
