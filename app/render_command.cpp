@@ -329,6 +329,9 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     Result<VideoWriter> opened = videoStartup->take();
     videoWait.stop();
     if (!opened) return finish(*gpuContext, Outcome::failure(opened.error()));
+    // An ffmpeg that has stopped already (no such encoder) is the error now,
+    // not after the first frames.
+    if (auto running = opened->stillRunning(); !running) return finish(*gpuContext, Outcome::failure(running.error()));
     videoWriter = std::move(opened).value();
   }
   const auto renderStart = Clock::now();

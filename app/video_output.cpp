@@ -36,7 +36,7 @@ struct FormatInfo {
   VideoFormat format;
   const char* extension;
   const char* description;
-  const char* encoder;  // as `ffmpeg -encoders` lists it
+  const char* encoder;  // as ffmpeg names it (-c:v, and "Unknown encoder 'NAME'" when it lacks it)
   PipeLayout layout;    // what the pipe carries: 4:2:0 for the encoders that store it
   std::vector<std::string> outputArguments;
 };
@@ -117,34 +117,6 @@ int waitFor(pid_t pid) {
   return status;
 }
 
-// Everything a pipe's other end writes, up to `maxBytes`.
-std::string readAll(int fd, size_t maxBytes) {
-  std::string text;
-  char chunk[4096];
-  for (;;) {
-    const ssize_t n = ::read(fd, chunk, sizeof chunk);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    if (text.size() < maxBytes) text.append(chunk, static_cast<size_t>(n));
-  }
-  return text;
-}
-
-// ffmpeg's encoder list (`ffmpeg -encoders`), empty when it cannot be run.
-std::string encoderList(const std::string& ffmpeg) {
-  int out[2];
-  if (::pipe2(out, O_CLOEXEC) != 0) return {};
-  const int devNull = ::open("/dev/null", O_RDWR | O_CLOEXEC);
-  Result<pid_t> child = devNull < 0 ? Result<pid_t>(makeError("no /dev/null"))
-                                    : spawn({ffmpeg, "-hide_banner", "-encoders"}, devNull, out[1], "/dev/null");
-  ::close(out[1]);
-  if (devNull >= 0) ::close(devNull);
-  std::string list = child ? readAll(out[0], 1u << 20) : std::string();
-  ::close(out[0]);
-  if (child) waitFor(*child);
-  return list;
-}
-
 // The last lines of ffmpeg's messages, on one line.
 std::string lastLines(const std::string& text, size_t lines = 3) {
   std::vector<std::string> all;
@@ -204,6 +176,8 @@ VideoWriter& VideoWriter::operator=(VideoWriter&& other) noexcept {
   if (this != &other) {
     abandon();
     path_ = std::move(other.path_);
+    ffmpeg_ = std::move(other.ffmpeg_);
+    format_ = other.format_;
     temporary_ = std::move(other.temporary_);
     errorLog_ = std::move(other.errorLog_);
     width_ = other.width_;
@@ -235,7 +209,24 @@ std::string VideoWriter::failure(const std::string& what) {
                                               : readFileBounded(errorLog_, 1u << 20, "ffmpeg's messages");
   const std::string messages = log && !log->empty() ? lastLines(*log) : std::string();
   abandon();
-  return fmt::format("cannot write '{}': {}{}", path_, what, messages.empty() ? "" : " (ffmpeg: " + messages + ")");
+  const FormatInfo& f = info(format_);
+  const bool noEncoder = log && log->find(fmt::format("Unknown encoder '{}'", f.encoder)) != std::string::npos;
+  const std::string reason =
+      noEncoder ? fmt::format("the system's ffmpeg ({}) has no {} encoder, which {} needs", ffmpeg_, f.encoder, f.extension)
+                : what;
+  return fmt::format("cannot write '{}': {}{}", path_, reason, messages.empty() ? "" : " (ffmpeg: " + messages + ")");
+}
+
+Result<void> VideoWriter::stillRunning() {
+  if (child_ < 0) return makeError(fmt::format("cannot write '{}': the video is closed", path_));
+  int status = 0;
+  pid_t done = 0;
+  while ((done = ::waitpid(child_, &status, WNOHANG)) < 0 && errno == EINTR) {
+  }
+  if (done != child_) return {};
+  child_ = -1;  // reaped
+  return makeError(failure(WIFEXITED(status) ? fmt::format("ffmpeg exited with status {}", WEXITSTATUS(status))
+                                             : std::string("ffmpeg was killed")));
 }
 
 Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat format, uint32_t width, uint32_t height,
@@ -247,15 +238,13 @@ Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat forma
                                  "apt install ffmpeg); or write PNG frames with --out DIR/{{frame}}.png",
                                  path, f.extension));
   }
-  // The encoder, asked for before any frame is rendered.
-  const std::string encoders = encoderList(ffmpeg);
-  if (encoders.find(std::string(" ") + f.encoder + " ") == std::string::npos) {
-    return makeError(fmt::format("cannot write '{}': the system's ffmpeg ({}) has no {} encoder, which {} needs", path,
-                                 ffmpeg, f.encoder, f.extension));
-  }
-
+  // The encoder is not asked for first (`ffmpeg -encoders` would be a second
+  // process loading some 200 libraries): an ffmpeg without it stops at once
+  // with "Unknown encoder", which failure() turns into the message.
   VideoWriter w;
   w.path_ = path;
+  w.ffmpeg_ = ffmpeg;
+  w.format_ = format;
   w.width_ = width;
   w.height_ = height;
   // The video goes to a temporary beside the target (engine/util/atomic_file).

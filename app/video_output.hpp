@@ -68,10 +68,16 @@ class VideoWriter {
   // Unfinished: stops ffmpeg and removes the temporary.
   ~VideoWriter();
 
-  // Checks that ffmpeg is there and has the format's encoder (errors name
-  // both and say what to install), then starts it writing `path`.
+  // Checks that ffmpeg is on the PATH (the error says what to install), then
+  // starts it writing `path`. An ffmpeg without the format's encoder stops at
+  // once: stillRunning(), write() or finish() then fails naming the encoder.
   static Result<VideoWriter> open(const std::string& path, VideoFormat format, uint32_t width, uint32_t height,
                                   double fps);
+
+  // Whether ffmpeg still runs (without waiting): what open() started may have
+  // stopped already (no such encoder), which is then the error, before any
+  // frame is rendered for it.
+  Result<void> stillRunning();
 
   // Hands one frame (width x height RGBA) to the encoder: put in the pipe's
   // layout here (the caller may overwrite the pixels once this returns),
@@ -88,17 +94,18 @@ class VideoWriter {
   void abandon();
   std::string failure(const std::string& what);
 
-  std::string path_, temporary_, errorLog_;
+  std::string path_, ffmpeg_, temporary_, errorLog_;
+  VideoFormat format_ = VideoFormat::Mp4;
   uint32_t width_ = 0, height_ = 0, frames_ = 0;
   int pipe_ = -1;
   pid_t child_ = -1;
   std::unique_ptr<PipeFeed> feed_;  // writes pipe_ from its own thread
 };
 
-// VideoWriter::open on a thread of its own, started with the command: the
-// encoder check and ffmpeg's start-up (each a process loading some 200
-// libraries, about 80 ms of a core) then overlap the model load and Vulkan's
-// start-up, not the first frames. It starts at once only when the target's
+// VideoWriter::open on a thread of its own, started with the command:
+// ffmpeg's start-up (a process loading some 200 libraries, about 80 ms of a
+// core) then overlaps the model load and Vulkan's start-up, not the first
+// frames. It starts at once only when the target's
 // folder exists (the temporary is made beside the target, and a command makes
 // missing folders only after its checks); otherwise take() opens the writer.
 // Destroyed untaken (the command failed first), it waits for the opening and

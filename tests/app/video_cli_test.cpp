@@ -227,18 +227,21 @@ TEST(VideoCli, AMissingOrFailingFfmpegIsNamedAndLeavesNothing) {
                                         {{"PATH", bare}});
   EXPECT_EQ(none.exitCode, 1);
   EXPECT_CONTAINS(none.err, "needs the ffmpeg program, which is not on the PATH (Debian: apt install ffmpeg)");
-  // A stand-in ffmpeg: lists encoders without libx264, or dies after
-  // reading a little of the stream.
+  // A stand-in ffmpeg: without libx264 (it stops at once as ffmpeg does, with
+  // its message), or dying after reading a little of the stream.
   const std::string fakes = dir + "/fake";
   std::filesystem::create_directories(fakes);
   std::ofstream(fakes + "/ffmpeg") << "#!/bin/sh\n"
-                                      "case \"$*\" in *-encoders*) echo ' V..... gif  GIF'; exit 0;; esac\n"
+                                      "case \"$*\" in *libx264*) echo \"Unknown encoder 'libx264'\" >&2; exit 1;; esac\n"
                                       "head -c 1000 >/dev/null; echo 'Conversion failed!' >&2; exit 1\n";
   std::filesystem::permissions(fakes + "/ffmpeg", std::filesystem::perms::owner_all);
   const ProcessResult noEncoder = runProcess({skinviewPath(), "render", "--duration", "1", "--out", dir + "/out/x.mp4"},
                                              {{"PATH", fakes + ":/usr/bin:/bin"}});
   EXPECT_EQ(noEncoder.exitCode, 1);
-  EXPECT_CONTAINS(noEncoder.err, "has no libx264 encoder, which .mp4 needs");
+  EXPECT_CONTAINS(noEncoder.err, "cannot write '" + dir + "/out/x.mp4': the system's ffmpeg (" + fakes +
+                                     "/ffmpeg) has no libx264 encoder, which .mp4 needs");
+  EXPECT_CONTAINS(noEncoder.err, "Unknown encoder 'libx264'");
+  EXPECT_TRUE(filesIn(dir + "/out").empty()) << "nothing half-written";
   const ProcessResult dies = runProcess({skinviewPath(), "render", "--duration", "1", "--out", dir + "/out/x.gif"},
                                         {{"PATH", fakes + ":/usr/bin:/bin"}});
   EXPECT_EQ(dies.exitCode, 1);
