@@ -295,7 +295,11 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   }
   const VkExtent2D extent{args.size.width, args.size.height};
   StageTimer targetTime(&times, "offscreen target");
-  Result<render::OffscreenRenderer> targetMade = render::OffscreenRenderer::create(device, extent, *samples);
+  // A sequence draws into two colour images in turn: a frame is read while
+  // the next one draws (below). A still needs one.
+  const uint32_t slots = plan->frames.size() > 1 ? 2 : 1;
+  Result<render::OffscreenRenderer> targetMade =
+      render::OffscreenRenderer::create(device, extent, *samples, gpu::OffscreenReadback::Automatic, slots);
   targetTime.stop();
   if (!targetMade) {
     return finish(*gpuContext, Outcome::failure(targetMade.error()));
@@ -351,71 +355,86 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   };
   std::vector<image::Rgba8Image> cells;
   std::vector<std::string> labels;
-  for (size_t i = 0; i < plan->frames.size(); ++i) {
+  // Frame i + 1 is posed and submitted as soon as frame i has drawn; frame
+  // i's pixels are then read (converted for the encoder, copied for a PNG)
+  // while the device draws frame i + 1. Posing waits for the frame before:
+  // the scene's buffers are written in place.
+  std::optional<StageTimer> firstDraw;
+  const auto submitFrame = [&](size_t i) -> Result<void> {
     const PlannedFrame& frame = plan->frames[i];
     view::OrbitCamera camera = base;
     camera.azimuthDegrees = base.azimuthDegrees + frame.azimuthOffsetDegrees;
     StageTimer poseTime(i == 0 ? &times : nullptr, "pose (sample, skin) of the first frame");
     Result<void> prepared = scene->prepareFrame(animation, frame.seconds, camera, aspect);
     poseTime.stop();
-    if (!prepared) {
-      progress.finish();
-      return finish(*gpuContext, Outcome::failure(fmt::format("frame {}: {}", frame.number, prepared.error())));
-    }
-    // After the last draw (draw() waited for it), what made the frames goes
-    // before its copies are made: the scene's device memory (textures,
-    // buffers) before the pixels are copied to the readback buffer and out
-    // of it, the target's (attachments, readback buffer) before the picture
-    // is encoded, each returned to the system. A still's peak memory is so
-    // the draw's, not the draw's plus the readback, the picture and the
-    // encoder's.
+    if (!prepared) return makeError(fmt::format("frame {}: {}", frame.number, prepared.error()));
+    if (i == 0) firstDraw.emplace(&times, "draw (record, submit, wait)");
+    // The last frame's readback waits until what drew it is gone (below).
+    target->submit([&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); },
+                   look.background, /*readback=*/i + 1 != plan->frames.size());
+    return {};
+  };
+  if (Result<void> submitted = submitFrame(0); !submitted) {
+    progress.finish();
+    return finish(*gpuContext, Outcome::failure(submitted.error()));
+  }
+  for (size_t i = 0; i < plan->frames.size(); ++i) {
+    const PlannedFrame& frame = plan->frames[i];
+    target->wait();
+    if (i == 0) firstDraw.reset();
+    // After the last draw, what made the frames goes before its copies are
+    // made: the scene's device memory (textures, buffers) before the pixels
+    // are copied to the readback buffer and out of it, the target's
+    // (attachments, readback buffer) before the picture is encoded, each
+    // returned to the system. A still's peak memory is so the draw's, not the
+    // draw's plus the readback, the picture and the encoder's.
     const bool last = i + 1 == plan->frames.size();
-    target->draw([&scene](VkCommandBuffer commands, VkExtent2D size) { scene->record(commands, size); },
-                 look.background, i == 0 ? &times : nullptr, /*readback=*/!last);
+    // A frame that cannot be posed fails the command once the frame before
+    // it is written.
+    Result<void> next = last ? Result<void>() : submitFrame(i + 1);
     if (last) {
       scene.reset();
       returnFreedMemoryToSystem();
       target->copyToReadback(i == 0 ? &times : nullptr);
     }
-    if (videoWriter) {
-      // Converted for the encoder straight from the readback, with no copy
-      // of the picture (the next frame overwrites the readback).
-      StageTimer feedTime(i == 0 ? &times : nullptr, "frame to the encoder (4:2:0 from mapped memory)");
-      Result<void> fed = videoWriter->write(target->pixels());
-      feedTime.stop();
+    Result<void> consumed = [&]() -> Result<void> {
+      if (videoWriter) {
+        // Converted for the encoder straight from the readback, with no copy
+        // of the picture.
+        StageTimer feedTime(i == 0 ? &times : nullptr, "frame to the encoder (4:2:0 from mapped memory)");
+        Result<void> fed = videoWriter->write(target->pixels());
+        feedTime.stop();
+        if (last) {
+          target.reset();
+          returnFreedMemoryToSystem();
+        }
+        if (!fed) return fed;
+        progress.frameDone(frame, outputs[0]);
+        return {};
+      }
+      target->readInto(picture, i == 0 ? &times : nullptr);
       if (last) {
         target.reset();
         returnFreedMemoryToSystem();
       }
-      if (!fed) {
-        progress.finish();
-        return finish(*gpuContext, Outcome::failure(fed.error()));
+      if (sheet) {
+        cells.push_back(picture);
+        labels.push_back(cellLabel(request, frame, base.azimuthDegrees));
+        return {};
       }
-      progress.frameDone(frame, outputs[0]);
-      continue;
-    }
-    target->readInto(picture, i == 0 ? &times : nullptr);
-    if (last) {
-      target.reset();
-      returnFreedMemoryToSystem();
-    }
-    if (sheet) {
-      cells.push_back(picture);
-      labels.push_back(cellLabel(request, frame, base.azimuthDegrees));
-      continue;
-    }
-    if (auto checked = checkReference(picture, i); !checked) {
+      if (auto checked = checkReference(picture, i); !checked) return checked;
+      // Encoded and written on the queue's threads while the next frame renders.
+      Result<image::Rgba8Image> spare = pngQueue.submit(std::move(picture), outputs[i]);
+      if (!spare) return spare.failure();
+      picture = std::move(spare).value();
+      reportWritten(pngQueue.written());
+      return {};
+    }();
+    if (!consumed || !next) {
+      if (target) target->wait();  // frame i + 1, before the scene that draws it goes
       progress.finish();
-      return finish(*gpuContext, Outcome::failure(checked.error()));
+      return finish(*gpuContext, Outcome::failure(!consumed ? consumed.error() : next.error()));
     }
-    // Encoded and written on the queue's threads while the next frame renders.
-    Result<image::Rgba8Image> spare = pngQueue.submit(std::move(picture), outputs[i]);
-    if (!spare) {
-      progress.finish();
-      return finish(*gpuContext, Outcome::failure(spare.error()));
-    }
-    picture = std::move(spare).value();
-    reportWritten(pngQueue.written());
   }
   if (auto written = pngQueue.finish(); !written) {
     progress.finish();

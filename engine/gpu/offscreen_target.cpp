@@ -4,6 +4,7 @@
 #include <cstring>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/gpu/check.hpp"
 #include "engine/gpu/commands.hpp"
@@ -25,29 +26,38 @@ Result<void> validateOffscreenExtent(VkExtent2D extent, const VkPhysicalDeviceLi
 }
 
 Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent, VkSampleCountFlagBits samples,
-                                              OffscreenReadback readback) {
+                                              OffscreenReadback readback, uint32_t slots) {
   if (auto valid = validateOffscreenExtent(extent, device.limits()); !valid) return valid.failure();
   if (auto supported = sampleCountFlag(device, static_cast<uint32_t>(samples)); !supported) {
     return supported.failure();
   }
   const bool multisampled = samples != VK_SAMPLE_COUNT_1_BIT;
+  slots = std::clamp<uint32_t>(slots, 1, 2);
 
   OffscreenTarget target;
   target.extent_ = extent;
   target.samples_ = samples;
   const VkFormat depthFormat = chooseDepthFormat(device);
   // In place only on a CPU device: on a GPU, drawing into linear host memory
-  // costs more than the copy out of an optimal image.
-  std::optional<ImageResource> hostColor;
+  // costs more than the copy out of an optimal image. Every slot is read the
+  // same way (one render pass, one final layout).
+  std::vector<ImageResource> colors;
   if (readback == OffscreenReadback::Automatic && device.info().type == VK_PHYSICAL_DEVICE_TYPE_CPU) {
-    hostColor = createHostReadImage(device, {extent, kOffscreenColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                                             VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT});
+    for (uint32_t k = 0; k < slots; ++k) {
+      std::optional<ImageResource> hostColor = createHostReadImage(
+          device, {extent, kOffscreenColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+                   VK_SAMPLE_COUNT_1_BIT});
+      if (!hostColor) break;
+      colors.push_back(std::move(*hostColor));
+    }
+    if (colors.size() != slots) colors.clear();
   }
-  target.readsInPlace_ = hostColor.has_value();
-  target.color_ = hostColor ? std::move(*hostColor)
-                            : createImage(device, {extent, kOffscreenColorFormat,
-                                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                                   VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT});
+  target.readsInPlace_ = !colors.empty();
+  while (colors.size() < slots) {
+    colors.push_back(createImage(device, {extent, kOffscreenColorFormat,
+                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                          VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT}));
+  }
   if (multisampled) {
     target.multisampleColor_ = createImage(
         device, {extent, kOffscreenColorFormat,
@@ -65,53 +75,59 @@ Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D e
   pass.samples = samples;
   target.renderPass_ = createColorDepthRenderPass(device, pass);
 
-  // Attachment order of createColorDepthRenderPass: colour, depth, resolve.
-  VkImageView views[3] = {target.color_.view, target.depth_.view, VK_NULL_HANDLE};
-  if (multisampled) {
-    views[0] = target.multisampleColor_.view;
-    views[2] = target.color_.view;
-  }
-  VkFramebufferCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-  info.renderPass = target.renderPass_;
-  info.attachmentCount = multisampled ? 3 : 2;
-  info.pAttachments = views;
-  info.width = extent.width;
-  info.height = extent.height;
-  info.layers = 1;
-  VkFramebuffer framebuffer = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &framebuffer));
-  target.framebuffer_ = Framebuffer(device, framebuffer);
-
-  if (!target.readsInPlace_) {
-    target.readback_ = createBuffer(device, VkDeviceSize{extent.width} * extent.height * 4,
-                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostRead);
+  for (ImageResource& color : colors) {
+    OffscreenTarget::Slot slot;
+    slot.color = std::move(color);
+    // Attachment order of createColorDepthRenderPass: colour, depth, resolve.
+    VkImageView views[3] = {slot.color.view, target.depth_.view, VK_NULL_HANDLE};
+    if (multisampled) {
+      views[0] = target.multisampleColor_.view;
+      views[2] = slot.color.view;
+    }
+    VkFramebufferCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+    info.renderPass = target.renderPass_;
+    info.attachmentCount = multisampled ? 3 : 2;
+    info.pAttachments = views;
+    info.width = extent.width;
+    info.height = extent.height;
+    info.layers = 1;
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &framebuffer));
+    slot.framebuffer = Framebuffer(device, framebuffer);
+    if (!target.readsInPlace_) {
+      slot.readback = createBuffer(device, VkDeviceSize{extent.width} * extent.height * 4,
+                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostRead);
+    }
+    target.slots_.push_back(std::move(slot));
   }
   return target;
 }
 
-void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
+void OffscreenTarget::recordReadback(VkCommandBuffer cmd, uint32_t slot) const {
   if (readsInPlace_) return;
+  const Slot& s = slots_[slot];
   VkBufferImageCopy region{};
   region.bufferOffset = 0;
   region.bufferRowLength = 0;  // tightly packed rows
   region.bufferImageHeight = 0;
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {extent_.width, extent_.height, 1};
-  vkCmdCopyImageToBuffer(cmd, color_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer, 1, &region);
+  vkCmdCopyImageToBuffer(cmd, s.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, s.readback.buffer, 1, &region);
 
-  recordHostReadBarrier(cmd, readback_.buffer);
+  recordHostReadBarrier(cmd, s.readback.buffer);
 }
 
-image::Rgba8View OffscreenTarget::pixels() const {
+image::Rgba8View OffscreenTarget::pixels(uint32_t slot) const {
   // Host-coherent memory: no invalidate needed after the fence.
-  if (readsInPlace_) return {color_.mapped, extent_.width, extent_.height, static_cast<size_t>(color_.rowPitch)};
-  return {static_cast<const uint8_t*>(readback_.mapped), extent_.width, extent_.height, size_t{extent_.width} * 4};
+  const Slot& s = slots_[slot];
+  if (readsInPlace_) return {s.color.mapped, extent_.width, extent_.height, static_cast<size_t>(s.color.rowPitch)};
+  return {static_cast<const uint8_t*>(s.readback.mapped), extent_.width, extent_.height, size_t{extent_.width} * 4};
 }
 
-void OffscreenTarget::readPixelsInto(image::Rgba8Image& out) const {
+void OffscreenTarget::readPixelsInto(image::Rgba8Image& out, uint32_t slot) const {
   if (out.width != extent_.width || out.height != extent_.height) out = image::Rgba8Image(extent_.width, extent_.height);
-  const image::Rgba8View view = pixels();
+  const image::Rgba8View view = pixels(slot);
   const size_t rowBytes = size_t{extent_.width} * 4;
   if (view.rowBytes == rowBytes) {
     std::memcpy(out.pixels.data(), view.pixels, out.pixels.size());
@@ -120,9 +136,9 @@ void OffscreenTarget::readPixelsInto(image::Rgba8Image& out) const {
   for (uint32_t y = 0; y < extent_.height; ++y) std::memcpy(out.pixels.data() + y * rowBytes, view.row(y), rowBytes);
 }
 
-image::Rgba8Image OffscreenTarget::readPixels() const {
+image::Rgba8Image OffscreenTarget::readPixels(uint32_t slot) const {
   image::Rgba8Image image;
-  readPixelsInto(image);
+  readPixelsInto(image, slot);
   return image;
 }
 

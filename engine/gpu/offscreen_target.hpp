@@ -20,6 +20,9 @@
 // unchanged, and a readback of a UNORM image is exactly the PNG's bytes.
 #include <vulkan/vulkan.h>
 
+#include <cstdint>
+#include <vector>
+
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
@@ -45,6 +48,13 @@ enum class OffscreenReadback {
 
 // With samples > 1 (MSAA), colour and depth are multisampled transient
 // images resolved into the single-sample colour image that is read back.
+//
+// A target has one or more slots: colour images (each with its framebuffer
+// and, read through a copy, its readback buffer) that frames are drawn into
+// in turn, so that the host reads one frame's pixels while the device draws
+// the next (render::OffscreenRenderer). Depth and multisampled colour live
+// only within a frame's pass and are shared: the caller submits a frame only
+// after the previous one has finished.
 class OffscreenTarget {
  public:
   VkExtent2D extent() const { return extent_; }
@@ -52,7 +62,8 @@ class OffscreenTarget {
   VkSampleCountFlagBits samples() const { return samples_; }
   // What pipelines drawing into this target are built for.
   PassInfo passInfo() const { return {renderPass_, samples_}; }
-  VkFramebuffer framebuffer() const { return framebuffer_; }
+  uint32_t slots() const { return static_cast<uint32_t>(slots_.size()); }
+  VkFramebuffer framebuffer(uint32_t slot = 0) const { return slots_[slot].framebuffer; }
 
   // Whether the host reads the colour image in place (no readback buffer).
   bool readsInPlace() const { return readsInPlace_; }
@@ -61,37 +72,43 @@ class OffscreenTarget {
   // by the host: with a copy, the copy of the colour image (in
   // TRANSFER_SRC_OPTIMAL) into the readback buffer and the barrier that makes
   // it visible to the host; in place, nothing (the pass's own dependency does).
-  void recordReadback(VkCommandBuffer cmd) const;
+  void recordReadback(VkCommandBuffer cmd, uint32_t slot = 0) const;
 
-  // The pixels of the last completed readback, where they are in host
-  // memory: valid until the next frame into this target is submitted. Call
-  // after the submission that recorded recordReadback has finished (its fence
-  // has signalled).
-  image::Rgba8View pixels() const;
+  // The pixels of the last completed readback of `slot`, where they are in
+  // host memory: valid until the next frame into that slot is submitted.
+  // Call after the submission that recorded recordReadback has finished (its
+  // fence has signalled).
+  image::Rgba8View pixels(uint32_t slot = 0) const;
   // A copy of them.
-  image::Rgba8Image readPixels() const;
+  image::Rgba8Image readPixels(uint32_t slot = 0) const;
   // The same into `out`, which is resized only when its size differs: a
   // loop that renders many frames reuses one image.
-  void readPixelsInto(image::Rgba8Image& out) const;
+  void readPixelsInto(image::Rgba8Image& out, uint32_t slot = 0) const;
 
  private:
   friend Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent,
-                                                      VkSampleCountFlagBits samples, OffscreenReadback readback);
+                                                      VkSampleCountFlagBits samples, OffscreenReadback readback,
+                                                      uint32_t slots);
+  struct Slot {
+    ImageResource color;       // single-sample: what is read back (linear and mapped in place)
+    Framebuffer framebuffer;   // destroyed before the images it names
+    BufferResource readback;   // the copy's only
+  };
   VkExtent2D extent_{};
   bool readsInPlace_ = false;
   VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
-  ImageResource color_;           // single-sample: what is read back (linear and mapped in place)
-  ImageResource multisampleColor_;  // samples_ > 1 only
-  ImageResource depth_;
+  ImageResource multisampleColor_;  // samples_ > 1 only; shared by the slots
+  ImageResource depth_;             // shared by the slots
   RenderPass renderPass_;
-  Framebuffer framebuffer_;
-  BufferResource readback_;       // the copy's only
+  std::vector<Slot> slots_;
 };
 
 // `samples` must be one the device supports (gpu::sampleCountFlag checks a
-// user's value with a readable message); otherwise an error.
+// user's value with a readable message); otherwise an error. `slots`: 1 or 2
+// (more is clamped to 2, 0 taken as 1).
 Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent,
                                               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
-                                              OffscreenReadback readback = OffscreenReadback::Automatic);
+                                              OffscreenReadback readback = OffscreenReadback::Automatic,
+                                              uint32_t slots = 1);
 
 }  // namespace skinview::gpu

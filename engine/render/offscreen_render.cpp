@@ -1,5 +1,7 @@
 #include "engine/render/offscreen_render.hpp"
 
+#include <utility>
+
 #include "engine/gpu/check.hpp"
 #include "engine/gpu/commands.hpp"
 #include "engine/gpu/loader.hpp"
@@ -7,8 +9,9 @@
 namespace skinview::render {
 
 Result<OffscreenRenderer> OffscreenRenderer::create(const gpu::Device& device, VkExtent2D size,
-                                                    VkSampleCountFlagBits samples, gpu::OffscreenReadback readback) {
-  Result<gpu::OffscreenTarget> target = gpu::createOffscreenTarget(device, size, samples, readback);
+                                                    VkSampleCountFlagBits samples, gpu::OffscreenReadback readback,
+                                                    uint32_t slots) {
+  Result<gpu::OffscreenTarget> target = gpu::createOffscreenTarget(device, size, samples, readback, slots);
   if (!target) return target.failure();
 
   OffscreenRenderer r;
@@ -21,26 +24,51 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const gpu::Device& device, V
   return r;
 }
 
+OffscreenRenderer::OffscreenRenderer(OffscreenRenderer&& other) noexcept { *this = std::move(other); }
+
+OffscreenRenderer& OffscreenRenderer::operator=(OffscreenRenderer&& other) noexcept {
+  if (this != &other) {
+    wait();
+    device_ = other.device_;
+    target_ = std::move(other.target_);
+    pool_ = std::move(other.pool_);
+    cmd_ = std::exchange(other.cmd_, VK_NULL_HANDLE);
+    fence_ = std::move(other.fence_);
+    next_ = other.next_;
+    finished_ = other.finished_;
+    pending_ = std::exchange(other.pending_, false);
+  }
+  return *this;
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  // A wait that fails (device lost) has nothing left to protect.
+  try {
+    wait();
+  } catch (...) {
+  }
+}
+
 image::Rgba8Image OffscreenRenderer::render(const MeshRenderer& mesh, const glm::vec4& clearColor) {
   return render([&mesh](VkCommandBuffer cmd, VkExtent2D extent) { mesh.record(cmd, extent); }, clearColor);
 }
 
 void recordOffscreenFrame(VkCommandBuffer cmd, const gpu::OffscreenTarget& target, const DrawRecorder& record,
-                          const glm::vec4& clearColor, bool readback) {
+                          const glm::vec4& clearColor, bool readback, uint32_t slot) {
   VkClearValue clears[2]{};
   clears[0].color = {{clearColor.r, clearColor.g, clearColor.b, clearColor.a}};
   clears[1].depthStencil = {1.0f, 0};
   VkRenderPassBeginInfo pass{};
   pass.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
   pass.renderPass = target.renderPass();
-  pass.framebuffer = target.framebuffer();
+  pass.framebuffer = target.framebuffer(slot);
   pass.renderArea = {{0, 0}, target.extent()};
   pass.clearValueCount = 2;
   pass.pClearValues = clears;
   vkCmdBeginRenderPass(cmd, &pass, VK_SUBPASS_CONTENTS_INLINE);
   record(cmd, target.extent());
   vkCmdEndRenderPass(cmd);
-  if (readback) target.recordReadback(cmd);
+  if (readback) target.recordReadback(cmd, slot);
 }
 
 void OffscreenRenderer::renderInto(const DrawRecorder& record, const glm::vec4& clearColor, image::Rgba8Image& out,
@@ -52,11 +80,27 @@ void OffscreenRenderer::renderInto(const DrawRecorder& record, const glm::vec4& 
 void OffscreenRenderer::draw(const DrawRecorder& record, const glm::vec4& clearColor, StageTimes* times,
                              bool readback) {
   const StageTimer drawTime(times, "draw (record, submit, wait)");
-  // The previous frame's fence wait guarantees cmd_ is no longer executing.
+  submit(record, clearColor, readback);
+  wait();
+}
+
+void OffscreenRenderer::submit(const DrawRecorder& record, const glm::vec4& clearColor, bool readback) {
+  // The previous frame's fence wait guarantees cmd_ is no longer executing,
+  // and the shared depth and multisampled colour are free.
+  if (pending_) wait();
   gpu::beginOneTimeCommands(cmd_);
-  recordOffscreenFrame(cmd_, target_, record, clearColor, readback);
+  recordOffscreenFrame(cmd_, target_, record, clearColor, readback, next_);
   VK_CHECK(vkEndCommandBuffer(cmd_));
-  gpu::submitAndWait(*device_, cmd_, fence_);
+  gpu::submit(*device_, cmd_, fence_);
+  pending_ = true;
+}
+
+void OffscreenRenderer::wait() {
+  if (!pending_) return;
+  gpu::waitForFence(*device_, fence_);
+  pending_ = false;
+  finished_ = next_;
+  next_ = (next_ + 1) % target_.slots();
 }
 
 void OffscreenRenderer::copyToReadback(StageTimes* times) {
@@ -65,14 +109,14 @@ void OffscreenRenderer::copyToReadback(StageTimes* times) {
   // The render pass's dependency to VK_SUBPASS_EXTERNAL orders its colour
   // writes before this copy, a later submission to the same queue.
   gpu::beginOneTimeCommands(cmd_);
-  target_.recordReadback(cmd_);
+  target_.recordReadback(cmd_, finished_);
   VK_CHECK(vkEndCommandBuffer(cmd_));
   gpu::submitAndWait(*device_, cmd_, fence_);
 }
 
 void OffscreenRenderer::readInto(image::Rgba8Image& out, StageTimes* times) const {
   const StageTimer readbackTime(times, "readback (copy out of mapped memory)");
-  target_.readPixelsInto(out);
+  target_.readPixelsInto(out, finished_);
 }
 
 image::Rgba8Image OffscreenRenderer::render(const DrawRecorder& record, const glm::vec4& clearColor) {

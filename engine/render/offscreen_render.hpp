@@ -32,19 +32,30 @@ using DrawRecorder = std::function<void(VkCommandBuffer, VkExtent2D)>;
 // targets can so share one submission (render::SkinningCheck's two pictures).
 // With `readback` false the readback is left out: the pixels stay in the
 // target's colour image (TRANSFER_SRC_OPTIMAL) for a later recordReadback.
+// `slot`: which of the target's colour images the frame goes into.
 void recordOffscreenFrame(VkCommandBuffer cmd, const gpu::OffscreenTarget& target, const DrawRecorder& record,
-                          const glm::vec4& clearColor, bool readback = true);
+                          const glm::vec4& clearColor, bool readback = true, uint32_t slot = 0);
 
-// Owns a target, a command buffer and a fence; renders one frame at a time.
+// Owns a target, a command buffer and a fence; one frame at a time is on the
+// device. With two slots, frames go into the target's two colour images in
+// turn, so that a frame's pixels stay readable while the next one draws:
+//   submit(frame 0); for each frame i: wait(); [pose and submit(frame i + 1)];
+//   read frame i's pixels() while the device draws frame i + 1.
 class OffscreenRenderer {
  public:
   // Fails with a readable reason when `size` is outside the documented or
   // device limits (see gpu::validateOffscreenExtent).
-  // `samples` above 1: MSAA; `readback`: how the host reads the pixels (see
-  // gpu::OffscreenTarget).
+  // `samples` above 1: MSAA; `readback`: how the host reads the pixels;
+  // `slots`: 1 or 2 colour images (see gpu::OffscreenTarget).
   static Result<OffscreenRenderer> create(const gpu::Device& device, VkExtent2D size,
                                           VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
-                                          gpu::OffscreenReadback readback = gpu::OffscreenReadback::Automatic);
+                                          gpu::OffscreenReadback readback = gpu::OffscreenReadback::Automatic,
+                                          uint32_t slots = 1);
+
+  OffscreenRenderer(OffscreenRenderer&& other) noexcept;
+  OffscreenRenderer& operator=(OffscreenRenderer&& other) noexcept;
+  // Waits for a frame still on the device before its resources go.
+  ~OffscreenRenderer();
 
   const gpu::OffscreenTarget& target() const { return target_; }
 
@@ -73,9 +84,18 @@ class OffscreenRenderer {
             bool readback = true);
   void copyToReadback(StageTimes* times = nullptr);
   void readInto(image::Rgba8Image& out, StageTimes* times = nullptr) const;
-  // The last frame's pixels where they are, without a copy (a consumer that
-  // converts them, a video's 4:2:0): valid until the next draw.
-  image::Rgba8View pixels() const { return target_.pixels(); }
+  // The last finished frame's pixels where they are, without a copy (a
+  // consumer that converts them, a video's 4:2:0): valid until the next
+  // submission into their slot (the next one with one slot, the one after
+  // with two).
+  image::Rgba8View pixels() const { return target_.pixels(finished_); }
+
+  // draw() in two halves, for a caller that works while the device draws:
+  // submit() records and submits a frame into the next slot without waiting;
+  // wait() waits for it, which makes it the finished frame (copyToReadback,
+  // readInto, pixels). A frame must be waited for before the next submit().
+  void submit(const DrawRecorder& record, const glm::vec4& clearColor, bool readback = true);
+  void wait();
 
  private:
   OffscreenRenderer() = default;
@@ -84,6 +104,9 @@ class OffscreenRenderer {
   gpu::CommandPool pool_;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with pool_
   gpu::Fence fence_;
+  uint32_t next_ = 0;      // the slot the next frame goes into
+  uint32_t finished_ = 0;  // the slot of the last frame waited for
+  bool pending_ = false;   // a frame submitted and not yet waited for
 };
 
 // What renderStill draws: the model at one moment, through the scene renderer

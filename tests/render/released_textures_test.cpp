@@ -8,6 +8,7 @@
 // bytes.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -143,6 +144,55 @@ TEST(OffscreenReadback, InPlaceAndCopiedPixelsAreTheSameBytes) {
       ASSERT_EQ(pictures[0].width, size.width);
       ASSERT_EQ(pictures[0].height, size.height);
       EXPECT_TRUE(pictures[0] == pictures[1]) << size.width << "x" << size.height << ", " << samples << " samples";
+    }
+  }
+}
+
+// With two slots, a frame's pixels stay as they were while the next frame
+// draws into the other colour image (what `skinview render` reads while it
+// draws the next frame of a sequence), read in place and through a copy.
+TEST(OffscreenReadback, TwoSlotsKeepAFramesPixelsWhileTheNextOneDraws) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  const std::shared_ptr<const scene::SkinnedRuntime> runtime = cesiumMan();
+  ASSERT_TRUE(runtime);
+  for (gpu::OffscreenReadback readback : kReadbacks) {
+    // The reference: each pose alone, one slot.
+    image::Rgba8Image alone[3];
+    {
+      Result<render::OffscreenRenderer> one =
+          render::OffscreenRenderer::create(ctx->device, {160, 120}, VK_SAMPLE_COUNT_1_BIT, readback, 1);
+      ASSERT_TRUE(one) << one.error();
+      const FramedScene framed = framedScene(*one, *runtime);
+      Result<render::SceneRenderer> scene = render::SceneRenderer::create(ctx->device, runtime, framed.desc);
+      ASSERT_TRUE(scene) << scene.error();
+      for (size_t k = 0; k < 3; ++k) {
+        ASSERT_TRUE(scene->prepareFrame(size_t{0}, 0.5f * static_cast<float>(k), framed.camera, framed.aspect));
+        one->renderInto([&](VkCommandBuffer cmd, VkExtent2D extent) { scene->record(cmd, extent); },
+                        framed.desc.look.background, alone[k]);
+      }
+      ASSERT_FALSE(alone[0] == alone[1]);
+    }
+    Result<render::OffscreenRenderer> two =
+        render::OffscreenRenderer::create(ctx->device, {160, 120}, VK_SAMPLE_COUNT_1_BIT, readback, 2);
+    ASSERT_TRUE(two) << two.error();
+    EXPECT_EQ(two->target().slots(), 2u);
+    const FramedScene framed = framedScene(*two, *runtime);
+    Result<render::SceneRenderer> scene = render::SceneRenderer::create(ctx->device, runtime, framed.desc);
+    ASSERT_TRUE(scene) << scene.error();
+    const render::DrawRecorder record = [&](VkCommandBuffer cmd, VkExtent2D extent) { scene->record(cmd, extent); };
+    ASSERT_TRUE(scene->prepareFrame(size_t{0}, 0.0f, framed.camera, framed.aspect));
+    two->submit(record, framed.desc.look.background);
+    for (size_t k = 0; k < 3; ++k) {
+      two->wait();
+      const image::Rgba8View finished = two->pixels();
+      if (k + 1 < 3) {
+        ASSERT_TRUE(scene->prepareFrame(size_t{0}, 0.5f * static_cast<float>(k + 1), framed.camera, framed.aspect));
+        two->submit(record, framed.desc.look.background);
+      }
+      // Read while frame k + 1 draws: still frame k.
+      image::Rgba8Image read(160, 120);
+      for (uint32_t y = 0; y < 120; ++y) std::memcpy(read.at(0, y), finished.row(y), 160 * 4);
+      EXPECT_TRUE(read == alone[k]) << "frame " << k << ", " << readbackName(readback);
     }
   }
 }
