@@ -401,7 +401,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
       if (videoWriter) {
         // Converted for the encoder straight from the readback, with no copy
         // of the picture.
-        StageTimer feedTime(i == 0 ? &times : nullptr, "frame to the encoder (4:2:0 from mapped memory)");
+        StageTimer feedTime(i == 0 ? &times : nullptr, "frame to the encoder (from mapped memory)");
         Result<void> fed = videoWriter->write(target->pixels());
         feedTime.stop();
         if (last) {

@@ -12,7 +12,8 @@
 // - by a copy of an optimally tiled image into a host buffer, everywhere else
 //   (and on request, so that both ways are tested on lavapipe). On a GPU,
 //   rendering into linear host memory would be slower than the copy.
-// The pixels are the same bytes either way (tests/gpu/offscreen_target_test.cpp).
+// The pixels are the same bytes either way (tests/render/released_textures_test.cpp,
+// OffscreenReadback.*).
 //
 // Colour is VK_FORMAT_R8G8B8A8_UNORM, not SRGB: shader outputs are written as
 // they are, in display space, as on D3D9-era hardware (no sRGB write by
