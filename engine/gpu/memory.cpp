@@ -86,6 +86,20 @@ VkImageCreateInfo imageInfo(const ImageDesc& desc, VkImageTiling tiling) {
   return info;
 }
 
+// The image of `desc` with no memory yet, and what memory it needs.
+ImageResource unboundImage(const Device& device, const ImageDesc& desc, VkImageTiling tiling,
+                           VkMemoryRequirements& requirements) {
+  ImageResource result;
+  result.format = desc.format;
+  result.extent = desc.extent;
+  const VkImageCreateInfo info = imageInfo(desc, tiling);
+  VkImage image = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
+  result.image = Image(device, image);
+  vkGetImageMemoryRequirements(device, image, &requirements);
+  return result;
+}
+
 ImageView createView(const Device& device, VkImage image, const ImageDesc& desc) {
   VkImageViewCreateInfo viewInfo{};
   viewInfo.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
@@ -101,19 +115,11 @@ ImageView createView(const Device& device, VkImage image, const ImageDesc& desc)
 }  // namespace
 
 ImageResource createImage(const Device& device, const ImageDesc& desc) {
-  ImageResource result;
-  result.format = desc.format;
-  result.extent = desc.extent;
-  const VkImageCreateInfo info = imageInfo(desc, VK_IMAGE_TILING_OPTIMAL);
-  VkImage image = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
-  result.image = Image(device, image);
-
   VkMemoryRequirements requirements{};
-  vkGetImageMemoryRequirements(device, image, &requirements);
+  ImageResource result = unboundImage(device, desc, VK_IMAGE_TILING_OPTIMAL, requirements);
   result.memory = allocate(device, requirements, MemoryUse::DeviceLocal);
-  VK_CHECK(vkBindImageMemory(device, image, result.memory, 0));
-  result.view = createView(device, image, desc);
+  VK_CHECK(vkBindImageMemory(device, result.image, result.memory, 0));
+  result.view = createView(device, result.image, desc);
   return result;
 }
 
@@ -126,18 +132,11 @@ std::optional<ImageResource> createHostReadImage(const Device& device, const Ima
       (limits.sampleCounts & VK_SAMPLE_COUNT_1_BIT) == 0) {
     return std::nullopt;
   }
-  ImageResource result;
-  result.format = desc.format;
-  result.extent = desc.extent;
-  const VkImageCreateInfo info = imageInfo(desc, VK_IMAGE_TILING_LINEAR);
-  VkImage image = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
-  result.image = Image(device, image);
-
   VkMemoryRequirements requirements{};
-  vkGetImageMemoryRequirements(device, image, &requirements);
+  ImageResource result = unboundImage(device, desc, VK_IMAGE_TILING_LINEAR, requirements);
   if (!memoryTypeFor(device, requirements.memoryTypeBits, MemoryUse::HostRead)) return std::nullopt;
   result.memory = allocate(device, requirements, MemoryUse::HostRead);
+  const VkImage image = result.image;
   VK_CHECK(vkBindImageMemory(device, image, result.memory, 0));
   void* mapped = nullptr;
   VK_CHECK(vkMapMemory(device, result.memory, 0, VK_WHOLE_SIZE, 0, &mapped));

@@ -78,23 +78,9 @@ Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D e
   for (ImageResource& color : colors) {
     OffscreenTarget::Slot slot;
     slot.color = std::move(color);
-    // Attachment order of createColorDepthRenderPass: colour, depth, resolve.
-    VkImageView views[3] = {slot.color.view, target.depth_.view, VK_NULL_HANDLE};
-    if (multisampled) {
-      views[0] = target.multisampleColor_.view;
-      views[2] = slot.color.view;
-    }
-    VkFramebufferCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-    info.renderPass = target.renderPass_;
-    info.attachmentCount = multisampled ? 3 : 2;
-    info.pAttachments = views;
-    info.width = extent.width;
-    info.height = extent.height;
-    info.layers = 1;
-    VkFramebuffer framebuffer = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &framebuffer));
-    slot.framebuffer = Framebuffer(device, framebuffer);
+    slot.framebuffer =
+        createColorDepthFramebuffer(device, target.renderPass_, extent, slot.color.view, target.depth_.view,
+                                    multisampled ? target.multisampleColor_.view.get() : VK_NULL_HANDLE);
     if (!target.readsInPlace_) {
       slot.readback = createBuffer(device, VkDeviceSize{extent.width} * extent.height * 4,
                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostRead);

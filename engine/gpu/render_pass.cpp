@@ -90,6 +90,24 @@ RenderPass createColorDepthRenderPass(const Device& device, const RenderPassDesc
   return RenderPass(device, pass);
 }
 
+Framebuffer createColorDepthFramebuffer(const Device& device, VkRenderPass pass, VkExtent2D extent, VkImageView color,
+                                        VkImageView depth, VkImageView multisampleColor) {
+  const bool multisampled = multisampleColor != VK_NULL_HANDLE;
+  // Attachment order of createColorDepthRenderPass: colour, depth, resolve.
+  const VkImageView views[3] = {multisampled ? multisampleColor : color, depth, color};
+  VkFramebufferCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+  info.renderPass = pass;
+  info.attachmentCount = multisampled ? 3 : 2;
+  info.pAttachments = views;
+  info.width = extent.width;
+  info.height = extent.height;
+  info.layers = 1;
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &framebuffer));
+  return Framebuffer(device, framebuffer);
+}
+
 VkFormat chooseDepthFormat(const Device& device) {
   VkFormatProperties props{};
   vkGetPhysicalDeviceFormatProperties(device.physical(), VK_FORMAT_D32_SFLOAT, &props);

@@ -36,6 +36,12 @@ struct PassInfo {
 
 RenderPass createColorDepthRenderPass(const Device& device, const RenderPassDesc& desc);
 
+// A framebuffer of `pass` (createColorDepthRenderPass) in its attachment
+// order: `color` and `depth`, and with `multisampleColor` (MSAA) that
+// multisampled colour drawn into and `color` as the resolve target.
+Framebuffer createColorDepthFramebuffer(const Device& device, VkRenderPass pass, VkExtent2D extent, VkImageView color,
+                                        VkImageView depth, VkImageView multisampleColor = VK_NULL_HANDLE);
+
 // D32_SFLOAT when it can be a depth attachment, else D16_UNORM (which the
 // specification guarantees).
 VkFormat chooseDepthFormat(const Device& device);

@@ -153,20 +153,8 @@ void SwapchainTarget::recreate(VkExtent2D framebufferSize) {
     VK_CHECK(vkCreateImageView(device, &view, nullptr, &viewHandle));
     views_.emplace_back(device, viewHandle);
 
-    // Attachment order of createColorDepthRenderPass: colour, depth, resolve.
-    const VkImageView attachments[3] = {multisampled ? multisampleColor_.view.get() : viewHandle, depth_.view,
-                                        viewHandle};
-    VkFramebufferCreateInfo fb{};
-    fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-    fb.renderPass = renderPass_;
-    fb.attachmentCount = multisampled ? 3 : 2;
-    fb.pAttachments = attachments;
-    fb.width = extent.width;
-    fb.height = extent.height;
-    fb.layers = 1;
-    VkFramebuffer framebuffer = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateFramebuffer(device, &fb, nullptr, &framebuffer));
-    framebuffers_.emplace_back(device, framebuffer);
+    framebuffers_.push_back(createColorDepthFramebuffer(device, renderPass_, extent, viewHandle, depth_.view,
+                                                       multisampled ? multisampleColor_.view.get() : VK_NULL_HANDLE));
     renderFinished_.push_back(createSemaphore(device));
   }
 }
