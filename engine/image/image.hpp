@@ -24,7 +24,7 @@ struct Rgba8Image {
   bool operator==(const Rgba8Image&) const = default;
 };
 
-// RGBA8 pixels the viewer does not own, in Rgba8Image's order, whose rows may
+// RGBA8 pixels, not owned by the view, in Rgba8Image's order, whose rows may
 // be padded: row y starts `rowBytes` (>= width * 4) after row y - 1. What a
 // mapped readback gives until its next frame (gpu::OffscreenTarget).
 struct Rgba8View {
