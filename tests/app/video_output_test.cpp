@@ -34,8 +34,11 @@ TEST(VideoFeed, FramesWaitingForTheEncoderFit32MiBFromTwoToSixtyFour) {
 // filled with other random bytes, and the same picture without padding.
 struct PaddedPicture {
   std::vector<uint8_t> rows;
-  image::Rgba8View view;
+  uint32_t width = 0, height = 0;
+  size_t rowBytes = 0;
   image::Rgba8Image tight;
+
+  image::Rgba8View view() const { return {rows.data(), width, height, rowBytes}; }
 };
 
 PaddedPicture paddedPicture(uint32_t width, uint32_t height, size_t rowBytes, uint32_t seed) {
@@ -43,9 +46,11 @@ PaddedPicture paddedPicture(uint32_t width, uint32_t height, size_t rowBytes, ui
   std::mt19937 random(seed);
   p.rows.resize(rowBytes * height);
   for (uint8_t& b : p.rows) b = static_cast<uint8_t>(random());
-  p.view = {p.rows.data(), width, height, rowBytes};
+  p.width = width;
+  p.height = height;
+  p.rowBytes = rowBytes;
   p.tight = image::Rgba8Image(width, height);
-  for (uint32_t y = 0; y < height; ++y) std::memcpy(p.tight.at(0, y), p.view.row(y), size_t{width} * 4);
+  for (uint32_t y = 0; y < height; ++y) std::memcpy(p.tight.at(0, y), p.view().row(y), size_t{width} * 4);
   return p;
 }
 
@@ -60,7 +65,7 @@ std::vector<uint8_t> fed(PipeLayout layout, const std::vector<PaddedPicture>& fr
   });
   {
     PipeFeed feed(fds[1], 2, layout);
-    for (const PaddedPicture& f : frames) EXPECT_TRUE(feed.push(f.view));
+    for (const PaddedPicture& f : frames) EXPECT_TRUE(feed.push(f.view()));
     EXPECT_TRUE(feed.drain());
   }
   ::close(fds[1]);
@@ -92,13 +97,13 @@ TEST(PipeFeed, AnOddSizeAndAReaderThatIsGoneAreFailures) {
   {
     PipeFeed feed(fds[1], 2, PipeLayout::Yuv420);
     const PaddedPicture odd = paddedPicture(5, 4, 32, 1);
-    const Result<void> refused = feed.push(odd.view);
+    const Result<void> refused = feed.push(odd.view());
     ASSERT_FALSE(refused);
     EXPECT_NE(refused.error().find("even width and height"), std::string::npos) << refused.error();
     ::close(fds[0]);  // the encoder is gone
     const PaddedPicture frame = paddedPicture(64, 64, 256, 2);
     Result<void> pushed;
-    for (int k = 0; k < 8 && pushed; ++k) pushed = feed.push(frame.view);
+    for (int k = 0; k < 8 && pushed; ++k) pushed = feed.push(frame.view());
     const Result<void> drained = feed.drain();
     ASSERT_FALSE(pushed && drained) << "a write to a pipe with no reader must fail";
     const std::string why = !pushed ? pushed.error() : drained.error();
