@@ -397,25 +397,24 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
       returnFreedMemoryToSystem();
       target->copyToReadback(i == 0 ? &times : nullptr);
     }
+    // The pixels: converted for the encoder straight from the readback (no
+    // copy of the picture), or copied out for a PNG or a contact sheet.
+    Result<void> read;
+    if (videoWriter) {
+      const StageTimer feedTime(i == 0 ? &times : nullptr, "frame to the encoder (from mapped memory)");
+      read = videoWriter->write(target->pixels());
+    } else {
+      target->readInto(picture, i == 0 ? &times : nullptr);
+    }
+    if (last) {
+      target.reset();
+      returnFreedMemoryToSystem();
+    }
     Result<void> consumed = [&]() -> Result<void> {
+      if (!read) return read;
       if (videoWriter) {
-        // Converted for the encoder straight from the readback, with no copy
-        // of the picture.
-        StageTimer feedTime(i == 0 ? &times : nullptr, "frame to the encoder (from mapped memory)");
-        Result<void> fed = videoWriter->write(target->pixels());
-        feedTime.stop();
-        if (last) {
-          target.reset();
-          returnFreedMemoryToSystem();
-        }
-        if (!fed) return fed;
         progress.frameDone(frame, outputs[0]);
         return {};
-      }
-      target->readInto(picture, i == 0 ? &times : nullptr);
-      if (last) {
-        target.reset();
-        returnFreedMemoryToSystem();
       }
       if (sheet) {
         cells.push_back(picture);

@@ -110,6 +110,12 @@ Result<pid_t> spawn(const std::vector<std::string>& argv, int stdinFd, int stdou
   return pid;
 }
 
+// How ffmpeg ended, from waitpid's status: "ffmpeg exited with status 1".
+std::string exitDescription(int status) {
+  return WIFEXITED(status) ? fmt::format("ffmpeg exited with status {}", WEXITSTATUS(status))
+                           : std::string("ffmpeg was killed");
+}
+
 int waitFor(pid_t pid) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
@@ -225,8 +231,7 @@ Result<void> VideoWriter::stillRunning() {
   }
   if (done != child_) return {};
   child_ = -1;  // reaped
-  return makeError(failure(WIFEXITED(status) ? fmt::format("ffmpeg exited with status {}", WEXITSTATUS(status))
-                                             : std::string("ffmpeg was killed")));
+  return makeError(failure(exitDescription(status)));
 }
 
 Result<VideoWriter> VideoWriter::open(const std::string& path, VideoFormat format, uint32_t width, uint32_t height,
@@ -305,8 +310,7 @@ Result<void> VideoWriter::finish() {
   ::close(std::exchange(pipe_, -1));
   const int status = waitFor(std::exchange(child_, -1));
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    return makeError(failure(WIFEXITED(status) ? fmt::format("ffmpeg exited with status {}", WEXITSTATUS(status))
-                                               : std::string("ffmpeg was killed")));
+    return makeError(failure(exitDescription(status)));
   }
   if (Result<void> published = publishTemporary(std::exchange(temporary_, {}), path_); !published) {
     abandon();

@@ -105,9 +105,9 @@ class VideoWriter {
 // VideoWriter::open on a thread of its own, started with the command:
 // ffmpeg's start-up (a process loading some 200 libraries, about 80 ms of a
 // core) then overlaps the model load and Vulkan's start-up, not the first
-// frames. It starts at once only when the target's
-// folder exists (the temporary is made beside the target, and a command makes
-// missing folders only after its checks); otherwise take() opens the writer.
+// frames. It starts at once only when the target's folder exists (the
+// temporary is made beside the target, and a command makes missing folders
+// only after its checks); otherwise take() opens the writer.
 // Destroyed untaken (the command failed first), it waits for the opening and
 // abandons the writer: ffmpeg stopped, the temporary removed.
 class VideoStartup {
