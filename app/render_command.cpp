@@ -295,9 +295,10 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   }
   const VkExtent2D extent{args.size.width, args.size.height};
   StageTimer targetTime(&times, "offscreen target");
-  // A sequence draws into two colour images in turn: a frame is read while
-  // the next one draws (below). A still needs one.
-  const uint32_t slots = plan->frames.size() > 1 ? 2 : 1;
+  // A sequence draws into two colour images in turn, with two frames in
+  // flight: a frame is read while the next one draws (below). A still needs
+  // one of each.
+  const uint32_t slots = plan->frames.size() > 1 ? render::kMaxFramesInFlight : 1;
   Result<render::OffscreenRenderer> targetMade =
       render::OffscreenRenderer::create(device, extent, *samples, gpu::OffscreenReadback::Automatic, slots);
   targetTime.stop();
@@ -309,6 +310,7 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   desc.pass = target->target().passInfo();
   desc.times = &times;
   desc.pool = &pool;
+  desc.framesInFlight = slots;
   Result<render::SceneRenderer> sceneMade = render::SceneRenderer::create(device, drawn, desc);
   if (!sceneMade) {
     return finish(*gpuContext, Outcome::failure(sceneMade.error()));
@@ -355,10 +357,11 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
   };
   std::vector<image::Rgba8Image> cells;
   std::vector<std::string> labels;
-  // Frame i + 1 is posed and submitted as soon as frame i has drawn; frame
-  // i's pixels are then read (converted for the encoder, copied for a PNG)
-  // while the device draws frame i + 1. Posing waits for the frame before:
-  // the scene's buffers are written in place.
+  // Up to two frames are on the device: while it draws frame i + 1, frame
+  // i's pixels are read (converted for the encoder, copied for a PNG), and
+  // frame i + 2 is then posed into the buffers and the colour image frame i
+  // used, and submitted, so that the device goes from one frame to the next
+  // without waiting for the host.
   std::optional<StageTimer> firstDraw;
   const auto submitFrame = [&](size_t i) -> Result<void> {
     const PlannedFrame& frame = plan->frames[i];
@@ -374,12 +377,26 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
                    look.background, /*readback=*/i + 1 != plan->frames.size());
     return {};
   };
-  if (Result<void> submitted = submitFrame(0); !submitted) {
-    progress.finish();
-    return finish(*gpuContext, Outcome::failure(submitted.error()));
-  }
+  // A frame that cannot be posed fails the command once the frame before it
+  // is written: it is frame `submitted` then, and poseFailure its error.
+  size_t submitted = 0;
+  std::optional<std::string> poseFailure;
+  const auto submitUpTo = [&](size_t count) {
+    for (count = std::min(count, plan->frames.size()); !poseFailure && submitted < count;) {
+      if (Result<void> posed = submitFrame(submitted); !posed) {
+        poseFailure = posed.error();
+      } else {
+        ++submitted;
+      }
+    }
+  };
+  submitUpTo(slots);
   for (size_t i = 0; i < plan->frames.size(); ++i) {
     const PlannedFrame& frame = plan->frames[i];
+    if (i == submitted) {
+      progress.finish();
+      return finish(*gpuContext, Outcome::failure(*poseFailure));
+    }
     target->wait();
     if (i == 0) firstDraw.reset();
     // After the last draw, what made the frames goes before its copies are
@@ -389,9 +406,6 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     // returned to the system. A still's peak memory is so the draw's, not the
     // draw's plus the readback, the picture and the encoder's.
     const bool last = i + 1 == plan->frames.size();
-    // A frame that cannot be posed fails the command once the frame before
-    // it is written.
-    Result<void> next = last ? Result<void>() : submitFrame(i + 1);
     if (last) {
       scene.reset();
       returnFreedMemoryToSystem();
@@ -409,6 +423,8 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
     if (last) {
       target.reset();
       returnFreedMemoryToSystem();
+    } else {
+      submitUpTo(i + 1 + slots);  // frame i's slot is free: frame i + 2
     }
     Result<void> consumed = [&]() -> Result<void> {
       if (!read) return read;
@@ -429,10 +445,10 @@ Outcome runRender(const RenderArgs& args, const GlobalOptions& global, const CLI
       reportWritten(pngQueue.written());
       return {};
     }();
-    if (!consumed || !next) {
-      if (target) target->wait();  // frame i + 1, before the scene that draws it goes
+    if (!consumed) {
+      if (target) target->waitForAll();  // the frames after i, before the scene that draws them goes
       progress.finish();
-      return finish(*gpuContext, Outcome::failure(!consumed ? consumed.error() : next.error()));
+      return finish(*gpuContext, Outcome::failure(consumed.error()));
     }
   }
   if (auto written = pngQueue.finish(); !written) {

@@ -76,7 +76,8 @@ shared::FrameUniforms litFrameUniforms(const view::OrbitCamera& camera, float as
 }
 
 MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh,
-                                  VkSampleCountFlagBits samples, bool wireframe, StageTimes* times) {
+                                  VkSampleCountFlagBits samples, bool wireframe, StageTimes* times,
+                                  uint32_t framesInFlight) {
   MeshUpload upload;
   upload.vertexCount = mesh.vertices.size();
   upload.writeVertices = [&mesh](std::span<scene::MeshVertex> out) {
@@ -87,26 +88,33 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
   upload.indices = mesh.indices;
   upload.submeshes = mesh.submeshes;
   upload.materials = mesh.materials.get();
-  return create(device, renderPass, upload, samples, wireframe, times);
+  return create(device, renderPass, upload, samples, wireframe, times, framesInFlight);
 }
 
 MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass renderPass, const MeshUpload& mesh,
-                                  VkSampleCountFlagBits samples, bool wireframe, StageTimes* times) {
+                                  VkSampleCountFlagBits samples, bool wireframe, StageTimes* times,
+                                  uint32_t framesInFlight) {
   validateMesh(mesh);
   StageTimer buffersTime(times, "vertex and index buffers");
   MeshRenderer r;
+  r.frames_ = FrameCopies::make(framesInFlight, "MeshRenderer");
   r.vertexCount_ = mesh.vertexCount;
   const VkDeviceSize vertexBytes = mesh.vertexCount * sizeof(scene::MeshVertex);
   const VkDeviceSize indexBytes = mesh.indices.size() * sizeof(uint32_t);
   // Host-visible buffers: on lavapipe that is device memory too, and a static
   // mesh of this size needs no staging copy elsewhere either.
-  r.vertices_ = gpu::createBuffer(device, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
-  const std::span<scene::MeshVertex> vertices(static_cast<scene::MeshVertex*>(r.vertices_.mapped), mesh.vertexCount);
-  mesh.writeVertices(vertices);
+  // Every copy starts as the upload (a frame rewrites positions and normals
+  // only), written by the upload itself: mapped memory can be slow to read.
+  for (uint32_t f = 0; f < r.frames_.count; ++f) {
+    r.vertices_.push_back(
+        gpu::createBuffer(device, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible));
+    mesh.writeVertices(
+        std::span<scene::MeshVertex>(static_cast<scene::MeshVertex*>(r.vertices_[f].mapped), mesh.vertexCount));
+    r.uniforms_.push_back(gpu::createBuffer(device, sizeof(shared::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                            gpu::MemoryUse::HostVisible));
+  }
   r.indices_ = gpu::createBuffer(device, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
   std::memcpy(r.indices_.mapped, mesh.indices.data(), indexBytes);
-  r.uniforms_ = gpu::createBuffer(device, sizeof(shared::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                  gpu::MemoryUse::HostVisible);
 
   // Set 1 and the push constants of every draw; see MaterialBindings.
   static const scene::MaterialLibrary kNoLibrary;
@@ -119,11 +127,13 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
   const VkDescriptorSetLayoutBinding frameBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
                                                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   r.frameSetLayout_ = gpu::createDescriptorSetLayout(device, {&frameBinding, 1});
-  const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
-  r.pool_ = gpu::createDescriptorPool(device, {&poolSize, 1}, 1);
-  r.frameSet_ = gpu::allocateDescriptorSet(device, r.pool_, r.frameSetLayout_);
-  gpu::writeBufferDescriptor(device, r.frameSet_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, r.uniforms_.buffer,
-                             sizeof(shared::FrameUniforms));
+  const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, r.frames_.count};
+  r.pool_ = gpu::createDescriptorPool(device, {&poolSize, 1}, r.frames_.count);
+  for (const gpu::BufferResource& uniforms : r.uniforms_) {
+    r.frameSets_.push_back(gpu::allocateDescriptorSet(device, r.pool_, r.frameSetLayout_));
+    gpu::writeBufferDescriptor(device, r.frameSets_.back(), 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms.buffer,
+                               sizeof(shared::FrameUniforms));
+  }
 
   std::vector<MaterialState> states;
   std::vector<glm::vec3> centers;
@@ -166,7 +176,7 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
 }
 
 skin::SkinningOutput MeshRenderer::skinningTarget(bool withNormals) {
-  auto* first = static_cast<scene::MeshVertex*>(vertices_.mapped);
+  auto* first = static_cast<scene::MeshVertex*>(vertices_[frames_.current].mapped);
   skin::SkinningOutput out;
   out.positions = skin::StridedVec3(&first->position.x, vertexCount_, sizeof(scene::MeshVertex));
   if (withNormals) out.normals = skin::StridedVec3(&first->normal.x, vertexCount_, sizeof(scene::MeshVertex));
@@ -174,15 +184,16 @@ skin::SkinningOutput MeshRenderer::skinningTarget(bool withNormals) {
 }
 
 void MeshRenderer::setUniforms(const shared::FrameUniforms& uniforms) {
-  std::memcpy(uniforms_.mapped, &uniforms, sizeof(uniforms));
+  std::memcpy(uniforms_[frames_.current].mapped, &uniforms, sizeof(uniforms));
   pipelines_.sortFor(glm::vec3(uniforms.cameraPosition));
 }
 
 void MeshRenderer::bind(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline) const {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
   gpu::setViewportYUp(cmd, extent);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frameSet_, 0, nullptr);
-  const VkBuffer vertexBuffer = vertices_.buffer;
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frameSets_[frames_.current], 0,
+                          nullptr);
+  const VkBuffer vertexBuffer = vertices_[frames_.current].buffer;
   const VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);

@@ -22,6 +22,7 @@
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
+#include "engine/render/frame_copies.hpp"
 #include "engine/render/material_bindings.hpp"  // also declares samplerDesc
 #include "engine/render/material_pipelines.hpp"
 #include "engine/scene/mesh.hpp"
@@ -69,30 +70,38 @@ class MeshRenderer {
   // With `wireframe`, a second pipeline (polygon mode LINE, which needs the
   // device feature fillModeNonSolid) is built for recordWireframe.
   // `times`, when given, gets the stages "vertex and index buffers",
-  // "textures (upload, mips)" and "pipelines".
+  // "textures (upload, mips)" and "pipelines". `framesInFlight` (1 or 2,
+  // FrameCopies; std::invalid_argument otherwise): the copies of the vertex
+  // buffer and the uniform block, one per frame that may be on the device.
   static MeshRenderer create(const gpu::Device& device, VkRenderPass renderPass, const scene::Mesh& mesh,
                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false,
-                             StageTimes* times = nullptr);
+                             StageTimes* times = nullptr, uint32_t framesInFlight = 1);
   // The same from a MeshUpload (the checks and errors as above).
   static MeshRenderer create(const gpu::Device& device, VkRenderPass renderPass, const MeshUpload& mesh,
                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false,
-                             StageTimes* times = nullptr);
+                             StageTimes* times = nullptr, uint32_t framesInFlight = 1);
 
-  // The positions and normals of the vertex buffer itself (mapped, coherent)
-  // as a skinning output: the CPU skinner writes a frame's vertices there
-  // with no copy in between; texture coordinates and colours stay as create
-  // uploaded them. Normals are empty when `withNormals` is false. One frame
-  // in flight, as setUniforms.
+  // Moves to the next frame's copies (FrameCopies): skinningTarget,
+  // setUniforms and record use them until the next call. Nothing to do with
+  // one frame in flight.
+  void beginFrame() { frames_.advance(); }
+
+  // The positions and normals of the current copy of the vertex buffer
+  // (mapped, coherent) as a skinning output: the CPU skinner writes a
+  // frame's vertices there with no copy in between; texture coordinates and
+  // colours stay as create uploaded them. Normals are empty when
+  // `withNormals` is false. The caller makes sure no submitted frame that
+  // reads this copy is still executing (FrameCopies).
   skin::SkinningOutput skinningTarget(bool withNormals);
 
-  // Writes the uniform block. The caller makes sure no submitted frame that
-  // reads it is still executing (one frame in flight).
+  // Writes the current copy of the uniform block, under the same contract.
   void setUniforms(const shared::FrameUniforms& uniforms);
 
-  // Records the draws (one per submesh): opaque and MASK ones first, then
-  // BLEND ones from the farthest to the nearest the camera of the last
-  // setUniforms (by the centre of each submesh's vertices as create got
-  // them); call inside the render pass the renderer was made for.
+  // Records the draws (one per submesh) with the current copies: opaque and
+  // MASK ones first, then BLEND ones from the farthest to the nearest the
+  // camera of the last setUniforms (by the centre of each submesh's vertices
+  // as create got them); call inside the render pass the renderer was made
+  // for.
   void record(VkCommandBuffer cmd, VkExtent2D extent) const;
 
   // Records the triangle edges in `color` (unlit, display space, blended by its alpha), depth-tested
@@ -120,18 +129,20 @@ class MeshRenderer {
   // Binds `pipeline`, the viewport, set 0 and the geometry.
   void bind(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline) const;
   // Members in creation order: destroyed in reverse, the pipeline first.
-  gpu::BufferResource vertices_;
+  // vertices_, uniforms_ and frameSets_ hold one copy per frame in flight.
+  std::vector<gpu::BufferResource> vertices_;
   gpu::BufferResource indices_;
-  gpu::BufferResource uniforms_;
+  std::vector<gpu::BufferResource> uniforms_;
   MaterialBindings materials_;  // textures, samplers and set 1 of every draw
   gpu::DescriptorSetLayout frameSetLayout_;
-  gpu::DescriptorPool pool_;                   // set 0 only
-  VkDescriptorSet frameSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
+  gpu::DescriptorPool pool_;                  // set 0 only
+  std::vector<VkDescriptorSet> frameSets_;    // set 0, over uniforms_[i]; freed with pool_
   gpu::PipelineLayout layout_;
   MaterialPipelines pipelines_;  // by each draw's alpha mode and sides, and the draws' order (setUniforms)
   gpu::Pipeline wirePipeline_;  // only with create(..., wireframe = true)
   std::vector<Draw> draws_;
   size_t vertexCount_ = 0;
+  FrameCopies frames_;
 };
 
 }  // namespace skinview::render

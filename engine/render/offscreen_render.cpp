@@ -1,5 +1,6 @@
 #include "engine/render/offscreen_render.hpp"
 
+#include <stdexcept>
 #include <utility>
 
 #include "engine/gpu/check.hpp"
@@ -19,8 +20,10 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const gpu::Device& device, V
   r.target_ = std::move(target).value();
 
   r.pool_ = gpu::createCommandPool(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
-  r.cmd_ = gpu::allocateCommandBuffer(device, r.pool_);
-  r.fence_ = gpu::createFence(device);
+  for (uint32_t s = 0; s < r.target_.slots(); ++s) {
+    r.commands_.push_back(gpu::allocateCommandBuffer(device, r.pool_));
+    r.fences_.push_back(gpu::createFence(device));
+  }
   return r;
 }
 
@@ -28,24 +31,27 @@ OffscreenRenderer::OffscreenRenderer(OffscreenRenderer&& other) noexcept { *this
 
 OffscreenRenderer& OffscreenRenderer::operator=(OffscreenRenderer&& other) noexcept {
   if (this != &other) {
-    wait();
+    waitForAll();
     device_ = other.device_;
     target_ = std::move(other.target_);
     pool_ = std::move(other.pool_);
-    cmd_ = std::exchange(other.cmd_, VK_NULL_HANDLE);
-    fence_ = std::move(other.fence_);
+    commands_ = std::move(other.commands_);
+    fences_ = std::move(other.fences_);
     next_ = other.next_;
     finished_ = other.finished_;
-    pending_ = std::exchange(other.pending_, false);
+    pending_ = std::exchange(other.pending_, 0u);
   }
   return *this;
 }
 
-OffscreenRenderer::~OffscreenRenderer() {
+OffscreenRenderer::~OffscreenRenderer() { waitForAll(); }
+
+void OffscreenRenderer::waitForAll() noexcept {
   // A wait that fails (device lost) has nothing left to protect.
   try {
-    wait();
+    while (pending_ > 0) wait();
   } catch (...) {
+    pending_ = 0;
   }
 }
 
@@ -81,37 +87,44 @@ void OffscreenRenderer::draw(const DrawRecorder& record, const glm::vec4& clearC
                              bool readback) {
   const StageTimer drawTime(times, "draw (record, submit, wait)");
   submit(record, clearColor, readback);
-  wait();
+  while (pending_ > 0) wait();  // this frame is the last one waited for
 }
 
 void OffscreenRenderer::submit(const DrawRecorder& record, const glm::vec4& clearColor, bool readback) {
-  // The previous frame's fence wait guarantees cmd_ is no longer executing,
-  // and the shared depth and multisampled colour are free.
-  if (pending_) wait();
-  gpu::beginOneTimeCommands(cmd_);
-  recordOffscreenFrame(cmd_, target_, record, clearColor, readback, next_);
-  VK_CHECK(vkEndCommandBuffer(cmd_));
-  gpu::submit(*device_, cmd_, fence_);
-  pending_ = true;
+  // Every slot holds a frame on the device: the oldest, in next_, goes first
+  // (its fence: its command buffer and colour image are free again).
+  if (pending_ == target_.slots()) wait();
+  // Frames in flight share the depth and multisampled colour images: the
+  // render pass's external dependency orders one frame's use after the
+  // previous one's on the queue.
+  VkCommandBuffer cmd = commands_[next_];
+  gpu::beginOneTimeCommands(cmd);
+  recordOffscreenFrame(cmd, target_, record, clearColor, readback, next_);
+  VK_CHECK(vkEndCommandBuffer(cmd));
+  gpu::submit(*device_, cmd, fences_[next_]);
+  next_ = (next_ + 1) % target_.slots();
+  ++pending_;
 }
 
 void OffscreenRenderer::wait() {
-  if (!pending_) return;
-  gpu::waitForFence(*device_, fence_);
-  pending_ = false;
-  finished_ = next_;
-  next_ = (next_ + 1) % target_.slots();
+  if (pending_ == 0) return;
+  const uint32_t oldest = (next_ + target_.slots() - pending_) % target_.slots();
+  gpu::waitForFence(*device_, fences_[oldest]);
+  --pending_;
+  finished_ = oldest;
 }
 
 void OffscreenRenderer::copyToReadback(StageTimes* times) {
   if (target_.readsInPlace()) return;  // the pixels are in host memory already
+  if (pending_ > 0) throw std::logic_error("OffscreenRenderer::copyToReadback with frames still on the device");
   const StageTimer copyTime(times, "copy to the readback buffer");
   // The render pass's dependency to VK_SUBPASS_EXTERNAL orders its colour
   // writes before this copy, a later submission to the same queue.
-  gpu::beginOneTimeCommands(cmd_);
-  target_.recordReadback(cmd_, finished_);
-  VK_CHECK(vkEndCommandBuffer(cmd_));
-  gpu::submitAndWait(*device_, cmd_, fence_);
+  VkCommandBuffer cmd = commands_[finished_];
+  gpu::beginOneTimeCommands(cmd);
+  target_.recordReadback(cmd, finished_);
+  VK_CHECK(vkEndCommandBuffer(cmd));
+  gpu::submitAndWait(*device_, cmd, fences_[finished_]);
 }
 
 void OffscreenRenderer::readInto(image::Rgba8Image& out, StageTimes* times) const {

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -36,11 +37,14 @@ using DrawRecorder = std::function<void(VkCommandBuffer, VkExtent2D)>;
 void recordOffscreenFrame(VkCommandBuffer cmd, const gpu::OffscreenTarget& target, const DrawRecorder& record,
                           const glm::vec4& clearColor, bool readback = true, uint32_t slot = 0);
 
-// Owns a target, a command buffer and a fence; one frame at a time is on the
-// device. With two slots, frames go into the target's two colour images in
-// turn, so that a frame's pixels stay readable while the next one draws:
-//   submit(frame 0); for each frame i: wait(); [pose and submit(frame i + 1)];
-//   read frame i's pixels() while the device draws frame i + 1.
+// Owns a target and, per slot of it, a command buffer and a fence. Frame k
+// goes into slot k % slots; up to `slots` frames are on the device at once,
+// waited for in the order they were submitted. With two, the device draws
+// one frame while the host reads the one before and prepares the one after
+// (a SceneRenderer with two frames in flight):
+//   submit(frame 0); submit(frame 1);
+//   for each frame i: wait() (frame i); read its pixels() while the device
+//   draws frame i + 1; [pose and submit(frame i + 2)].
 class OffscreenRenderer {
  public:
   // Fails with a readable reason when `size` is outside the documented or
@@ -54,7 +58,7 @@ class OffscreenRenderer {
 
   OffscreenRenderer(OffscreenRenderer&& other) noexcept;
   OffscreenRenderer& operator=(OffscreenRenderer&& other) noexcept;
-  // Waits for a frame still on the device before its resources go.
+  // Waits for the frames still on the device before their resources go.
   ~OffscreenRenderer();
 
   const gpu::OffscreenTarget& target() const { return target_; }
@@ -73,13 +77,15 @@ class OffscreenRenderer {
                   StageTimes* times = nullptr);
   // renderInto in parts, for a caller that frees what drew the frame before
   // its pixels are read (the last frame of `skinview render`). draw()
-  // records, submits and waits for the frame (the stage "draw"); with
+  // records, submits and waits for the frame (the stage "draw", after the
+  // frames already on the device); with
   // `readback` false the pixels stay in the target's image until
   // copyToReadback() copies them into the readback buffer, in a submission of
   // its own, waited for (the stage "copy to the readback buffer"): the
   // buffer's memory is first written then, after what drew the frame is
-  // gone. A target read in place has no readback buffer: copyToReadback does
-  // nothing. readInto copies the pixels into `out` (the stage "readback").
+  // gone; no frame may be on the device then (std::logic_error). A target
+  // read in place has no readback buffer: copyToReadback does nothing. readInto
+  // copies the pixels into `out` (the stage "readback").
   void draw(const DrawRecorder& record, const glm::vec4& clearColor, StageTimes* times = nullptr,
             bool readback = true);
   void copyToReadback(StageTimes* times = nullptr);
@@ -91,22 +97,29 @@ class OffscreenRenderer {
   image::Rgba8View pixels() const { return target_.pixels(finished_); }
 
   // draw() in two halves, for a caller that works while the device draws:
-  // submit() records and submits a frame into the next slot without waiting;
-  // wait() waits for it, which makes it the finished frame (copyToReadback,
-  // readInto, pixels). A frame must be waited for before the next submit().
+  // submit() records and submits a frame into the next slot without waiting
+  // for the frames before it, unless that slot's previous frame is still on
+  // the device (then it waits for that one first, the oldest); wait() waits
+  // for the oldest frame on the device, which makes it the finished frame
+  // (copyToReadback, readInto, pixels). Nothing to wait for: nothing done.
   void submit(const DrawRecorder& record, const glm::vec4& clearColor, bool readback = true);
   void wait();
+  // The frames submitted and not yet waited for.
+  uint32_t framesOnDevice() const { return pending_; }
+  // wait() until none is; a wait that fails (device lost) forgets the frames
+  // it could not wait for.
+  void waitForAll() noexcept;
 
  private:
   OffscreenRenderer() = default;
   const gpu::Device* device_ = nullptr;  // not owned; outlives the renderer
   gpu::OffscreenTarget target_;
   gpu::CommandPool pool_;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with pool_
-  gpu::Fence fence_;
+  std::vector<VkCommandBuffer> commands_;  // one per slot; freed with pool_
+  std::vector<gpu::Fence> fences_;         // one per slot
   uint32_t next_ = 0;      // the slot the next frame goes into
   uint32_t finished_ = 0;  // the slot of the last frame waited for
-  bool pending_ = false;   // a frame submitted and not yet waited for
+  uint32_t pending_ = 0;   // frames submitted and not yet waited for: the ones before next_
 };
 
 // What renderStill draws: the model at one moment, through the scene renderer

@@ -14,10 +14,12 @@
 
 namespace skinview::render {
 
-OverlayRenderer OverlayRenderer::create(const gpu::Device& device, const gpu::PassInfo& pass, uint32_t maxVertices) {
+OverlayRenderer OverlayRenderer::create(const gpu::Device& device, const gpu::PassInfo& pass, uint32_t maxVertices,
+                                        uint32_t framesInFlight) {
   OverlayRenderer r;
+  r.frames_ = FrameCopies::make(framesInFlight, "OverlayRenderer");
   r.capacity_ = std::max(maxVertices, 2u);
-  r.vertices_ = gpu::createBuffer(device, VkDeviceSize{r.capacity_} * sizeof(view::OverlayVertex),
+  r.vertices_ = gpu::createBuffer(device, VkDeviceSize{r.capacity_} * r.frames_.count * sizeof(view::OverlayVertex),
                                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
 
   const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
@@ -60,7 +62,7 @@ void OverlayRenderer::setLines(std::span<const view::OverlayVertex> depthTested,
     throw std::invalid_argument("OverlayRenderer::setLines: " + std::to_string(depthTested.size() + onTop.size()) +
                                 " vertices for room for " + std::to_string(capacity_));
   }
-  auto* out = static_cast<view::OverlayVertex*>(vertices_.mapped);
+  auto* out = static_cast<view::OverlayVertex*>(vertices_.mapped) + size_t{frames_.current} * capacity_;
   std::copy(depthTested.begin(), depthTested.end(), out);
   std::copy(onTop.begin(), onTop.end(), out + depthTested.size());
   depthTestedCount_ = static_cast<uint32_t>(depthTested.size());
@@ -74,7 +76,7 @@ void OverlayRenderer::recordRange(VkCommandBuffer cmd, VkExtent2D extent, VkPipe
   gpu::setViewportYUp(cmd, extent);
   vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4), &viewProjection_);
   const VkBuffer buffer = vertices_.buffer;
-  const VkDeviceSize offset = 0;
+  const VkDeviceSize offset = VkDeviceSize{frames_.current} * capacity_ * sizeof(view::OverlayVertex);
   vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
   vkCmdDraw(cmd, count, 1, first, 0);
 }

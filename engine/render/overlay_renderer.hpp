@@ -4,7 +4,8 @@
 // per frame: one depth-tested against the surfaces already drawn (hidden
 // behind them), one drawn on top of everything (visible through the mesh).
 // The vertices live in one persistently mapped buffer sized at creation, so a
-// frame allocates nothing.
+// frame allocates nothing; it holds one copy of the lines per frame in flight
+// (FrameCopies).
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
@@ -16,6 +17,7 @@
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
 #include "engine/gpu/render_pass.hpp"
+#include "engine/render/frame_copies.hpp"
 #include "engine/view/overlay_geometry.hpp"
 
 namespace skinview::render {
@@ -24,13 +26,18 @@ class OverlayRenderer {
  public:
   OverlayRenderer() = default;  // empty; usable once assigned from create()
 
-  // Room for `maxVertices` line ends in both lists together. Throws
-  // gpu::VulkanError on a failed Vulkan call.
-  static OverlayRenderer create(const gpu::Device& device, const gpu::PassInfo& pass, uint32_t maxVertices);
+  // Room for `maxVertices` line ends in both lists together, in each of
+  // `framesInFlight` copies (1 or 2; std::invalid_argument otherwise).
+  // Throws gpu::VulkanError on a failed Vulkan call.
+  static OverlayRenderer create(const gpu::Device& device, const gpu::PassInfo& pass, uint32_t maxVertices,
+                                uint32_t framesInFlight = 1);
 
-  // This frame's lines: pairs of vertices (an even count each); together at
-  // most maxVertices (throws std::invalid_argument otherwise). One frame in
-  // flight: no submitted frame reading the buffer may still be executing.
+  // Moves to the next frame's copy (as MeshRenderer::beginFrame).
+  void beginFrame() { frames_.advance(); }
+
+  // This frame's lines, into the current copy: pairs of vertices (an even
+  // count each); together at most maxVertices (throws std::invalid_argument
+  // otherwise). No submitted frame reading that copy may still be executing.
   void setLines(std::span<const view::OverlayVertex> depthTested, std::span<const view::OverlayVertex> onTop);
   void setViewProjection(const glm::mat4& viewProjection) { viewProjection_ = viewProjection; }
 
@@ -51,6 +58,7 @@ class OverlayRenderer {
   uint32_t depthTestedCount_ = 0;
   uint32_t onTopCount_ = 0;
   glm::mat4 viewProjection_{1.0f};
+  FrameCopies frames_;
 };
 
 }  // namespace skinview::render

@@ -39,9 +39,15 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, std::shar
                          device.info().name + " lacks it)",
                      ErrorKind::Unsupported);
   }
+  if (desc.framesInFlight < 1 || desc.framesInFlight > kMaxFramesInFlight) {
+    return makeError("SceneRenderer: " + std::to_string(desc.framesInFlight) + " frames in flight (1 to " +
+                         std::to_string(kMaxFramesInFlight) + ")",
+                     ErrorKind::InvalidArgument);
+  }
   SceneRenderer r;
   r.look_ = desc.look;
   r.path_ = desc.skinning;
+  r.framesInFlight_ = desc.framesInFlight;
   const bool switchable = desc.overlaysSwitchable;
   r.wireframeBuilt_ = desc.look.wireframe || (switchable && device.enabledFeatures().fillModeNonSolid);
   r.gridBuilt_ = desc.look.grid || switchable;
@@ -72,7 +78,7 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, std::shar
     Result<VsSkinRenderer> skin = VsSkinRenderer::create(device, desc.pass.renderPass, shader, *prepared,
                                                          *model.materials, defaultAlbedo(), desc.pass.samples,
                                                          r.wireframeBuilt_, desc.look.vsLinearLight, desc.times,
-                                                         desc.pool);
+                                                         desc.pool, desc.framesInFlight);
     if (!skin) return skin.failure();
     r.skin_.emplace(std::move(skin).value());
     if (model.morphed()) r.morphStream_ = std::move(prepared).value();
@@ -96,8 +102,8 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, std::shar
     upload.materials = model.materials.get();
     upload.pool = desc.pool;
     if (Result<void> pixels = checkTexturePixels(*model.materials); !pixels) return pixels.failure();
-    r.mesh_.emplace(
-        MeshRenderer::create(device, desc.pass.renderPass, upload, desc.pass.samples, r.wireframeBuilt_, desc.times));
+    r.mesh_.emplace(MeshRenderer::create(device, desc.pass.renderPass, upload, desc.pass.samples, r.wireframeBuilt_,
+                                         desc.times, desc.framesInFlight));
     r.description_ = "CPU by skinFast";
     // The pool only where skinFastParallel would split the mesh.
     if (desc.pool != nullptr && skin::skinsInParts(model.vertexCount(), *desc.pool)) {
@@ -116,7 +122,9 @@ Result<SceneRenderer> SceneRenderer::create(const gpu::Device& device, std::shar
     r.skeletonLines_.resize(r.skeleton_.vertexCount());
     overlayVertices += r.skeleton_.vertexCount();
   }
-  if (overlayVertices > 0) r.overlay_.emplace(OverlayRenderer::create(device, desc.pass, overlayVertices));
+  if (overlayVertices > 0) {
+    r.overlay_.emplace(OverlayRenderer::create(device, desc.pass, overlayVertices, desc.framesInFlight));
+  }
   return r;
 }
 
@@ -138,6 +146,10 @@ Result<void> SceneRenderer::prepareFrame(std::span<const glm::mat4> palette, con
 
 Result<void> SceneRenderer::setVertexStream(std::span<const uint8_t> bytes) {
   if (!skin_) return makeError("a vertex stream for a renderer that skins on the CPU", ErrorKind::InvalidArgument);
+  if (framesInFlight_ > 1) {
+    return makeError("a vertex stream for a renderer with " + std::to_string(framesInFlight_) + " frames in flight",
+                     ErrorKind::InvalidArgument);
+  }
   if (bytes.size() != skin_->vertexStreamBytes()) {
     return makeError("a vertex stream of " + std::to_string(bytes.size()) + " bytes for batches of " +
                          std::to_string(skin_->vertexStreamBytes()),
@@ -153,17 +165,23 @@ Result<void> SceneRenderer::preparePosed(std::span<const glm::mat4> palette, std
   // The grid reaches past the model: keep it between the planes.
   view::OrbitCamera camera = view;
   if (look_.grid) view::includeInDepthRange(camera, grid_.extent);
-  // Morph first, then skin (glTF 2.0, 3.7.2.2).
+  // Morph first, then skin (glTF 2.0, 3.7.2.2); the morphed stream of the
+  // GPU path is made on the host first.
   if (auto morphed = morphed_->apply(morphWeights); !morphed) return morphed;
-  if (path_ == SkinningPath::Gpu) {
-    if (morphStream_) {
-      if (auto written = vsskin::writeBindVertices(morphStream_->stream, morphStream_->batched, morphed_->positions(),
-                                                   morphed_->normals());
-          !written) {
-        return written;
-      }
-      skin_->setVertices(morphStream_->stream.bytes);
+  if (morphStream_) {
+    if (auto written = vsskin::writeBindVertices(morphStream_->stream, morphStream_->batched, morphed_->positions(),
+                                                 morphed_->normals());
+        !written) {
+      return written;
     }
+  }
+  // The device's buffers from here on, in this frame's copies (FrameCopies;
+  // a frame that fails above leaves them as they were).
+  if (mesh_) mesh_->beginFrame();
+  if (skin_) skin_->beginFrame();
+  if (overlay_) overlay_->beginFrame();
+  if (path_ == SkinningPath::Gpu) {
+    if (morphStream_) skin_->setVertices(morphStream_->stream.bytes);
     skin_->setFrame(palette, vsSkinSceneConstants(camera, aspect));
   } else {
     // Straight into the mapped vertex buffer: no intermediate copy.

@@ -6,9 +6,11 @@
 // overlays (wireframe, ground grid, skeleton). It records into any colour +
 // depth pass the caller owns; targets and presentation stay outside.
 //
-// One frame in flight: prepareFrame writes buffers that the previous frame's
-// commands read, so the caller waits for that frame first (the offscreen
-// renderer always does).
+// Frames in flight (SceneRendererDesc::framesInFlight, FrameCopies): each
+// prepareFrame writes the next copy of the per-frame buffers, which the
+// frame submitted framesInFlight frames before read; the caller waits for
+// that frame first (the offscreen renderer does, when it has as many slots).
+// With one (the default), the caller waits for each frame before the next.
 #include <vulkan/vulkan.h>
 
 #include <memory>
@@ -20,6 +22,7 @@
 
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/render_pass.hpp"
+#include "engine/render/frame_copies.hpp"
 #include "engine/render/mesh_renderer.hpp"
 #include "engine/render/overlay_renderer.hpp"
 #include "engine/render/vs_skin_renderer.hpp"
@@ -71,6 +74,11 @@ struct SceneRendererDesc {
   // Gets the stages of create() (buffers, textures, pipelines; the
   // translation of the shader on the GPU path) when given; not owned.
   StageTimes* times = nullptr;
+  // 1 or 2 (kMaxFramesInFlight): how many frames may be on the device at
+  // once. Two hold the skinned vertices (the whole vertex buffer on the CPU
+  // path, the stream on the GPU path), uniforms, constants and overlay
+  // lines twice.
+  uint32_t framesInFlight = 1;
 };
 
 // The device features a look needs beyond the defaults.
@@ -108,7 +116,9 @@ class SceneRenderer {
   // GPU path: replaces the vs_1_1 shader's vertex stream (vsskin::
   // buildVertexStream over this renderer's batches) for the next frames: a
   // bind pose changed on the CPU, such as CPU-skinned vertices under an
-  // identity palette. Fails on the CPU path or on a stream of another size.
+  // identity palette. Fails on the CPU path, on a stream of another size and
+  // with more than one frame in flight (the copies of other frames would keep
+  // the old stream).
   Result<void> setVertexStream(std::span<const uint8_t> bytes);
 
   // Switches the skeleton, wireframe and grid of look() for the next
@@ -148,6 +158,7 @@ class SceneRenderer {
   std::unique_ptr<scene::MorphedBind> morphed_;  // the bind pose the skinning starts from
   SceneLook look_;
   SkinningPath path_ = SkinningPath::Cpu;
+  uint32_t framesInFlight_ = 1;
   bool wireframeBuilt_ = false;
   bool gridBuilt_ = false;
   bool skeletonBuilt_ = false;

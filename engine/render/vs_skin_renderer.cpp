@@ -115,8 +115,9 @@ Result<SkinVertexInput> skinVertexInput(const vsskin::SkinningShader& shader, co
 }
 
 Result<SkinBatchBuffers> SkinBatchBuffers::create(const gpu::Device& device, const vsskin::SkinningShader& shader,
-                                                  const vsskin::PreparedMesh& mesh) {
+                                                  const vsskin::PreparedMesh& mesh, uint32_t frames) {
   const std::string where = shader.path.filename().string() + ": ";
+  const FrameCopies copies = FrameCopies::make(frames, "SkinBatchBuffers");
   const vsskin::BatchedMesh& batched = mesh.batched;
   const vsskin::VertexStream& stream = mesh.stream;
   if (stream.vertexCount != batched.vertexCount() || stream.bytes.size() != size_t{stream.vertexCount} * stream.stride) {
@@ -164,8 +165,17 @@ Result<SkinBatchBuffers> SkinBatchBuffers::create(const gpu::Device& device, con
 
   // Host-visible buffers, as MeshRenderer's: on lavapipe that is device
   // memory too, and a mesh of this size needs no staging copy elsewhere either.
-  b.vertices_ = gpu::createBuffer(device, stream.bytes.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
-  std::memcpy(b.vertices_.mapped, stream.bytes.data(), stream.bytes.size());
+  // Each copy of the stream starts where a 256-byte boundary does: any
+  // attribute's alignment holds in every copy.
+  b.frames_ = copies.count;
+  b.streamBytes_ = stream.bytes.size();
+  b.frameStreamBytes_ = roundUp(b.streamBytes_, 256);
+  b.vertices_ = gpu::createBuffer(device, b.frameStreamBytes_ * (b.frames_ - 1) + b.streamBytes_,
+                                  VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
+  for (uint32_t f = 0; f < b.frames_; ++f) {
+    std::memcpy(static_cast<std::byte*>(b.vertices_.mapped) + f * b.frameStreamBytes_, stream.bytes.data(),
+                stream.bytes.size());
+  }
   if (b.input_.usesDefaultInput) {
     b.defaultInput_ = gpu::createBuffer(device, sizeof(kDefaultInput), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUse::HostVisible);
     std::memcpy(b.defaultInput_.mapped, kDefaultInput.data(), sizeof(kDefaultInput));
@@ -181,27 +191,42 @@ Result<SkinBatchBuffers> SkinBatchBuffers::create(const gpu::Device& device, con
                      std::to_string(device.limits().maxUniformBufferRange) + "-byte uniform buffer range");
   }
   b.regionStride_ = roundUp(b.constantRange_, device.limits().minUniformBufferOffsetAlignment);
-  const VkDeviceSize constantBytes = b.regionStride_ * batched.batches.size();
+  b.frameConstantBytes_ = b.regionStride_ * batched.batches.size();
+  const VkDeviceSize constantBytes = b.frameConstantBytes_ * b.frames_;
   b.constants_ = gpu::createBuffer(device, constantBytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryUse::HostVisible);
   // Registers the interface does not name read 0, as the interpreter's do.
   std::memset(b.constants_.mapped, 0, constantBytes);
   return b;
 }
 
-void SkinBatchBuffers::writeVertices(std::span<const uint8_t> bytes) {
-  if (bytes.size() != vertices_.size) {
-    throw std::invalid_argument("vertex stream of " + std::to_string(bytes.size()) + " bytes for a buffer of " +
-                                std::to_string(vertices_.size));
+namespace {
+
+void checkFrame(uint32_t frame, uint32_t frames) {
+  if (frame >= frames) {
+    throw std::invalid_argument("SkinBatchBuffers: frame copy " + std::to_string(frame) + " of " +
+                                std::to_string(frames));
   }
-  std::memcpy(vertices_.mapped, bytes.data(), bytes.size());
 }
 
-void SkinBatchBuffers::writeConstants(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene) {
+}  // namespace
+
+void SkinBatchBuffers::writeVertices(std::span<const uint8_t> bytes, uint32_t frame) {
+  checkFrame(frame, frames_);
+  if (bytes.size() != streamBytes_) {
+    throw std::invalid_argument("vertex stream of " + std::to_string(bytes.size()) + " bytes for a buffer of " +
+                                std::to_string(streamBytes_));
+  }
+  std::memcpy(static_cast<std::byte*>(vertices_.mapped) + frame * frameStreamBytes_, bytes.data(), bytes.size());
+}
+
+void SkinBatchBuffers::writeConstants(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene,
+                                      uint32_t frame) {
+  checkFrame(frame, frames_);
   if (palette.size() < paletteEntriesNeeded_) {
     throw std::invalid_argument("SkinBatchBuffers: the palette has " + std::to_string(palette.size()) +
                                 " entries; the batches name " + std::to_string(paletteEntriesNeeded_));
   }
-  auto* base = static_cast<std::byte*>(constants_.mapped);
+  auto* base = static_cast<std::byte*>(constants_.mapped) + frame * frameConstantBytes_;
   for (size_t batch = 0; batch < batches().size(); ++batch) {
     // The mapping is at least 16-byte aligned (minMemoryMapAlignment >= 64) and
     // so is every region: glm::vec4 may be written in place.
@@ -210,9 +235,10 @@ void SkinBatchBuffers::writeConstants(std::span<const glm::mat4> palette, const 
   }
 }
 
-void SkinBatchBuffers::bindGeometry(VkCommandBuffer cmd) const {
+void SkinBatchBuffers::bindGeometry(VkCommandBuffer cmd, uint32_t frame) const {
+  checkFrame(frame, frames_);
   const VkBuffer buffers[2] = {vertices_.buffer, defaultInput_.buffer};
-  const VkDeviceSize offsets[2] = {0, 0};
+  const VkDeviceSize offsets[2] = {frame * frameStreamBytes_, 0};
   vkCmdBindVertexBuffers(cmd, 0, input_.usesDefaultInput ? 2 : 1, buffers, offsets);
   vkCmdBindIndexBuffer(cmd, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
 }
@@ -241,7 +267,7 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
                                               const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
                                               const scene::MaterialLibrary& materials, const glm::vec4& defaultAlbedo,
                                               VkSampleCountFlagBits samples, bool wireframe, bool linearLight,
-                                              StageTimes* times, WorkerPool* pool) {
+                                              StageTimes* times, WorkerPool* pool, uint32_t framesInFlight) {
   const std::string where = shader.path.filename().string() + ": ";
   for (size_t i = 0; i < mesh.batched.batches.size(); ++i) {
     const std::optional<uint32_t> m = mesh.batched.batches[i].material;
@@ -276,9 +302,10 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   translateTime.stop();
 
   VsSkinRenderer r;
+  r.frames_ = FrameCopies::make(framesInFlight, "VsSkinRenderer");
   r.glsl_ = emitted.source;
   StageTimer buffersTime(times, "vertex and index buffers");
-  Result<SkinBatchBuffers> buffers = SkinBatchBuffers::create(device, shader, mesh);
+  Result<SkinBatchBuffers> buffers = SkinBatchBuffers::create(device, shader, mesh, framesInFlight);
   if (!buffers) return buffers.failure();
   r.buffers_ = std::move(buffers).value();
 
@@ -332,10 +359,12 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
 void VsSkinRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.base());
   gpu::setViewportYUp(cmd, extent);
-  buffers_.bindGeometry(cmd);
+  buffers_.bindGeometry(cmd, frames_.current);
+  const uint32_t frameOffset = buffers_.constantOffset(0, frames_.current);
   pipelines_.record(cmd, [&](uint32_t i) {
     const Draw& draw = draws_[i];
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &constantSet_, 1, &draw.constantOffset);
+    const uint32_t offset = frameOffset + draw.constantOffset;
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &constantSet_, 1, &offset);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(draw.material), &draw.material);
     vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
@@ -348,13 +377,15 @@ void VsSkinRenderer::recordWireframe(VkCommandBuffer cmd, VkExtent2D extent, con
   }
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, wirePipeline_);
   gpu::setViewportYUp(cmd, extent);
-  buffers_.bindGeometry(cmd);
+  buffers_.bindGeometry(cmd, frames_.current);
+  const uint32_t frameOffset = buffers_.constantOffset(0, frames_.current);
   shared::MaterialConstants unlit{};
   unlit.baseColorFactor = color;
   unlit.flags = shared::MATERIAL_UNLIT;
   vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(unlit), &unlit);
   for (const Draw& draw : draws_) {
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &constantSet_, 1, &draw.constantOffset);
+    const uint32_t offset = frameOffset + draw.constantOffset;
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &constantSet_, 1, &offset);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
     vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
   }

@@ -25,6 +25,7 @@
 #include "engine/gpu/device.hpp"
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/memory.hpp"
+#include "engine/render/frame_copies.hpp"
 #include "engine/render/material_pipelines.hpp"
 #include "engine/render/material_bindings.hpp"
 #include "engine/scene/material.hpp"
@@ -66,6 +67,8 @@ Result<SkinVertexInput> skinVertexInput(const vsskin::SkinningShader& shader, co
 // indices, the default input, and every batch's constant file in its own
 // std140 region of one persistently mapped, coherent uniform buffer (regions
 // aligned to minUniformBufferOffsetAlignment, bound with a dynamic offset).
+// The stream and the constant files are held once per frame in flight
+// (`frames`, FrameCopies): copy f is what frame argument f writes and binds.
 // Keeps a copy of the shader and of the batch table (not of the vertex data),
 // so the arguments of create need not outlive it.
 class SkinBatchBuffers {
@@ -75,32 +78,38 @@ class SkinBatchBuffers {
   // Fails (naming the batch, index or attribute) when `mesh` was not prepared
   // for `shader`: stream attributes or formats (see skinVertexInput), a batch
   // with more bones than the constant file holds, an index range or index
-  // outside the mesh, no triangle at all.
+  // outside the mesh, no triangle at all. `frames` outside
+  // 1..kMaxFramesInFlight throws std::invalid_argument.
   static Result<SkinBatchBuffers> create(const gpu::Device& device, const vsskin::SkinningShader& shader,
-                                         const vsskin::PreparedMesh& mesh);
+                                         const vsskin::PreparedMesh& mesh, uint32_t frames = 1);
 
-  // Writes every batch's constant file with vsskin::fillBatchConstants; no
-  // allocation. `palette` is the runtime palette the mesh was batched from
-  // (throws std::invalid_argument when it lacks an entry a batch names). The
-  // caller makes sure no submitted work reading the constants is still
-  // executing (one frame in flight).
-  void writeConstants(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene);
+  // Writes every batch's constant file of copy `frame` with
+  // vsskin::fillBatchConstants; no allocation. `palette` is the runtime
+  // palette the mesh was batched from (throws std::invalid_argument when it
+  // lacks an entry a batch names). The caller makes sure no submitted work
+  // reading that copy is still executing.
+  void writeConstants(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene, uint32_t frame = 0);
 
-  // Replaces the vertex stream's bytes (same layout and size as at create;
-  // throws std::invalid_argument otherwise). For meshes skinned elsewhere and
-  // drawn through the shader with an identity palette (the CPU side of
-  // `skinview compare`). One frame in flight, as writeConstants.
-  void writeVertices(std::span<const uint8_t> bytes);
+  // Replaces copy `frame` of the vertex stream's bytes (same layout and size
+  // as at create; throws std::invalid_argument otherwise): a morphed bind
+  // pose, or meshes skinned elsewhere and drawn through the shader with an
+  // identity palette (the CPU side of `skinview compare`). The same contract
+  // as writeConstants.
+  void writeVertices(std::span<const uint8_t> bytes, uint32_t frame = 0);
   // The size writeVertices takes.
-  size_t vertexStreamBytes() const { return static_cast<size_t>(vertices_.size); }
+  size_t vertexStreamBytes() const { return static_cast<size_t>(streamBytes_); }
 
-  // Binds the vertex buffers (0 and, if used, 1) and the index buffer.
-  void bindGeometry(VkCommandBuffer cmd) const;
+  // Binds copy `frame` of the stream (binding 0), the default input (1, if
+  // used) and the index buffer.
+  void bindGeometry(VkCommandBuffer cmd, uint32_t frame = 0) const;
 
   const SkinVertexInput& vertexInput() const { return input_; }
   VkBuffer constantBuffer() const { return constants_.buffer; }
   VkDeviceSize constantRange() const { return constantRange_; }  // bytes of one constant file
-  uint32_t constantOffset(size_t batch) const { return static_cast<uint32_t>(batch * regionStride_); }
+  // The dynamic offset of `batch`'s constant file in copy `frame`.
+  uint32_t constantOffset(size_t batch, uint32_t frame = 0) const {
+    return static_cast<uint32_t>(frame * frameConstantBytes_ + batch * regionStride_);
+  }
   const std::vector<vsskin::SkinBatch>& batches() const { return table_.batched.batches; }
   const vsskin::SkinningShader& shader() const { return shader_; }
   uint32_t vertexCount() const { return vertexCount_; }
@@ -113,10 +122,14 @@ class SkinBatchBuffers {
   uint32_t paletteEntriesNeeded_ = 0;  // 1 + the largest palette entry any batch names
   VkDeviceSize constantRange_ = 0;
   VkDeviceSize regionStride_ = 0;
-  gpu::BufferResource vertices_;
+  VkDeviceSize frameConstantBytes_ = 0;  // one copy of every batch's region
+  VkDeviceSize streamBytes_ = 0;         // one copy of the stream
+  VkDeviceSize frameStreamBytes_ = 0;    // from one copy to the next (aligned)
+  uint32_t frames_ = 1;
+  gpu::BufferResource vertices_;      // frames_ copies of the stream
   gpu::BufferResource defaultInput_;  // 16 bytes, (0, 0, 0, 1); made only when used
   gpu::BufferResource indices_;
-  gpu::BufferResource constants_;     // batches().size() regions of regionStride_ bytes
+  gpu::BufferResource constants_;     // frames_ copies of batches().size() regions of regionStride_ bytes
 };
 
 // Draws a prepared skinned mesh with its vs_1_1 shader, one vkCmdDrawIndexed
@@ -137,28 +150,37 @@ class VsSkinRenderer {
   // `samples` is the pass's sample count; `wireframe` also builds the
   // polygon-mode-LINE pipeline of recordWireframe (device feature
   // fillModeNonSolid). `pool` (not owned; null: the caller) makes the
-  // textures' mip chains.
+  // textures' mip chains. `framesInFlight` (1 or 2, FrameCopies): the copies
+  // of the stream and the constants, one per frame that may be on the device.
   static Result<VsSkinRenderer> create(const gpu::Device& device, VkRenderPass renderPass,
                                        const vsskin::SkinningShader& shader, const vsskin::PreparedMesh& mesh,
                                        const scene::MaterialLibrary& materials,
                                        const glm::vec4& defaultAlbedo = glm::vec4(1.0f),
                                        VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, bool wireframe = false,
                                        bool linearLight = false, StageTimes* times = nullptr,
-                                       WorkerPool* pool = nullptr);
+                                       WorkerPool* pool = nullptr, uint32_t framesInFlight = 1);
 
-  // Writes this frame's constants (see SkinBatchBuffers::writeConstants): one
-  // frame in flight, as MeshRenderer::setUniforms.
-  // Also orders the BLEND batches back to front from the camera of
-  // `scene.view` (by the centre of each batch's bind-pose vertices).
+  // Moves to the next frame's copies (FrameCopies, as
+  // MeshRenderer::beginFrame): setFrame, setVertices and record use them
+  // until the next call.
+  void beginFrame() { frames_.advance(); }
+
+  // Writes the current copy of the constants (see
+  // SkinBatchBuffers::writeConstants; the caller makes sure no submitted
+  // frame reads that copy). Also orders the BLEND batches back to front from
+  // the camera of `scene.view` (by the centre of each batch's bind-pose
+  // vertices).
   void setFrame(std::span<const glm::mat4> palette, const vsskin::SceneConstants& scene) {
-    buffers_.writeConstants(palette, scene);
+    buffers_.writeConstants(palette, scene, frames_.current);
     pipelines_.sortFor(glm::vec3(glm::inverse(scene.view)[3]));
   }
-  // See SkinBatchBuffers::writeVertices.
-  void setVertices(std::span<const uint8_t> bytes) { buffers_.writeVertices(bytes); }
+  // Writes the current copy of the stream (SkinBatchBuffers::writeVertices).
+  void setVertices(std::span<const uint8_t> bytes) { buffers_.writeVertices(bytes, frames_.current); }
   size_t vertexStreamBytes() const { return buffers_.vertexStreamBytes(); }
+  uint32_t framesInFlight() const { return frames_.count; }
 
-  // Records the draws; call inside the render pass the renderer was made for.
+  // Records the draws with the current copies; call inside the render pass
+  // the renderer was made for.
   void record(VkCommandBuffer cmd, VkExtent2D extent) const;
 
   // The same draws as triangle edges in `color` (unlit, blended by its alpha), depth-tested against
@@ -194,7 +216,8 @@ class VsSkinRenderer {
   gpu::PipelineLayout layout_;
   MaterialPipelines pipelines_;  // by each batch's alpha mode and sides, and the draws' order (setFrame)
   gpu::Pipeline wirePipeline_;  // only with create(..., wireframe = true)
-  std::vector<Draw> draws_;
+  std::vector<Draw> draws_;     // constantOffset: in copy 0
+  FrameCopies frames_;
 };
 
 }  // namespace skinview::render
