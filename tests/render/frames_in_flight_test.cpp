@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "engine/render/offscreen_render.hpp"
 #include "engine/scene/skinned_runtime.hpp"
 #include "engine/view/camera.hpp"
+#include "tests/render/test_models.hpp"
 #include "tests/support/gpu_test_context.hpp"
 
 using namespace skinview;
@@ -31,19 +33,12 @@ constexpr size_t kFrames = 7;  // odd: the last frame goes into slot 0
 // The test character (tests/data/character: morph targets, a BLEND
 // material, textures, three vs_1_1 batches); null after a failure.
 std::shared_ptr<const scene::SkinnedRuntime> character() {
-  Result<scene::SkinnedModel> model =
-      model::loadGltfModel(std::filesystem::path(SKINVIEW_SOURCE_DIR) / "tests/data/character/character.glb");
-  if (!model) {
-    ADD_FAILURE() << model.error();
-    return nullptr;
+  std::shared_ptr<const scene::SkinnedRuntime> runtime = skinview::testing::sharedRuntime(
+      model::loadGltfModel(std::filesystem::path(SKINVIEW_SOURCE_DIR) / "tests/data/character/character.glb"));
+  if (runtime) {
+    EXPECT_TRUE(runtime->morphed());
   }
-  Result<scene::SkinnedRuntime> built = scene::buildSkinnedRuntime(std::move(*model));
-  if (!built) {
-    ADD_FAILURE() << built.error();
-    return nullptr;
-  }
-  EXPECT_TRUE(built->morphed());
-  return std::make_shared<const scene::SkinnedRuntime>(std::move(built).value());
+  return runtime;
 }
 
 struct Sequence {
@@ -83,23 +78,43 @@ image::Rgba8Image copyOf(const image::Rgba8View& view) {
   return out;
 }
 
+// A target of `frames` slots and a scene of as many frames in flight that
+// draws `s` into it; empty after a failure. The target goes first (it waits
+// for its frames), then the scene whose buffers they read.
+struct Drawing {
+  std::optional<render::SceneRenderer> scene;
+  std::optional<render::OffscreenRenderer> target;
+  glm::vec4 background{};
+};
+
+Drawing drawing(const gpu::Device& device, const Sequence& s, gpu::OffscreenReadback readback, uint32_t frames) {
+  Drawing d;
+  Result<render::OffscreenRenderer> target =
+      render::OffscreenRenderer::create(device, kSize, VK_SAMPLE_COUNT_1_BIT, readback, frames);
+  EXPECT_TRUE(target) << target.error();
+  if (!target) return d;
+  render::SceneRendererDesc desc = s.desc;
+  desc.pass = target->target().passInfo();
+  desc.framesInFlight = frames;
+  Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, s.runtime, desc);
+  EXPECT_TRUE(scene) << scene.error();
+  if (!scene) return d;
+  d.target.emplace(std::move(target).value());
+  d.scene.emplace(std::move(scene).value());
+  d.background = desc.look.background;
+  return d;
+}
+
 // Every frame drawn and waited for before the next is posed.
 std::vector<image::Rgba8Image> oneAtATime(const gpu::Device& device, const Sequence& s,
                                           gpu::OffscreenReadback readback) {
   std::vector<image::Rgba8Image> frames;
-  Result<render::OffscreenRenderer> target =
-      render::OffscreenRenderer::create(device, kSize, VK_SAMPLE_COUNT_1_BIT, readback, 1);
-  EXPECT_TRUE(target) << target.error();
-  if (!target) return frames;
-  render::SceneRendererDesc desc = s.desc;
-  desc.pass = target->target().passInfo();
-  Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, s.runtime, desc);
-  EXPECT_TRUE(scene) << scene.error();
-  if (!scene) return frames;
+  Drawing d = drawing(device, s, readback, 1);
+  if (!d.scene) return frames;
   for (size_t i = 0; i < kFrames; ++i) {
-    EXPECT_TRUE(scene->prepareFrame(size_t{0}, s.seconds(i), s.camera, s.aspect));
+    EXPECT_TRUE(d.scene->prepareFrame(size_t{0}, s.seconds(i), s.camera, s.aspect));
     frames.push_back(
-        target->render([&](VkCommandBuffer cmd, VkExtent2D extent) { scene->record(cmd, extent); }, desc.look.background));
+        d.target->render([&](VkCommandBuffer cmd, VkExtent2D extent) { d.scene->record(cmd, extent); }, d.background));
   }
   return frames;
 }
@@ -110,20 +125,13 @@ std::vector<image::Rgba8Image> oneAtATime(const gpu::Device& device, const Seque
 std::vector<image::Rgba8Image> twoInFlight(const gpu::Device& device, const Sequence& s,
                                            gpu::OffscreenReadback readback) {
   std::vector<image::Rgba8Image> frames;
-  Result<render::OffscreenRenderer> target =
-      render::OffscreenRenderer::create(device, kSize, VK_SAMPLE_COUNT_1_BIT, readback, 2);
-  EXPECT_TRUE(target) << target.error();
-  if (!target) return frames;
-  render::SceneRendererDesc desc = s.desc;
-  desc.pass = target->target().passInfo();
-  desc.framesInFlight = 2;
-  Result<render::SceneRenderer> scene = render::SceneRenderer::create(device, s.runtime, desc);
-  EXPECT_TRUE(scene) << scene.error();
-  if (!scene) return frames;
-  const render::DrawRecorder record = [&](VkCommandBuffer cmd, VkExtent2D extent) { scene->record(cmd, extent); };
+  Drawing d = drawing(device, s, readback, 2);
+  if (!d.scene) return frames;
+  std::optional<render::OffscreenRenderer>& target = d.target;
+  const render::DrawRecorder record = [&](VkCommandBuffer cmd, VkExtent2D extent) { d.scene->record(cmd, extent); };
   const auto submit = [&](size_t i) {
-    EXPECT_TRUE(scene->prepareFrame(size_t{0}, s.seconds(i), s.camera, s.aspect));
-    target->submit(record, desc.look.background);
+    EXPECT_TRUE(d.scene->prepareFrame(size_t{0}, s.seconds(i), s.camera, s.aspect));
+    target->submit(record, d.background);
   };
   submit(0);
   submit(1);

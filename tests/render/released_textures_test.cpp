@@ -28,17 +28,7 @@ namespace {
 // CesiumMan's runtime (it has a texture), shared as `skinview render` holds
 // it; null after a failure.
 std::shared_ptr<scene::SkinnedRuntime> cesiumMan() {
-  Result<scene::SkinnedModel> model = skinview::testing::loadTestModel("CesiumMan/CesiumMan.gltf");
-  if (!model) {
-    ADD_FAILURE() << model.error();
-    return nullptr;
-  }
-  Result<scene::SkinnedRuntime> built = scene::buildSkinnedRuntime(std::move(*model));
-  if (!built) {
-    ADD_FAILURE() << built.error();
-    return nullptr;
-  }
-  return std::make_shared<scene::SkinnedRuntime>(std::move(built).value());
+  return skinview::testing::sharedRuntime(skinview::testing::loadTestModel("CesiumMan/CesiumMan.gltf"));
 }
 
 // A scene description for `target`, framed on the runtime's animation 0,
