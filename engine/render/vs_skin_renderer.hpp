@@ -177,7 +177,6 @@ class VsSkinRenderer {
   // Writes the current copy of the stream (SkinBatchBuffers::writeVertices).
   void setVertices(std::span<const uint8_t> bytes) { buffers_.writeVertices(bytes, frames_.current); }
   size_t vertexStreamBytes() const { return buffers_.vertexStreamBytes(); }
-  uint32_t framesInFlight() const { return frames_.count; }
 
   // Records the draws with the current copies; call inside the render pass
   // the renderer was made for.
