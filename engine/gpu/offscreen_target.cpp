@@ -32,7 +32,7 @@ Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D e
     return supported.failure();
   }
   const bool multisampled = samples != VK_SAMPLE_COUNT_1_BIT;
-  slots = std::clamp<uint32_t>(slots, 1, 2);
+  slots = std::clamp<uint32_t>(slots, 1, kMaxOffscreenSlots);
 
   OffscreenTarget target;
   target.extent_ = extent;

@@ -54,8 +54,9 @@ enum class OffscreenReadback {
 // and, read through a copy, its readback buffer) that frames are drawn into
 // in turn, so that the host reads one frame's pixels while the device draws
 // the next (render::OffscreenRenderer). Depth and multisampled colour live
-// only within a frame's pass and are shared: the caller submits a frame only
-// after the previous one has finished.
+// only within a frame's pass and are shared: frames submitted one after the
+// other to the queue use them in turn, ordered by the render pass's
+// dependency from VK_SUBPASS_EXTERNAL (createColorDepthRenderPass).
 class OffscreenTarget {
  public:
   VkExtent2D extent() const { return extent_; }
@@ -104,9 +105,13 @@ class OffscreenTarget {
   std::vector<Slot> slots_;
 };
 
+// The most slots a target has: two let the device draw one frame while the
+// host reads the one before.
+inline constexpr uint32_t kMaxOffscreenSlots = 2;
+
 // `samples` must be one the device supports (gpu::sampleCountFlag checks a
-// user's value with a readable message); otherwise an error. `slots`: 1 or 2
-// (more is clamped to 2, 0 taken as 1).
+// user's value with a readable message); otherwise an error. `slots`: 1 to
+// kMaxOffscreenSlots (more is clamped to it, 0 taken as 1).
 Result<OffscreenTarget> createOffscreenTarget(const Device& device, VkExtent2D extent,
                                               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
                                               OffscreenReadback readback = OffscreenReadback::Automatic,

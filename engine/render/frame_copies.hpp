@@ -12,11 +12,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/gpu/offscreen_target.hpp"
+
 namespace skinview::render {
 
 // Two are enough to keep the device busy while the host prepares the next
-// frame; the offscreen target has as many colour images.
-inline constexpr uint32_t kMaxFramesInFlight = 2;
+// frame: as many as an offscreen target has slots (colour images).
+inline constexpr uint32_t kMaxFramesInFlight = gpu::kMaxOffscreenSlots;
 
 struct FrameCopies {
   uint32_t count = 1;
