@@ -47,15 +47,15 @@ layout(location = 10) in float oFog;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  if ((material.flags & MATERIAL_UNLIT) != 0u) {
+  if ((materialFlags & MATERIAL_UNLIT) != 0u) {
     outColor = material.baseColorFactor;
     return;
   }
-  // flags come from a push constant: the branches are uniform per draw, so the
+  // The flags are a specialization constant: the branches are uniform, so the
   // texture's implicit derivatives stay defined.
-  vec4 factor = (material.flags & MATERIAL_USE_FRAME_BASE_COLOR) != 0u ? vec4(1.0) : material.baseColorFactor;
+  vec4 factor = (materialFlags & MATERIAL_USE_FRAME_BASE_COLOR) != 0u ? vec4(1.0) : material.baseColorFactor;
   vec4 texel = vec4(1.0);
-  if ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u) {
+  if ((materialFlags & MATERIAL_BASE_COLOR_TEXTURE) != 0u) {
     const vec3 uv1 = vec3(oT0.xy, 1.0);  // KHR_texture_transform, as mesh.frag
     texel = texture(baseColorTexture, vec2(dot(material.uvRow0.xyz, uv1), dot(material.uvRow1.xyz, uv1)));
   }
@@ -64,27 +64,27 @@ void main() {
   // vertex shader lit the vertices: a double-sided material's back faces are
   // drawn with the front's lighting, as D3D9 drew them.
   const float alpha = texel.a * factor.a * clamp(oD0.a, 0.0, 1.0);
-  if ((material.flags & MATERIAL_ALPHA_MASK) != 0u && alpha < material.alphaCutoff) discard;
+  if ((materialFlags & MATERIAL_ALPHA_MASK) != 0u && alpha < material.alphaCutoff) discard;
   // glTF emission (factor times the emissive texel, linear), added after
   // the texture stage: linear with MATERIAL_LINEAR_LIGHT, as its sRGB value
   // in D3D9's display-space arithmetic (where a material's emissive colour
   // was a display value too).
   vec3 emission = material.emissive.rgb;
-  if ((material.flags & MATERIAL_EMISSIVE_TEXTURE) != 0u) {
+  if ((materialFlags & MATERIAL_EMISSIVE_TEXTURE) != 0u) {
     const vec3 uv1 = vec3(oT0.xy, 1.0);
     emission *= texture(emissiveTexture, vec2(dot(material.emissiveUvRow0.xyz, uv1), dot(material.emissiveUvRow1.xyz, uv1))).rgb;
   }
   vec3 color;
-  if ((material.flags & MATERIAL_KHR_UNLIT) != 0u) {  // the base colour alone
-    color = (material.flags & MATERIAL_LINEAR_LIGHT) != 0u
+  if ((materialFlags & MATERIAL_KHR_UNLIT) != 0u) {  // the base colour alone
+    color = (materialFlags & MATERIAL_LINEAR_LIGHT) != 0u
                 ? linearToSrgb((texel * factor).rgb)
-                : ((material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u ? linearToSrgb(texel.rgb) : vec3(1.0)) * factor.rgb;
-  } else if ((material.flags & MATERIAL_LINEAR_LIGHT) != 0u) {
+                : ((materialFlags & MATERIAL_BASE_COLOR_TEXTURE) != 0u ? linearToSrgb(texel.rgb) : vec3(1.0)) * factor.rgb;
+  } else if ((materialFlags & MATERIAL_LINEAR_LIGHT) != 0u) {
     color = linearToSrgb((texel * factor).rgb * srgbToLinear(oD0.rgb) + srgbToLinear(oD1.rgb) + emission);
   } else {
-    const vec3 stored = (material.flags & MATERIAL_BASE_COLOR_TEXTURE) != 0u ? linearToSrgb(texel.rgb) : vec3(1.0);
+    const vec3 stored = (materialFlags & MATERIAL_BASE_COLOR_TEXTURE) != 0u ? linearToSrgb(texel.rgb) : vec3(1.0);
     color = clamp(stored * factor.rgb * clamp(oD0.rgb, 0.0, 1.0) + clamp(oD1.rgb, 0.0, 1.0) + linearToSrgb(emission),
                   0.0, 1.0);
   }
-  outColor = vec4(color, (material.flags & MATERIAL_ALPHA_BLEND) != 0u ? alpha : 1.0);
+  outColor = vec4(color, (materialFlags & MATERIAL_ALPHA_BLEND) != 0u ? alpha : 1.0);
 }

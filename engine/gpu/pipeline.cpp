@@ -1,5 +1,7 @@
 #include "engine/gpu/pipeline.hpp"
 
+#include <vector>
+
 #include "engine/gpu/check.hpp"
 #include "engine/gpu/loader.hpp"
 
@@ -38,6 +40,16 @@ Pipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragment;
   stages[1].pName = "main";
+  std::vector<VkSpecializationMapEntry> entries;
+  for (uint32_t i = 0; i < desc.fragmentConstants.size(); ++i) {
+    entries.push_back({i, static_cast<uint32_t>(i * sizeof(uint32_t)), sizeof(uint32_t)});
+  }
+  VkSpecializationInfo specialization{};
+  specialization.mapEntryCount = static_cast<uint32_t>(entries.size());
+  specialization.pMapEntries = entries.data();
+  specialization.dataSize = desc.fragmentConstants.size() * sizeof(uint32_t);
+  specialization.pData = desc.fragmentConstants.data();
+  if (!entries.empty()) stages[1].pSpecializationInfo = &specialization;
 
   VkPipelineVertexInputStateCreateInfo vertexInput{};
   vertexInput.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;

@@ -18,6 +18,10 @@ struct GraphicsPipelineDesc {
   VkRenderPass renderPass = VK_NULL_HANDLE;
   std::span<const uint32_t> vertexSpirv;
   std::span<const uint32_t> fragmentSpirv;
+  // The fragment stage's specialization constants: value i for constant_id
+  // i (32-bit words: uint, int, bool or float as the shader declares them).
+  // Empty: the shader's own defaults.
+  std::vector<uint32_t> fragmentConstants;
   std::vector<VkVertexInputBindingDescription> bindings;
   std::vector<VkVertexInputAttributeDescription> attributes;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;

@@ -2,43 +2,53 @@
 
 #include <algorithm>
 
-namespace skinview::render {
+#include "shaders/shared/material_constants.h"
 
-MaterialState materialState(std::optional<uint32_t> material, const scene::MaterialLibrary& library) {
-  if (!material || *material >= library.materials.size()) return {};
-  const scene::Material& m = library.materials[*material];
-  return {m.alphaMode == scene::AlphaMode::Blend, m.doubleSided};
+namespace skinview::render {
+namespace {
+
+bool blends(uint32_t flags) { return (flags & shared::MATERIAL_ALPHA_BLEND) != 0u; }
+
+}  // namespace
+
+gpu::GraphicsPipelineDesc materialPipelineDesc(gpu::GraphicsPipelineDesc base, uint32_t flags) {
+  if ((flags & shared::MATERIAL_DOUBLE_SIDED) != 0u) base.cullMode = VK_CULL_MODE_NONE;
+  if (blends(flags)) {
+    base.alphaBlend = true;
+    base.depthWrite = false;
+  }
+  base.fragmentConstants.assign(shared::MATERIAL_FLAGS_CONSTANT_ID + 1, 0u);
+  base.fragmentConstants[shared::MATERIAL_FLAGS_CONSTANT_ID] = flags;
+  return base;
 }
 
 MaterialPipelines MaterialPipelines::create(const gpu::Device& device, const gpu::GraphicsPipelineDesc& base,
-                                            std::vector<MaterialState> states, std::vector<glm::vec3> centers) {
+                                            std::vector<uint32_t> flags, std::vector<glm::vec3> centers) {
   MaterialPipelines p;
-  std::array<bool, 4> wanted{true, false, false, false};  // the base one, always
-  for (const MaterialState& s : states) wanted[index(s)] = true;
-  for (size_t i = 0; i < 4; ++i) {
-    if (!wanted[i]) continue;
-    gpu::GraphicsPipelineDesc desc = base;
-    if (i & 1u) desc.cullMode = VK_CULL_MODE_NONE;
-    if (i & 2u) {
-      desc.alphaBlend = true;
-      desc.depthWrite = false;
+  std::vector<uint32_t> made;  // the flags of pipelines_[k]
+  for (const uint32_t f : flags) {
+    auto it = std::find(made.begin(), made.end(), f);
+    if (it == made.end()) {
+      p.pipelines_.push_back(gpu::createGraphicsPipeline(device, materialPipelineDesc(base, f)));
+      made.push_back(f);
+      it = made.end() - 1;
     }
-    p.pipelines_[i] = gpu::createGraphicsPipeline(device, desc);
+    p.pipelineOf_.push_back(static_cast<uint32_t>(it - made.begin()));
   }
-  p.states_ = std::move(states);
+  p.flags_ = std::move(flags);
   p.centers_ = std::move(centers);
-  for (uint32_t i = 0; i < p.states_.size(); ++i) {
-    if (!p.states_[i].blend) p.order_.push_back(i);
+  for (uint32_t i = 0; i < p.flags_.size(); ++i) {
+    if (!blends(p.flags_[i])) p.order_.push_back(i);
   }
-  for (uint32_t i = 0; i < p.states_.size(); ++i) {
-    if (p.states_[i].blend) p.order_.push_back(i);
+  for (uint32_t i = 0; i < p.flags_.size(); ++i) {
+    if (blends(p.flags_[i])) p.order_.push_back(i);
   }
   return p;
 }
 
 void MaterialPipelines::sortFor(const glm::vec3& camera) {
   // The BLEND draws are the tail of order_ (create put them there).
-  const auto firstBlend = std::find_if(order_.begin(), order_.end(), [&](uint32_t i) { return states_[i].blend; });
+  const auto firstBlend = std::find_if(order_.begin(), order_.end(), [&](uint32_t i) { return blends(flags_[i]); });
   std::stable_sort(firstBlend, order_.end(), [&](uint32_t a, uint32_t b) {
     const glm::vec3 da = centers_[a] - camera, db = centers_[b] - camera;
     return glm::dot(da, da) > glm::dot(db, db);

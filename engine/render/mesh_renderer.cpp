@@ -135,11 +135,11 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
                                sizeof(shared::FrameUniforms));
   }
 
-  std::vector<MaterialState> states;
+  std::vector<uint32_t> flags;
   std::vector<glm::vec3> centers;
   auto draw = [&](uint32_t firstIndex, uint32_t indexCount, std::optional<uint32_t> material) {
     r.draws_.push_back({firstIndex, indexCount, r.materials_.descriptorSet(material), r.materials_.constants(material)});
-    states.push_back(materialState(material, library));
+    flags.push_back(r.draws_.back().constants.flags);
     // Where BLEND draws sort from: the centre of the draw's vertices as given.
     glm::dvec3 sum(0.0);
     const auto* base = reinterpret_cast<const unsigned char*>(mesh.positions);
@@ -170,8 +170,11 @@ MeshRenderer MeshRenderer::create(const gpu::Device& device, VkRenderPass render
   };
   desc.samples = samples;
   const StageTimer pipelinesTime(times, "pipelines");
-  r.pipelines_ = MaterialPipelines::create(device, desc, std::move(states), std::move(centers));
-  if (wireframe) r.wirePipeline_ = gpu::createGraphicsPipeline(device, gpu::wireframeOverlay(desc));
+  r.pipelines_ = MaterialPipelines::create(device, desc, std::move(flags), std::move(centers));
+  if (wireframe) {
+    r.wirePipeline_ =
+        gpu::createGraphicsPipeline(device, materialPipelineDesc(gpu::wireframeOverlay(desc), shared::MATERIAL_UNLIT));
+  }
   return r;
 }
 
@@ -188,8 +191,7 @@ void MeshRenderer::setUniforms(const shared::FrameUniforms& uniforms) {
   pipelines_.sortFor(glm::vec3(uniforms.cameraPosition));
 }
 
-void MeshRenderer::bind(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+void MeshRenderer::bind(VkCommandBuffer cmd, VkExtent2D extent) const {
   gpu::setViewportYUp(cmd, extent);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frameSets_[frames_.current], 0,
                           nullptr);
@@ -200,7 +202,7 @@ void MeshRenderer::bind(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipel
 }
 
 void MeshRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
-  bind(cmd, extent, pipelines_.base());
+  bind(cmd, extent);
   pipelines_.record(cmd, [&](uint32_t i) {
     const Draw& draw = draws_[i];
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
@@ -213,7 +215,8 @@ void MeshRenderer::recordWireframe(VkCommandBuffer cmd, VkExtent2D extent, const
   if (wirePipeline_.get() == VK_NULL_HANDLE) {
     throw std::logic_error("MeshRenderer::recordWireframe: the renderer was made without a wireframe pipeline");
   }
-  bind(cmd, extent, wirePipeline_);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, wirePipeline_);
+  bind(cmd, extent);
   shared::MaterialConstants unlit{};
   unlit.baseColorFactor = color;
   unlit.flags = shared::MATERIAL_UNLIT;

@@ -126,8 +126,8 @@ class MeshRenderer {
   };
 
   MeshRenderer() = default;
-  // Binds `pipeline`, the viewport, set 0 and the geometry.
-  void bind(VkCommandBuffer cmd, VkExtent2D extent, VkPipeline pipeline) const;
+  // Sets the viewport and binds set 0 and the geometry (no pipeline).
+  void bind(VkCommandBuffer cmd, VkExtent2D extent) const;
   // Members in creation order: destroyed in reverse, the pipeline first.
   // vertices_, uniforms_ and frameSets_ hold one copy per frame in flight.
   std::vector<gpu::BufferResource> vertices_;
@@ -138,7 +138,7 @@ class MeshRenderer {
   gpu::DescriptorPool pool_;                  // set 0 only
   std::vector<VkDescriptorSet> frameSets_;    // set 0, over uniforms_[i]; freed with pool_
   gpu::PipelineLayout layout_;
-  MaterialPipelines pipelines_;  // by each draw's alpha mode and sides, and the draws' order (setUniforms)
+  MaterialPipelines pipelines_;  // by each draw's MATERIAL_* flags, and the draws' order (setUniforms)
   gpu::Pipeline wirePipeline_;  // only with create(..., wireframe = true)
   std::vector<Draw> draws_;
   size_t vertexCount_ = 0;

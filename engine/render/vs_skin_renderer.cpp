@@ -328,7 +328,7 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
                              r.buffers_.constantBuffer(), r.buffers_.constantRange());
 
   const std::vector<vsskin::SkinBatch>& batches = r.buffers_.batches();
-  std::vector<MaterialState> states;
+  std::vector<uint32_t> flags;
   std::vector<glm::vec3> centers;
   for (size_t i = 0; i < batches.size(); ++i) {
     const vsskin::SkinBatch& batch = batches[i];
@@ -336,7 +336,7 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
     r.draws_.push_back({batch.firstIndex, batch.indexCount, r.buffers_.constantOffset(i),
                         r.materials_.descriptorSet(batch.material), r.materials_.constants(batch.material)});
     if (linearLight) r.draws_.back().material.flags |= shared::MATERIAL_LINEAR_LIGHT;
-    states.push_back(materialState(batch.material, materials));
+    flags.push_back(r.draws_.back().material.flags);
     centers.push_back(batchCenter(mesh, batch));
   }
 
@@ -351,13 +351,15 @@ Result<VsSkinRenderer> VsSkinRenderer::create(const gpu::Device& device, VkRende
   desc.attributes = r.buffers_.vertexInput().attributes;
   desc.samples = samples;
   const StageTimer pipelinesTime(times, "pipelines");
-  r.pipelines_ = MaterialPipelines::create(device, desc, std::move(states), std::move(centers));
-  if (wireframe) r.wirePipeline_ = gpu::createGraphicsPipeline(device, gpu::wireframeOverlay(desc));
+  r.pipelines_ = MaterialPipelines::create(device, desc, std::move(flags), std::move(centers));
+  if (wireframe) {
+    r.wirePipeline_ =
+        gpu::createGraphicsPipeline(device, materialPipelineDesc(gpu::wireframeOverlay(desc), shared::MATERIAL_UNLIT));
+  }
   return r;
 }
 
 void VsSkinRenderer::record(VkCommandBuffer cmd, VkExtent2D extent) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.base());
   gpu::setViewportYUp(cmd, extent);
   buffers_.bindGeometry(cmd, frames_.current);
   const uint32_t frameOffset = buffers_.constantOffset(0, frames_.current);

@@ -213,7 +213,7 @@ class VsSkinRenderer {
   gpu::DescriptorPool pool_;                      // set 0 only
   VkDescriptorSet constantSet_ = VK_NULL_HANDLE;  // set 0; freed with pool_
   gpu::PipelineLayout layout_;
-  MaterialPipelines pipelines_;  // by each batch's alpha mode and sides, and the draws' order (setFrame)
+  MaterialPipelines pipelines_;  // by each batch's MATERIAL_* flags, and the draws' order (setFrame)
   gpu::Pipeline wirePipeline_;  // only with create(..., wireframe = true)
   std::vector<Draw> draws_;     // constantOffset: in copy 0
   FrameCopies frames_;

@@ -50,9 +50,20 @@ const uint MATERIAL_LINEAR_LIGHT = 128u;
 // (linear, from an SRGB image) times emissive.rgb is added to the lit colour.
 const uint MATERIAL_EMISSIVE_TEXTURE = 256u;
 
+// The fragment shaders do not read the flags from the push constant: each
+// pipeline is specialized with its draws' flags (MaterialPipelines makes one
+// per distinct value, from MaterialConstants::flags), so that the branches are
+// settled when the pipeline is made. On llvmpipe, CesiumMan's frame took 26 %
+// more instructions with the flags read from the push constant
+// (docs/rendering.md, Materials).
+const uint MATERIAL_FLAGS_CONSTANT_ID = 0u;
+#ifndef __cplusplus
+layout(constant_id = MATERIAL_FLAGS_CONSTANT_ID) const uint materialFlags = 0u;
+#endif
+
 struct MaterialConstants {
   vec4 baseColorFactor;  // linear RGBA multiplier (glTF baseColorFactor)
-  uint flags;            // MATERIAL_* bits
+  uint flags;            // MATERIAL_* bits; the shaders see them as materialFlags (above)
   float alphaCutoff;     // MATERIAL_ALPHA_MASK only
   uint reserved1;        // zero
   uint reserved2;        // zero

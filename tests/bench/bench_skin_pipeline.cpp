@@ -31,6 +31,7 @@ FixedFunctionPipeline FixedFunctionPipeline::create(const gpu::Device& device, c
   r.constantSet_ = gpu::allocateDescriptorSet(device, r.pool_, r.constantSetLayout_);
   gpu::writeBufferDescriptor(device, r.constantSet_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, desc.constants,
                              desc.constantRange);
+  std::vector<uint32_t> flags;
   for (const DrawItem& item : desc.draws) {
     if (item.indexCount == 0) continue;
     if (item.material && *item.material >= materials.materials.size()) {
@@ -38,6 +39,7 @@ FixedFunctionPipeline FixedFunctionPipeline::create(const gpu::Device& device, c
     }
     r.draws_.push_back({item.firstIndex, item.indexCount, item.constantOffset, r.materials_.descriptorSet(item.material),
                         r.materials_.constants(item.material)});
+    flags.push_back(r.draws_.back().material.flags);
   }
   r.layout_ = r.materials_.createPipelineLayout(device, r.constantSetLayout_);
 
@@ -48,19 +50,20 @@ FixedFunctionPipeline FixedFunctionPipeline::create(const gpu::Device& device, c
   pipeline.fragmentSpirv = fixed_function_frag_spv;
   pipeline.bindings = desc.bindings;
   pipeline.attributes = desc.attributes;
-  r.pipeline_ = gpu::createGraphicsPipeline(device, pipeline);
+  std::vector<glm::vec3> centers(flags.size(), glm::vec3(0.0f));  // BLEND draws keep their order
+  r.pipelines_ = render::MaterialPipelines::create(device, pipeline, std::move(flags), std::move(centers));
   return r;
 }
 
 void FixedFunctionPipeline::record(VkCommandBuffer cmd, VkExtent2D extent) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   gpu::setViewportYUp(cmd, extent);
-  for (const Draw& draw : draws_) {
+  pipelines_.record(cmd, [&](uint32_t i) {
+    const Draw& draw = draws_[i];
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &constantSet_, 1, &draw.constantOffset);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &draw.materialSet, 0, nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(draw.material), &draw.material);
     vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
-  }
+  });
 }
 
 Result<BenchFrame> BenchFrame::create(const gpu::Device& device, VkExtent2D size) {

@@ -21,6 +21,7 @@
 #include "engine/gpu/handles.hpp"
 #include "engine/gpu/offscreen_target.hpp"
 #include "engine/render/material_bindings.hpp"
+#include "engine/render/material_pipelines.hpp"
 #include "engine/image/image.hpp"
 #include "engine/scene/material.hpp"
 #include "engine/util/result.hpp"
@@ -54,7 +55,7 @@ class FixedFunctionPipeline {
   // Throws (gpu::VulkanError, std::invalid_argument) on failure.
   static FixedFunctionPipeline create(const gpu::Device& device, const FixedFunctionDesc& desc);
 
-  // Binds the pipeline and viewport and draws; the caller binds the geometry.
+  // Sets the viewport, binds each draw's pipeline and draws; the caller binds the geometry.
   void record(VkCommandBuffer cmd, VkExtent2D extent) const;
 
  private:
@@ -71,7 +72,7 @@ class FixedFunctionPipeline {
   gpu::DescriptorPool pool_;
   VkDescriptorSet constantSet_ = VK_NULL_HANDLE;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline pipeline_;
+  render::MaterialPipelines pipelines_;  // by each draw's flags, as VsSkinRenderer's
   std::vector<Draw> draws_;
 };
 

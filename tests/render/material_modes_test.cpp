@@ -1,8 +1,9 @@
 // glTF alpha modes and sides on the GPU (glTF 2.0, 3.9.4 and 3.9.5): MASK
 // discards below the cutoff, BLEND composites back to front whatever the
 // submesh order, a one-sided material's back faces are culled and a
-// double-sided one's are drawn and lit from their own side; and goldens of a
-// masked quad and of a double-sided plane seen from behind.
+// double-sided one's are drawn and lit from their own side; each draw gets
+// the pipeline of its own flags; and goldens of a masked quad and of a
+// double-sided plane seen from behind.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -108,6 +109,35 @@ TEST(MaterialModes, BlendCompositesBackToFrontWhateverTheSubmeshOrder) {
                                                                          << at(pictures.back(), 8, 8).g;
   }
   EXPECT_EQ(pictures[0].pixels, pictures[1].pixels);
+}
+
+// Each draw is drawn with the pipeline specialized for its own flags
+// (MaterialPipelines), rebound as the flags alternate. Four quads side by
+// side, lit (L) and KHR_materials_unlit (U) in turn, both with emissive
+// (0, 0.5, 0): L has a black base, so it shows the emission alone, sRGB
+// (0, 188, 0); U shows its base (0.5, 0, 0) alone, (188, 0, 0). L drawn as U
+// would be black, U drawn as L (188, 188, 0).
+TEST(MaterialModes, EachDrawIsSpecializedForItsOwnFlags) {
+  SKINVIEW_REQUIRE_GPU(ctx);
+  auto library = std::make_shared<scene::MaterialLibrary>();
+  scene::Material lit{"lit", {0, 0, 0, 1}, std::nullopt};
+  lit.emissiveFactor = {0.0f, 0.5f, 0.0f};
+  scene::Material unlit{"unlit", {0.5f, 0, 0, 1}, std::nullopt};
+  unlit.emissiveFactor = {0.0f, 0.5f, 0.0f};
+  unlit.unlit = true;
+  library->materials = {lit, unlit};
+  scene::Mesh mesh;
+  mesh.materials = library;
+  for (uint32_t q = 0; q < 4; ++q) {
+    const float x = -1.0f + 0.5f * static_cast<float>(q);
+    addQuadAt(mesh, {x, -1}, {x + 0.5f, 1}, 0.5f, q % 2);
+  }
+  const image::Rgba8Image picture = renderWith(mesh, flatLight(), {32, 8});
+  for (uint32_t q = 0; q < 4; ++q) {
+    const glm::ivec4 p = at(picture, 4 + 8 * q, 4);
+    const glm::ivec4 expected = q % 2 == 0 ? glm::ivec4{0, 188, 0, 255} : glm::ivec4{188, 0, 0, 255};
+    EXPECT_TRUE(near(p, expected)) << "quad " << q << ": " << p.r << " " << p.g << " " << p.b;
+  }
 }
 
 TEST(MaterialModes, BackFacesAreCulledUnlessDoubleSidedAndThenLitFromTheirSide) {
