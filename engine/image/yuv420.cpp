@@ -7,7 +7,7 @@
 #include "engine/image/yuv420_rows.hpp"
 
 #if defined(SKINVIEW_YUV420_SSE2)
-#include <emmintrin.h>
+#include <immintrin.h>
 #endif
 
 namespace skinview::image {
@@ -91,12 +91,74 @@ __m128i chroma(Lanes taps, __m128i coefficientsRB, __m128i coefficientsGA) {
   return _mm_srai_epi32(_mm_add_epi32(sum, _mm_set1_epi32(kCOffset)), kShift);
 }
 
-// Pixel `x - 1` of a row in lane 0 (pixel 0 at the edge, repeated), the rest 0.
-__m128i pixelBefore(const uint8_t* row, uint32_t x) {
+// Pixel `x - 1` of a row as 32 bits (pixel 0 at the edge, repeated).
+int32_t pixelBits(const uint8_t* row, uint32_t x) {
   int32_t p;
   std::memcpy(&p, row + size_t{x == 0 ? 0 : x - 1} * 4, 4);
-  return _mm_cvtsi32_si128(p);
+  return p;
 }
+
+// Pixel `x - 1` of a row in lane 0, the rest 0.
+__m128i pixelBefore(const uint8_t* row, uint32_t x) { return _mm_cvtsi32_si128(pixelBits(row, x)); }
+
+// The AVX2 loop: the SSE2 loop's steps on two groups of 16 columns at once,
+// the first in the low 128 bits of every vector, the second in the high
+// ones. Every AVX2 operation used here works within each 128-bit half, so
+// each half computes exactly what the SSE2 loop computes for its group.
+// Compiled for AVX2 by attribute (the build targets plain x86-64) and called
+// only where the CPU has it.
+#define SKINVIEW_AVX2 __attribute__((target("avx2")))
+namespace avx2 {
+
+SKINVIEW_AVX2 __m256i pairs(int32_t low, int32_t high) {
+  return _mm256_set1_epi32(static_cast<int32_t>((static_cast<uint32_t>(low) & 0xffffu) | (static_cast<uint32_t>(high) << 16)));
+}
+
+struct Lanes {
+  __m256i rb, ga;
+};
+SKINVIEW_AVX2 Lanes lanes(__m256i pixels) {
+  return {_mm256_and_si256(pixels, _mm256_set1_epi32(0x00ff00ff)), _mm256_srli_epi16(pixels, 8)};
+}
+SKINVIEW_AVX2 Lanes sum(Lanes a, Lanes b) { return {_mm256_add_epi16(a.rb, b.rb), _mm256_add_epi16(a.ga, b.ga)}; }
+
+SKINVIEW_AVX2 __m256i luma(Lanes p) {
+  const __m256i green = _mm256_slli_epi32(_mm256_madd_epi16(p.ga, pairs(kYgHalf, 0)), 1);
+  const __m256i total = _mm256_add_epi32(_mm256_madd_epi16(p.rb, pairs(kYr, kYb)), green);
+  return _mm256_srai_epi32(_mm256_add_epi32(total, _mm256_set1_epi32(kYOffset)), kShift);
+}
+
+SKINVIEW_AVX2 __m256i bytesOf(__m256i a, __m256i b, __m256i c, __m256i d) {
+  return _mm256_packus_epi16(_mm256_packs_epi32(a, b), _mm256_packs_epi32(c, d));
+}
+
+SKINVIEW_AVX2 __m256i taps(__m256i first, __m256i second, __m256i before) {
+  const __m256 f = _mm256_castsi256_ps(first), s = _mm256_castsi256_ps(second);
+  const __m256i centre = _mm256_castps_si256(_mm256_shuffle_ps(f, s, _MM_SHUFFLE(2, 0, 2, 0)));
+  const __m256i right = _mm256_castps_si256(_mm256_shuffle_ps(f, s, _MM_SHUFFLE(3, 1, 3, 1)));
+  const __m256i left = _mm256_or_si256(_mm256_slli_si256(right, 4), before);
+  return _mm256_add_epi16(_mm256_add_epi16(left, right), _mm256_add_epi16(centre, centre));
+}
+
+SKINVIEW_AVX2 __m256i chroma(Lanes taps, __m256i coefficientsRB, __m256i coefficientsGA) {
+  const __m256i total =
+      _mm256_add_epi32(_mm256_madd_epi16(taps.rb, coefficientsRB), _mm256_madd_epi16(taps.ga, coefficientsGA));
+  return _mm256_srai_epi32(_mm256_add_epi32(total, _mm256_set1_epi32(kCOffset)), kShift);
+}
+
+// Columns x..x+31 of a row as the four vectors of the two groups: vector i
+// holds pixels x+4i..x+4i+3 low and x+16+4i..x+16+4i+3 high.
+SKINVIEW_AVX2 void load(const uint8_t* row, uint32_t x, __m256i (&out)[4]) {
+  const auto* p = reinterpret_cast<const __m256i*>(row + size_t{x} * 4);
+  const __m256i a = _mm256_loadu_si256(p), b = _mm256_loadu_si256(p + 1), c = _mm256_loadu_si256(p + 2),
+                d = _mm256_loadu_si256(p + 3);
+  out[0] = _mm256_permute2x128_si256(a, c, 0x20);
+  out[1] = _mm256_permute2x128_si256(a, c, 0x31);
+  out[2] = _mm256_permute2x128_si256(b, d, 0x20);
+  out[3] = _mm256_permute2x128_si256(b, d, 0x31);
+}
+
+}  // namespace avx2
 #endif
 
 }  // namespace
@@ -124,10 +186,10 @@ void yuv420RowsScalar(const uint8_t* top, const uint8_t* bottom, uint32_t from, 
 }
 
 #if defined(SKINVIEW_YUV420_SSE2)
-void yuv420RowsSse2(const uint8_t* top, const uint8_t* bottom, uint32_t width, uint8_t* yTop, uint8_t* yBottom,
-                    uint8_t* cb, uint8_t* cr) {
+void yuv420RowsSse2(const uint8_t* top, const uint8_t* bottom, uint32_t from, uint32_t width, uint8_t* yTop,
+                    uint8_t* yBottom, uint8_t* cb, uint8_t* cr) {
   const __m128i cbRB = pairs(kCbr, kCbb), cbGA = pairs(kCbg, 0), crRB = pairs(kCrr, kCrb), crGA = pairs(kCrg, 0);
-  uint32_t x = 0;
+  uint32_t x = from;
   for (; x + 16 <= width; x += 16) {
     const auto* t = reinterpret_cast<const __m128i*>(top + size_t{x} * 4);
     const auto* b = reinterpret_cast<const __m128i*>(bottom + size_t{x} * 4);
@@ -154,12 +216,59 @@ void yuv420RowsSse2(const uint8_t* top, const uint8_t* bottom, uint32_t width, u
   }
   yuv420RowsScalar(top, bottom, x, width, yTop, yBottom, cb, cr);
 }
+
+bool cpuHasAvx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+
+SKINVIEW_AVX2 void yuv420RowsAvx2(const uint8_t* top, const uint8_t* bottom, uint32_t width, uint8_t* yTop,
+                                  uint8_t* yBottom, uint8_t* cb, uint8_t* cr) {
+  namespace v = avx2;
+  const __m256i cbRB = v::pairs(kCbr, kCbb), cbGA = v::pairs(kCbg, 0), crRB = v::pairs(kCrr, kCrb), crGA = v::pairs(kCrg, 0);
+  uint32_t x = 0;
+  for (; x + 32 <= width; x += 32) {
+    __m256i t[4], b[4];
+    v::load(top, x, t);
+    v::load(bottom, x, b);
+    v::Lanes upper[4], lower[4], both[4];
+    for (int i = 0; i < 4; ++i) {
+      upper[i] = v::lanes(t[i]);
+      lower[i] = v::lanes(b[i]);
+      both[i] = v::sum(upper[i], lower[i]);
+    }
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(yTop + x),
+                        v::bytesOf(v::luma(upper[0]), v::luma(upper[1]), v::luma(upper[2]), v::luma(upper[3])));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(yBottom + x),
+                        v::bytesOf(v::luma(lower[0]), v::luma(lower[1]), v::luma(lower[2]), v::luma(lower[3])));
+    // The left tap of each group's sample 0: pixel x - 1 for the first,
+    // x + 15 for the second.
+    const v::Lanes before =
+        v::sum(v::lanes(_mm256_setr_epi32(pixelBits(top, x), 0, 0, 0, pixelBits(top, x + 16), 0, 0, 0)),
+            v::lanes(_mm256_setr_epi32(pixelBits(bottom, x), 0, 0, 0, pixelBits(bottom, x + 16), 0, 0, 0)));
+    const v::Lanes low = {v::taps(both[0].rb, both[1].rb, before.rb), v::taps(both[0].ga, both[1].ga, before.ga)};
+    const v::Lanes high = {v::taps(both[2].rb, both[3].rb, _mm256_srli_si256(both[1].rb, 12)),
+                        v::taps(both[2].ga, both[3].ga, _mm256_srli_si256(both[1].ga, 12))};
+    // Per half: Cb 0-7 then Cr 0-7 of its group; as 64-bit words, Cb of both
+    // groups first.
+    const __m256i cbs = _mm256_permute4x64_epi64(
+        v::bytesOf(v::chroma(low, cbRB, cbGA), v::chroma(high, cbRB, cbGA), v::chroma(low, crRB, crGA), v::chroma(high, crRB, crGA)),
+        _MM_SHUFFLE(3, 1, 2, 0));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(cb + x / 2), _mm256_castsi256_si128(cbs));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(cr + x / 2), _mm256_extracti128_si256(cbs, 1));
+  }
+  yuv420RowsSse2(top, bottom, x, width, yTop, yBottom, cb, cr);
+}
 #endif
 
 void yuv420Rows(const uint8_t* top, const uint8_t* bottom, uint32_t width, uint8_t* yTop, uint8_t* yBottom,
                 uint8_t* cb, uint8_t* cr) {
 #if defined(SKINVIEW_YUV420_SSE2)
-  yuv420RowsSse2(top, bottom, width, yTop, yBottom, cb, cr);
+  if (cpuHasAvx2()) {
+    yuv420RowsAvx2(top, bottom, width, yTop, yBottom, cb, cr);
+  } else {
+    yuv420RowsSse2(top, bottom, 0, width, yTop, yBottom, cb, cr);
+  }
 #else
   yuv420RowsScalar(top, bottom, 0, width, yTop, yBottom, cb, cr);
 #endif

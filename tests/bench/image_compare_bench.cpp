@@ -83,8 +83,9 @@ void BM_Yuv420Frame(benchmark::State& state) {
 }
 BENCHMARK(BM_Yuv420Frame)->Unit(benchmark::kMillisecond);
 
-// The same frame by the scalar row loop alone: the baseline of the one in use.
-void BM_Yuv420FrameScalar(benchmark::State& state) {
+// The same frame by one row loop, called as rgbaToYuv420 calls its own.
+template <typename RowLoop>
+void convertFrames(benchmark::State& state, RowLoop rows) {
   const image::Rgba8Image frame = gradient(1280, 720, 0);
   std::vector<uint8_t> out(image::yuv420Bytes(1280, 720));
   for (auto _ : state) {
@@ -93,11 +94,28 @@ void BM_Yuv420FrameScalar(benchmark::State& state) {
     uint8_t* const cr = cb + size_t{640} * 360;
     for (uint32_t row = 0; row < 720; row += 2) {
       const uint8_t* top = frame.pixels.data() + size_t{row} * 1280 * 4;
-      image::detail::yuv420RowsScalar(top, top + 1280 * 4, 0, 1280, y + size_t{row} * 1280, y + size_t{row + 1} * 1280,
-                                      cb + size_t{row / 2} * 640, cr + size_t{row / 2} * 640);
+      rows(top, top + 1280 * 4, y + size_t{row} * 1280, y + size_t{row + 1} * 1280, cb + size_t{row / 2} * 640,
+           cr + size_t{row / 2} * 640);
     }
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 1280 * 720);
 }
+
+// The scalar row loop alone: the baseline of the one in use.
+void BM_Yuv420FrameScalar(benchmark::State& state) {
+  convertFrames(state, [](const uint8_t* t, const uint8_t* b, uint8_t* y0, uint8_t* y1, uint8_t* cb, uint8_t* cr) {
+    image::detail::yuv420RowsScalar(t, b, 0, 1280, y0, y1, cb, cr);
+  });
+}
 BENCHMARK(BM_Yuv420FrameScalar)->Unit(benchmark::kMillisecond);
+
+#if defined(SKINVIEW_YUV420_SSE2)
+// The SSE2 row loop (the one in use where the CPU lacks AVX2).
+void BM_Yuv420FrameSse2(benchmark::State& state) {
+  convertFrames(state, [](const uint8_t* t, const uint8_t* b, uint8_t* y0, uint8_t* y1, uint8_t* cb, uint8_t* cr) {
+    image::detail::yuv420RowsSse2(t, b, 0, 1280, y0, y1, cb, cr);
+  });
+}
+BENCHMARK(BM_Yuv420FrameSse2)->Unit(benchmark::kMillisecond);
+#endif

@@ -9,7 +9,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <iostream>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/image/yuv420.hpp"
@@ -124,34 +128,48 @@ TEST(Yuv420, ChromaIsSitedOnTheEvenColumns) {
   }
 }
 
-// The loop rgbaToYuv420 uses (SSE2 on x86) writes the scalar loop's bytes,
-// at every width from 2 to 70 (groups of 16 columns and every tail after
-// them) and at 1280, on random pixels and on the extremes (all 0, all 255).
-TEST(Yuv420, TheRowLoopInUseWritesTheScalarLoopsBytes) {
+// Every row loop (SSE2 and, where the CPU has it, AVX2 on x86; the one
+// rgbaToYuv420 uses) writes the scalar loop's bytes, at every width from 2 to
+// 100 (groups of 32 and 16 columns and every tail after them) and at 1280,
+// on random pixels and on the extremes (all 0, all 255).
+TEST(Yuv420, EveryRowLoopWritesTheScalarLoopsBytes) {
+  using Loop = std::function<void(const uint8_t*, const uint8_t*, uint32_t, uint8_t*, uint8_t*, uint8_t*, uint8_t*)>;
+  std::vector<std::pair<std::string, Loop>> loops = {{"in use", detail::yuv420Rows}};
+#if defined(SKINVIEW_YUV420_SSE2)
+  loops.emplace_back("SSE2", [](const uint8_t* t, const uint8_t* b, uint32_t w, uint8_t* y0, uint8_t* y1, uint8_t* cb,
+                                uint8_t* cr) { detail::yuv420RowsSse2(t, b, 0, w, y0, y1, cb, cr); });
+  if (detail::cpuHasAvx2()) {
+    loops.emplace_back("AVX2", detail::yuv420RowsAvx2);
+  } else {
+    std::cout << "this CPU has no AVX2: its loop is not compared here\n";
+  }
+#endif
   std::mt19937 random(11);
   std::vector<uint32_t> widths;
-  for (uint32_t w = 2; w <= 70; w += 2) widths.push_back(w);
+  for (uint32_t w = 2; w <= 100; w += 2) widths.push_back(w);
   widths.push_back(1280);
   size_t compared = 0;
-  for (uint32_t w : widths) {
-    for (int fill : {-1, 0, 255}) {
-      std::vector<uint8_t> top(size_t{w} * 4), bottom(size_t{w} * 4);
-      for (uint8_t& v : top) v = fill < 0 ? static_cast<uint8_t>(random() & 0xff) : static_cast<uint8_t>(fill);
-      for (uint8_t& v : bottom) v = fill < 0 ? static_cast<uint8_t>(random() & 0xff) : static_cast<uint8_t>(fill);
-      // Each output with a guard byte after it: nothing is written past the row.
-      std::vector<uint8_t> want(3 * size_t{w} + 4, 0xa5), got(3 * size_t{w} + 4, 0xa5);
-      auto rows = [w](std::vector<uint8_t>& out) {
-        uint8_t* yTop = out.data();
-        return std::array<uint8_t*, 4>{yTop, yTop + w + 1, yTop + 2 * w + 2, yTop + 2 * w + 2 + w / 2 + 1};
-      };
-      const std::array<uint8_t*, 4> s = rows(want), v = rows(got);
-      detail::yuv420RowsScalar(top.data(), bottom.data(), 0, w, s[0], s[1], s[2], s[3]);
-      detail::yuv420Rows(top.data(), bottom.data(), w, v[0], v[1], v[2], v[3]);
-      ASSERT_EQ(got, want) << "width " << w << ", fill " << fill;
-      ++compared;
+  for (const auto& [name, loop] : loops) {
+    for (uint32_t w : widths) {
+      for (int fill : {-1, 0, 255}) {
+        std::vector<uint8_t> top(size_t{w} * 4), bottom(size_t{w} * 4);
+        for (uint8_t& v : top) v = fill < 0 ? static_cast<uint8_t>(random() & 0xff) : static_cast<uint8_t>(fill);
+        for (uint8_t& v : bottom) v = fill < 0 ? static_cast<uint8_t>(random() & 0xff) : static_cast<uint8_t>(fill);
+        // Each output with a guard byte after it: nothing is written past the row.
+        std::vector<uint8_t> want(3 * size_t{w} + 4, 0xa5), got(3 * size_t{w} + 4, 0xa5);
+        auto rows = [w](std::vector<uint8_t>& out) {
+          uint8_t* yTop = out.data();
+          return std::array<uint8_t*, 4>{yTop, yTop + w + 1, yTop + 2 * w + 2, yTop + 2 * w + 2 + w / 2 + 1};
+        };
+        const std::array<uint8_t*, 4> s = rows(want), v = rows(got);
+        detail::yuv420RowsScalar(top.data(), bottom.data(), 0, w, s[0], s[1], s[2], s[3]);
+        loop(top.data(), bottom.data(), w, v[0], v[1], v[2], v[3]);
+        ASSERT_EQ(got, want) << name << ", width " << w << ", fill " << fill;
+        ++compared;
+      }
     }
   }
-  EXPECT_EQ(compared, widths.size() * 3);
+  EXPECT_EQ(compared, loops.size() * widths.size() * 3);
 }
 
 TEST(Yuv420, OddSizesAndWrongBuffersAreRefused) {
