@@ -55,7 +55,9 @@ const uint MATERIAL_EMISSIVE_TEXTURE = 256u;
 // per distinct value, from MaterialConstants::flags), so that the branches are
 // settled when the pipeline is made. On llvmpipe, CesiumMan's frame took 26 %
 // more instructions with the flags read from the push constant
-// (docs/rendering.md, Materials).
+// (docs/rendering.md, Materials). A pipeline of mesh.frag or
+// fixed_function.frag made without this constant draws with no flags at all:
+// make them with render::materialPipelineDesc (MaterialPipelines does).
 const uint MATERIAL_FLAGS_CONSTANT_ID = 0u;
 #ifndef __cplusplus
 layout(constant_id = MATERIAL_FLAGS_CONSTANT_ID) const uint materialFlags = 0u;
