@@ -1,6 +1,6 @@
 #pragma once
 // Internal to engine/image (and its tests and benchmarks): the loops behind
-// rgbaToYuv420, one row pair at a time. Both compute the same integers
+// rgbaToYuv420, one row pair at a time. All compute the same integers
 // (yuv420.hpp's fixed-point formula), so their bytes are equal; the SSE2 one
 // does columns in groups of 16 and leaves the rest to the scalar one, the
 // AVX2 one two such groups at a time.

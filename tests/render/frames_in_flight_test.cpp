@@ -79,12 +79,21 @@ image::Rgba8Image copyOf(const image::Rgba8View& view) {
 }
 
 // A target of `frames` slots and a scene of as many frames in flight that
-// draws `s` into it; empty after a failure. The target goes first (it waits
-// for its frames), then the scene whose buffers they read.
+// draws `s` into it; empty after a failure. Declared scene first, so that the
+// target is destroyed first: it waits for its frames, which read the scene's
+// buffers.
 struct Drawing {
   std::optional<render::SceneRenderer> scene;
   std::optional<render::OffscreenRenderer> target;
   glm::vec4 background{};
+
+  // Poses frame i of `s` into the scene's current copy.
+  void pose(const Sequence& s, size_t i) {
+    EXPECT_TRUE(scene->prepareFrame(size_t{0}, s.seconds(i), s.camera, s.aspect)) << "frame " << i;
+  }
+  render::DrawRecorder recorder() {
+    return [this](VkCommandBuffer cmd, VkExtent2D extent) { scene->record(cmd, extent); };
+  }
 };
 
 Drawing drawing(const gpu::Device& device, const Sequence& s, gpu::OffscreenReadback readback, uint32_t frames) {
@@ -111,10 +120,10 @@ std::vector<image::Rgba8Image> oneAtATime(const gpu::Device& device, const Seque
   std::vector<image::Rgba8Image> frames;
   Drawing d = drawing(device, s, readback, 1);
   if (!d.scene) return frames;
+  const render::DrawRecorder record = d.recorder();
   for (size_t i = 0; i < kFrames; ++i) {
-    EXPECT_TRUE(d.scene->prepareFrame(size_t{0}, s.seconds(i), s.camera, s.aspect));
-    frames.push_back(
-        d.target->render([&](VkCommandBuffer cmd, VkExtent2D extent) { d.scene->record(cmd, extent); }, d.background));
+    d.pose(s, i);
+    frames.push_back(d.target->render(record, d.background));
   }
   return frames;
 }
@@ -128,9 +137,9 @@ std::vector<image::Rgba8Image> twoInFlight(const gpu::Device& device, const Sequ
   Drawing d = drawing(device, s, readback, 2);
   if (!d.scene) return frames;
   std::optional<render::OffscreenRenderer>& target = d.target;
-  const render::DrawRecorder record = [&](VkCommandBuffer cmd, VkExtent2D extent) { d.scene->record(cmd, extent); };
+  const render::DrawRecorder record = d.recorder();
   const auto submit = [&](size_t i) {
-    EXPECT_TRUE(d.scene->prepareFrame(size_t{0}, s.seconds(i), s.camera, s.aspect));
+    d.pose(s, i);
     target->submit(record, d.background);
   };
   submit(0);
